@@ -1,0 +1,49 @@
+cmake_minimum_required(VERSION 3.25)
+project(rvr VERSION 0.1 LANGUAGES CXX)
+
+# rvr: the same triangle scene rendered by ray casting and by rasterization.
+# One library per folder (common, raycast, raster), the `rvr` command (app/),
+# GoogleTest suites (tests/) and Google Benchmark suites (bench/).
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(RVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RVR_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+
+add_compile_options(-Wall -Wextra)
+# No fused multiply-add contraction: scalar and SIMD paths must round alike so that
+# every raster variant gives bit-identical output.
+add_compile_options(-ffp-contract=off)
+if(RVR_NATIVE)
+  add_compile_options(-march=native)
+endif()
+if(RVR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(embree 3 REQUIRED)
+find_package(glm REQUIRED)
+find_package(OpenImageIO REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(common)
+add_subdirectory(raycast)
+add_subdirectory(raster)
+add_subdirectory(app)
+add_subdirectory(tests)
+add_subdirectory(bench)

@@ -1,0 +1,10 @@
+# app/: the `rvr` command. The logic is in rvr_app (linked by tests); main.cpp only parses.
+add_library(rvr_app
+  commands.cpp
+  renderers.cpp
+)
+target_link_libraries(rvr_app PUBLIC rvr_common rvr_raycast rvr_raster PRIVATE nlohmann_json::nlohmann_json)
+
+add_executable(rvr main.cpp)
+target_link_libraries(rvr PRIVATE rvr_app CLI11::CLI11)
+set_target_properties(rvr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

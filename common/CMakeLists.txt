@@ -1,0 +1,25 @@
+# common/: everything both renderers share (scene, camera, samples, shading, images, stats).
+add_library(rvr_common
+  camera.cpp
+  compare.cpp
+  error.cpp
+  frame.cpp
+  generators.cpp
+  image_io.cpp
+  json_scene.cpp
+  obj_loader.cpp
+  parallel.cpp
+  registry.cpp
+  renderer.cpp
+  samples.cpp
+  scene.cpp
+  scene_loader.cpp
+  shading.cpp
+  stats.cpp
+  texture.cpp
+)
+target_include_directories(rvr_common PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rvr_common
+  PUBLIC glm::glm nlohmann_json::nlohmann_json TBB::tbb
+  PRIVATE OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader)
+target_compile_definitions(rvr_common PUBLIC GLM_FORCE_XYZW_ONLY)

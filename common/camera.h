@@ -1,0 +1,77 @@
+#pragma once
+// The camera contract both renderers keep. Every convention lives here, once.
+//
+//  Raster space: x to the right, y DOWN; image row 0 is the top. Pixel (x, y) covers
+//    [x, x+1) x [y, y+1); its centre is (x + 0.5, y + 0.5). Sample offsets: common/samples.h.
+//  View space: right-handed, the camera at the origin looking down -z, +y up (OpenGL's).
+//  Clip space: OpenGL's perspective; w_clip = -z_view, the view depth. NDC z in [-1, 1].
+//  Depth: the view-space distance along the camera's forward axis. Both renderers report this
+//    number in a Hit; it is neither the ray parameter of a normalised ray nor NDC z.
+//  Rays: generated with direction = forward + x*right + y*up, i.e. dot(direction, forward) = 1,
+//    so the ray parameter t equals depth and the near and far PLANES are t = near and t = far.
+//    A triangle crossing the near plane is cut where the rasterizer's clipper cuts it.
+//  Transforms are named destination_from_source; products read right to left.
+#include <glm/glm.hpp>
+
+namespace rvr {
+
+// What a scene file says about the camera, plus the image size the render asks for.
+struct CameraParams {
+  glm::vec3 eye{0.0f, 0.0f, 3.0f};
+  glm::vec3 target{0.0f};
+  glm::vec3 up{0.0f, 1.0f, 0.0f};
+  float fov_y_degrees = 45.0f;  // vertical field of view
+  float near = 0.1f;            // near plane distance along forward, > 0
+  float far = 1000.0f;          // far plane distance along forward, > near
+  int width = 800;              // image size in pixels
+  int height = 600;
+};
+
+struct Ray {
+  glm::vec3 origin;
+  glm::vec3 direction;  // not normalised: dot(direction, forward) == 1
+  float t_near;         // == near plane distance
+  float t_far;          // == far plane distance
+};
+
+// A pinhole camera: derived once from CameraParams, then read-only. Ray generation and the
+// matrices come from the same numbers, so a world point projects to the raster position whose
+// ray passes through it (tests/common/test_camera.cpp checks this to 1e-3 pixel).
+class Camera {
+ public:
+  explicit Camera(const CameraParams& params);  // throws InputError on a degenerate camera
+
+  const CameraParams& params() const { return params_; }
+  int width() const { return params_.width; }
+  int height() const { return params_.height; }
+
+  // The ray through raster position (x, y), valid for t in [near, far].
+  Ray ray_through(glm::vec2 raster) const;
+
+  // World -> raster (x, y) and depth, through the matrices. Only for points with depth > 0.
+  glm::vec2 project_to_raster(glm::vec3 world) const;
+  float depth_of(glm::vec3 world) const { return glm::dot(world - params_.eye, forward_); }
+
+  glm::vec3 eye() const { return params_.eye; }
+  glm::vec3 forward() const { return forward_; }  // unit, eye towards target
+  glm::vec3 right() const { return right_; }      // unit
+  glm::vec3 up() const { return up_; }            // unit, orthogonal to forward and right
+
+  const glm::mat4& view_from_world() const { return view_from_world_; }
+  const glm::mat4& clip_from_view() const { return clip_from_view_; }
+  const glm::mat4& clip_from_world() const { return clip_from_world_; }
+
+  // NDC (x, y) in [-1, 1] -> raster; y flips because row 0 is the top.
+  glm::vec2 raster_from_ndc(glm::vec2 ndc) const {
+    return {(ndc.x + 1.0f) * 0.5f * float(params_.width),
+            (1.0f - ndc.y) * 0.5f * float(params_.height)};
+  }
+
+ private:
+  CameraParams params_;
+  glm::vec3 forward_, right_, up_;
+  float tan_half_fov_y_, aspect_;
+  glm::mat4 view_from_world_, clip_from_view_, clip_from_world_;
+};
+
+}  // namespace rvr

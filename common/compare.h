@@ -1,0 +1,40 @@
+#pragma once
+// Comparing two frames of the same scene, camera and size: which samples see a different
+// triangle, and how far apart the colours are. Disagreements on samples that lie on an edge
+// within rounding distance are ties, not bugs; edge_distance_pixels tells which those are.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "common/camera.h"
+#include "common/frame.h"
+#include "common/scene.h"
+
+namespace rvr {
+
+struct FrameComparison {
+  uint64_t samples = 0;
+  uint64_t covered = 0;            // samples where either frame hit something
+  uint64_t id_mismatches = 0;      // samples whose triangle ids differ
+  uint64_t id_mismatches_off_edge = 0;  // of those, farther than the tie distance from an edge
+  uint64_t pixels_differing = 0;   // resolved pixels whose 8-bit sRGB values differ
+  int max_channel_difference = 0;  // in 8-bit sRGB steps
+  double rmse = 0.0;               // over resolved linear RGB
+  double psnr_db = 0.0;            // from 8-bit sRGB; +inf when identical
+  std::vector<uint8_t> mismatch_mask;  // per pixel: 1 where any sample's id differs
+  nlohmann::json to_json() const;
+};
+
+// Samples whose ids differ are re-examined against the scene: a mismatch within
+// `tie_distance_pixels` of an edge of either candidate triangle counts as a tie.
+FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
+                               const Camera& camera, double tie_distance_pixels = 1.0 / 128.0);
+
+// Distance in pixels, in double precision, from raster point `sample` to the nearest edge of
+// the triangle's projection (infinite when it lies behind the eye). Tests use this to decide
+// whether a disagreement is a documented tie.
+double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample);
+
+}  // namespace rvr

@@ -1,0 +1,18 @@
+#include "common/error.h"
+
+namespace rvr {
+
+void throw_input_error(std::string_view file, int line, std::string_view message) {
+  std::string text;
+  if (!file.empty()) {
+    text += file;
+    if (line > 0) text += ":" + std::to_string(line);
+    text += ": ";
+  }
+  text += message;
+  throw InputError(text);
+}
+
+void throw_input_error(std::string_view message) { throw_input_error({}, 0, message); }
+
+}  // namespace rvr

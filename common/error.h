@@ -1,0 +1,22 @@
+#pragma once
+// Two error channels (see STYLE.md):
+//  - bad input (files, options, values a user typed) throws InputError, whose message names the
+//    file, line or value; `main` catches it once, prints one line and exits non-zero;
+//  - broken internal invariants are assertions.
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace rvr {
+
+// Bad input: a missing or malformed file, an absurd value, an unknown option.
+class InputError : public std::runtime_error {
+ public:
+  explicit InputError(const std::string& message) : std::runtime_error(message) {}
+};
+
+// "file:line: message" (line 0 leaves the line out, an empty file leaves the file out).
+[[noreturn]] void throw_input_error(std::string_view file, int line, std::string_view message);
+[[noreturn]] void throw_input_error(std::string_view message);
+
+}  // namespace rvr

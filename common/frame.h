@@ -1,0 +1,50 @@
+#pragma once
+// What a render produces: per SAMPLE colour, depth and triangle id (spp samples per pixel,
+// stored pixel-major: index = (y * width + x) * spp + s), resolved to pixels on output.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/hit.h"
+
+namespace rvr {
+
+class MemoryLedger;
+
+// Largest image side and sample count accepted; checked before any allocation.
+inline constexpr int kMaxImageSide = 16384;
+inline constexpr uint64_t kMaxSamples = uint64_t(1) << 28;
+
+// Throws InputError unless 1 <= width, height <= kMaxImageSide, spp is a supported count and
+// width * height * spp <= kMaxSamples.
+void check_frame_size(int width, int height, int spp);
+
+struct Frame {
+  int width = 0, height = 0, spp = 1;
+  std::vector<glm::vec3> color;    // linear RGB
+  std::vector<float> depth;        // view depth; +inf where nothing was hit
+  std::vector<uint32_t> triangle;  // triangle id; kNoTriangle where nothing was hit
+  std::vector<uint32_t> cost;      // per-sample work (tests, fragments); empty unless asked for
+
+  // Checks the size, allocates, fills with background / +inf / kNoTriangle, and books the
+  // bytes under Framebuffers when a ledger is given.
+  static Frame allocate(int width, int height, int spp, glm::vec3 background, bool with_cost,
+                        MemoryLedger* ledger);
+
+  size_t sample_count() const { return color.size(); }
+  size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }
+  size_t bytes() const;
+
+  void store(size_t sample, const Hit& hit, glm::vec3 rgb) {
+    color[sample] = rgb;
+    depth[sample] = hit.depth;
+    triangle[sample] = hit.triangle;
+  }
+
+  // Box filter: the mean of each pixel's samples, width * height values, row 0 at the top.
+  std::vector<glm::vec3> resolve() const;
+};
+
+}  // namespace rvr

@@ -1,0 +1,30 @@
+#pragma once
+// Images on disk through OpenImageIO. Colour is linear in memory; PNG gets sRGB 8-bit, EXR
+// gets linear float. The format follows the file's extension (.png, .exr, and anything else
+// OpenImageIO writes).
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/frame.h"
+
+namespace rvr {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> pixels;  // linear RGB, row 0 at the top
+};
+
+Image resolve_color(const Frame& frame);
+// Sample 0 of each pixel: the depth as grey (near white), the id as a hashed colour.
+Image depth_image(const Frame& frame);
+Image id_image(const Frame& frame);
+
+void write_image(const std::string& path, const Image& image);  // throws InputError on failure
+Image read_image(const std::string& path);                       // linear RGB
+
+uint8_t linear_to_srgb8(float linear);
+float srgb8_to_linear(uint8_t srgb);
+
+}  // namespace rvr

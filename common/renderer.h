@@ -1,0 +1,63 @@
+#pragma once
+// The interface both renderer folders implement. One virtual call per frame; everything
+// per pixel or per triangle below it is free functions and templates.
+#include <map>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "common/frame.h"
+#include "common/scene.h"
+#include "common/stats.h"
+
+namespace rvr {
+
+class TriangleStream;
+
+enum class LineAlgorithm { None, Naive, Dda, Bresenham };
+
+struct RenderSettings {
+  int width = 800;
+  int height = 600;
+  int spp = 1;                             // 1, 4 or 16 (common/samples.h)
+  ShadingMode shading = ShadingMode::Phong;
+  int threads = 0;                         // 0: every core; 1: the calling thread only
+  bool shadows = false;                    // one shadow ray per light (ray casters only)
+  bool cull_backfaces = false;             // in every renderer alike, when asked
+  bool deferred = false;                   // raster: shade once per sample after visibility
+  bool collect_cost = false;               // fill Frame::cost
+  LineAlgorithm wireframe = LineAlgorithm::None;  // raster: draw edges over the image
+  // Renderer-specific knobs, e.g. {"quality", "high"} for Embree; unknown keys are errors.
+  std::map<std::string, std::string, std::less<>> options;
+};
+
+// The camera a render uses: the scene's, at the settings' size.
+Camera make_camera(const Scene& scene, const RenderSettings& settings);
+
+// What `rvr info` prints for a renderer, before rendering.
+struct MemoryEstimate {
+  uint64_t scene_bytes = 0;         // geometry the renderer keeps
+  uint64_t acceleration_bytes = 0;  // BVH, grid, bins
+  uint64_t framebuffer_bytes = 0;
+  uint64_t total() const { return scene_bytes + acceleration_bytes + framebuffer_bytes; }
+};
+
+class Renderer {
+ public:
+  virtual ~Renderer() = default;
+  virtual std::string_view name() const = 0;
+
+  // Renders the scene. Throws InputError for settings the renderer cannot honour.
+  virtual Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const = 0;
+
+  // Renders triangles as they stream by; `environment` supplies camera, lights, materials and
+  // background (its mesh is ignored). Ray casters refuse: they need the whole scene.
+  virtual bool can_stream() const { return false; }
+  virtual Frame render_stream(const Scene& environment, TriangleStream& triangles,
+                              const RenderSettings& settings, Stats& stats) const;
+
+  virtual MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+                                         const RenderSettings& settings) const;
+};
+
+}  // namespace rvr

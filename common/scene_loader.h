@@ -1,0 +1,33 @@
+#pragma once
+// Scene loading: anything a user can name as a scene.
+//   path/to/model.obj       an OBJ (+ its MTL); an automatic camera frames it, with a headlight
+//   path/to/scene.json      meshes with transforms, camera, lights, shading (docs/scene-format.md)
+//   gen:NAME?key=value&...  a procedural scene (common/generators.h)
+// Every failure throws InputError naming the file, line or value.
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include "common/scene.h"
+#include "common/triangle_stream.h"
+
+namespace rvr {
+
+Scene load_scene(const std::string& source);
+
+// OBJ + MTL through tinyobjloader: polygons triangulated, smooth normals generated where the
+// file has none, texture paths resolved against the OBJ's folder. Appends to `scene`.
+void load_obj(const std::string& path, Scene& scene);
+
+// A JSON scene file (docs/scene-format.md).
+Scene load_json_scene(const std::string& path);
+
+// A scene without its mesh (camera, lights, materials, background) plus a stream of its
+// triangles, for renderers that never hold the mesh. Works for gen: scenes and OBJ files.
+struct StreamedScene {
+  Scene environment;  // mesh empty; bounds known through `bounds`
+  std::unique_ptr<TriangleStream> triangles;
+};
+StreamedScene open_scene_stream(const std::string& source);
+
+}  // namespace rvr

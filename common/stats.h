@@ -1,0 +1,89 @@
+#pragma once
+// What a render measured: time per phase, counters, and a memory ledger by category.
+#include <array>
+#include <atomic>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json_fwd.hpp>
+
+namespace rvr {
+
+enum class Phase { Load, Build, Render, Shade, Write };
+inline constexpr int kPhaseCount = 5;
+std::string_view to_string(Phase phase);
+
+// Counter names, so every renderer spells them alike.
+namespace counter {
+inline constexpr std::string_view kSamples = "samples";
+inline constexpr std::string_view kRays = "rays";
+inline constexpr std::string_view kShadowRays = "shadow_rays";
+inline constexpr std::string_view kRayTriangleTests = "ray_triangle_tests";
+inline constexpr std::string_view kGridCellsVisited = "grid_cells_visited";
+inline constexpr std::string_view kTrianglesIn = "triangles_in";
+inline constexpr std::string_view kTrianglesCulled = "triangles_culled";
+inline constexpr std::string_view kTrianglesClipped = "triangles_clipped";
+inline constexpr std::string_view kTrianglesAfterClipping = "triangles_after_clipping";
+inline constexpr std::string_view kTrianglesDegenerate = "triangles_degenerate";
+inline constexpr std::string_view kEdgeFunctionEvaluations = "edge_function_evaluations";
+inline constexpr std::string_view kSamplesCovered = "samples_covered";
+inline constexpr std::string_view kDepthTestsPassed = "depth_tests_passed";
+inline constexpr std::string_view kDepthTestsFailed = "depth_tests_failed";
+inline constexpr std::string_view kShadedSamples = "shaded_samples";
+}  // namespace counter
+
+enum class MemoryCategory { SceneGeometry, AccelerationStructure, Framebuffers, Bins, Scratch };
+inline constexpr int kMemoryCategoryCount = 5;
+std::string_view to_string(MemoryCategory category);
+
+// Bytes by category, current and peak. Thread-safe: Embree's memory monitor callback reports
+// from its build threads.
+class MemoryLedger {
+ public:
+  void add(MemoryCategory category, int64_t bytes);  // negative to release
+  void release(MemoryCategory category, int64_t bytes) { add(category, -bytes); }
+  int64_t current(MemoryCategory category) const;
+  int64_t peak(MemoryCategory category) const;
+  int64_t current_total() const;
+  int64_t peak_total() const;  // the peak of the sum, not the sum of peaks
+  nlohmann::json to_json() const;
+  void merge_peaks_from(const MemoryLedger& other);
+
+ private:
+  std::array<std::atomic<int64_t>, kMemoryCategoryCount> current_{};
+  std::array<std::atomic<int64_t>, kMemoryCategoryCount> peak_{};
+  std::atomic<int64_t> total_{0};
+  std::atomic<int64_t> peak_total_{0};
+};
+
+struct Stats {
+  std::array<double, kPhaseCount> seconds{};  // wall-clock seconds per phase
+  std::map<std::string, uint64_t, std::less<>> counters;
+  MemoryLedger memory;
+
+  void add(std::string_view name, uint64_t n);
+  uint64_t count(std::string_view name) const;  // 0 when absent
+  double& time(Phase phase) { return seconds[int(phase)]; }
+  double time(Phase phase) const { return seconds[int(phase)]; }
+  nlohmann::json to_json() const;
+};
+
+// Adds the lifetime of the scope to one phase: `{ PhaseTimer t(stats, Phase::Build); ... }`.
+class PhaseTimer {
+ public:
+  PhaseTimer(Stats& stats, Phase phase);
+  ~PhaseTimer();
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  Stats& stats_;
+  Phase phase_;
+  int64_t start_ns_;
+};
+
+int64_t monotonic_ns();
+
+}  // namespace rvr

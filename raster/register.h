@@ -1,0 +1,7 @@
+#pragma once
+#include "common/registry.h"
+
+namespace rvr::raster {
+// Adds this folder's renderers ("raster:...") to the registry.
+void register_renderers(RendererRegistry& registry);
+}  // namespace rvr::raster

@@ -1,0 +1,7 @@
+#pragma once
+#include "common/registry.h"
+
+namespace rvr::raycast {
+// Adds this folder's renderers ("raycast:...") to the registry.
+void register_renderers(RendererRegistry& registry);
+}  // namespace rvr::raycast

@@ -1,0 +1,43 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package rvr needs to build, test and benchmark, plus the
+# packages whose meshes it renders (the Stanford bunny, the Cornell box).
+# Idempotent: does nothing when everything is already installed.
+set -euo pipefail
+
+packages=(
+  cmake g++ make pkg-config
+  libembree-dev libglm-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev
+  libbenchmark-dev libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
+  libosmesa6-dev
+  glmark2-data embree-tools
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  exit 0
+fi
+
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+    echo "setup: these packages are missing and installing them needs root: ${missing[*]}" >&2
+    echo "setup: run this script as root, or install them with apt-get yourself." >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+
+echo "setup: installing ${#missing[@]} Debian packages: ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+if ! $SUDO apt-get update -qq >/dev/null; then
+  echo "setup: 'apt-get update' failed: is Debian's package archive reachable?" >&2
+  exit 1
+fi
+if ! $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null; then
+  echo "setup: 'apt-get install' failed for: ${missing[*]}" >&2
+  exit 1
+fi
+echo "setup: done"

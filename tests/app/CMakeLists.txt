@@ -1,0 +1,1 @@
+# tests for app/ (added with the app issue)

@@ -1,0 +1,1 @@
+# tests for raster/ (added with the raster issue)

@@ -1,0 +1,1 @@
+# tests for raycast/ (added with the raycast issue)
