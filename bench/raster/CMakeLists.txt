@@ -1,0 +1,1 @@
+# raster benchmarks (raster issue)

@@ -1,0 +1,1 @@
+# raycast benchmarks (raycast issue)
