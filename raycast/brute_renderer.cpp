@@ -1,0 +1,37 @@
+#include "raycast/brute.h"
+
+#include "raycast/culling.h"
+#include "raycast/memory_estimate.h"
+#include "raycast/settings_check.h"
+
+namespace rvr::raycast {
+
+Frame BruteRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+  check_settings(settings, name(), {});
+  const Camera camera = make_camera(scene, settings);
+
+  // The "acceleration structure" of brute force is the list of triangles to test.
+  std::vector<uint32_t> triangles;
+  {
+    PhaseTimer timer(stats, Phase::Build);
+    triangles = kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces);
+    stats.add(counter::kTrianglesIn, scene.mesh.triangle_count());
+    stats.add(counter::kTrianglesCulled, scene.mesh.triangle_count() - triangles.size());
+  }
+  const BruteTracer tracer(scene.mesh, std::move(triangles));
+  stats.memory.add(MemoryCategory::Scratch, int64_t(tracer.bytes()));
+  Frame frame = cast_frame(scene, camera, settings, tracer, stats, false);
+  stats.memory.release(MemoryCategory::Scratch, int64_t(tracer.bytes()));
+  return frame;
+}
+
+MemoryEstimate BruteRenderer::estimate_memory(size_t triangles, size_t vertices,
+                                              const RenderSettings& settings) const {
+  MemoryEstimate e;
+  e.scene_bytes = mesh_bytes(triangles, vertices);
+  e.acceleration_bytes = uint64_t(triangles) * sizeof(uint32_t);  // the kept-triangle list
+  e.framebuffer_bytes = frame_bytes(settings);
+  return e;
+}
+
+}  // namespace rvr::raycast
