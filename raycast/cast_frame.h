@@ -46,12 +46,11 @@ void add_counters(Stats& stats, std::span<const RayCounters> workers, uint64_t s
 // Fills visibility[i] (1 lit, 0 shadowed) for each light of the context, with `occluded`
 // deciding a shadow ray. The same rays for every ray caster (raycast/shadow_ray.h).
 template <class Occluded>
-void light_visibility(const ShadingContext& shading, const Triangle& triangle, const Hit& hit,
+void light_visibility(const ShadingContext& shading, const TriangleMesh& mesh, const Hit& hit,
                       float offset, Occluded&& occluded, float* visibility) {
-  const glm::vec3 point = hit_position(triangle, hit);
-  const glm::vec3 normal = glm::cross(triangle.p[1] - triangle.p[0], triangle.p[2] - triangle.p[0]);
+  const SurfacePoint surface = surface_point(mesh, hit.triangle, hit.b1, hit.b2);
   for (size_t i = 0; i < shading.lights.size(); ++i) {
-    const ShadowRay ray = make_shadow_ray(shading.lights[i], point, normal, offset);
+    const ShadowRay ray = make_shadow_ray(shading.lights[i], surface.position, surface.normal, offset);
     visibility[i] = occluded(ray) ? 0.0f : 1.0f;
   }
 }
@@ -92,7 +91,7 @@ void cast_pixel(const CastJob<Tracer>& job, int x, int y, RayCounters& counters,
       const float* lit = nullptr;
       if (job.shadows) {
         light_visibility(
-            job.shading, triangle, hit, job.shadow_offset,
+            job.shading, job.scene.mesh, hit, job.shadow_offset,
             [&](const ShadowRay& shadow_ray) { return job.tracer.occluded(shadow_ray, counters); },
             visibility.data());
         counters.shadow_rays += job.shading.lights.size();

@@ -3,6 +3,8 @@
 #include <memory>
 
 #include "raycast/brute.h"
+#include "raycast/embree_renderer.h"
+#include "raycast/grid.h"
 
 namespace rvr::raycast {
 
@@ -10,6 +12,12 @@ void register_renderers(RendererRegistry& registry) {
   registry.add("raycast:brute",
                "ray casting, every triangle per ray (watertight test; the teaching path)",
                [] { return std::make_unique<BruteRenderer>(); });
+  registry.add("raycast:grid",
+               "ray casting through a uniform grid, Amanatides-Woo 3D-DDA (options: density)",
+               [] { return std::make_unique<GridRenderer>(); });
+  registry.add("raycast:embree",
+               "ray casting with Embree's BVH, packets over 8x8 tiles (options: quality, mode)",
+               [] { return std::make_unique<EmbreeRenderer>(); });
 }
 
 }  // namespace rvr::raycast

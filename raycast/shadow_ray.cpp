@@ -13,6 +13,12 @@ float shadow_offset(const Bounds& bounds) {
   return kShadowOffsetScale * scale;
 }
 
+SurfacePoint surface_point(const TriangleMesh& mesh, uint32_t triangle, float b1, float b2) {
+  const glm::uvec3 v = mesh.indices[triangle];
+  const glm::vec3 p0 = mesh.positions[v[0]], p1 = mesh.positions[v[1]], p2 = mesh.positions[v[2]];
+  return {(1.0f - b1 - b2) * p0 + b1 * p1 + b2 * p2, glm::cross(p1 - p0, p2 - p0)};
+}
+
 ShadowRay make_shadow_ray(const Light& light, glm::vec3 point, glm::vec3 normal, float offset) {
   ShadowRay ray;
   // Step 1: the direction to the light and where the light sits along it.

@@ -21,6 +21,14 @@ inline constexpr float kShadowOffsetScale = 1e-4f;
 // The offset for a scene: kShadowOffsetScale times the largest coordinate magnitude or extent.
 float shadow_offset(const Bounds& bounds);
 
+// Where a hit lies and the geometric normal there: the start of its shadow rays. Computed from
+// the mesh's positions the same way by every ray caster.
+struct SurfacePoint {
+  glm::vec3 position;
+  glm::vec3 normal;  // (p1 - p0) x (p2 - p0), not normalised
+};
+SurfacePoint surface_point(const TriangleMesh& mesh, uint32_t triangle, float b1, float b2);
+
 // The shadow ray from `point` (on a triangle with geometric normal `normal`, any length)
 // towards `light`. The origin moves `offset` along the normal, to the light's side.
 ShadowRay make_shadow_ray(const Light& light, glm::vec3 point, glm::vec3 normal, float offset);

@@ -1,0 +1,457 @@
+// raycast:embree. Structure after Embree's tutorials (tutorials/common/tutorial/tutorial_device:
+// renderFrameStandard -> renderTileTask -> renderPixelStandard), with each tile traced as a
+// small wavefront: all camera rays, then all shadow rays, then shading, so that Embree sees
+// whole packets or streams and shading runs over a tight loop.
+#include "raycast/embree_renderer.h"
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "common/frame.h"
+#include "common/parallel.h"
+#include "common/samples.h"
+#include "raycast/cast_frame.h"
+#include "raycast/culling.h"
+#include "raycast/memory_estimate.h"
+#include "raycast/settings_check.h"
+#include "raycast/shadow_ray.h"
+
+namespace rvr::raycast {
+
+namespace {
+
+// Tiles are kTileSize (8) pixels square: four 4x4-pixel blocks of 16 samples each.
+constexpr int kSlotsPerTilePerSample = kTileSize * kTileSize;
+
+// Slot j of a tile: sample s = j / 64; within it four 4x4 blocks (left-right, top-bottom);
+// within a block 16 lanes, row by row. A packet of 16 is one block, of 8 half a block (4x2),
+// of 4 one block row, so each packet covers a compact patch of the image.
+struct SlotSample {
+  int x, y, s;
+  bool inside;  // false for slots past the image's right or bottom edge
+};
+
+inline SlotSample slot_sample(const Tile& tile, int slot) {
+  const int s = slot / kSlotsPerTilePerSample;
+  const int r = slot % kSlotsPerTilePerSample;
+  const int block = r / 16, lane = r % 16;
+  const int x = tile.x0 + (block % 2) * 4 + lane % 4;
+  const int y = tile.y0 + (block / 2) * 4 + lane / 4;
+  return {x, y, s, x < tile.x1 && y < tile.y1};
+}
+
+// One worker's scratch, reused from tile to tile: no allocation per pixel.
+struct alignas(64) TileScratch {
+  std::vector<Hit> hits;          // per slot
+  std::vector<float> visibility;  // per slot x light: 1 lit, 0 in shadow
+  std::vector<RTCRayHit> stream;  // stream and single modes: the camera rays
+  std::vector<RTCRay> shadow_stream;
+  std::vector<int> stream_slot;   // which slot each stream entry belongs to
+  RayCounters counters;
+};
+
+RTCIntersectContext make_context(EmbreeMode mode) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  // Camera rays of a tile start at one eye and fan out over a few pixels: coherent.
+  if (mode != EmbreeMode::Single) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  return context;
+}
+
+// Embree's packet entry points by width.
+inline void intersect_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                             RTCRayHitNt<4>& packet) {
+  rtcIntersect4(valid, scene, context, reinterpret_cast<RTCRayHit4*>(&packet));
+}
+inline void intersect_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                             RTCRayHitNt<8>& packet) {
+  rtcIntersect8(valid, scene, context, reinterpret_cast<RTCRayHit8*>(&packet));
+}
+inline void intersect_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                             RTCRayHitNt<16>& packet) {
+  rtcIntersect16(valid, scene, context, reinterpret_cast<RTCRayHit16*>(&packet));
+}
+inline void occluded_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                            RTCRayNt<4>& packet) {
+  rtcOccluded4(valid, scene, context, reinterpret_cast<RTCRay4*>(&packet));
+}
+inline void occluded_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                            RTCRayNt<8>& packet) {
+  rtcOccluded8(valid, scene, context, reinterpret_cast<RTCRay8*>(&packet));
+}
+inline void occluded_packet(const int* valid, RTCScene scene, RTCIntersectContext* context,
+                            RTCRayNt<16>& packet) {
+  rtcOccluded16(valid, scene, context, reinterpret_cast<RTCRay16*>(&packet));
+}
+
+// A lane of a packet (or a single ray) from origin, direction and range.
+template <class Packet>
+inline void set_lane(Packet& r, int k, glm::vec3 origin, glm::vec3 direction, float t_near,
+                     float t_far) {
+  r.org_x[k] = origin.x;
+  r.org_y[k] = origin.y;
+  r.org_z[k] = origin.z;
+  r.tnear[k] = t_near;
+  r.dir_x[k] = direction.x;
+  r.dir_y[k] = direction.y;
+  r.dir_z[k] = direction.z;
+  r.time[k] = 0.0f;
+  r.tfar[k] = t_far;
+  r.mask[k] = 0xFFFFFFFFu;
+  r.id[k] = 0;
+  r.flags[k] = 0;
+}
+
+inline void set_ray(RTCRay& r, glm::vec3 origin, glm::vec3 direction, float t_near, float t_far) {
+  r.org_x = origin.x;
+  r.org_y = origin.y;
+  r.org_z = origin.z;
+  r.tnear = t_near;
+  r.dir_x = direction.x;
+  r.dir_y = direction.y;
+  r.dir_z = direction.z;
+  r.time = 0.0f;
+  r.tfar = t_far;
+  r.mask = 0xFFFFFFFFu;
+  r.id = 0;
+  r.flags = 0;
+}
+
+inline Ray camera_ray(const EmbreeFrameJob& job, const SlotSample& ss) {
+  return job.camera.ray_through(sample_position(ss.x, ss.y, job.pattern[ss.s]));
+}
+
+inline Hit hit_from(const EmbreeScene& accel, unsigned geom, unsigned prim, float u, float v,
+                    float t) {
+  if (geom == RTC_INVALID_GEOMETRY_ID) return Hit{};
+  // t is the view depth: camera rays have dot(direction, forward) == 1 (common/camera.h).
+  return Hit{accel.triangle_id(prim), u, v, t};
+}
+
+// ---- Pass 1: camera rays -> hits, one function per mode ------------------------------------
+
+template <int W>
+void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots,
+                          TileScratch& scratch) {
+  RTCIntersectContext context = make_context(job.mode);
+  for (int base = 0; base < slots; base += W) {
+    alignas(64) RTCRayHitNt<W> packet;
+    alignas(64) int valid[W];
+    bool any = false;
+    for (int k = 0; k < W; ++k) {
+      const SlotSample ss = slot_sample(tile, base + k);
+      valid[k] = ss.inside ? -1 : 0;
+      if (!ss.inside) {
+        set_lane(packet.ray, k, job.camera.eye(), job.camera.forward(), 0.0f, 0.0f);
+        continue;
+      }
+      any = true;
+      const Ray ray = camera_ray(job, ss);
+      set_lane(packet.ray, k, ray.origin, ray.direction, ray.t_near, ray.t_far);
+      packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
+    }
+    if (!any) {
+      for (int k = 0; k < W; ++k) scratch.hits[size_t(base + k)] = Hit{};
+      continue;
+    }
+    intersect_packet(valid, job.accel.handle(), &context, packet);
+    for (int k = 0; k < W; ++k)
+      scratch.hits[size_t(base + k)] =
+          valid[k] ? hit_from(job.accel, packet.hit.geomID[k], packet.hit.primID[k],
+                              packet.hit.u[k], packet.hit.v[k], packet.ray.tfar[k])
+                   : Hit{};
+  }
+}
+
+// Stream and single modes share the staging: one RTCRayHit per inside slot.
+void stage_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
+  scratch.stream.clear();
+  scratch.stream_slot.clear();
+  for (int j = 0; j < slots; ++j) {
+    scratch.hits[size_t(j)] = Hit{};
+    const SlotSample ss = slot_sample(tile, j);
+    if (!ss.inside) continue;
+    const Ray ray = camera_ray(job, ss);
+    RTCRayHit rh;
+    set_ray(rh.ray, ray.origin, ray.direction, ray.t_near, ray.t_far);
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    scratch.stream.push_back(rh);
+    scratch.stream_slot.push_back(j);
+  }
+}
+
+void collect_stream_hits(const EmbreeFrameJob& job, TileScratch& scratch) {
+  for (size_t i = 0; i < scratch.stream.size(); ++i) {
+    const RTCRayHit& rh = scratch.stream[i];
+    scratch.hits[size_t(scratch.stream_slot[i])] =
+        hit_from(job.accel, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar);
+  }
+}
+
+void trace_camera_stream(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
+  stage_camera_rays(job, tile, slots, scratch);
+  RTCIntersectContext context = make_context(job.mode);
+  if (!scratch.stream.empty())
+    rtcIntersect1M(job.accel.handle(), &context, scratch.stream.data(),
+                   unsigned(scratch.stream.size()), sizeof(RTCRayHit));
+  collect_stream_hits(job, scratch);
+}
+
+void trace_camera_single(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
+  stage_camera_rays(job, tile, slots, scratch);
+  RTCIntersectContext context = make_context(job.mode);
+  for (RTCRayHit& rh : scratch.stream) rtcIntersect1(job.accel.handle(), &context, &rh);
+  collect_stream_hits(job, scratch);
+}
+
+void trace_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
+  switch (job.mode) {
+    case EmbreeMode::Packet4: return trace_camera_packets<4>(job, tile, slots, scratch);
+    case EmbreeMode::Packet8: return trace_camera_packets<8>(job, tile, slots, scratch);
+    case EmbreeMode::Packet16: return trace_camera_packets<16>(job, tile, slots, scratch);
+    case EmbreeMode::Stream: return trace_camera_stream(job, tile, slots, scratch);
+    case EmbreeMode::Single: return trace_camera_single(job, tile, slots, scratch);
+  }
+}
+
+// ---- Pass 2: shadow rays -> visibility ------------------------------------------------------
+
+template <int W>
+void trace_shadow_packets(const EmbreeFrameJob& job, int slots, size_t light, TileScratch& scratch) {
+  RTCIntersectContext context = make_context(job.mode);
+  const size_t lights = job.shading.lights.size();
+  for (int base = 0; base < slots; base += W) {
+    alignas(64) RTCRayNt<W> packet;
+    alignas(64) int valid[W];
+    bool any = false;
+    for (int k = 0; k < W; ++k) {
+      const Hit& hit = scratch.hits[size_t(base + k)];
+      valid[k] = hit.valid() ? -1 : 0;
+      if (!hit.valid()) {
+        set_lane(packet, k, job.camera.eye(), job.camera.forward(), 0.0f, 0.0f);
+        continue;
+      }
+      any = true;
+      const SurfacePoint surface = surface_point(job.scene.mesh, hit.triangle, hit.b1, hit.b2);
+      const ShadowRay ray = make_shadow_ray(job.shading.lights[light], surface.position,
+                                            surface.normal, job.shadow_offset);
+      set_lane(packet, k, ray.origin, ray.direction, 0.0f, ray.t_far);
+    }
+    if (!any) continue;
+    occluded_packet(valid, job.accel.handle(), &context, packet);
+    // Embree marks an occluded ray by setting its tfar to -inf.
+    for (int k = 0; k < W; ++k)
+      if (valid[k])
+        scratch.visibility[size_t(base + k) * lights + light] =
+            packet.tfar[k] == -std::numeric_limits<float>::infinity() ? 0.0f : 1.0f;
+  }
+}
+
+void trace_shadow_rays_1(const EmbreeFrameJob& job, int slots, size_t light, TileScratch& scratch) {
+  const size_t lights = job.shading.lights.size();
+  scratch.shadow_stream.clear();
+  scratch.stream_slot.clear();
+  for (int j = 0; j < slots; ++j) {
+    const Hit& hit = scratch.hits[size_t(j)];
+    if (!hit.valid()) continue;
+    const SurfacePoint surface = surface_point(job.scene.mesh, hit.triangle, hit.b1, hit.b2);
+    const ShadowRay ray = make_shadow_ray(job.shading.lights[light], surface.position,
+                                          surface.normal, job.shadow_offset);
+    RTCRay r;
+    set_ray(r, ray.origin, ray.direction, 0.0f, ray.t_far);
+    scratch.shadow_stream.push_back(r);
+    scratch.stream_slot.push_back(j);
+  }
+  RTCIntersectContext context = make_context(job.mode);
+  if (job.mode == EmbreeMode::Stream) {
+    if (!scratch.shadow_stream.empty())
+      rtcOccluded1M(job.accel.handle(), &context, scratch.shadow_stream.data(),
+                    unsigned(scratch.shadow_stream.size()), sizeof(RTCRay));
+  } else {
+    for (RTCRay& r : scratch.shadow_stream) rtcOccluded1(job.accel.handle(), &context, &r);
+  }
+  for (size_t i = 0; i < scratch.shadow_stream.size(); ++i)
+    scratch.visibility[size_t(scratch.stream_slot[i]) * lights + light] =
+        scratch.shadow_stream[i].tfar == -std::numeric_limits<float>::infinity() ? 0.0f : 1.0f;
+}
+
+void trace_shadow_rays(const EmbreeFrameJob& job, int slots, TileScratch& scratch) {
+  for (size_t light = 0; light < job.shading.lights.size(); ++light) {
+    switch (job.mode) {
+      case EmbreeMode::Packet4: trace_shadow_packets<4>(job, slots, light, scratch); break;
+      case EmbreeMode::Packet8: trace_shadow_packets<8>(job, slots, light, scratch); break;
+      case EmbreeMode::Packet16: trace_shadow_packets<16>(job, slots, light, scratch); break;
+      case EmbreeMode::Stream:
+      case EmbreeMode::Single: trace_shadow_rays_1(job, slots, light, scratch); break;
+    }
+  }
+}
+
+// ---- Tile and frame ------------------------------------------------------------------------
+
+// Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade and store. With Shade == false
+// only pass 1 runs (the bare loop of the benchmark) and the hits are counted.
+template <bool Shade>
+uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
+                     TileScratch& scratch) {
+  const int spp = int(job.pattern.size());
+  const int slots = kSlotsPerTilePerSample * spp;
+  RayCounters& counters = scratch.counters;
+  counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
+
+  // Pass 1: every camera ray of the tile.
+  trace_camera_rays(job, tile, slots, scratch);
+
+  uint64_t hits = 0;
+  if constexpr (!Shade) {
+    for (int j = 0; j < slots; ++j) hits += scratch.hits[size_t(j)].valid() ? 1 : 0;
+    return hits;
+  }
+
+  // Pass 2: one shadow ray per light from every hit.
+  const size_t lights = job.shading.lights.size();
+  if (job.shadows) trace_shadow_rays(job, slots, scratch);
+
+  // Pass 3: shade the hits; misses keep the frame's background.
+  const TriangleMesh& mesh = job.scene.mesh;
+  for (int j = 0; j < slots; ++j) {
+    const Hit& hit = scratch.hits[size_t(j)];
+    if (!hit.valid()) continue;
+    const SlotSample ss = slot_sample(tile, j);
+    const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
+    frame->store(frame->index(ss.x, ss.y, ss.s), hit, shade(job.shading, mesh.triangle(hit.triangle), hit, lit));
+    ++hits;
+  }
+  counters.shaded += hits;
+  if (job.shadows) counters.shadow_rays += hits * lights;
+  return hits;
+}
+
+template <bool Shade>
+uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScratch>& scratch) {
+  const int spp = int(job.pattern.size());
+  const size_t slots = size_t(kSlotsPerTilePerSample) * size_t(spp);
+  scratch.resize(size_t(job.threads));
+  for (TileScratch& s : scratch) {
+    s.hits.resize(slots);
+    s.visibility.assign(slots * job.shading.lights.size(), 1.0f);
+    s.stream.reserve(slots);
+    s.shadow_stream.reserve(slots);
+    s.stream_slot.reserve(slots);
+  }
+  std::vector<uint64_t> hits(size_t(job.threads), 0);
+  for_each_tile(
+      job.camera.width(), job.camera.height(), job.threads,
+      [&](const Tile& tile, int worker) {
+        hits[size_t(worker)] += render_tile<Shade>(job, tile, frame, scratch[size_t(worker)]);
+      },
+      kTileSize);
+  job.accel.throw_if_error(Shade ? "rendering" : "tracing");
+  uint64_t total = 0;
+  for (uint64_t h : hits) total += h;
+  return total;
+}
+
+}  // namespace
+
+std::string_view to_string(EmbreeMode mode) {
+  switch (mode) {
+    case EmbreeMode::Single: return "single";
+    case EmbreeMode::Packet4: return "packet4";
+    case EmbreeMode::Packet8: return "packet8";
+    case EmbreeMode::Packet16: return "packet16";
+    case EmbreeMode::Stream: return "stream";
+  }
+  return "?";
+}
+
+EmbreeMode parse_embree_mode(std::string_view name, int native_packet_width) {
+  if (name == "packet")
+    return native_packet_width >= 16 ? EmbreeMode::Packet16
+           : native_packet_width >= 8 ? EmbreeMode::Packet8
+                                      : EmbreeMode::Packet4;
+  if (name == "packet4") return EmbreeMode::Packet4;
+  if (name == "packet8") return EmbreeMode::Packet8;
+  if (name == "packet16") return EmbreeMode::Packet16;
+  if (name == "stream") return EmbreeMode::Stream;
+  if (name == "single") return EmbreeMode::Single;
+  throw_input_error("raycast:embree: mode '" + std::string(name) +
+                    "' is not valid; choose one of: packet, packet4, packet8, packet16, stream, single");
+}
+
+EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
+                               const RenderSettings& settings, EmbreeMode mode_)
+    : accel(accel_),
+      scene(scene_),
+      camera(make_camera(scene_, settings)),
+      shading(make_shading_context(scene_, camera, settings.shading)),
+      pattern(sample_pattern_sixteenths(settings.spp)),
+      mode(mode_),
+      shadows(settings.shadows),
+      shadow_offset(raycast::shadow_offset(scene_.bounds())),
+      threads(resolve_thread_count(settings.threads)) {}
+
+void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats) {
+  std::vector<TileScratch> scratch;
+  run_frame<true>(job, &frame, scratch);
+  std::vector<RayCounters> counters;
+  for (const TileScratch& s : scratch) counters.push_back(s.counters);
+  add_counters(stats, counters, frame.sample_count(), false);
+}
+
+uint64_t trace_embree_frame(const EmbreeFrameJob& job) {
+  std::vector<TileScratch> scratch;
+  return run_frame<false>(job, nullptr, scratch);
+}
+
+Frame EmbreeRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+  // Step 1: settings and options.
+  check_settings(settings, name(), {"quality", "mode"});
+  const RTCBuildQuality quality = parse_build_quality(
+      option_choice(settings, name(), "quality", "medium", {"low", "medium", "high"}));
+  const std::string mode_name =
+      option_choice(settings, name(), "mode", kDefaultEmbreeMode,
+                    {"packet", "packet4", "packet8", "packet16", "stream", "single"});
+  const Camera camera = make_camera(scene, settings);
+
+  // Step 2: the BVH over the kept triangles, its memory booked through Embree's monitor.
+  std::unique_ptr<EmbreeScene> accel;
+  {
+    PhaseTimer timer(stats, Phase::Build);
+    const std::vector<uint32_t> triangles =
+        kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces);
+    stats.add(counter::kTrianglesIn, scene.mesh.triangle_count());
+    stats.add(counter::kTrianglesCulled, scene.mesh.triangle_count() - triangles.size());
+    accel = std::make_unique<EmbreeScene>(scene.mesh, triangles, quality,
+                                          resolve_thread_count(settings.threads), &stats.memory);
+  }
+
+  // Step 3: trace and shade every tile.
+  const EmbreeFrameJob job(*accel, scene, settings, parse_embree_mode(mode_name, accel->native_packet_width()));
+  Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
+                                job.shading.background, settings.collect_cost, &stats.memory);
+  {
+    PhaseTimer timer(stats, Phase::Render);
+    render_embree_frame(job, frame, stats);
+  }
+  return frame;
+}
+
+MemoryEstimate EmbreeRenderer::estimate_memory(size_t triangles, size_t vertices,
+                                               const RenderSettings& settings) const {
+  MemoryEstimate e;
+  e.scene_bytes = mesh_bytes(triangles, vertices);
+  // Embree's copies of vertices (16 bytes each, padded) and indices, plus the BVH: about
+  // kEmbreeBytesPerTriangle per triangle at medium quality (measured with the memory monitor on
+  // the bunny and on a 1M-triangle sphere).
+  constexpr uint64_t kEmbreeBytesPerTriangle = 100;
+  e.acceleration_bytes = uint64_t(vertices) * 12 + uint64_t(triangles) * (12 + kEmbreeBytesPerTriangle);
+  e.framebuffer_bytes = frame_bytes(settings);
+  return e;
+}
+
+}  // namespace rvr::raycast

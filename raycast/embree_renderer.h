@@ -1,0 +1,68 @@
+#pragma once
+// raycast:embree: the same pixels-then-triangles loop, with Embree's BVH in place of "every
+// triangle" and with rays traced in groups.
+//
+//   frame:  tiles of 8x8 pixels in parallel (common/parallel.h)
+//   tile:   its 64 x spp samples in a fixed slot order (4x4-pixel blocks, sample by sample);
+//           pass 1 traces them all, pass 2 traces the shadow rays, pass 3 shades and stores
+//   trace:  by mode (options["mode"]):
+//             packet    rtcIntersect16/8/4, the device's native width (the default: fastest on
+//                       this machine, see bench/raycast/bench_raycast.cpp and the issue's note)
+//             packet4|packet8|packet16   a fixed width
+//             stream    rtcIntersect1M over the tile, RTC_INTERSECT_CONTEXT_FLAG_COHERENT
+//             single    rtcIntersect1 per sample
+//
+// options["quality"] = low | medium (default) | high: the BVH build quality.
+// The BVH is built and timed as Phase::Build; tracing and shading as Phase::Render.
+#include <memory>
+#include <span>
+#include <string_view>
+
+#include "common/camera.h"
+#include "common/renderer.h"
+#include "common/shading.h"
+#include "raycast/embree_scene.h"
+
+namespace rvr::raycast {
+
+enum class EmbreeMode { Single, Packet4, Packet8, Packet16, Stream };
+std::string_view to_string(EmbreeMode mode);
+
+// "packet" resolves to the device's native width.
+EmbreeMode parse_embree_mode(std::string_view name, int native_packet_width);
+
+inline constexpr std::string_view kDefaultEmbreeMode = "packet";
+
+// Everything a frame needs that does not change from frame to frame: prepared once, so that a
+// benchmark can render it repeatedly.
+struct EmbreeFrameJob {
+  EmbreeFrameJob(const EmbreeScene& accel, const Scene& scene, const RenderSettings& settings,
+                 EmbreeMode mode);
+  const EmbreeScene& accel;
+  const Scene& scene;
+  Camera camera;
+  ShadingContext shading;
+  std::span<const glm::ivec2> pattern;
+  EmbreeMode mode;
+  bool shadows;
+  float shadow_offset;
+  int threads;  // resolved: >= 1
+};
+
+// Traces, shades and stores every sample of `frame` (allocated for the job's size and spp);
+// adds rays, shadow rays, shaded samples to stats.
+void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats);
+
+// The bare loop: the same camera rays through the same tiles and the same trace calls, with no
+// shading and nothing stored. Returns how many samples hit something.
+uint64_t trace_embree_frame(const EmbreeFrameJob& job);
+
+class EmbreeRenderer final : public Renderer {
+ public:
+  std::string_view name() const override { return "raycast:embree"; }
+  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override;
+  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+                                 const RenderSettings& settings) const override;
+};
+
+}  // namespace rvr::raycast
