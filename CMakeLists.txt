@@ -17,6 +17,10 @@ option(RVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer"
 option(RVR_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 
 add_compile_options(-Wall -Wextra)
+# GCC 12 warns falsely about `"text" + std::string` at -O2 (GCC bug 105329).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  add_compile_options(-Wno-restrict)
+endif()
 # No fused multiply-add contraction: scalar and SIMD paths must round alike so that
 # every raster variant gives bit-identical output.
 add_compile_options(-ffp-contract=off)
@@ -31,6 +35,18 @@ endif()
 find_package(embree 3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenImageIO REQUIRED)
+# Debian 12's OpenImageIO config lists /usr/include/opencv4 even without OpenCV installed;
+# keep only the include folders that exist.
+foreach(_property INTERFACE_INCLUDE_DIRECTORIES INTERFACE_SYSTEM_INCLUDE_DIRECTORIES)
+  get_target_property(_folders OpenImageIO::OpenImageIO ${_property})
+  set(_existing "")
+  foreach(_folder IN LISTS _folders)
+    if(EXISTS "${_folder}")
+      list(APPEND _existing "${_folder}")
+    endif()
+  endforeach()
+  set_target_properties(OpenImageIO::OpenImageIO PROPERTIES ${_property} "${_existing}")
+endforeach()
 find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)

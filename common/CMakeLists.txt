@@ -8,6 +8,7 @@ add_library(rvr_common
   image_io.cpp
   json_scene.cpp
   obj_loader.cpp
+  obj_text.cpp
   parallel.cpp
   registry.cpp
   renderer.cpp

@@ -3,13 +3,12 @@
 namespace rvr {
 
 void throw_input_error(std::string_view file, int line, std::string_view message) {
-  std::string text;
+  std::string text(file);
   if (!file.empty()) {
-    text += file;
-    if (line > 0) text += ":" + std::to_string(line);
-    text += ": ";
+    if (line > 0) text.append(":").append(std::to_string(line));
+    text.append(": ");
   }
-  text += message;
+  text.append(message);
   throw InputError(text);
 }
 

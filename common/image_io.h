@@ -22,9 +22,12 @@ Image depth_image(const Frame& frame);
 Image id_image(const Frame& frame);
 
 void write_image(const std::string& path, const Image& image);  // throws InputError on failure
+// Sample 0's raw view depth as a one-channel float EXR (+inf where nothing was hit).
+void write_depth_exr(const std::string& path, const Frame& frame);
 Image read_image(const std::string& path);                       // linear RGB
 
 uint8_t linear_to_srgb8(float linear);
 float srgb8_to_linear(uint8_t srgb);
+float srgb_to_linear(float encoded);  // encoded in [0, 1]
 
 }  // namespace rvr

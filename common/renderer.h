@@ -34,6 +34,9 @@ struct RenderSettings {
 // The camera a render uses: the scene's, at the settings' size.
 Camera make_camera(const Scene& scene, const RenderSettings& settings);
 
+// Why a ray caster refuses a stream; the one wording for every renderer that cannot.
+std::string cannot_stream_message(std::string_view renderer);
+
 // What `rvr info` prints for a renderer, before rendering.
 struct MemoryEstimate {
   uint64_t scene_bytes = 0;         // geometry the renderer keeps

@@ -15,10 +15,6 @@ namespace rvr {
 
 Scene load_scene(const std::string& source);
 
-// OBJ + MTL through tinyobjloader: polygons triangulated, smooth normals generated where the
-// file has none, texture paths resolved against the OBJ's folder. Appends to `scene`.
-void load_obj(const std::string& path, Scene& scene);
-
 // A JSON scene file (docs/scene-format.md).
 Scene load_json_scene(const std::string& path);
 

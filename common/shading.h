@@ -57,7 +57,4 @@ glm::vec3 hit_position(const Triangle& triangle, const Hit& hit);
 // The deterministic colour the id view gives a triangle.
 glm::vec3 id_color(uint32_t triangle);
 
-// Bilinear lookup with wrap-around; uv (0, 0) is the bottom-left of the image (OBJ).
-glm::vec3 sample_bilinear(const Texture& texture, glm::vec2 uv);
-
 }  // namespace rvr

@@ -1,0 +1,111 @@
+// The `rvr` command: parses the command line into app/commands.h structs and runs them.
+// Exit codes: 0 success, 1 bad input or a failed render, 2 a usage error.
+#include <iostream>
+
+#include <CLI/CLI.hpp>
+
+#include "app/commands.h"
+#include "common/error.h"
+#include "common/generators.h"
+#include "common/shading.h"
+
+namespace {
+
+// The options every rendering subcommand shares, bound to one RenderSettings.
+struct SettingsOptions {
+  std::string size = "800x600";
+  std::string shading;
+  std::string wireframe;
+  std::vector<std::string> options;
+
+  void add_to(CLI::App& app, rvr::RenderSettings& s, bool rendering) {
+    app.add_option("--size", size, "image size in pixels, WIDTHxHEIGHT")->capture_default_str();
+    app.add_option("--spp", s.spp, "samples per pixel: 1, 4 or 16")->capture_default_str();
+    if (!rendering) return;
+    app.add_option("--shading", shading, "flat, gouraud, phong, normal, depth, id or barycentric "
+                                         "(default: the scene's, else phong)");
+    app.add_option("--threads", s.threads, "worker threads; 0 = every core, 1 = this thread only")
+        ->capture_default_str();
+    app.add_flag("--shadows", s.shadows, "one shadow ray per light (ray casters only)");
+    app.add_flag("--cull", s.cull_backfaces, "cull back-facing triangles (in every renderer alike)");
+    app.add_flag("--deferred", s.deferred, "raster: shade each sample once, after visibility");
+    app.add_option("--wireframe", wireframe, "raster: draw triangle edges with naive, dda or bresenham");
+    app.add_option("--option", options, "renderer-specific KEY=VALUE, repeatable (e.g. quality=high)");
+  }
+  // Fills the settings from the strings; returns whether --shading was given.
+  bool apply(rvr::RenderSettings& s) const {
+    std::tie(s.width, s.height) = rvr::parse_size(size);
+    for (const std::string& o : options) rvr::parse_option(o, s);
+    if (!wireframe.empty()) s.wireframe = rvr::parse_line_algorithm(wireframe);
+    if (!shading.empty()) s.shading = rvr::parse_shading(shading);
+    return !shading.empty();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"rvr: one triangle scene, rendered by ray casting and by rasterization, compared.\n"
+               "A scene is an .obj file, a .json scene file (docs/scene-format.md) or a generator:\n"
+               "gen:NAME?key=value (" + rvr::generator_names() + ")."};
+  app.require_subcommand(1);
+  app.footer("Renderers:\n" + rvr::renderer_list());
+
+  rvr::RenderCommand render;
+  SettingsOptions render_settings;
+  CLI::App* render_cmd = app.add_subcommand("render", "render a scene with one renderer");
+  render_cmd->add_option("scene", render.scene, "the scene: .obj, .json or gen:...")->required();
+  render_cmd->add_option("--renderer,-r", render.renderer, "renderer name (see the list below)")->capture_default_str();
+  render_settings.add_to(*render_cmd, render.settings, true);
+  render_cmd->add_option("--out,-o", render.out, "colour image: .png (sRGB 8-bit) or .exr (linear float)")->capture_default_str();
+  render_cmd->add_option("--depth-out", render.depth_out, "depth buffer: .exr raw view depth, or .png grey");
+  render_cmd->add_option("--id-out", render.id_out, "triangle-id buffer as colours (.png)");
+  render_cmd->add_option("--stats", render.stats_out, "write the run's Stats (times, counters, memory) as JSON");
+  render_cmd->add_option("--repeat", render.repeat, "render N times; report each phase's median")->capture_default_str();
+  render_cmd->add_flag("--stream", render.stream, "raster only: stream triangles, never holding the mesh");
+
+  rvr::CompareCommand compare;
+  SettingsOptions compare_settings;
+  CLI::App* compare_cmd = app.add_subcommand(
+      "compare", "render a scene both ways, compare the images, write them and a report");
+  compare_cmd->add_option("scene", compare.scene, "the scene: .obj, .json or gen:...")->required();
+  compare_cmd->add_option("--renderers", compare.renderers,
+                          "renderers to compare, the first is the reference "
+                          "(default: the fastest ray caster and rasterizer)")->delimiter(',');
+  compare_settings.add_to(*compare_cmd, compare.settings, true);
+  compare_cmd->add_option("--out,-o", compare.out_dir, "output folder")->capture_default_str();
+
+  rvr::InfoCommand info;
+  SettingsOptions info_settings;
+  CLI::App* info_cmd = app.add_subcommand("info", "triangle count, bounds, materials, expected memory");
+  info_cmd->add_option("scene", info.scene, "the scene: .obj, .json or gen:...")->required();
+  info_settings.add_to(*info_cmd, info.settings, false);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);  // 0 for --help, 2 for usage errors
+  }
+
+  try {
+    if (*render_cmd) {
+      render.shading_given = render_settings.apply(render.settings);
+      return rvr::run_render(render, std::cout);
+    }
+    if (*compare_cmd) {
+      compare.shading_given = compare_settings.apply(compare.settings);
+      return rvr::run_compare(compare, std::cout);
+    }
+    info_settings.apply(info.settings);
+    return rvr::run_info(info, std::cout);
+  } catch (const rvr::InputError& e) {
+    std::cerr << "rvr: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "rvr: error: out of memory\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "rvr: error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,125 @@
+#include "common/compare.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "common/image_io.h"
+#include "common/samples.h"
+
+namespace rvr {
+
+namespace {
+
+double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
+  const glm::dvec2 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(p - (a + t * ab));
+}
+
+}  // namespace
+
+double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample) {
+  // View space in double precision: x right, y up, depth along forward.
+  const glm::dvec3 eye(camera.eye()), right(camera.right()), up(camera.up()),
+      forward(camera.forward());
+  glm::dvec3 view[3];
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 d = glm::dvec3(triangle.p[k]) - eye;
+    view[k] = {glm::dot(d, right), glm::dot(d, up), glm::dot(d, forward)};
+  }
+  // Cut the triangle at the near plane (Sutherland-Hodgman against one plane); the cut edge
+  // is an edge of what the camera sees, too.
+  const double near = camera.params().near;
+  glm::dvec3 polygon[4];
+  int n = 0;
+  for (int k = 0; k < 3; ++k) {
+    const glm::dvec3 a = view[k], b = view[(k + 1) % 3];
+    const bool a_in = a.z >= near, b_in = b.z >= near;
+    if (a_in) polygon[n++] = a;
+    if (a_in != b_in) polygon[n++] = a + (b - a) * ((near - a.z) / (b.z - a.z));
+  }
+  if (n < 3) return std::numeric_limits<double>::infinity();
+
+  const CameraParams& p = camera.params();
+  const double tan_half = std::tan(double(p.fov_y_degrees) * M_PI / 360.0);
+  const double aspect = double(p.width) / double(p.height);
+  glm::dvec2 raster[4];
+  for (int k = 0; k < n; ++k) {
+    const double ndc_x = polygon[k].x / (polygon[k].z * tan_half * aspect);
+    const double ndc_y = polygon[k].y / (polygon[k].z * tan_half);
+    raster[k] = {(ndc_x + 1.0) * 0.5 * p.width, (1.0 - ndc_y) * 0.5 * p.height};
+  }
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < n; ++k)
+    best = std::min(best, distance_to_segment(sample, raster[k], raster[(k + 1) % n]));
+  return best;
+}
+
+FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
+                               const Camera& camera, double tie_distance_pixels) {
+  if (a.width != b.width || a.height != b.height || a.spp != b.spp)
+    throw_input_error("cannot compare frames of different sizes: " + std::to_string(a.width) +
+                      "x" + std::to_string(a.height) + "@" + std::to_string(a.spp) + " and " +
+                      std::to_string(b.width) + "x" + std::to_string(b.height) + "@" +
+                      std::to_string(b.spp));
+  FrameComparison c;
+  c.samples = a.sample_count();
+  c.mismatch_mask.assign(size_t(a.width) * a.height, 0);
+  const auto pattern = sample_pattern_sixteenths(a.spp);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int s = 0; s < a.spp; ++s) {
+        const size_t i = a.index(x, y, s);
+        const uint32_t ia = a.triangle[i], ib = b.triangle[i];
+        if (ia != kNoTriangle || ib != kNoTriangle) ++c.covered;
+        if (ia == ib) continue;
+        ++c.id_mismatches;
+        c.mismatch_mask[size_t(y) * a.width + x] = 1;
+        const glm::dvec2 sample(sample_position(x, y, pattern[s]));
+        bool tie = false;
+        for (uint32_t id : {ia, ib})
+          if (id != kNoTriangle && id < scene.mesh.triangle_count() &&
+              edge_distance_pixels(camera, scene.mesh.triangle(id), sample) <= tie_distance_pixels)
+            tie = true;
+        if (!tie) ++c.id_mismatches_off_edge;
+      }
+
+  const std::vector<glm::vec3> pa = a.resolve(), pb = b.resolve();
+  double squared = 0.0, squared8 = 0.0;
+  for (size_t p = 0; p < pa.size(); ++p) {
+    bool differs = false;
+    for (int ch = 0; ch < 3; ++ch) {
+      const double d = double(pa[p][ch]) - double(pb[p][ch]);
+      squared += d * d;
+      const int d8 = std::abs(int(linear_to_srgb8(pa[p][ch])) - int(linear_to_srgb8(pb[p][ch])));
+      squared8 += double(d8) * d8;
+      c.max_channel_difference = std::max(c.max_channel_difference, d8);
+      differs |= d8 != 0;
+    }
+    c.pixels_differing += differs;
+  }
+  const double values = double(pa.size()) * 3.0;
+  c.rmse = std::sqrt(squared / values);
+  c.psnr_db = squared8 == 0.0 ? std::numeric_limits<double>::infinity()
+                              : 10.0 * std::log10(255.0 * 255.0 / (squared8 / values));
+  return c;
+}
+
+nlohmann::json FrameComparison::to_json() const {
+  return {{"samples", samples},
+          {"covered_samples", covered},
+          {"id_mismatches", id_mismatches},
+          {"id_mismatches_off_edge", id_mismatches_off_edge},
+          {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / covered : 0.0},
+          {"pixels_differing", pixels_differing},
+          {"max_channel_difference_8bit", max_channel_difference},
+          {"rmse_linear", rmse},
+          {"psnr_db", std::isfinite(psnr_db) ? nlohmann::json(psnr_db) : nlohmann::json("inf")}};
+}
+
+}  // namespace rvr

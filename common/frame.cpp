@@ -1,0 +1,57 @@
+#include "common/frame.h"
+
+#include <limits>
+#include <string>
+
+#include "common/error.h"
+#include "common/samples.h"
+#include "common/stats.h"
+
+namespace rvr {
+
+void check_frame_size(int width, int height, int spp) {
+  if (width < 1 || height < 1 || width > kMaxImageSide || height > kMaxImageSide)
+    throw_input_error("image size " + std::to_string(width) + "x" + std::to_string(height) +
+                      " is out of range: each side must be 1 to " + std::to_string(kMaxImageSide));
+  if (!is_supported_spp(spp))
+    throw_input_error("samples per pixel must be 1, 4 or 16, got " + std::to_string(spp));
+  const uint64_t samples = uint64_t(width) * uint64_t(height) * uint64_t(spp);
+  if (samples > kMaxSamples)
+    throw_input_error("image " + std::to_string(width) + "x" + std::to_string(height) + " at " +
+                      std::to_string(spp) + " spp needs " + std::to_string(samples) +
+                      " samples, more than the limit of " + std::to_string(kMaxSamples));
+}
+
+Frame Frame::allocate(int width, int height, int spp, glm::vec3 background, bool with_cost,
+                      MemoryLedger* ledger) {
+  check_frame_size(width, height, spp);
+  Frame f;
+  f.width = width;
+  f.height = height;
+  f.spp = spp;
+  const size_t n = size_t(width) * height * spp;
+  f.color.assign(n, background);
+  f.depth.assign(n, std::numeric_limits<float>::infinity());
+  f.triangle.assign(n, kNoTriangle);
+  if (with_cost) f.cost.assign(n, 0);
+  if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(f.bytes()));
+  return f;
+}
+
+size_t Frame::bytes() const {
+  return color.size() * sizeof(glm::vec3) + depth.size() * sizeof(float) +
+         triangle.size() * sizeof(uint32_t) + cost.size() * sizeof(uint32_t);
+}
+
+std::vector<glm::vec3> Frame::resolve() const {
+  std::vector<glm::vec3> pixels(size_t(width) * height);
+  const float weight = 1.0f / float(spp);
+  for (size_t p = 0; p < pixels.size(); ++p) {
+    glm::vec3 sum(0.0f);
+    for (int s = 0; s < spp; ++s) sum += color[p * spp + s];
+    pixels[p] = sum * weight;
+  }
+  return pixels;
+}
+
+}  // namespace rvr

@@ -1,0 +1,428 @@
+#include "common/generators.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <functional>
+#include <numbers>
+#include <string_view>
+
+#include <tbb/parallel_for.h>
+
+#include "common/error.h"
+#include "common/hit.h"
+
+namespace rvr {
+
+namespace {
+
+// ---- Parameters: "gen:NAME?key=value&key=value" -----------------------------------------
+
+struct Params {
+  std::string uri;
+  std::string name;
+  std::map<std::string, std::string, std::less<>> values;
+  std::vector<std::string> used;
+
+  uint64_t integer(std::string_view key, uint64_t fallback, uint64_t lo, uint64_t hi) {
+    used.emplace_back(key);
+    auto it = values.find(key);
+    if (it == values.end()) return fallback;
+    uint64_t v = 0;
+    const std::string& s = it->second;
+    auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (ec != std::errc() || end != s.data() + s.size())
+      throw_input_error(uri, 0, "'" + std::string(key) + "' must be a whole number, got '" + s + "'");
+    if (v < lo || v > hi)
+      throw_input_error(uri, 0, "'" + std::string(key) + "' must lie in [" + std::to_string(lo) +
+                                    ", " + std::to_string(hi) + "], got " + s);
+    return v;
+  }
+  float real(std::string_view key, float fallback, float lo, float hi) {
+    used.emplace_back(key);
+    auto it = values.find(key);
+    if (it == values.end()) return fallback;
+    const std::string& s = it->second;
+    char* end = nullptr;
+    const float v = std::strtof(s.c_str(), &end);
+    if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
+      throw_input_error(uri, 0, "'" + std::string(key) + "' must be a number, got '" + s + "'");
+    if (v < lo || v > hi)
+      throw_input_error(uri, 0, "'" + std::string(key) + "' must lie in [" + std::to_string(lo) +
+                                    ", " + std::to_string(hi) + "], got " + s);
+    return v;
+  }
+  void reject_unused() const {
+    for (const auto& [key, value] : values)
+      if (std::find(used.begin(), used.end(), key) == used.end()) {
+        std::string known;
+        for (const std::string& u : used) known += (known.empty() ? "" : ", ") + u;
+        throw_input_error(uri, 0, "unknown parameter '" + key + "' for generator '" + name +
+                                      "'; it takes: " + known);
+      }
+  }
+};
+
+Params parse_uri(const std::string& uri) {
+  Params p;
+  p.uri = uri;
+  std::string_view rest(uri);
+  if (!rest.starts_with("gen:")) throw_input_error(uri, 0, "a generator URI starts with 'gen:'");
+  rest.remove_prefix(4);
+  const size_t q = rest.find('?');
+  p.name = std::string(rest.substr(0, q));
+  if (q == std::string_view::npos) return p;
+  rest.remove_prefix(q + 1);
+  while (!rest.empty()) {
+    const size_t amp = rest.find('&');
+    const std::string_view pair = rest.substr(0, amp);
+    const size_t eq = pair.find('=');
+    if (eq == std::string_view::npos || eq == 0)
+      throw_input_error(uri, 0, "expected key=value, got '" + std::string(pair) + "'");
+    p.values[std::string(pair.substr(0, eq))] = std::string(pair.substr(eq + 1));
+    if (amp == std::string_view::npos) break;
+    rest.remove_prefix(amp + 1);
+  }
+  return p;
+}
+
+// ---- Counter-based randomness: any value can be recomputed from its index ---------------
+
+uint64_t splitmix64(uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+float uniform01(uint64_t seed, uint64_t index, uint64_t stream) {
+  const uint64_t h = splitmix64(splitmix64(seed * 0x100000001B3ull + stream) ^ index);
+  return float(h >> 40) * (1.0f / float(1ull << 24));  // 24 bits: exact in float, in [0, 1)
+}
+
+Scene basic_environment(glm::vec3 eye, glm::vec3 target, float near, float far) {
+  Scene s;
+  s.camera.eye = eye;
+  s.camera.target = target;
+  s.camera.near = near;
+  s.camera.far = far;
+  return s;
+}
+
+constexpr float kPi = std::numbers::pi_v<float>;
+
+// ---- sphere: a UV sphere of radius 1 ----------------------------------------------------
+// Vertex 0 is the north pole, then rings of `segments` vertices from north to south, then
+// the south pole. Triangles: the north cap, the bands, the south cap; counter-clockwise seen
+// from outside (outward normals).
+class SphereGenerator final : public Generator {
+ public:
+  explicit SphereGenerator(uint64_t tris) {
+    rings_ = std::max<uint64_t>(2, uint64_t(std::llround(std::sqrt(double(tris) / 4.0))));
+    segments_ = std::max<uint64_t>(3, (tris + 2 * (rings_ - 1) - 1) / (2 * (rings_ - 1)));
+  }
+  uint64_t vertex_count() const override { return 2 + (rings_ - 1) * segments_; }
+  uint64_t triangle_count() const override { return 2 * segments_ * (rings_ - 1); }
+  glm::vec3 position(uint64_t v) const override {
+    if (v == 0) return {0.0f, 1.0f, 0.0f};
+    if (v == vertex_count() - 1) return {0.0f, -1.0f, 0.0f};
+    const uint64_t ring = (v - 1) / segments_, segment = (v - 1) % segments_;
+    const float theta = kPi * float(ring + 1) / float(rings_);
+    const float phi = 2.0f * kPi * float(segment) / float(segments_);
+    return {std::sin(theta) * std::cos(phi), std::cos(theta), std::sin(theta) * std::sin(phi)};
+  }
+  glm::vec3 normal(uint64_t v) const override { return position(v); }
+  glm::uvec3 triangle(uint64_t t) const override {
+    const uint64_t s = segments_;
+    auto ring_vertex = [&](uint64_t ring, uint64_t segment) {
+      return uint32_t(1 + ring * s + segment % s);
+    };
+    if (t < s) return {0u, ring_vertex(0, t + 1), ring_vertex(0, t)};
+    t -= s;
+    const uint64_t bands = rings_ - 2;
+    if (t < 2 * s * bands) {
+      const uint64_t ring = t / (2 * s), j = (t % (2 * s)) / 2;
+      if (t % 2 == 0) return {ring_vertex(ring, j), ring_vertex(ring, j + 1), ring_vertex(ring + 1, j)};
+      return {ring_vertex(ring, j + 1), ring_vertex(ring + 1, j + 1), ring_vertex(ring + 1, j)};
+    }
+    t -= 2 * s * bands;
+    const uint32_t south = uint32_t(vertex_count() - 1);
+    return {ring_vertex(rings_ - 2, t), ring_vertex(rings_ - 2, t + 1), south};
+  }
+  Scene environment() const override {
+    return basic_environment({0.0f, 0.0f, 3.0f}, glm::vec3(0.0f), 0.1f, 100.0f);
+  }
+
+ private:
+  uint64_t rings_, segments_;
+};
+
+// ---- soup: random triangles in [-1, 1]^3 ------------------------------------------------
+class SoupGenerator final : public Generator {
+ public:
+  SoupGenerator(uint64_t tris, uint64_t seed, float size) : tris_(tris), seed_(seed), size_(size) {}
+  uint64_t vertex_count() const override { return 3 * tris_; }
+  uint64_t triangle_count() const override { return tris_; }
+  glm::vec3 position(uint64_t v) const override {
+    const uint64_t t = v / 3;
+    const glm::vec3 center{2.0f * uniform01(seed_, t, 0) - 1.0f, 2.0f * uniform01(seed_, t, 1) - 1.0f,
+                           2.0f * uniform01(seed_, t, 2) - 1.0f};
+    const glm::vec3 offset{uniform01(seed_, v, 3) - 0.5f, uniform01(seed_, v, 4) - 0.5f,
+                           uniform01(seed_, v, 5) - 0.5f};
+    return center + size_ * offset;
+  }
+  glm::vec3 normal(uint64_t v) const override {
+    const uint64_t first = v - v % 3;
+    const glm::vec3 n = glm::cross(position(first + 1) - position(first),
+                                   position(first + 2) - position(first));
+    const float length = glm::length(n);
+    return length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  glm::uvec3 triangle(uint64_t t) const override {
+    return {uint32_t(3 * t), uint32_t(3 * t + 1), uint32_t(3 * t + 2)};
+  }
+  Scene environment() const override {
+    return basic_environment({0.0f, 0.0f, 4.0f}, glm::vec3(0.0f), 0.1f, 100.0f);
+  }
+
+ private:
+  uint64_t tris_, seed_;
+  float size_;
+};
+
+// ---- terrain: a height field over [-1, 1]^2 (x, z), y up --------------------------------
+class TerrainGenerator final : public Generator {
+ public:
+  TerrainGenerator(uint64_t tris, uint64_t seed) : seed_(seed) {
+    n_ = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(double(tris) / 2.0))));
+    for (int k = 0; k < kWaves; ++k) {
+      const float angle = 2.0f * kPi * uniform01(seed_, k, 10);
+      frequency_[k] = (2.0f + 6.0f * uniform01(seed_, k, 11)) * glm::vec2(std::cos(angle), std::sin(angle));
+      phase_[k] = 2.0f * kPi * uniform01(seed_, k, 12);
+      amplitude_[k] = 0.12f / float(k + 1);
+    }
+  }
+  uint64_t vertex_count() const override { return (n_ + 1) * (n_ + 1); }
+  uint64_t triangle_count() const override { return 2 * n_ * n_; }
+  glm::vec3 position(uint64_t v) const override {
+    const glm::vec2 xz = grid_point(v);
+    return {xz.x, height(xz), xz.y};
+  }
+  glm::vec3 normal(uint64_t v) const override {
+    // The height field's analytic gradient: n = normalize(-dh/dx, 1, -dh/dz).
+    const glm::vec2 xz = grid_point(v);
+    glm::vec2 gradient(0.0f);
+    for (int k = 0; k < kWaves; ++k)
+      gradient += amplitude_[k] * std::cos(glm::dot(frequency_[k], xz) + phase_[k]) * frequency_[k];
+    return glm::normalize(glm::vec3(-gradient.x, 1.0f, -gradient.y));
+  }
+  glm::vec2 uv(uint64_t v) const override { return 0.5f * (grid_point(v) + 1.0f); }
+  glm::uvec3 triangle(uint64_t t) const override {
+    const uint64_t cell = t / 2, i = cell % n_, j = cell / n_;
+    const uint32_t a = uint32_t(j * (n_ + 1) + i), b = a + 1, c = uint32_t(a + n_ + 1), d = c + 1;
+    // Counter-clockwise seen from above (+y).
+    return t % 2 == 0 ? glm::uvec3(a, c, b) : glm::uvec3(b, c, d);
+  }
+  Scene environment() const override {
+    Scene s = basic_environment({0.0f, 1.4f, 2.0f}, {0.0f, -0.1f, 0.0f}, 0.1f, 100.0f);
+    Light sun;
+    sun.direction = glm::normalize(glm::vec3(-0.4f, -1.0f, -0.3f));
+    s.lights.push_back(sun);
+    s.materials[0].kd = {0.45f, 0.6f, 0.35f};
+    return s;
+  }
+
+ private:
+  static constexpr int kWaves = 4;
+  glm::vec2 grid_point(uint64_t v) const {
+    const uint64_t i = v % (n_ + 1), j = v / (n_ + 1);
+    return {2.0f * float(i) / float(n_) - 1.0f, 2.0f * float(j) / float(n_) - 1.0f};
+  }
+  float height(glm::vec2 xz) const {
+    float h = 0.0f;
+    for (int k = 0; k < kWaves; ++k) h += amplitude_[k] * std::sin(glm::dot(frequency_[k], xz) + phase_[k]);
+    return h;
+  }
+  uint64_t seed_, n_;
+  glm::vec2 frequency_[kWaves];
+  float phase_[kWaves], amplitude_[kWaves];
+};
+
+// ---- stack: N screen-filling quads, farthest first --------------------------------------
+// The camera looks down -z from the origin; layer k lies at depth 2 + k * 0.5 counted from
+// the front, and is emitted back to front so that every layer passes the depth test:
+// depth complexity and overdraw are exactly N at every sample.
+class StackGenerator final : public Generator {
+ public:
+  explicit StackGenerator(uint64_t layers) : layers_(layers) {}
+  uint64_t vertex_count() const override { return 4 * layers_; }
+  uint64_t triangle_count() const override { return 2 * layers_; }
+  glm::vec3 position(uint64_t v) const override {
+    const uint64_t emitted = v / 4, corner = v % 4;
+    const float depth = layer_depth(emitted);
+    // Wide enough to cover a 45 degree view at any aspect up to 8:1.
+    const float half = depth * 4.0f;
+    return {corner & 1 ? half : -half, corner & 2 ? half : -half, -depth};
+  }
+  glm::vec3 normal(uint64_t) const override { return {0.0f, 0.0f, 1.0f}; }
+  glm::uvec3 triangle(uint64_t t) const override {
+    const uint32_t base = uint32_t(4 * (t / 2));
+    return t % 2 == 0 ? glm::uvec3(base, base + 1, base + 3) : glm::uvec3(base, base + 3, base + 2);
+  }
+  uint32_t material(uint64_t t) const override { return uint32_t((t / 2) % kColors); }
+  Scene environment() const override {
+    Scene s = basic_environment(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, 0.5f,
+                                layer_depth(0) + 10.0f);
+    s.materials.clear();
+    for (int k = 0; k < kColors; ++k) {
+      Material m;
+      m.name = "layer" + std::to_string(k);
+      const float hue = float(k) / float(kColors);
+      m.kd = 0.25f + 0.6f * glm::vec3(0.5f + 0.5f * std::cos(2.0f * kPi * hue),
+                                      0.5f + 0.5f * std::cos(2.0f * kPi * (hue - 0.33f)),
+                                      0.5f + 0.5f * std::cos(2.0f * kPi * (hue - 0.67f)));
+      s.materials.push_back(m);
+    }
+    return s;
+  }
+
+ private:
+  static constexpr int kColors = 8;
+  // Emitted layer 0 is the farthest.
+  float layer_depth(uint64_t emitted) const { return 2.0f + 0.5f * float(layers_ - 1 - emitted); }
+  uint64_t layers_;
+};
+
+// ---- plane: a square in z = 0 facing +z, split into a jittered grid ---------------------
+// Half-size 1.5 seen from distance 1.5 with a 45 degree view: it covers the whole image for
+// any aspect up to 2.4:1, so every sample is covered exactly once by a watertight renderer.
+class PlaneGenerator final : public Generator {
+ public:
+  PlaneGenerator(uint64_t tris, uint64_t seed, float jitter) : seed_(seed), jitter_(jitter) {
+    n_ = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(double(tris) / 2.0))));
+  }
+  uint64_t vertex_count() const override { return (n_ + 1) * (n_ + 1); }
+  uint64_t triangle_count() const override { return 2 * n_ * n_; }
+  glm::vec3 position(uint64_t v) const override {
+    const uint64_t i = v % (n_ + 1), j = v / (n_ + 1);
+    glm::vec2 p{float(i), float(j)};
+    // Interior vertices move by up to `jitter` cells so that edges take every slope.
+    if (i > 0 && j > 0 && i < n_ && j < n_)
+      p += jitter_ * glm::vec2(uniform01(seed_, v, 20) - 0.5f, uniform01(seed_, v, 21) - 0.5f);
+    return {3.0f * p.x / float(n_) - 1.5f, 3.0f * p.y / float(n_) - 1.5f, 0.0f};
+  }
+  glm::vec3 normal(uint64_t) const override { return {0.0f, 0.0f, 1.0f}; }
+  glm::vec2 uv(uint64_t v) const override {
+    return {float(v % (n_ + 1)) / float(n_), float(v / (n_ + 1)) / float(n_)};
+  }
+  glm::uvec3 triangle(uint64_t t) const override {
+    const uint64_t cell = t / 2, i = cell % n_, j = cell / n_;
+    const uint32_t a = uint32_t(j * (n_ + 1) + i), b = a + 1, c = uint32_t(a + n_ + 1), d = c + 1;
+    // Counter-clockwise seen from +z; the diagonal alternates so both slopes occur.
+    if ((i + j) % 2 == 0) return t % 2 == 0 ? glm::uvec3(a, b, d) : glm::uvec3(a, d, c);
+    return t % 2 == 0 ? glm::uvec3(a, b, c) : glm::uvec3(b, d, c);
+  }
+  Scene environment() const override {
+    return basic_environment({0.0f, 0.0f, 1.5f}, glm::vec3(0.0f), 0.1f, 10.0f);
+  }
+
+ private:
+  uint64_t seed_, n_;
+  float jitter_;
+};
+
+class GeneratorStream final : public TriangleStream {
+ public:
+  explicit GeneratorStream(std::unique_ptr<Generator> g) : generator_(std::move(g)) {}
+  void for_each_chunk(size_t max_chunk, const ChunkConsumer& consume) override {
+    std::vector<Triangle> triangles(std::max<size_t>(1, max_chunk));
+    std::vector<uint32_t> ids(triangles.size());
+    const uint64_t total = generator_->triangle_count();
+    for (uint64_t first = 0; first < total; first += triangles.size()) {
+      const size_t n = size_t(std::min<uint64_t>(triangles.size(), total - first));
+      for (size_t k = 0; k < n; ++k) {
+        const uint64_t id = first + k;
+        const glm::uvec3 index = generator_->triangle(id);
+        Triangle& t = triangles[k];
+        for (int c = 0; c < 3; ++c) {
+          t.p[c] = generator_->position(index[c]);
+          t.n[c] = generator_->normal(index[c]);
+          t.uv[c] = generator_->uv(index[c]);
+        }
+        t.material = generator_->material(id);
+        ids[k] = uint32_t(id);
+      }
+      consume(std::span<const Triangle>(triangles.data(), n), std::span<const uint32_t>(ids.data(), n));
+    }
+  }
+  uint64_t size_hint() const override { return generator_->triangle_count(); }
+
+ private:
+  std::unique_ptr<Generator> generator_;
+};
+
+}  // namespace
+
+std::string generator_names() { return "sphere, soup, terrain, stack, plane"; }
+
+std::unique_ptr<Generator> make_generator(const std::string& uri) {
+  Params p = parse_uri(uri);
+  std::unique_ptr<Generator> g;
+  const uint64_t max_tris = kMaxGeneratedTriangles;
+  if (p.name == "sphere") {
+    g = std::make_unique<SphereGenerator>(p.integer("tris", 20000, 8, max_tris));
+  } else if (p.name == "soup") {
+    const uint64_t tris = p.integer("tris", 1000, 1, max_tris);
+    const uint64_t seed = p.integer("seed", 1, 0, UINT64_MAX);
+    g = std::make_unique<SoupGenerator>(tris, seed, p.real("size", 0.2f, 1e-6f, 10.0f));
+  } else if (p.name == "terrain") {
+    const uint64_t tris = p.integer("tris", 20000, 2, max_tris);
+    g = std::make_unique<TerrainGenerator>(tris, p.integer("seed", 1, 0, UINT64_MAX));
+  } else if (p.name == "stack") {
+    g = std::make_unique<StackGenerator>(p.integer("layers", 4, 1, 1024));
+  } else if (p.name == "plane") {
+    const uint64_t tris = p.integer("tris", 20000, 2, max_tris);
+    const uint64_t seed = p.integer("seed", 1, 0, UINT64_MAX);
+    g = std::make_unique<PlaneGenerator>(tris, seed, p.real("jitter", 0.25f, 0.0f, 0.9f));
+  } else {
+    throw_input_error(uri, 0, "unknown generator '" + p.name + "'; known generators: " +
+                                  generator_names());
+  }
+  p.reject_unused();
+  return g;
+}
+
+Scene generate_scene(const Generator& g, const std::string& uri) {
+  Scene scene = g.environment();
+  scene.source = uri;
+  TriangleMesh& mesh = scene.mesh;
+  const uint64_t vertices = g.vertex_count(), triangles = g.triangle_count();
+  if (vertices >= kNoTriangle || triangles >= kNoTriangle)
+    throw_input_error(uri, 0, "too many triangles for 32-bit ids");
+  mesh.positions.resize(vertices);
+  mesh.normals.resize(vertices);
+  mesh.uvs.resize(vertices);
+  mesh.indices.resize(triangles);
+  mesh.materials.resize(triangles);
+  // Each element depends only on its index, so filling in parallel is deterministic.
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, vertices, 4096), [&](const auto& r) {
+    for (uint64_t v = r.begin(); v < r.end(); ++v) {
+      mesh.positions[v] = g.position(v);
+      mesh.normals[v] = g.normal(v);
+      mesh.uvs[v] = g.uv(v);
+    }
+  });
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, triangles, 4096), [&](const auto& r) {
+    for (uint64_t t = r.begin(); t < r.end(); ++t) {
+      mesh.indices[t] = g.triangle(t);
+      mesh.materials[t] = g.material(t);
+    }
+  });
+  scene.parts.push_back({uri, 0, size_t(triangles)});
+  return scene;
+}
+
+std::unique_ptr<TriangleStream> stream_generator(std::unique_ptr<Generator> generator) {
+  return std::make_unique<GeneratorStream>(std::move(generator));
+}
+
+}  // namespace rvr

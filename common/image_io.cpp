@@ -1,0 +1,130 @@
+#include "common/image_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+#include <OpenImageIO/imageio.h>
+
+#include "common/error.h"
+#include "common/shading.h"
+
+namespace rvr {
+
+uint8_t linear_to_srgb8(float linear) {
+  if (!(linear > 0.0f)) return 0;  // also catches NaN
+  if (linear >= 1.0f) return 255;
+  const float srgb =
+      linear <= 0.0031308f ? 12.92f * linear : 1.055f * std::pow(linear, 1.0f / 2.4f) - 0.055f;
+  return uint8_t(std::lround(srgb * 255.0f));
+}
+
+float srgb_to_linear(float s) {
+  return s <= 0.04045f ? s / 12.92f : std::pow((s + 0.055f) / 1.055f, 2.4f);
+}
+
+float srgb8_to_linear(uint8_t value) { return srgb_to_linear(float(value) / 255.0f); }
+
+Image resolve_color(const Frame& frame) {
+  return Image{frame.width, frame.height, frame.resolve()};
+}
+
+Image depth_image(const Frame& frame) {
+  // Grey from the nearest to the farthest depth found in the frame; misses stay black.
+  float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+  for (size_t p = 0; p < size_t(frame.width) * frame.height; ++p) {
+    const float d = frame.depth[p * frame.spp];
+    if (std::isfinite(d)) {
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+  }
+  Image image{frame.width, frame.height, {}};
+  image.pixels.resize(size_t(frame.width) * frame.height);
+  for (size_t p = 0; p < image.pixels.size(); ++p) {
+    const float d = frame.depth[p * frame.spp];
+    const float g = !std::isfinite(d) ? 0.0f : hi > lo ? 1.0f - 0.9f * (d - lo) / (hi - lo) : 1.0f;
+    image.pixels[p] = glm::vec3(g * g);  // squared: grey steps look even once sRGB-encoded
+  }
+  return image;
+}
+
+Image id_image(const Frame& frame) {
+  Image image{frame.width, frame.height, {}};
+  image.pixels.resize(size_t(frame.width) * frame.height);
+  for (size_t p = 0; p < image.pixels.size(); ++p) {
+    const uint32_t id = frame.triangle[p * frame.spp];
+    image.pixels[p] = id == kNoTriangle ? glm::vec3(0.0f) : id_color(id);
+  }
+  return image;
+}
+
+namespace {
+bool is_float_format(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), ::tolower);
+  return ext == ".exr" || ext == ".hdr" || ext == ".tif" || ext == ".tiff" || ext == ".pfm";
+}
+}  // namespace
+
+void write_image(const std::string& path, const Image& image) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out)
+    throw_input_error(path, 0, "cannot write this image format: " + OIIO::geterror());
+  const bool linear = is_float_format(path);
+  OIIO::ImageSpec spec(image.width, image.height, 3,
+                       linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
+  bool ok = out->open(path, spec);
+  if (ok && linear) {
+    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
+  } else if (ok) {
+    std::vector<uint8_t> bytes(image.pixels.size() * 3);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+      for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = linear_to_srgb8(image.pixels[i][c]);
+    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  if (!ok) throw_input_error(path, 0, "cannot write image: " + out->geterror());
+  out->close();
+}
+
+Image read_image(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw_input_error(path, 0, "cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = in->spec();
+  if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide || spec.height > kMaxImageSide)
+    throw_input_error(path, 0, "image size " + std::to_string(spec.width) + "x" +
+                                   std::to_string(spec.height) + " is out of range");
+  const int channels = spec.nchannels;
+  std::vector<float> data(size_t(spec.width) * spec.height * channels);
+  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
+    throw_input_error(path, 0, "cannot read image: " + in->geterror());
+  // 8- and 16-bit files are sRGB-encoded; float files are linear.
+  const bool encoded = !spec.format.is_floating_point();
+  Image image{spec.width, spec.height, {}};
+  image.pixels.resize(size_t(spec.width) * spec.height);
+  for (size_t i = 0; i < image.pixels.size(); ++i) {
+    glm::vec3 rgb;
+    for (int c = 0; c < 3; ++c) rgb[c] = data[i * channels + std::min(c, channels - 1)];
+    if (encoded)
+      for (int c = 0; c < 3; ++c) rgb[c] = srgb_to_linear(rgb[c]);
+    image.pixels[i] = rgb;
+  }
+  in->close();
+  return image;
+}
+
+void write_depth_exr(const std::string& path, const Frame& frame) {
+  auto out = OIIO::ImageOutput::create(path);
+  if (!out) throw_input_error(path, 0, "cannot write this image format: " + OIIO::geterror());
+  std::vector<float> depth(size_t(frame.width) * frame.height);
+  for (size_t p = 0; p < depth.size(); ++p) depth[p] = frame.depth[p * frame.spp];
+  OIIO::ImageSpec spec(frame.width, frame.height, 1, OIIO::TypeDesc::FLOAT);
+  spec.channelnames = {"Z"};
+  if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, depth.data()))
+    throw_input_error(path, 0, "cannot write depth: " + out->geterror());
+  out->close();
+}
+
+}  // namespace rvr

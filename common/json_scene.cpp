@@ -1,0 +1,246 @@
+// JSON scene files (docs/scene-format.md): meshes with transforms, camera, lights, shading.
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include "common/error.h"
+#include "common/generators.h"
+#include "common/obj_loader.h"
+#include "common/scene_loader.h"
+#include "common/shading.h"
+
+namespace rvr {
+
+namespace {
+
+using nlohmann::json;
+
+// Reads one JSON object, refusing keys it does not know (a typo must not pass silently).
+class Fields {
+ public:
+  Fields(const std::string& file, std::string where, const json& object)
+      : file_(file), where_(std::move(where)), object_(object) {
+    if (!object_.is_object()) fail("expected an object");
+  }
+  ~Fields() noexcept(false) {
+    if (std::uncaught_exceptions()) return;
+    for (const auto& [key, value] : object_.items())
+      if (std::find(known_.begin(), known_.end(), key) == known_.end())
+        fail("unknown field '" + key + "'; known fields: " + known_list());
+  }
+  const json* get(const std::string& key) {
+    known_.push_back(key);
+    auto it = object_.find(key);
+    return it == object_.end() ? nullptr : &*it;
+  }
+  [[noreturn]] void fail(const std::string& message, const std::string& key = "") const {
+    throw_input_error(file_, 0, (key.empty() ? where_ : path(key)) + ": " + message);
+  }
+  std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
+
+  float number(const std::string& key, float fallback) {
+    const json* v = get(key);
+    if (!v) return fallback;
+    if (!v->is_number() || !std::isfinite(v->get<double>())) fail("expected a finite number", key);
+    return v->get<float>();
+  }
+  glm::vec3 vec3(const std::string& key, glm::vec3 fallback) {
+    const json* v = get(key);
+    if (!v) return fallback;
+    return to_vec3(*v, key);
+  }
+  glm::vec3 to_vec3(const json& v, const std::string& key) const {
+    if (!v.is_array() || v.size() != 3) fail("expected an array of 3 numbers", key);
+    glm::vec3 out;
+    for (int k = 0; k < 3; ++k) {
+      if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
+        fail("expected an array of 3 finite numbers", key);
+      out[k] = v[k].get<float>();
+    }
+    return out;
+  }
+  std::string string(const std::string& key, const std::string& fallback) {
+    const json* v = get(key);
+    if (!v) return fallback;
+    if (!v->is_string()) fail("expected a string", key);
+    return v->get<std::string>();
+  }
+
+ private:
+  std::string known_list() const {
+    std::string out;
+    for (const std::string& k : known_) out += (out.empty() ? "" : ", ") + k;
+    return out;
+  }
+  const std::string& file_;
+  std::string where_;
+  const json& object_;
+  std::vector<std::string> known_;
+};
+
+json parse_with_line(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw_input_error(path, 0, "cannot open file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string text = buffer.str();
+  try {
+    return json::parse(text);
+  } catch (const json::parse_error& e) {
+    // nlohmann reports a byte offset; a line number is what an editor shows.
+    const size_t at = std::min(e.byte, text.size());
+    const int line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
+    std::string what = e.what();
+    const size_t colon = what.rfind(": ");
+    throw_input_error(path, line, "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
+  }
+}
+
+void apply_transform(TriangleMesh& mesh, const glm::mat4& world_from_object) {
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world_from_object)));
+  for (size_t v = 0; v < mesh.positions.size(); ++v) {
+    mesh.positions[v] = glm::vec3(world_from_object * glm::vec4(mesh.positions[v], 1.0f));
+    const glm::vec3 n = normal_matrix * mesh.normals[v];
+    const float length = glm::length(n);
+    mesh.normals[v] = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+}
+
+void append_scene(Scene& into, Scene&& part, const std::string& name) {
+  const uint32_t material_base = uint32_t(into.materials.size());
+  const uint32_t texture_base = uint32_t(into.textures.size());
+  const uint32_t vertex_base = uint32_t(into.mesh.positions.size());
+  for (Material m : part.materials) {
+    if (m.kd_texture >= 0) m.kd_texture += int(texture_base);
+    into.materials.push_back(m);
+  }
+  for (Texture& t : part.textures) into.textures.push_back(std::move(t));
+  TriangleMesh& dst = into.mesh;
+  const TriangleMesh& src = part.mesh;
+  MeshPart range{name, dst.triangle_count(), src.triangle_count()};
+  dst.positions.insert(dst.positions.end(), src.positions.begin(), src.positions.end());
+  dst.normals.insert(dst.normals.end(), src.normals.begin(), src.normals.end());
+  dst.uvs.resize(vertex_base, glm::vec2(0.0f));
+  if (src.uvs.empty()) dst.uvs.resize(dst.positions.size(), glm::vec2(0.0f));
+  else dst.uvs.insert(dst.uvs.end(), src.uvs.begin(), src.uvs.end());
+  for (const glm::uvec3& t : src.indices) dst.indices.push_back(t + glm::uvec3(vertex_base));
+  for (uint32_t m : src.materials) dst.materials.push_back(m + material_base);
+  into.parts.push_back(range);
+}
+
+}  // namespace
+
+Scene load_json_scene(const std::string& path) {
+  const json root = parse_with_line(path);
+  const std::filesystem::path folder = std::filesystem::path(path).parent_path();
+  Scene scene;
+  scene.source = path;
+  scene.materials.clear();
+  bool have_camera = false;
+  {
+    Fields top(path, "", root);
+    const json* meshes = top.get("meshes");
+    if (!meshes || !meshes->is_array() || meshes->empty())
+      top.fail("expected a non-empty array", "meshes");
+    for (size_t i = 0; i < meshes->size(); ++i) {
+      Fields m(path, "meshes[" + std::to_string(i) + "]", (*meshes)[i]);
+      std::string source = m.string("source", "");
+      if (source.empty()) m.fail("needs a \"source\": an .obj path or a gen: URI");
+      if (!source.starts_with("gen:") && std::filesystem::path(source).is_relative())
+        source = (folder / source).string();
+      Scene part;
+      part.materials.clear();
+      if (source.starts_with("gen:")) {
+        part = generate_scene(*make_generator(source), source);
+      } else {
+        part.materials.push_back(Material{});
+        load_obj(source, part);
+      }
+      // Transform: world_from_object = translate * rotate * scale, as the file lists them.
+      glm::mat4 world_from_object(1.0f);
+      world_from_object = glm::translate(world_from_object, m.vec3("translate", glm::vec3(0.0f)));
+      if (const json* r = m.get("rotate")) {
+        Fields rotate(path, m.path("rotate"), *r);
+        const glm::vec3 axis = rotate.vec3("axis", glm::vec3(0.0f, 1.0f, 0.0f));
+        const float degrees = rotate.number("degrees", 0.0f);
+        if (!(glm::length(axis) > 0.0f)) rotate.fail("must not be zero", "axis");
+        world_from_object = glm::rotate(world_from_object, glm::radians(degrees), glm::normalize(axis));
+      }
+      if (const json* s = m.get("scale")) {
+        glm::vec3 scale;
+        if (s->is_number()) scale = glm::vec3(s->get<float>());
+        else scale = m.to_vec3(*s, "scale");
+        if (!(std::isfinite(scale.x) && std::isfinite(scale.y) && std::isfinite(scale.z)) ||
+            scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
+          m.fail("must be non-zero and finite", "scale");
+        world_from_object = glm::scale(world_from_object, scale);
+      }
+      apply_transform(part.mesh, world_from_object);
+      if (const json* mat = m.get("material")) {
+        // One material for the whole mesh, replacing the file's.
+        Fields f(path, m.path("material"), *mat);
+        Material override_material;
+        override_material.name = f.string("name", "meshes[" + std::to_string(i) + "]");
+        override_material.kd = f.vec3("kd", override_material.kd);
+        override_material.ks = f.vec3("ks", override_material.ks);
+        override_material.ns = f.number("ns", override_material.ns);
+        part.materials.assign(1, override_material);
+        part.textures.clear();
+        std::fill(part.mesh.materials.begin(), part.mesh.materials.end(), 0u);
+      }
+      append_scene(scene, std::move(part), source);
+    }
+    if (scene.materials.empty()) scene.materials.push_back(Material{});
+
+    if (const json* c = top.get("camera")) {
+      have_camera = true;
+      Fields cam(path, "camera", *c);
+      CameraParams& p = scene.camera;
+      p.eye = cam.vec3("eye", p.eye);
+      p.target = cam.vec3("target", p.target);
+      p.up = cam.vec3("up", p.up);
+      p.fov_y_degrees = cam.number("fov", p.fov_y_degrees);
+      p.near = cam.number("near", p.near);
+      p.far = cam.number("far", p.far);
+    }
+    if (const json* lights = top.get("lights")) {
+      if (!lights->is_array()) top.fail("expected an array", "lights");
+      for (size_t i = 0; i < lights->size(); ++i) {
+        Fields l(path, "lights[" + std::to_string(i) + "]", (*lights)[i]);
+        Light light;
+        const std::string type = l.string("type", "");
+        if (type == "point") {
+          light.type = Light::Type::Point;
+          light.position = l.vec3("position", light.position);
+        } else if (type == "directional") {
+          light.type = Light::Type::Directional;
+          const glm::vec3 d = l.vec3("direction", light.direction);
+          if (!(glm::length(d) > 0.0f)) l.fail("must not be zero", "direction");
+          light.direction = glm::normalize(d);
+        } else {
+          l.fail("expected \"point\" or \"directional\", got \"" + type + "\"", "type");
+        }
+        light.color = l.vec3("color", light.color);
+        light.intensity = l.number("intensity", light.intensity);
+        scene.lights.push_back(light);
+      }
+    }
+    scene.background = top.vec3("background", scene.background);
+    const std::string shading = top.string("shading", "phong");
+    const auto mode = parse_shading_mode(shading);
+    if (!mode) top.fail("unknown mode '" + shading + "'; known modes: " + shading_mode_names(), "shading");
+    scene.shading = *mode;
+  }
+  if (!have_camera) {
+    const CameraParams framed = frame_bounds(scene.bounds());
+    scene.camera = framed;
+  }
+  validate_mesh(scene.mesh, scene.materials.size(), path);
+  return scene;
+}
+
+}  // namespace rvr

@@ -1,0 +1,18 @@
+#pragma once
+// OBJ files, loaded whole or streamed (see scene_loader.h for the scene-level entry points).
+#include <memory>
+#include <string>
+
+#include "common/scene.h"
+#include "common/triangle_stream.h"
+
+namespace rvr {
+
+// Appends the OBJ's triangles, vertices and materials to `scene`.
+void load_obj(const std::string& path, Scene& scene);
+
+// Reads the OBJ's positions and materials (into `environment`) and returns a stream of its
+// triangles, which holds only the positions.
+std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment);
+
+}  // namespace rvr

@@ -1,0 +1,53 @@
+#include "common/parallel.h"
+
+#include <thread>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+namespace rvr {
+
+int resolve_thread_count(int requested) {
+  if (requested > 0) return requested;
+  const unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : int(n);
+}
+
+void run_with_threads(int threads, const std::function<void()>& fn) {
+  threads = resolve_thread_count(threads);
+  if (threads == 1) {
+    // An arena of one still lets TBB use the calling thread only.
+    tbb::task_arena arena(1, 1);
+    arena.execute(fn);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute(fn);
+}
+
+void for_each_tile(int width, int height, int threads,
+                   const std::function<void(const Tile&, int worker)>& tile_fn, int tile_size) {
+  const int tiles_x = (width + tile_size - 1) / tile_size;
+  const int tiles_y = (height + tile_size - 1) / tile_size;
+  const int tile_count = tiles_x * tiles_y;
+  auto make_tile = [&](int i) {
+    const int tx = i % tiles_x, ty = i / tiles_x;
+    return Tile{tx * tile_size, ty * tile_size, std::min(width, (tx + 1) * tile_size),
+                std::min(height, (ty + 1) * tile_size), i};
+  };
+  threads = resolve_thread_count(threads);
+  if (threads == 1) {
+    for (int i = 0; i < tile_count; ++i) tile_fn(make_tile(i), 0);
+    return;
+  }
+  tbb::task_arena arena(threads);
+  arena.execute([&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
+      const int worker = tbb::this_task_arena::current_thread_index();
+      for (int i = r.begin(); i < r.end(); ++i) tile_fn(make_tile(i), worker);
+    });
+  });
+}
+
+}  // namespace rvr

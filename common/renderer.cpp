@@ -1,0 +1,36 @@
+#include "common/renderer.h"
+
+#include "common/error.h"
+#include "common/samples.h"
+
+namespace rvr {
+
+Camera make_camera(const Scene& scene, const RenderSettings& settings) {
+  check_frame_size(settings.width, settings.height, settings.spp);
+  CameraParams params = scene.camera;
+  params.width = settings.width;
+  params.height = settings.height;
+  return Camera(params);
+}
+
+std::string cannot_stream_message(std::string_view renderer) {
+  return "renderer '" + std::string(renderer) +
+         "' cannot render a stream: ray casting needs the whole scene in memory to build its "
+         "acceleration structure (use a raster:* renderer)";
+}
+
+Frame Renderer::render_stream(const Scene&, TriangleStream&, const RenderSettings&, Stats&) const {
+  throw_input_error(cannot_stream_message(name()));
+}
+
+MemoryEstimate Renderer::estimate_memory(size_t triangles, size_t vertices,
+                                         const RenderSettings& settings) const {
+  MemoryEstimate e;
+  // Positions, normals, uvs per vertex; index triple and material per triangle.
+  e.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
+  const uint64_t samples = uint64_t(settings.width) * settings.height * settings.spp;
+  e.framebuffer_bytes = samples * (12 + 4 + 4);
+  return e;
+}
+
+}  // namespace rvr

@@ -1,0 +1,185 @@
+#include "common/shading.h"
+
+#include "common/texture.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace rvr {
+
+namespace {
+constexpr std::array<std::pair<ShadingMode, std::string_view>, 7> kModeNames{{
+    {ShadingMode::Flat, "flat"},
+    {ShadingMode::Gouraud, "gouraud"},
+    {ShadingMode::Phong, "phong"},
+    {ShadingMode::Normal, "normal"},
+    {ShadingMode::Depth, "depth"},
+    {ShadingMode::TriangleId, "id"},
+    {ShadingMode::Barycentric, "barycentric"},
+}};
+
+struct SurfacePoint {
+  glm::vec3 position;
+  glm::vec3 view;  // unit, from the point towards the eye
+};
+
+// Blinn-Phong from every light at one point with one normal (already facing the viewer).
+glm::vec3 light_point(const ShadingContext& c, const Material& m, glm::vec3 kd,
+                      const SurfacePoint& s, glm::vec3 n, const float* visibility) {
+  glm::vec3 color = c.ambient * kd;
+  for (size_t i = 0; i < c.lights.size(); ++i) {
+    if (visibility && visibility[i] == 0.0f) continue;
+    const Light& light = c.lights[i];
+    glm::vec3 to_light;
+    float intensity = light.intensity;
+    if (light.type == Light::Type::Directional) {
+      to_light = -light.direction;
+    } else {
+      const glm::vec3 d = light.position - s.position;
+      const float d2 = glm::dot(d, d);
+      if (!(d2 > 0.0f)) continue;
+      to_light = d / std::sqrt(d2);
+      intensity /= d2;
+    }
+    const float n_dot_l = glm::dot(n, to_light);
+    if (n_dot_l <= 0.0f) continue;  // the light is behind the surface
+    glm::vec3 contribution = kd * n_dot_l;
+    if (m.ks != glm::vec3(0.0f)) {
+      const glm::vec3 half = glm::normalize(to_light + s.view);
+      contribution += m.ks * std::pow(std::max(glm::dot(n, half), 0.0f), m.ns);
+    }
+    color += light.color * intensity * contribution;
+  }
+  return color;
+}
+
+glm::vec3 safe_normalize(glm::vec3 v) {
+  const float length = glm::length(v);
+  return length > 0.0f ? v / length : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+std::string_view to_string(ShadingMode mode) {
+  for (const auto& [m, name] : kModeNames)
+    if (m == mode) return name;
+  return "?";
+}
+
+std::optional<ShadingMode> parse_shading_mode(std::string_view name) {
+  for (const auto& [m, n] : kModeNames)
+    if (n == name) return m;
+  return std::nullopt;
+}
+
+std::string shading_mode_names() {
+  std::string out;
+  for (const auto& [m, name] : kModeNames) out += (out.empty() ? "" : ", ") + std::string(name);
+  return out;
+}
+
+ShadingContext make_shading_context(const Scene& scene, const Camera& camera, ShadingMode mode) {
+  ShadingContext c;
+  c.mode = mode;
+  c.eye = camera.eye();
+  c.forward = camera.forward();
+  c.lights = scene.lights;
+  if (c.lights.empty()) {
+    Light headlight;
+    headlight.type = Light::Type::Directional;
+    headlight.direction = camera.forward();
+    c.lights.push_back(headlight);
+  }
+  c.materials = scene.materials;
+  c.textures = scene.textures;
+  c.background = scene.background;
+  // The depth view spans the scene's bounding box as this camera sees it.
+  const Bounds b = scene.bounds();
+  const float near = camera.params().near, far = camera.params().far;
+  if (b.empty()) {
+    c.depth_lo = near;
+    c.depth_hi = far;
+  } else {
+    float lo = std::numeric_limits<float>::infinity(), hi = -lo;
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::vec3 p{corner & 1 ? b.hi.x : b.lo.x, corner & 2 ? b.hi.y : b.lo.y,
+                        corner & 4 ? b.hi.z : b.lo.z};
+      const float d = camera.depth_of(p);
+      lo = std::min(lo, d);
+      hi = std::max(hi, d);
+    }
+    c.depth_lo = std::clamp(lo, near, far);
+    c.depth_hi = std::clamp(hi, near, far);
+    if (!(c.depth_hi > c.depth_lo)) c.depth_hi = c.depth_lo + 1.0f;
+  }
+  return c;
+}
+
+glm::vec3 hit_position(const Triangle& t, const Hit& hit) {
+  const float b0 = 1.0f - hit.b1 - hit.b2;
+  return b0 * t.p[0] + hit.b1 * t.p[1] + hit.b2 * t.p[2];
+}
+
+glm::vec3 id_color(uint32_t triangle) {
+  // A 32-bit integer hash (Wang's / murmur finaliser) spread over three bytes.
+  uint32_t h = triangle * 0x9E3779B1u;
+  h ^= h >> 16;
+  h *= 0x85EBCA6Bu;
+  h ^= h >> 13;
+  h *= 0xC2B2AE35u;
+  h ^= h >> 16;
+  return glm::vec3(float(h & 0xFF), float((h >> 8) & 0xFF), float((h >> 16) & 0xFF)) / 255.0f;
+}
+
+glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
+                const float* light_visibility) {
+  if (!hit.valid()) return c.background;
+  const float b0 = 1.0f - hit.b1 - hit.b2;
+  switch (c.mode) {
+    case ShadingMode::TriangleId: return id_color(hit.triangle);
+    case ShadingMode::Barycentric: return {b0, hit.b1, hit.b2};
+    case ShadingMode::Depth: {
+      const float g = 1.0f - (hit.depth - c.depth_lo) / (c.depth_hi - c.depth_lo);
+      return glm::vec3(std::clamp(g, 0.0f, 1.0f));
+    }
+    default: break;
+  }
+
+  const Material& m = c.materials[t.material];
+  const glm::vec3 face = safe_normalize(glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]));
+  SurfacePoint s;
+  s.position = hit_position(t, hit);
+  s.view = safe_normalize(c.eye - s.position);
+  // Which side the viewer sees decides which way every normal of this triangle faces.
+  const bool flip = glm::dot(face, s.view) < 0.0f;
+  auto oriented = [flip](glm::vec3 n) { return flip ? -n : n; };
+  const glm::vec3 interpolated = oriented(safe_normalize(b0 * t.n[0] + hit.b1 * t.n[1] + hit.b2 * t.n[2]));
+
+  if (c.mode == ShadingMode::Normal) return 0.5f * (interpolated + 1.0f);
+
+  glm::vec3 kd = m.kd;
+  if (m.kd_texture >= 0) {
+    const glm::vec2 uv = b0 * t.uv[0] + hit.b1 * t.uv[1] + hit.b2 * t.uv[2];
+    kd *= sample_bilinear(c.textures[m.kd_texture], uv);
+  }
+
+  switch (c.mode) {
+    case ShadingMode::Flat: return light_point(c, m, kd, s, oriented(face), light_visibility);
+    case ShadingMode::Gouraud: {
+      // Lit at the three vertices, with each vertex's own view direction, then interpolated.
+      glm::vec3 color(0.0f);
+      const float w[3] = {b0, hit.b1, hit.b2};
+      for (int k = 0; k < 3; ++k) {
+        SurfacePoint v{t.p[k], safe_normalize(c.eye - t.p[k])};
+        glm::vec3 kd_k = m.kd;
+        if (m.kd_texture >= 0) kd_k *= sample_bilinear(c.textures[m.kd_texture], t.uv[k]);
+        color += w[k] * light_point(c, m, kd_k, v, oriented(t.n[k]), light_visibility);
+      }
+      return color;
+    }
+    default: return light_point(c, m, kd, s, interpolated, light_visibility);
+  }
+}
+
+}  // namespace rvr

@@ -1,0 +1,93 @@
+#include "common/stats.h"
+
+#include <chrono>
+
+#include <nlohmann/json.hpp>
+
+namespace rvr {
+
+std::string_view to_string(Phase phase) {
+  switch (phase) {
+    case Phase::Load: return "load";
+    case Phase::Build: return "build";
+    case Phase::Render: return "render";
+    case Phase::Shade: return "shade";
+    case Phase::Write: return "write";
+  }
+  return "?";
+}
+
+std::string_view to_string(MemoryCategory category) {
+  switch (category) {
+    case MemoryCategory::SceneGeometry: return "scene_geometry";
+    case MemoryCategory::AccelerationStructure: return "acceleration_structure";
+    case MemoryCategory::Framebuffers: return "framebuffers";
+    case MemoryCategory::Bins: return "bins";
+    case MemoryCategory::Scratch: return "scratch";
+  }
+  return "?";
+}
+
+namespace {
+void raise_to(std::atomic<int64_t>& peak, int64_t value) {
+  int64_t seen = peak.load(std::memory_order_relaxed);
+  while (value > seen && !peak.compare_exchange_weak(seen, value, std::memory_order_relaxed)) {
+  }
+}
+}  // namespace
+
+void MemoryLedger::add(MemoryCategory category, int64_t bytes) {
+  const int c = int(category);
+  raise_to(peak_[c], current_[c].fetch_add(bytes, std::memory_order_relaxed) + bytes);
+  raise_to(peak_total_, total_.fetch_add(bytes, std::memory_order_relaxed) + bytes);
+}
+
+int64_t MemoryLedger::current(MemoryCategory category) const { return current_[int(category)]; }
+int64_t MemoryLedger::peak(MemoryCategory category) const { return peak_[int(category)]; }
+int64_t MemoryLedger::current_total() const { return total_; }
+int64_t MemoryLedger::peak_total() const { return peak_total_; }
+
+void MemoryLedger::merge_peaks_from(const MemoryLedger& other) {
+  for (int c = 0; c < kMemoryCategoryCount; ++c) raise_to(peak_[c], other.peak_[c]);
+  raise_to(peak_total_, other.peak_total_);
+}
+
+nlohmann::json MemoryLedger::to_json() const {
+  nlohmann::json j = nlohmann::json::object();
+  for (int c = 0; c < kMemoryCategoryCount; ++c)
+    j[std::string(to_string(MemoryCategory(c)))] = {{"current_bytes", current_[c].load()},
+                                                    {"peak_bytes", peak_[c].load()}};
+  j["total"] = {{"current_bytes", total_.load()}, {"peak_bytes", peak_total_.load()}};
+  return j;
+}
+
+void Stats::add(std::string_view name, uint64_t n) {
+  auto it = counters.find(name);
+  if (it == counters.end()) it = counters.emplace(std::string(name), 0).first;
+  it->second += n;
+}
+
+uint64_t Stats::count(std::string_view name) const {
+  auto it = counters.find(name);
+  return it == counters.end() ? 0 : it->second;
+}
+
+nlohmann::json Stats::to_json() const {
+  nlohmann::json phases = nlohmann::json::object();
+  for (int p = 0; p < kPhaseCount; ++p) phases[std::string(to_string(Phase(p)))] = seconds[p];
+  nlohmann::json counts = nlohmann::json::object();
+  for (const auto& [name, value] : counters) counts[name] = value;
+  return {{"seconds", phases}, {"counters", counts}, {"memory", memory.to_json()}};
+}
+
+int64_t monotonic_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+PhaseTimer::PhaseTimer(Stats& stats, Phase phase)
+    : stats_(stats), phase_(phase), start_ns_(monotonic_ns()) {}
+PhaseTimer::~PhaseTimer() { stats_.time(phase_) += double(monotonic_ns() - start_ns_) * 1e-9; }
+
+}  // namespace rvr
