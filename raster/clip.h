@@ -1,0 +1,42 @@
+#pragma once
+// Clipping in homogeneous clip space (Sutherland & Hodgman, "Reentrant polygon clipping",
+// CACM 1974; Blinn & Newell, "Clipping using homogeneous coordinates", SIGGRAPH 1978).
+//
+//  - Near and far are clipped exactly. With OpenGL's perspective matrix the near plane z = -w
+//    is the plane w = near and the far plane z = w is w = far (w_clip is the view depth), so we
+//    use the distances w - near and far - w, which do not suffer z's cancellation, and put the
+//    cut vertices exactly on the plane. Clipping at w = near also removes everything behind
+//    the eye and every triangle that straddles w = 0, before any division by w.
+//  - x and y go through a guard band (common: raster/fixed_point.h): only triangles that leave
+//    the band kGuardBandPixels beyond the screen are clipped in x and y; the rest are left to
+//    the bounding box and edge functions, which discard off-screen samples for free.
+//  - A triangle entirely outside one plane of the view frustum is culled without clipping.
+// Attributes: each vertex carries its barycentrics (b1, b2) with respect to the ORIGINAL
+// triangle, interpolated linearly in clip space (where they are linear), so a hit on a
+// clipped piece names the original triangle's barycentrics.
+#include <glm/glm.hpp>
+
+namespace rvr::raster {
+
+struct ClipVertex {
+  glm::vec4 clip;  // clip-space position (w = view depth)
+  glm::vec2 bary;  // (b1, b2) with respect to the original triangle
+};
+
+// Three input vertices, one new vertex per clip plane (near, far, four guard-band planes).
+inline constexpr int kMaxClipVertices = 3 + 6;
+inline constexpr int kMaxClipTriangles = kMaxClipVertices - 2;
+
+struct ClipPlanes {
+  float near, far;       // view depths of the planes
+  float guard_x, guard_y;  // guard band half extent in NDC (> 1): |x| <= guard_x * w
+};
+
+enum class ClipResult { Inside, Culled, Clipped };
+
+// Clips triangle (a, b, c) into `polygon` (a convex polygon, vertex_count vertices, in the
+// input's winding). Inside: polygon is the input unchanged; Culled: nothing remains.
+ClipResult clip_triangle(const ClipPlanes& planes, const glm::vec4 clip[3],
+                         ClipVertex polygon[kMaxClipVertices], int& vertex_count);
+
+}  // namespace rvr::raster

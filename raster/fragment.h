@@ -1,0 +1,132 @@
+#pragma once
+// What happens to one covered sample, in every variant alike: perspective-correct
+// interpolation from the exact integer edge values, the depth test, then forward shading
+// (default) or a write to the visibility buffer (deferred). Traversal variants only decide
+// WHICH samples are covered; they all end here, which keeps their output bit-identical.
+#include <cstddef>
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "common/frame.h"
+#include "common/scene.h"
+#include "common/shading.h"
+#include "raster/batch.h"
+#include "raster/fixed_point.h"
+#include "raster/setup.h"
+#include "raster/zbuffer.h"
+
+namespace rvr::raster {
+
+// The sample lattice of the frame: spp samples per pixel at fixed offsets.
+struct SampleGrid {
+  int width = 0, height = 0, spp = 1;
+  int32_t offset_x[16] = {}, offset_y[16] = {};  // sample offsets in fixed units (1/256 px)
+};
+SampleGrid make_sample_grid(int width, int height, int spp);
+
+// The sample's position in fixed point.
+inline int64_t sample_x(const SampleGrid& g, int x, int s) {
+  return int64_t(x) * kSubpixelScale + g.offset_x[s];
+}
+inline int64_t sample_y(const SampleGrid& g, int y, int s) {
+  return int64_t(y) * kSubpixelScale + g.offset_y[s];
+}
+// Index of sample s of pixel (x, y) in the Frame (pixel-major, common/frame.h).
+inline size_t grid_index(const SampleGrid& g, int x, int y, int s) {
+  return (size_t(y) * size_t(g.width) + size_t(x)) * size_t(g.spp) + size_t(s);
+}
+
+// Per-thread counters, padded to a cache line so threads never share one.
+struct alignas(64) RasterCounters {
+  uint64_t edge_evaluations = 0;  // edge function values computed (3 per sample tested)
+  uint64_t covered = 0;           // samples inside a triangle (fragments)
+  uint64_t passed = 0;            // depth tests passed
+  uint64_t failed = 0;            // depth tests failed
+  uint64_t shaded = 0;            // shade() calls
+  void merge(const RasterCounters& o) {
+    edge_evaluations += o.edge_evaluations; covered += o.covered; passed += o.passed;
+    failed += o.failed; shaded += o.shaded;
+  }
+};
+
+// Interpolated values at a sample. With screen-space weights e_i / area and q_i = e_i / w_i,
+// an attribute u interpolates perspective-correctly as sum(q_i u_i) / sum(q_i), and the view
+// depth is 1 / sum((e_i / area) / w_i) = area / sum(q_i). One expression, in float, for every
+// variant: the e_i are exact integers, so every variant computes the same bits.
+struct Fragment {
+  float depth, b1, b2;
+};
+
+inline Fragment interpolate(const SetupTriangle& t, int64_t e0, int64_t e1, int64_t e2) {
+  const float q0 = float(e0) * t.inv_w[0];
+  const float q1 = float(e1) * t.inv_w[1];
+  const float q2 = float(e2) * t.inv_w[2];
+  const float inv_sum = 1.0f / (q0 + q1 + q2);
+  return {float(t.area) * inv_sum, (q0 * t.b1[0] + q1 * t.b1[1] + q2 * t.b1[2]) * inv_sum,
+          (q0 * t.b2[0] + q1 * t.b2[1] + q2 * t.b2[2]) * inv_sum};
+}
+
+// Everything fragments write into, shared by all threads (each sample belongs to one tile,
+// hence to one thread at a time).
+struct FrameTargets {
+  Frame* frame = nullptr;
+  ZBuffer* zbuffer = nullptr;
+  glm::vec2* barycentrics = nullptr;  // deferred: the visibility buffer's (b1, b2)
+  const ShadingContext* shading = nullptr;
+  bool depth_test = true;  // false only for tests: every fragment is written, last wins
+  bool deferred = false;
+};
+
+// Writes fragments of one triangle at a time. Inline and non-virtual: called per sample.
+class FragmentWriter {
+ public:
+  FragmentWriter(const FrameTargets& targets, RasterCounters& counters)
+      : targets_(targets), counters_(counters),
+        cost_(targets.frame->cost.empty() ? nullptr : targets.frame->cost.data()) {}
+
+  void begin(const SetupTriangle& t, const BatchView& batch) {
+    triangle_ = &t;
+    batch_ = &batch;
+    have_attributes_ = false;
+  }
+
+  void fragment(size_t sample, int64_t e0, int64_t e1, int64_t e2) {
+    ++counters_.covered;
+    if (cost_) ++cost_[sample];  // coverage count: overdraw and watertightness tests read it
+    const Fragment f = interpolate(*triangle_, e0, e1, e2);
+    if (targets_.depth_test && !targets_.zbuffer->test_and_set(sample, f.depth)) {
+      ++counters_.failed;  // hidden: something nearer (or as near and earlier) is there
+      return;
+    }
+    ++counters_.passed;
+    const Hit hit{triangle_->id, f.b1, f.b2, f.depth};
+    if (targets_.deferred) {
+      // Visibility buffer: remember the hit, shade once per sample after all triangles.
+      targets_.frame->triangle[sample] = hit.triangle;
+      targets_.frame->depth[sample] = hit.depth;
+      targets_.barycentrics[sample] = {hit.b1, hit.b2};
+      return;
+    }
+    // Forward shading: every passing fragment is shaded, overdraw costs shading.
+    if (!have_attributes_) {
+      attributes_ = batch_->attributes(triangle_->local);
+      have_attributes_ = true;
+    }
+    ++counters_.shaded;
+    targets_.frame->store(sample, hit, shade(*targets_.shading, attributes_, hit));
+  }
+
+  RasterCounters& counters() { return counters_; }
+
+ private:
+  const FrameTargets& targets_;
+  RasterCounters& counters_;
+  uint32_t* cost_;
+  const SetupTriangle* triangle_ = nullptr;
+  const BatchView* batch_ = nullptr;
+  Triangle attributes_;
+  bool have_attributes_ = false;
+};
+
+}  // namespace rvr::raster

@@ -1,0 +1,107 @@
+#include "raster/pipeline.h"
+
+#include <atomic>
+#include <string>
+
+#include "common/error.h"
+#include "common/parallel.h"
+#include "common/samples.h"
+
+namespace rvr::raster {
+
+SampleGrid make_sample_grid(int width, int height, int spp) {
+  SampleGrid g;
+  g.width = width;
+  g.height = height;
+  g.spp = spp;
+  const auto pattern = sample_pattern_sixteenths(spp);
+  for (int s = 0; s < spp; ++s) {
+    // sixteenths of a pixel -> fixed units: exact, since 16 divides 256
+    g.offset_x[s] = pattern[s].x * (kSubpixelScale / 16);
+    g.offset_y[s] = pattern[s].y * (kSubpixelScale / 16);
+  }
+  return g;
+}
+
+std::string_view raster_option_names() { return "depth_test (on|off)"; }
+
+namespace {
+
+RasterOptions parse_options(const RenderSettings& settings, std::string_view renderer) {
+  RasterOptions options;
+  for (const auto& [key, value] : settings.options) {
+    if (key == "depth_test") {
+      if (value == "on") options.depth_test = true;
+      else if (value == "off") options.depth_test = false;
+      else
+        throw_input_error(std::string(renderer) + ": option depth_test must be on or off, got '" +
+                          value + "'");
+    } else {
+      throw_input_error(std::string(renderer) + ": unknown option '" + key +
+                        "'; valid options: " + std::string(raster_option_names()));
+    }
+  }
+  return options;
+}
+
+void check_settings(const RenderSettings& settings, std::string_view renderer, bool streaming) {
+  if (settings.shadows)
+    throw_input_error(std::string(renderer) +
+                      ": shadows need ray casting (a shadow ray per sample and light); a "
+                      "rasterizer only sees what the camera sees. Use a raycast: renderer, or "
+                      "render without shadows");
+  if (streaming && settings.deferred)
+    throw_input_error(std::string(renderer) +
+                      ": deferred shading is impossible while streaming: the visibility buffer "
+                      "names triangles that have already streamed by. Render without --deferred, "
+                      "or without --stream");
+  check_frame_size(settings.width, settings.height, settings.spp);
+}
+
+}  // namespace
+
+FrameContext::FrameContext(const Scene& scene, const RenderSettings& settings,
+                           std::string_view renderer, bool streaming)
+    : camera((check_settings(settings, renderer, streaming), make_camera(scene, settings))),
+      shading(make_shading_context(scene, camera, settings.shading)),
+      grid(make_sample_grid(settings.width, settings.height, settings.spp)),
+      front_end(make_front_end(camera, settings.cull_backfaces)),
+      options(parse_options(settings, renderer)),
+      threads(resolve_thread_count(settings.threads)) {}
+
+void publish(Stats& stats, const FrameContext& context, const FrontEndCounters& f,
+             const RasterCounters& r) {
+  stats.add(counter::kSamples,
+            uint64_t(context.grid.width) * uint64_t(context.grid.height) * uint64_t(context.grid.spp));
+  stats.add(counter::kTrianglesIn, f.in);
+  stats.add(counter::kTrianglesCulled, f.culled);
+  stats.add(counter::kTrianglesClipped, f.clipped);
+  stats.add(counter::kTrianglesAfterClipping, f.after_clipping);
+  stats.add(counter::kTrianglesDegenerate, f.degenerate);
+  stats.add(counter::kEdgeFunctionEvaluations, r.edge_evaluations);
+  stats.add(counter::kSamplesCovered, r.covered);
+  stats.add(counter::kDepthTestsPassed, r.passed);
+  stats.add(counter::kDepthTestsFailed, r.failed);
+  stats.add(counter::kShadedSamples, r.shaded);
+}
+
+void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics,
+                             const TriangleMesh& mesh, const ShadingContext& shading,
+                             int threads, RasterCounters& counters) {
+  auto per_worker = std::vector<RasterCounters>(size_t(threads));
+  for_each_tile(frame.width, frame.height, threads, [&](const Tile& tile, int worker) {
+    RasterCounters& c = per_worker[size_t(worker)];
+    for (int y = tile.y0; y < tile.y1; ++y)
+      for (int x = tile.x0; x < tile.x1; ++x)
+        for (int s = 0; s < frame.spp; ++s) {
+          const size_t i = frame.index(x, y, s);
+          if (frame.triangle[i] == kNoTriangle) continue;  // background stays
+          const Hit hit{frame.triangle[i], barycentrics[i].x, barycentrics[i].y, frame.depth[i]};
+          frame.color[i] = shade(shading, mesh.triangle(hit.triangle), hit);
+          ++c.shaded;
+        }
+  });
+  for (const RasterCounters& c : per_worker) counters.merge(c);
+}
+
+}  // namespace rvr::raster

@@ -1,0 +1,80 @@
+#pragma once
+// What every raster variant does around its traversal: settings checked, camera, shading
+// context and sample grid built once per frame, batches of triangles read from a mesh or a
+// stream, counters published, the deferred shading pass, the wireframe overlay.
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string_view>
+#include <vector>
+
+#include "common/camera.h"
+#include "common/frame.h"
+#include "common/renderer.h"
+#include "common/scene.h"
+#include "common/shading.h"
+#include "common/stats.h"
+#include "common/triangle_stream.h"
+#include "raster/batch.h"
+#include "raster/fragment.h"
+#include "raster/setup.h"
+
+namespace rvr::raster {
+
+// settings.options the rasterizers understand.
+//   depth_test = on | off   off: every fragment is written, last wins (for watertightness
+//                           tests: with collect_cost, Frame::cost counts fragments per sample)
+struct RasterOptions {
+  bool depth_test = true;
+};
+
+// Everything constant over a frame. Throws InputError for settings a rasterizer cannot
+// honour (shadows, deferred while streaming, unknown options).
+struct FrameContext {
+  FrameContext(const Scene& scene, const RenderSettings& settings, std::string_view renderer,
+               bool streaming);
+  FrameContext(const FrameContext&) = delete;
+  FrameContext& operator=(const FrameContext&) = delete;
+
+  Camera camera;
+  ShadingContext shading;
+  SampleGrid grid;
+  FrontEnd front_end;  // points at `camera`
+  RasterOptions options;
+  int threads;
+};
+
+// Triangles per batch read from a stream: bounds the memory a stream needs whatever its length.
+inline constexpr size_t kStreamBatchTriangles = 1 << 16;
+
+// Calls fn(BatchView&) for each batch of a stream, booking what the stream holds (its own
+// resident data and one batch) under Scratch while it runs.
+template <class Fn>
+void for_each_stream_batch(TriangleStream& stream, MemoryLedger& ledger, Fn&& fn) {
+  const int64_t scratch = int64_t(stream.resident_bytes() +
+                                  kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t)));
+  ledger.add(MemoryCategory::Scratch, scratch);
+  stream.for_each_chunk(kStreamBatchTriangles,
+                        [&](std::span<const Triangle> triangles, std::span<const uint32_t> ids) {
+                          BatchView batch;
+                          batch.triangles = triangles.data();
+                          batch.ids = ids.data();
+                          batch.count = triangles.size();
+                          fn(batch);
+                        });
+  ledger.release(MemoryCategory::Scratch, scratch);
+}
+
+// Adds front-end and raster counters (and samples) to stats.
+void publish(Stats& stats, const FrameContext& context, const FrontEndCounters& front_end,
+             const RasterCounters& raster);
+
+// Deferred mode's second pass: one shade() per covered sample, from the visibility buffer.
+void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics,
+                             const TriangleMesh& mesh, const ShadingContext& shading,
+                             int threads, RasterCounters& counters);
+
+// The options above, for messages and help texts.
+std::string_view raster_option_names();
+
+}  // namespace rvr::raster

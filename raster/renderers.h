@@ -1,0 +1,19 @@
+#pragma once
+// The raster renderers behind the common Renderer interface (registered in register.cpp).
+#include <memory>
+
+#include "common/renderer.h"
+#include "raster/traverse.h"
+
+namespace rvr::raster {
+
+// raster:full, raster:bbox, raster:scanline: one thread, one triangle at a time.
+std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal);
+// raster:tiled: binning, hierarchical tile tests, SIMD blocks, tiles in parallel.
+std::unique_ptr<Renderer> make_tiled_renderer();
+
+// Bytes a render will hold beyond the scene: frame, z-buffer, visibility buffer, bins.
+MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& settings,
+                                      bool tiled);
+
+}  // namespace rvr::raster

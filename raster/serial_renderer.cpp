@@ -1,0 +1,132 @@
+// The teaching renderers: the lecture's loop, one triangle at a time on one thread.
+//   for each triangle: vertex stage, clip, project, snap, set up   (raster/setup.h)
+//     for each sample the traversal finds covered                  (raster/traverse_*.cpp)
+//       interpolate, depth test, shade                             (raster/fragment.h)
+#include <string>
+#include <vector>
+
+#include "common/error.h"
+#include "raster/pipeline.h"
+#include "raster/renderers.h"
+#include "raster/wireframe.h"
+
+namespace rvr::raster {
+
+namespace {
+
+std::string_view traversal_name(Traversal t) {
+  switch (t) {
+    case Traversal::Full: return "raster:full";
+    case Traversal::BoundingBox: return "raster:bbox";
+    default: return "raster:scanline";
+  }
+}
+
+class SerialRenderer final : public Renderer {
+ public:
+  explicit SerialRenderer(Traversal traversal) : traversal_(traversal) {}
+  std::string_view name() const override { return traversal_name(traversal_); }
+
+  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override {
+    FrameContext context(scene, settings, name(), false);
+    return draw(context, settings, stats, &scene.mesh, [&](auto&& fn) {
+      BatchView batch;  // the whole mesh, one batch
+      batch.mesh = &scene.mesh;
+      batch.count = scene.mesh.triangle_count();
+      fn(batch);
+    });
+  }
+
+  bool can_stream() const override { return true; }
+
+  Frame render_stream(const Scene& environment, TriangleStream& triangles,
+                      const RenderSettings& settings, Stats& stats) const override {
+    FrameContext context(environment, settings, name(), true);
+    return draw(context, settings, stats, nullptr, [&](auto&& fn) {
+      for_each_stream_batch(triangles, stats.memory, fn);
+    });
+  }
+
+  MemoryEstimate estimate_memory(size_t triangles, size_t, const RenderSettings& settings) const override {
+    return estimate_raster_memory(triangles, settings, false);
+  }
+
+ private:
+  // for_each_batch(fn) calls fn(const BatchView&) for each batch of triangles, in id order.
+  template <class ForEachBatch>
+  Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
+             const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
+    Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
+                                  context.shading.background, settings.collect_cost, &stats.memory);
+    ZBuffer zbuffer(frame.sample_count(), stats.memory);
+    std::vector<glm::vec2> barycentrics;
+    if (settings.deferred) {
+      barycentrics.resize(frame.sample_count());
+      stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics.size() * sizeof(glm::vec2)));
+    }
+    FrameTargets targets{&frame, &zbuffer, barycentrics.data(), &context.shading,
+                         context.options.depth_test, settings.deferred};
+    std::unique_ptr<LineMask> lines;
+    if (settings.wireframe != LineAlgorithm::None)
+      lines = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
+
+    FrontEndCounters front_counters;
+    RasterCounters raster_counters;
+    FragmentWriter writer(targets, raster_counters);
+    {
+      PhaseTimer timer(stats, Phase::Render);
+      SetupTriangle pieces[kMaxClipTriangles];
+      for_each_batch([&](const BatchView& batch) {
+        for (size_t i = 0; i < batch.count; ++i) {
+          glm::vec3 p[3];
+          batch.positions(i, p);
+          const int n = process_triangle(context.front_end, p, batch.id(i), uint32_t(i), pieces,
+                                         front_counters);
+          for (int k = 0; k < n; ++k) {
+            writer.begin(pieces[k], batch);
+            traverse(traversal_, pieces[k], context.grid, writer);
+          }
+        }
+        if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
+      });
+    }
+    if (settings.deferred) {
+      PhaseTimer timer(stats, Phase::Shade);
+      shade_visibility_buffer(frame, barycentrics.data(), *mesh, context.shading, 1,
+                              raster_counters);
+      stats.memory.release(MemoryCategory::Framebuffers,
+                           int64_t(barycentrics.size() * sizeof(glm::vec2)));
+    }
+    if (lines) lines->paint(frame, kWireframeColor);
+    publish(stats, context, front_counters, raster_counters);
+    return frame;
+  }
+
+  Traversal traversal_;
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal) {
+  return std::make_unique<SerialRenderer>(traversal);
+}
+
+MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& settings,
+                                      bool tiled) {
+  MemoryEstimate m;
+  const uint64_t samples =
+      uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
+  // Frame: colour, depth, id (+ cost); the z-buffer; the visibility buffer's barycentrics.
+  m.framebuffer_bytes = samples * (sizeof(glm::vec3) + sizeof(float) + sizeof(uint32_t)) +
+                        samples * sizeof(float) +
+                        (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
+                        (settings.collect_cost ? samples * sizeof(uint32_t) : 0);
+  // Bins: one SetupTriangle and about one tile entry per triangle (batches of at most 2^20).
+  if (tiled) {
+    const uint64_t batch = std::min<uint64_t>(triangles, uint64_t(1) << 20);
+    m.acceleration_bytes = batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8);
+  }
+  return m;
+}
+
+}  // namespace rvr::raster

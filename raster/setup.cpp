@@ -1,0 +1,107 @@
+#include "raster/setup.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace rvr::raster {
+
+FrontEnd make_front_end(const Camera& camera, bool cull_backfaces) {
+  FrontEnd f;
+  f.camera = &camera;
+  f.clip_from_world = camera.clip_from_world();
+  f.eye = camera.eye();
+  f.width = camera.width();
+  f.height = camera.height();
+  f.cull_backfaces = cull_backfaces;
+  f.planes.near = camera.params().near;
+  f.planes.far = camera.params().far;
+  // NDC spans the screen's `width` pixels with 2 units: the band adds kGuardBandPixels a side.
+  f.planes.guard_x = 1.0f + 2.0f * kGuardBandPixels / float(f.width);
+  f.planes.guard_y = 1.0f + 2.0f * kGuardBandPixels / float(f.height);
+  return f;
+}
+
+bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float inv_w[3],
+                    const float b1[3], const float b2[3], int width, int height, uint32_t id,
+                    uint32_t local, SetupTriangle& t) {
+  // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
+  const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
+                       (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
+  if (area == 0) return false;  // zero area after snapping: no sample can be inside
+  // Step 2: orient so that area > 0 (swap vertices 1 and 2 with all their data); both
+  // windings are drawn, culling is decided before, in world space.
+  int order[3] = {0, 1, 2};
+  if (area < 0) std::swap(order[1], order[2]);
+  for (int k = 0; k < 3; ++k) {
+    t.x[k] = x_in[order[k]];
+    t.y[k] = y_in[order[k]];
+    t.inv_w[k] = inv_w[order[k]];
+    t.b1[k] = b1[order[k]];
+    t.b2[k] = b2[order[k]];
+  }
+  t.area = area < 0 ? -area : area;
+  // Step 3: the pixels whose samples can be covered. Pixel x holds samples at
+  // x * 256 + [0, 240] (offsets are multiples of 16 fixed units, at most 15/16 pixel).
+  const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
+  const int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
+  const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
+  const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
+  const int64_t last_offset = 15 * (kSubpixelScale / 16);
+  t.x_lo = int32_t(std::max<int64_t>(0, ceil_div(min_x - last_offset, kSubpixelScale)));
+  t.y_lo = int32_t(std::max<int64_t>(0, ceil_div(min_y - last_offset, kSubpixelScale)));
+  t.x_hi = int32_t(std::min<int64_t>(width - 1, floor_div(max_x, kSubpixelScale)));
+  t.y_hi = int32_t(std::min<int64_t>(height - 1, floor_div(max_y, kSubpixelScale)));
+  t.id = id;
+  t.local = local;
+  return true;
+}
+
+int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,
+                     SetupTriangle out[kMaxClipTriangles], FrontEndCounters& counters) {
+  ++counters.in;
+  // Step 1: culling, in world space, before any transform (the shared definition).
+  if (f.cull_backfaces && is_back_facing(world, f.eye)) {
+    ++counters.culled;
+    return 0;
+  }
+  // Step 2: vertex stage, world -> clip.
+  glm::vec4 clip[3];
+  for (int k = 0; k < 3; ++k) clip[k] = f.clip_from_world * glm::vec4(world[k], 1.0f);
+  // Step 3: clipping (near and far exactly, x and y only beyond the guard band).
+  ClipVertex polygon[kMaxClipVertices];
+  int n = 0;
+  const ClipResult result = clip_triangle(f.planes, clip, polygon, n);
+  if (result == ClipResult::Culled) {
+    ++counters.culled;
+    return 0;
+  }
+  if (result == ClipResult::Clipped) ++counters.clipped;
+  // Step 4: perspective divide, viewport, snap. Every vertex now has w >= near > 0.
+  int32_t x[kMaxClipVertices], y[kMaxClipVertices];
+  float inv_w[kMaxClipVertices], b1[kMaxClipVertices], b2[kMaxClipVertices];
+  for (int k = 0; k < n; ++k) {
+    const glm::vec4& c = polygon[k].clip;
+    inv_w[k] = 1.0f / c.w;
+    const glm::vec2 raster = f.camera->raster_from_ndc(glm::vec2(c.x * inv_w[k], c.y * inv_w[k]));
+    x[k] = snap(raster.x);
+    y[k] = snap(raster.y);
+    b1[k] = polygon[k].bary.x;
+    b2[k] = polygon[k].bary.y;
+  }
+  // Step 5: fan the polygon into triangles (0, k, k+1) and set each up.
+  int produced = 0;
+  for (int k = 1; k + 1 < n; ++k) {
+    ++counters.after_clipping;
+    const int32_t tx[3] = {x[0], x[k], x[k + 1]}, ty[3] = {y[0], y[k], y[k + 1]};
+    const float tw[3] = {inv_w[0], inv_w[k], inv_w[k + 1]};
+    const float tb1[3] = {b1[0], b1[k], b1[k + 1]}, tb2[3] = {b2[0], b2[k], b2[k + 1]};
+    if (!setup_triangle(tx, ty, tw, tb1, tb2, f.width, f.height, id, local, out[produced])) {
+      ++counters.degenerate;
+      continue;
+    }
+    ++produced;
+  }
+  return produced;
+}
+
+}  // namespace rvr::raster

@@ -1,0 +1,107 @@
+#pragma once
+// The geometry front end shared by every raster variant: vertex stage (world -> clip with the
+// shared camera's matrix), culling, clipping, perspective divide and viewport (the camera's
+// raster_from_ndc), snapping to fixed point, and triangle setup (edge equations with the
+// top-left fill rule, bounding box clipped to the screen). Variants differ only in how they
+// visit the samples of a SetupTriangle; everything here is common to them, which is why
+// their images are bit-identical.
+#include <cstdint>
+
+#include <glm/glm.hpp>
+
+#include "common/camera.h"
+#include "raster/clip.h"
+#include "raster/fixed_point.h"
+
+namespace rvr::raster {
+
+// A triangle ready for traversal: snapped, oriented, bounded. 96 bytes.
+struct SetupTriangle {
+  int32_t x[3], y[3];  // vertices in raster space, 1/256 pixel; ordered so that area > 0
+  float inv_w[3];      // 1 / view depth per vertex, for perspective-correct interpolation
+  float b1[3], b2[3];  // per vertex: barycentrics of vertex 1 and 2 of the ORIGINAL triangle
+  int64_t area;        // twice the area in (1/256 px)^2, > 0; = e0 + e1 + e2 at any point
+  int32_t x_lo, y_lo;  // pixel bounding box, clipped to the screen, inclusive; pixels whose
+  int32_t x_hi, y_hi;  //   samples may be covered (empty when x_lo > x_hi or y_lo > y_hi)
+  uint32_t id;         // global triangle id
+  uint32_t local;      // index of the source triangle in its batch (for its attributes)
+};
+
+// The three edge functions of a SetupTriangle. e_i is the weight of vertex i: the edge
+// opposite it, from vertex i+1 to vertex i+2, evaluated at a sample p in fixed point:
+//     e_i(p) = a_i * p.x + b_i * p.y + c_i,   e_0 + e_1 + e_2 = area.
+// Top-left fill rule: a sample is covered when e_i > 0 for all i, or e_i == 0 on an edge that
+// is a top or left edge. With y down and area > 0 (clockwise on screen), an edge is
+//     top:  horizontal (dy == 0) and running to the right (dx > 0)   - interior below it;
+//     left: running up the screen (dy < 0)                           - interior right of it.
+// bias_i folds the rule into one comparison: covered  <=>  e_i + bias_i >= 0 for all i, with
+// bias 0 on top-left edges and -1 elsewhere (e is an integer, so e > 0 <=> e - 1 >= 0).
+struct EdgeEquations {
+  int64_t a[3], b[3], c[3];
+  int64_t bias[3];
+};
+
+inline EdgeEquations make_edges(const SetupTriangle& t) {
+  EdgeEquations e;
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3, k = (i + 2) % 3;  // the edge j -> k, opposite vertex i
+    const int64_t dx = int64_t(t.x[k]) - t.x[j];
+    const int64_t dy = int64_t(t.y[k]) - t.y[j];
+    e.a[i] = -dy;
+    e.b[i] = dx;
+    e.c[i] = int64_t(t.x[j]) * t.y[k] - int64_t(t.y[j]) * t.x[k];
+    const bool top_left = dy < 0 || (dy == 0 && dx > 0);  // the top-left fill rule
+    e.bias[i] = top_left ? 0 : -1;
+  }
+  return e;
+}
+
+inline int64_t evaluate(const EdgeEquations& e, int i, int64_t px, int64_t py) {
+  return e.a[i] * px + e.b[i] * py + e.c[i];
+}
+
+// Counters of the front end, per thread.
+struct FrontEndCounters {
+  uint64_t in = 0;               // triangles entering
+  uint64_t culled = 0;           // back-facing, outside the frustum, or clipped away
+  uint64_t clipped = 0;          // went through the clipper
+  uint64_t after_clipping = 0;   // triangles leaving the clipper (fans included)
+  uint64_t degenerate = 0;       // of those, zero area after snapping: dropped
+  void merge(const FrontEndCounters& o) {
+    in += o.in; culled += o.culled; clipped += o.clipped;
+    after_clipping += o.after_clipping; degenerate += o.degenerate;
+  }
+};
+
+// What the front end needs from the camera and settings, built once per frame.
+struct FrontEnd {
+  const Camera* camera = nullptr;
+  glm::mat4 clip_from_world{1.0f};
+  glm::vec3 eye{0.0f};
+  ClipPlanes planes{};
+  int width = 0, height = 0;
+  bool cull_backfaces = false;
+};
+
+FrontEnd make_front_end(const Camera& camera, bool cull_backfaces);
+
+// Back-facing, the definition both renderers share (the ray casters use the same test):
+// a triangle is back-facing when dot((p1 - p0) x (p2 - p0), p0 - eye) >= 0 in world space,
+// i.e. it is wound clockwise as seen from the eye, or seen edge-on, or degenerate.
+inline bool is_back_facing(const glm::vec3 p[3], glm::vec3 eye) {
+  return glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[0] - eye) >= 0.0f;
+}
+
+// Runs one world-space triangle through the front end. Writes 0..kMaxClipTriangles setup
+// triangles (non-degenerate, possibly with an empty bounding box) and returns how many.
+int process_triangle(const FrontEnd& front_end, const glm::vec3 world[3], uint32_t id,
+                     uint32_t local, SetupTriangle out[kMaxClipTriangles],
+                     FrontEndCounters& counters);
+
+// Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
+// data; false when its area is zero. Exposed for tests that build raster-space cases.
+bool setup_triangle(const int32_t x[3], const int32_t y[3], const float inv_w[3],
+                    const float b1[3], const float b2[3], int width, int height, uint32_t id,
+                    uint32_t local, SetupTriangle& out);
+
+}  // namespace rvr::raster

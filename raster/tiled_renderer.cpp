@@ -1,0 +1,367 @@
+// raster:tiled, the fast path. Sources:
+//   M. Abrash, "Rasterization on Larrabee", Dr. Dobb's 2009: tiles binned, then each tile
+//     descended in blocks whose corners are tested against the edges for trivial accept and
+//     reject;
+//   Mesa llvmpipe (src/gallium/drivers/llvmpipe/lp_rast_tri.c, lp_setup_tri.c): 64x64 tiles,
+//     16x16 and 4x4 blocks, 64-bit setup;
+//   meshoptimizer src/rasterizer.cpp (zeux): fixed point with sub-pixel bits, top-left rule.
+//
+// Frame -> tile -> block (Embree's tutorials' structure):
+//   Build:  triangles are cut into chunks of kChunkTriangles; each chunk, in parallel, runs
+//           the front end (raster/setup.h) and bins its setup triangles into 64x64 tiles by
+//           bounding box (counting sort, so each chunk's bins keep triangle order).
+//   Render: tiles in parallel; each visits the chunks in order and each chunk's bin in order,
+//           so every sample sees its triangles in submission order whatever the schedule:
+//           deterministic, and bit-identical to the serial variants (same front end, same
+//           edge values, same fragment code).
+//   Per triangle in a tile: the 64x64 tile, then 16x16 blocks, then 4x4 blocks, each tested
+//   at its sample-extent corners: rejected (outside an edge), accepted (inside all three:
+//   every sample is covered, no more tests), or split; a 4x4 block left partial is evaluated
+//   for all its samples at once, 8 int64 lanes per vector.
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#include <immintrin.h>
+#endif
+
+#include "common/error.h"
+#include "common/parallel.h"
+#include "raster/pipeline.h"
+#include "raster/renderers.h"
+#include "raster/wireframe.h"
+
+namespace rvr::raster {
+
+namespace {
+
+inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe's)
+inline constexpr int kMidBlockSize = 16;       // second level
+inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
+inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
+inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 20;  // in-memory batch bound
+
+// Eight int64 lanes: GCC/Clang vector extensions, one zmm register with AVX-512, split by the
+// compiler into narrower registers (or scalars) without it.
+typedef int64_t I64x8 __attribute__((vector_size(64)));
+
+inline unsigned lane_mask(I64x8 m) {
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+  return _mm512_movepi64_mask(__m512i(m));
+#else
+  unsigned bits = 0;
+  for (int l = 0; l < 8; ++l) bits |= unsigned(m[l] != 0) << l;
+  return bits;
+#endif
+}
+
+// One chunk's front-end output and bins.
+struct Chunk {
+  std::vector<SetupTriangle> setups;   // in submission order
+  std::vector<uint32_t> tile_start;    // per tile: first entry; tile_count + 1 values
+  std::vector<uint32_t> entries;       // indices into setups, grouped by tile, order kept
+  FrontEndCounters counters;
+  size_t bytes() const {
+    return setups.capacity() * sizeof(SetupTriangle) +
+           (tile_start.capacity() + entries.capacity()) * sizeof(uint32_t);
+  }
+};
+
+struct TileGrid {
+  int columns, rows;
+  int count() const { return columns * rows; }
+};
+
+// Step 1 (Build): front end and binning of one chunk.
+void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
+                 size_t begin, size_t end, Chunk& chunk, std::vector<uint32_t>& counts) {
+  chunk.setups.clear();
+  chunk.counters = {};
+  SetupTriangle pieces[kMaxClipTriangles];
+  for (size_t i = begin; i < end; ++i) {
+    glm::vec3 p[3];
+    batch.positions(i, p);
+    const int n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+    for (int k = 0; k < n; ++k)
+      if (pieces[k].x_lo <= pieces[k].x_hi && pieces[k].y_lo <= pieces[k].y_hi)
+        chunk.setups.push_back(pieces[k]);  // empty boxes (between samples, off screen) go
+  }
+  // Counting sort by tile: count, prefix sum, place. Stable, so each bin keeps the order.
+  counts.assign(size_t(tiles.count()) + 1, 0);
+  for (const SetupTriangle& t : chunk.setups)
+    for (int ty = t.y_lo / kBinTileSize; ty <= t.y_hi / kBinTileSize; ++ty)
+      for (int tx = t.x_lo / kBinTileSize; tx <= t.x_hi / kBinTileSize; ++tx)
+        ++counts[size_t(ty) * tiles.columns + tx + 1];
+  chunk.tile_start.resize(counts.size());
+  for (size_t i = 1; i < counts.size(); ++i) counts[i] += counts[i - 1];
+  std::copy(counts.begin(), counts.end(), chunk.tile_start.begin());
+  chunk.entries.resize(counts.back());
+  for (uint32_t index = 0; index < chunk.setups.size(); ++index) {
+    const SetupTriangle& t = chunk.setups[index];
+    for (int ty = t.y_lo / kBinTileSize; ty <= t.y_hi / kBinTileSize; ++ty)
+      for (int tx = t.x_lo / kBinTileSize; tx <= t.x_hi / kBinTileSize; ++tx)
+        chunk.entries[counts[size_t(ty) * tiles.columns + tx]++] = index;
+  }
+}
+
+// A pixel rectangle [x0, x1) x [y0, y1).
+struct Rect {
+  int x0, y0, x1, y1;
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+inline Rect intersect(const Rect& a, const Rect& b) {
+  return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
+}
+
+// Step 2 (Render): one triangle inside one tile.
+class TileRasterizer {
+ public:
+  TileRasterizer(const SampleGrid& grid, FragmentWriter& writer) : grid_(grid), writer_(writer) {
+    min_ox_ = min_oy_ = kSubpixelScale;
+    max_ox_ = max_oy_ = 0;
+    for (int s = 0; s < grid.spp; ++s) {
+      min_ox_ = std::min(min_ox_, grid.offset_x[s]);
+      max_ox_ = std::max(max_ox_, grid.offset_x[s]);
+      min_oy_ = std::min(min_oy_, grid.offset_y[s]);
+      max_oy_ = std::max(max_oy_, grid.offset_y[s]);
+    }
+  }
+
+  void draw(const SetupTriangle& t, const Rect& tile) {
+    const Rect box = intersect(tile, {t.x_lo, t.y_lo, t.x_hi + 1, t.y_hi + 1});
+    if (box.empty()) return;
+    e_ = make_edges(t);
+    for (int i = 0; i < 3; ++i) {
+      // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1; rows 2-3 add two rows
+      for (int l = 0; l < 8; ++l)
+        lane_offset_[i][l] = e_.a[i] * kSubpixelScale * (l & 3) + e_.b[i] * kSubpixelScale * (l >> 2);
+      bias_[i] = I64x8{} + e_.bias[i];
+    }
+    // Start the descent at the smallest aligned block holding the whole box: most triangles
+    // of a dense mesh fit one 4x4 block and skip the upper levels.
+    for (int size : {kLeafBlockSize, kMidBlockSize}) {
+      const int bx = box.x0 & ~(size - 1), by = box.y0 & ~(size - 1);
+      if (box.x1 <= bx + size && box.y1 <= by + size) {
+        block(bx, by, size, box);
+        return;
+      }
+    }
+    block(tile.x0, tile.y0, kBinTileSize, box);
+  }
+
+ private:
+  enum class Coverage { None, Partial, Full };
+
+  // Trivial reject and accept (Abrash): the edge's largest value over the block's sample
+  // extent is at the corner its gradient points to, its smallest at the opposite one.
+  Coverage classify(const Rect& r) {
+    const int64_t x_min = int64_t(r.x0) * kSubpixelScale + min_ox_;
+    const int64_t x_max = int64_t(r.x1 - 1) * kSubpixelScale + max_ox_;
+    const int64_t y_min = int64_t(r.y0) * kSubpixelScale + min_oy_;
+    const int64_t y_max = int64_t(r.y1 - 1) * kSubpixelScale + max_oy_;
+    bool all_inside = true;
+    for (int i = 0; i < 3; ++i) {
+      const int64_t hi = evaluate(e_, i, e_.a[i] > 0 ? x_max : x_min, e_.b[i] > 0 ? y_max : y_min);
+      const int64_t lo = evaluate(e_, i, e_.a[i] > 0 ? x_min : x_max, e_.b[i] > 0 ? y_min : y_max);
+      if (hi + e_.bias[i] < 0) return Coverage::None;  // top-left rule in the bias, as per sample
+      all_inside &= lo + e_.bias[i] >= 0;
+    }
+    writer_.counters().edge_evaluations += 6;
+    return all_inside ? Coverage::Full : Coverage::Partial;
+  }
+
+  void block(int bx, int by, int size, const Rect& box) {
+    const Rect r = intersect({bx, by, bx + size, by + size}, box);
+    if (r.empty()) return;
+    const Coverage c = classify(r);
+    if (c == Coverage::None) return;
+    if (c == Coverage::Full) return fill(r);
+    if (size == kLeafBlockSize) return leaf(bx, by, r);
+    const int child = size / 4;
+    for (int y = by; y < by + size; y += child)
+      for (int x = bx; x < bx + size; x += child) block(x, y, child, r);
+  }
+
+  // Trivially accepted: every sample is covered; edge values step incrementally.
+  void fill(const Rect& r) {
+    for (int s = 0; s < grid_.spp; ++s)
+      for (int y = r.y0; y < r.y1; ++y) {
+        const int64_t px = sample_x(grid_, r.x0, s), py = sample_y(grid_, y, s);
+        int64_t e0 = evaluate(e_, 0, px, py), e1 = evaluate(e_, 1, px, py),
+                e2 = evaluate(e_, 2, px, py);
+        for (int x = r.x0; x < r.x1; ++x) {
+          writer_.fragment(grid_index(grid_, x, y, s), e0, e1, e2);
+          e0 += e_.a[0] * kSubpixelScale;
+          e1 += e_.a[1] * kSubpixelScale;
+          e2 += e_.a[2] * kSubpixelScale;
+        }
+      }
+  }
+
+  // A partial 4x4 block: all 16 pixels of one sample offset in two 8-lane vectors per edge.
+  void leaf(int bx, int by, const Rect& r) {
+    // lanes outside r (the box or the screen) are masked off
+    unsigned valid[2] = {0, 0};
+    for (int l = 0; l < 16; ++l) {
+      const int x = bx + (l & 3), y = by + (l >> 2);
+      if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) valid[l >> 3] |= 1u << (l & 7);
+    }
+    for (int s = 0; s < grid_.spp; ++s) {
+      const int64_t px = sample_x(grid_, bx, s), py = sample_y(grid_, by, s);
+      for (int half = 0; half < 2; ++half) {
+        if (!valid[half]) continue;
+        const int64_t row = py + int64_t(2 * half) * kSubpixelScale;
+        I64x8 e[3];
+        I64x8 inside = I64x8{} - 1;
+        for (int i = 0; i < 3; ++i) {
+          e[i] = lane_offset_[i] + evaluate(e_, i, px, row);
+          inside &= (e[i] + bias_[i]) >= 0;  // the top-left rule, per lane
+        }
+        unsigned mask = lane_mask(inside) & valid[half];
+        writer_.counters().edge_evaluations += 24;
+        while (mask) {
+          const int l = __builtin_ctz(mask);
+          mask &= mask - 1;
+          const int x = bx + (l & 3), y = by + 2 * half + (l >> 2);
+          writer_.fragment(grid_index(grid_, x, y, s), e[0][l], e[1][l], e[2][l]);
+        }
+      }
+    }
+  }
+
+  const SampleGrid& grid_;
+  FragmentWriter& writer_;
+  int32_t min_ox_, max_ox_, min_oy_, max_oy_;
+  EdgeEquations e_;
+  I64x8 lane_offset_[3];
+  I64x8 bias_[3];
+};
+
+class TiledRenderer final : public Renderer {
+ public:
+  std::string_view name() const override { return "raster:tiled"; }
+
+  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override {
+    FrameContext context(scene, settings, name(), false);
+    return draw(context, settings, stats, &scene.mesh, [&](auto&& fn) {
+      const size_t total = scene.mesh.triangle_count();
+      for (size_t first = 0; first < total; first += kMemoryBatchTriangles) {
+        BatchView batch;  // a range of the mesh
+        batch.mesh = &scene.mesh;
+        batch.first = first;
+        batch.count = std::min(kMemoryBatchTriangles, total - first);
+        fn(batch);
+      }
+    });
+  }
+
+  bool can_stream() const override { return true; }
+
+  Frame render_stream(const Scene& environment, TriangleStream& triangles,
+                      const RenderSettings& settings, Stats& stats) const override {
+    FrameContext context(environment, settings, name(), true);
+    return draw(context, settings, stats, nullptr, [&](auto&& fn) {
+      for_each_stream_batch(triangles, stats.memory, fn);
+    });
+  }
+
+  MemoryEstimate estimate_memory(size_t triangles, size_t, const RenderSettings& settings) const override {
+    return estimate_raster_memory(triangles, settings, true);
+  }
+
+ private:
+  // for_each_batch(fn) calls fn(const BatchView&) for each batch of triangles, in id order.
+  template <class ForEachBatch>
+  Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
+             const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
+    Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
+                                  context.shading.background, settings.collect_cost, &stats.memory);
+    ZBuffer zbuffer(frame.sample_count(), stats.memory);
+    std::vector<glm::vec2> barycentrics;
+    if (settings.deferred) {
+      barycentrics.resize(frame.sample_count());
+      stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics.size() * sizeof(glm::vec2)));
+    }
+    FrameTargets targets{&frame, &zbuffer, barycentrics.data(), &context.shading,
+                         context.options.depth_test, settings.deferred};
+    std::unique_ptr<LineMask> lines;
+    if (settings.wireframe != LineAlgorithm::None)
+      lines = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
+
+    const int threads = context.threads;
+    const TileGrid tiles{(settings.width + kBinTileSize - 1) / kBinTileSize,
+                         (settings.height + kBinTileSize - 1) / kBinTileSize};
+    std::vector<Chunk> chunks;
+    std::vector<std::vector<uint32_t>> counts(size_t(threads) + 1);
+    auto raster_counters = std::vector<RasterCounters>(size_t(threads));
+    FrontEndCounters front_counters;
+    int64_t booked_bins = 0;
+
+    for_each_batch([&](const BatchView& batch) {
+      const size_t chunk_count = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
+      if (chunks.size() < chunk_count) chunks.resize(chunk_count);
+      {
+        PhaseTimer timer(stats, Phase::Build);
+        run_with_threads(threads, [&] {
+          tbb::parallel_for(tbb::blocked_range<size_t>(0, chunk_count, 1),
+                            [&](const tbb::blocked_range<size_t>& range) {
+            int worker = tbb::this_task_arena::current_thread_index();
+            if (worker < 0 || worker > threads) worker = threads;
+            for (size_t c = range.begin(); c != range.end(); ++c)
+              build_chunk(context.front_end, tiles, batch, c * kChunkTriangles,
+                          std::min(batch.count, (c + 1) * kChunkTriangles), chunks[c],
+                          counts[size_t(worker)]);
+          });
+        });
+        int64_t bytes = 0;
+        for (const Chunk& chunk : chunks) bytes += int64_t(chunk.bytes());
+        stats.memory.add(MemoryCategory::Bins, bytes - booked_bins);
+        booked_bins = bytes;
+      }
+      {
+        PhaseTimer timer(stats, Phase::Render);
+        for_each_tile(settings.width, settings.height, threads, [&](const Tile& tile, int worker) {
+          FragmentWriter writer(targets, raster_counters[size_t(worker)]);
+          TileRasterizer rasterizer(context.grid, writer);
+          const Rect rect{tile.x0, tile.y0, tile.x1, tile.y1};
+          // bins are per tile of our 64x64 grid; for_each_tile walks the same grid
+          const size_t t = size_t(tile.y0 / kBinTileSize) * tiles.columns + tile.x0 / kBinTileSize;
+          for (size_t c = 0; c < chunk_count; ++c) {  // chunks in order ...
+            const Chunk& chunk = chunks[c];
+            for (uint32_t e = chunk.tile_start[t]; e < chunk.tile_start[t + 1]; ++e) {  // ... bins in order
+              const SetupTriangle& triangle = chunk.setups[chunk.entries[e]];
+              writer.begin(triangle, batch);
+              rasterizer.draw(triangle, rect);
+            }
+          }
+        }, kBinTileSize);
+      }
+      for (size_t c = 0; c < chunk_count; ++c) front_counters.merge(chunks[c].counters);
+      if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
+    });
+    stats.memory.release(MemoryCategory::Bins, booked_bins);
+    chunks.clear();
+
+    RasterCounters total;
+    for (const RasterCounters& c : raster_counters) total.merge(c);
+    if (settings.deferred) {
+      PhaseTimer timer(stats, Phase::Shade);
+      shade_visibility_buffer(frame, barycentrics.data(), *mesh, context.shading, threads, total);
+      stats.memory.release(MemoryCategory::Framebuffers,
+                           int64_t(barycentrics.size() * sizeof(glm::vec2)));
+    }
+    if (lines) lines->paint(frame, kWireframeColor);
+    publish(stats, context, front_counters, total);
+    return frame;
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Renderer> make_tiled_renderer() { return std::make_unique<TiledRenderer>(); }
+
+}  // namespace rvr::raster
