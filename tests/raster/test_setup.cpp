@@ -1,0 +1,233 @@
+// The pipeline's pieces: the top-left fill rule on exact raster-space cases, degenerate
+// triangles, and clipping (near plane, behind the eye, straddling w = 0, beyond the guard
+// band) checked against a double-precision ray cast of the same triangle.
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <gtest/gtest.h>
+
+#include "common/compare.h"
+#include "common/error.h"
+#include "common/shading.h"
+#include "raster/fragment.h"
+#include "raster/setup.h"
+#include "raster/traverse.h"
+#include "raster_test_util.h"
+
+namespace rvr::raster {
+namespace {
+
+// ---- the fill rule, in raster space -----------------------------------------------------
+
+int32_t fx(double pixels) { return int32_t(std::lround(pixels * kSubpixelScale)); }
+
+// Draws raster-space triangles (pixel coordinates) with one traversal; returns per-sample
+// coverage counts (depth test off).
+std::vector<uint32_t> coverage(Traversal traversal, int w, int h,
+                               const std::vector<std::array<glm::dvec2, 3>>& triangles) {
+  Frame frame = Frame::allocate(w, h, 1, glm::vec3(0.0f), true, nullptr);
+  MemoryLedger ledger;
+  ZBuffer zbuffer(frame.sample_count(), ledger);
+  std::vector<glm::vec2> bary(frame.sample_count());
+  ShadingContext shading;
+  FrameTargets targets{&frame, &zbuffer, bary.data(), &shading, false, true};
+  RasterCounters counters;
+  FragmentWriter writer(targets, counters);
+  const SampleGrid grid = make_sample_grid(w, h, 1);
+  BatchView batch;
+  for (size_t i = 0; i < triangles.size(); ++i) {
+    int32_t x[3], y[3];
+    const float inv_w[3] = {1, 1, 1}, b1[3] = {0, 1, 0}, b2[3] = {0, 0, 1};
+    for (int k = 0; k < 3; ++k) {
+      x[k] = fx(triangles[i][k].x);
+      y[k] = fx(triangles[i][k].y);
+    }
+    SetupTriangle t;
+    if (!setup_triangle(x, y, inv_w, b1, b2, w, h, uint32_t(i), uint32_t(i), t)) continue;
+    writer.begin(t, batch);
+    traverse(traversal, t, grid, writer);
+  }
+  return frame.cost;
+}
+
+// The square with corners on pixel centres (1.5, 1.5) and (6.5, 6.5), cut into triangles
+// whose edges run exactly through pixel centres (diagonals and a fan about the centre):
+//
+//    (1.5,1.5) +-------+ (6.5,1.5)
+//              |\  |  /|
+//              |  \|/  |           every sample on a shared edge goes to exactly one
+//              |---*---|           triangle; on the square's boundary, the top and left
+//              |  /|\  |           sides are in, the bottom and right sides out
+//              |/  |  \|
+//    (1.5,6.5) +-------+ (6.5,6.5)
+TEST(FillRule, SharedEdgeSamplesGoToExactlyOneTriangle) {
+  const glm::dvec2 centre{3.5, 3.5};  // a sample position: eight edges meet on it
+  const glm::dvec2 ring[8] = {{1.5, 1.5}, {3.5, 1.5}, {6.5, 1.5}, {6.5, 3.5},
+                              {6.5, 6.5}, {3.5, 6.5}, {1.5, 6.5}, {1.5, 3.5}};
+  std::vector<std::array<glm::dvec2, 3>> fan;
+  for (int k = 0; k < 8; ++k) {
+    // alternate windings: the rule must not depend on it
+    if (k % 2) fan.push_back({centre, ring[k], ring[(k + 1) % 8]});
+    else fan.push_back({centre, ring[(k + 1) % 8], ring[k]});
+  }
+  for (Traversal t : {Traversal::Full, Traversal::BoundingBox, Traversal::Scanline}) {
+    const auto cost = coverage(t, 9, 9, fan);
+    for (int y = 0; y < 9; ++y)
+      for (int x = 0; x < 9; ++x) {
+        const double px = x + 0.5, py = y + 0.5;
+        const bool inside = px >= 1.5 && px < 6.5 && py >= 1.5 && py < 6.5;
+        EXPECT_EQ(cost[size_t(y) * 9 + x], inside ? 1u : 0u)
+            << "traversal " << int(t) << " sample (" << px << ", " << py << ")";
+      }
+  }
+}
+
+TEST(FillRule, TopAndLeftEdgesAreIn) {
+  // One triangle with a horizontal top edge and a vertical left edge through sample centres.
+  //   (1.5,1.5) +-----+ (5.5,1.5)
+  //             |   /
+  //             | /
+  //   (1.5,5.5) +
+  const auto cost = coverage(Traversal::BoundingBox, 8, 8, {{{{1.5, 1.5}, {5.5, 1.5}, {1.5, 5.5}}}});
+  EXPECT_EQ(cost[1 * 8 + 1], 1u) << "top-left corner";
+  EXPECT_EQ(cost[1 * 8 + 4], 1u) << "on the top edge";
+  EXPECT_EQ(cost[4 * 8 + 1], 1u) << "on the left edge";
+  EXPECT_EQ(cost[1 * 8 + 5], 0u) << "top-right corner: on the hypotenuse, a right edge";
+  EXPECT_EQ(cost[3 * 8 + 3], 0u) << "on the hypotenuse (a right edge)";
+  EXPECT_EQ(cost[2 * 8 + 2], 1u) << "inside";
+}
+
+TEST(Setup, ZeroAreaIsDropped) {
+  const int32_t x[3] = {fx(1), fx(2), fx(3)}, y[3] = {fx(1), fx(2), fx(3)};
+  const float w[3] = {1, 1, 1}, b[3] = {0, 0, 0};
+  SetupTriangle t;
+  EXPECT_FALSE(setup_triangle(x, y, w, b, b, 8, 8, 0, 0, t));
+}
+
+// ---- clipping, against a ray cast in double precision -------------------------------------
+
+Scene one_triangle_scene(glm::vec3 a, glm::vec3 b, glm::vec3 c, CameraParams camera) {
+  Scene s;
+  s.mesh.positions = {a, b, c};
+  const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
+  s.mesh.normals = {n, n, n};
+  s.mesh.indices = {{0, 1, 2}};
+  s.mesh.materials = {0};
+  s.camera = camera;
+  return s;
+}
+
+struct RayHit {
+  double t, b1, b2;
+};
+
+// Moller-Trumbore in double, t within [near, far] (the camera contract's planes).
+std::optional<RayHit> cast(const Ray& ray, const Triangle& tri) {
+  const glm::dvec3 o(ray.origin), d(ray.direction), p0(tri.p[0]), p1(tri.p[1]), p2(tri.p[2]);
+  const glm::dvec3 e1 = p1 - p0, e2 = p2 - p0, q = glm::cross(d, e2);
+  const double det = glm::dot(e1, q);
+  if (std::abs(det) < 1e-300) return std::nullopt;
+  const glm::dvec3 s = o - p0;
+  const double u = glm::dot(s, q) / det;
+  const glm::dvec3 r = glm::cross(s, e1);
+  const double v = glm::dot(d, r) / det;
+  const double t = glm::dot(e2, r) / det;
+  if (u < 0 || v < 0 || u + v > 1 || t < ray.t_near || t > ray.t_far) return std::nullopt;
+  return RayHit{t, u, v};
+}
+
+// Every sample: the rasterizer and the ray cast agree on coverage, except within 1/128 pixel
+// of an edge; where both hit, depth and barycentrics agree.
+void expect_matches_ray_cast(const Scene& scene, std::string_view variant, int expect_clipped) {
+  RenderSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.shading = ShadingMode::Barycentric;
+  Stats stats;
+  const Frame frame = test::render(variant, scene, settings, &stats);
+  const Camera camera = make_camera(scene, settings);
+  const Triangle tri = scene.mesh.triangle(0);
+  int covered = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const glm::vec2 p{x + 0.5f, y + 0.5f};
+      const auto hit = cast(camera.ray_through(p), tri);
+      const bool raster_hit = frame.triangle[frame.index(x, y)] != kNoTriangle;
+      if (raster_hit != hit.has_value()) {
+        EXPECT_LT(edge_distance_pixels(camera, tri, glm::dvec2(p)), 1.0 / 128.0)
+            << variant << ": coverage differs at pixel " << x << "," << y;
+        continue;
+      }
+      if (!hit) continue;
+      ++covered;
+      const float depth = frame.depth[frame.index(x, y)];
+      // snapping moves vertices by up to 1/512 pixel: on a steep triangle that moves depth
+      EXPECT_NEAR(depth, hit->t, 1e-3 * hit->t) << variant << " depth at " << x << "," << y;
+      // perspective-correct barycentrics w.r.t. the ORIGINAL triangle, clipped or not
+      const glm::vec3 c = frame.color[frame.index(x, y)];  // (b0, b1, b2) as colour
+      EXPECT_NEAR(c.y, hit->b1, 2e-3) << variant << " b1 at " << x << "," << y;
+      EXPECT_NEAR(c.z, hit->b2, 2e-3) << variant << " b2 at " << x << "," << y;
+    }
+  EXPECT_GT(covered, 0) << variant << ": nothing covered, the case tests nothing";
+  EXPECT_EQ(stats.count(counter::kTrianglesClipped), uint64_t(expect_clipped)) << variant;
+}
+
+CameraParams looking_down_minus_z() {
+  CameraParams c;
+  c.eye = {0, 0, 0};
+  c.target = {0, 0, -1};
+  c.near = 0.5f;
+  c.far = 100.0f;
+  c.fov_y_degrees = 60.0f;
+  return c;
+}
+
+TEST(Clip, TriangleCrossingTheNearPlane) {
+  // one vertex in front of the near plane (between eye and near), two beyond it
+  const Scene s = one_triangle_scene({-1.0f, -0.8f, -0.2f}, {1.5f, -0.5f, -4.0f},
+                                     {-0.5f, 1.2f, -6.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
+}
+
+TEST(Clip, TriangleEntirelyBehindTheEye) {
+  const Scene s = one_triangle_scene({-1, -1, 2}, {1, -1, 3}, {0, 1, 4}, looking_down_minus_z());
+  for (const char* v : test::kVariants) {
+    RenderSettings settings;
+    settings.width = 32;
+    settings.height = 24;
+    Stats stats;
+    const Frame f = test::render(v, s, settings, &stats);
+    for (uint32_t id : f.triangle) EXPECT_EQ(id, kNoTriangle) << v;
+    EXPECT_EQ(stats.count(counter::kTrianglesCulled), 1u) << v;
+  }
+}
+
+TEST(Clip, TriangleStraddlingWZero) {
+  // two vertices behind the eye (w < 0), one in front: projecting without clipping would
+  // flip them through infinity
+  const Scene s = one_triangle_scene({-2.0f, -1.0f, 3.0f}, {2.0f, -1.5f, 2.0f},
+                                     {0.3f, 0.4f, -5.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
+}
+
+TEST(Clip, HugeTriangleBeyondTheGuardBand) {
+  // vertices a million units out, the triangle covers the view: clipped in x and y
+  const Scene s = one_triangle_scene({-1e6f, -1e6f, -10.0f}, {1e6f, -1e6f, -10.0f},
+                                     {0.0f, 1e6f, -10.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
+  // and one that only passes through a corner of the view
+  const Scene corner = one_triangle_scene({-3e5f, 2e5f, -50.0f}, {5e5f, -4e5f, -60.0f},
+                                          {4e5f, 4e5f, -20.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(corner, v, 1);
+}
+
+TEST(Clip, InsideTheGuardBandIsNotClipped) {
+  // a little off screen to the left, but inside the band: no clipping, the box does it
+  const Scene s = one_triangle_scene({-4.0f, -0.5f, -3.0f}, {0.5f, -0.5f, -3.0f},
+                                     {0.0f, 0.6f, -3.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 0);
+}
+
+}  // namespace
+}  // namespace rvr::raster

@@ -1,0 +1,281 @@
+// The four raster variants against each other and against the contracts: bit-identical
+// images on every built-in scene and seeded random views, watertightness, overdraw,
+// determinism across thread counts, streaming, and the settings they refuse.
+#include <cmath>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "common/scene_loader.h"
+#include "raster_test_util.h"
+
+namespace rvr::raster {
+namespace {
+
+using test::frames_identical;
+using test::kVariants;
+
+// Every generator, small enough that raster:full (triangles x screen samples) stays quick.
+const char* const kScenes[] = {"gen:sphere?tris=3000", "gen:soup?tris=400&seed=3",
+                               "gen:terrain?tris=3000&seed=2", "gen:stack?layers=5",
+                               "gen:plane?tris=3000"};
+
+RenderSettings small(int spp = 1, ShadingMode shading = ShadingMode::Phong) {
+  RenderSettings s;
+  s.width = 61;  // odd, and not a multiple of any tile or block size
+  s.height = 45;
+  s.spp = spp;
+  s.shading = shading;
+  s.threads = 2;
+  return s;
+}
+
+TEST(RasterVariants, BitIdenticalOnEveryBuiltInScene) {
+  for (const char* uri : kScenes) {
+    const Scene scene = load_scene(uri);
+    for (int spp : {1, 4, 16}) {
+      const RenderSettings settings = small(spp);
+      const Frame reference = test::render("bbox", scene, settings);
+      for (const char* v : kVariants)
+        EXPECT_TRUE(frames_identical(reference, test::render(v, scene, settings)))
+            << uri << " spp " << spp << ": raster:" << v << " vs raster:bbox";
+    }
+  }
+}
+
+// Seeded random cameras, near planes and fields of view, some inside the geometry, so that
+// near-plane clipping, guard-band clipping and huge projected triangles all occur.
+TEST(RasterVariants, BitIdenticalOnSeededRandomViews) {
+  std::mt19937 rng(20261213);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f), fov(20.0f, 120.0f), near(0.01f, 0.6f);
+  uint64_t clipped = 0;
+  for (const char* uri : kScenes) {
+    Scene scene = load_scene(uri);
+    for (int view = 0; view < 4; ++view) {
+      scene.camera.eye = 2.5f * glm::vec3(unit(rng), unit(rng), unit(rng));
+      scene.camera.target = 0.3f * glm::vec3(unit(rng), unit(rng), unit(rng));
+      scene.camera.fov_y_degrees = fov(rng);
+      scene.camera.near = near(rng);
+      scene.camera.far = 50.0f;
+      RenderSettings settings = small(view % 2 ? 4 : 1, view == 3 ? ShadingMode::Barycentric
+                                                                  : ShadingMode::Phong);
+      settings.cull_backfaces = view == 2;
+      Stats stats;
+      const Frame reference = test::render("bbox", scene, settings, &stats);
+      clipped += stats.count(counter::kTrianglesClipped);
+      for (const char* v : kVariants)
+        EXPECT_TRUE(frames_identical(reference, test::render(v, scene, settings)))
+            << uri << " view " << view << ": raster:" << v << " vs raster:bbox";
+    }
+  }
+  EXPECT_GT(clipped, 0u) << "the random views never exercised the clipper";
+}
+
+TEST(RasterVariants, DeferredGivesTheForwardImage) {
+  const Scene scene = load_scene("gen:terrain?tris=5000&seed=4");
+  RenderSettings settings = small(4);
+  for (const char* v : {"bbox", "tiled"}) {
+    const Frame forward = test::render(v, scene, settings);
+    settings.deferred = true;
+    Stats stats;
+    const Frame deferred = test::render(v, scene, settings, &stats);
+    settings.deferred = false;
+    EXPECT_TRUE(frames_identical(forward, deferred)) << v;
+    // deferred shades each covered sample once
+    uint64_t covered = 0;
+    for (uint32_t id : deferred.triangle) covered += id != kNoTriangle;
+    EXPECT_EQ(stats.count(counter::kShadedSamples), covered) << v;
+  }
+}
+
+TEST(RasterTiled, OneAndTwoThreadsGiveTheSameBits) {
+  const Scene scene = load_scene("gen:sphere?tris=40000");
+  RenderSettings settings;
+  settings.width = 333;
+  settings.height = 250;
+  settings.spp = 4;
+  settings.threads = 1;
+  const Frame one = test::render("tiled", scene, settings);
+  settings.threads = 2;
+  EXPECT_TRUE(frames_identical(one, test::render("tiled", scene, settings)));
+  EXPECT_TRUE(frames_identical(one, test::render("tiled", scene, settings))) << "run to run";
+  settings.threads = 1;
+  EXPECT_TRUE(frames_identical(one, test::render("scanline", scene, settings)));
+}
+
+// ---- watertightness and overdraw (depth test off: every fragment counts) ------------------
+
+RenderSettings counting(int spp, int w = 97, int h = 71) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  s.spp = spp;
+  s.collect_cost = true;
+  s.shading = ShadingMode::TriangleId;
+  s.options["depth_test"] = "off";
+  return s;
+}
+
+TEST(RasterWatertight, PlaneCoversEverySampleExactlyOnce) {
+  // thousands of jittered triangles: every slope, vertices off the sample grid
+  const Scene scene = load_scene("gen:plane?tris=6000");
+  for (int spp : {1, 16}) {
+    for (const char* v : kVariants) {
+      if (std::string(v) == "full" && spp == 16) continue;  // same code, 16x slower
+      const Frame f = test::render(v, scene, counting(spp));
+      size_t wrong = 0;
+      for (uint32_t c : f.cost) wrong += c != 1;
+      EXPECT_EQ(wrong, 0u) << "raster:" << v << " spp " << spp << ": samples not covered once";
+    }
+  }
+}
+
+TEST(RasterWatertight, ClosedSphereCoversEverySampleZeroOrTwice) {
+  // a closed convex mesh: front and back faces each cover a sample inside its outline once
+  const Scene scene = load_scene("gen:sphere?tris=8000");
+  for (const char* v : kVariants) {
+    const Frame f = test::render(v, scene, counting(4));
+    size_t twice = 0, wrong = 0;
+    for (uint32_t c : f.cost) {
+      twice += c == 2;
+      wrong += c != 0 && c != 2;
+    }
+    EXPECT_EQ(wrong, 0u) << "raster:" << v;
+    EXPECT_GT(twice, f.cost.size() / 4) << "raster:" << v << ": the sphere should fill the view";
+  }
+}
+
+TEST(RasterOverdraw, StackOfNLayersIsNPerSample) {
+  for (int layers : {1, 3, 8}) {
+    const Scene scene = load_scene("gen:stack?layers=" + std::to_string(layers));
+    for (const char* v : {"bbox", "scanline", "tiled"}) {
+      RenderSettings s = counting(4);
+      s.options.clear();  // depth test on: drawn back to front, every layer passes
+      Stats stats;
+      const Frame f = test::render(v, scene, s, &stats);
+      size_t wrong = 0;
+      for (uint32_t c : f.cost) wrong += c != uint32_t(layers);
+      EXPECT_EQ(wrong, 0u) << "raster:" << v << " layers " << layers;
+      EXPECT_EQ(stats.count(counter::kDepthTestsPassed), f.cost.size() * layers) << v;
+      EXPECT_EQ(stats.count(counter::kShadedSamples), f.cost.size() * layers) << v;
+    }
+  }
+}
+
+TEST(RasterCounters, TrianglesInAndCulled) {
+  const Scene scene = load_scene("gen:sphere?tris=3000");
+  RenderSettings s = small();
+  s.cull_backfaces = true;
+  for (const char* v : kVariants) {
+    Stats stats;
+    test::render(v, scene, s, &stats);
+    EXPECT_EQ(stats.count(counter::kTrianglesIn), scene.mesh.triangle_count()) << v;
+    // about half of a sphere faces away
+    EXPECT_GT(stats.count(counter::kTrianglesCulled), scene.mesh.triangle_count() / 3) << v;
+    EXPECT_GT(stats.count(counter::kSamplesCovered), 0u) << v;
+  }
+}
+
+// ---- streaming ---------------------------------------------------------------------------
+
+TEST(RasterStreaming, SameImageAsInMemory) {
+  for (const char* uri : {"gen:sphere?tris=150000", "gen:terrain?tris=20000&seed=5"}) {
+    const Scene scene = load_scene(uri);
+    RenderSettings s = small(4);
+    s.width = 160;
+    s.height = 120;
+    for (const char* v : {"scanline", "tiled"}) {
+      const Frame in_memory = test::render(v, scene, s);
+      StreamedScene streamed = open_scene_stream(uri);
+      Stats stats;
+      const Frame from_stream =
+          test::make(v)->render_stream(streamed.environment, *streamed.triangles, s, stats);
+      EXPECT_TRUE(frames_identical(in_memory, from_stream)) << uri << " raster:" << v;
+    }
+  }
+}
+
+TEST(RasterStreaming, ObjStreamGivesTheSameTriangles) {
+  const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
+  if (!std::ifstream(bunny)) GTEST_SKIP() << bunny << " missing (apt-get install glmark2-data)";
+  const Scene scene = load_scene(bunny);
+  RenderSettings s = small(1, ShadingMode::TriangleId);
+  s.width = 200;
+  s.height = 150;
+  const Frame in_memory = test::render("tiled", scene, s);
+  StreamedScene streamed = open_scene_stream(bunny);
+  Stats stats;
+  const Frame from_stream =
+      test::make("tiled")->render_stream(streamed.environment, *streamed.triangles, s, stats);
+  // ids and depths: the stream keeps positions only, so shading normals may differ
+  EXPECT_EQ(in_memory.triangle, from_stream.triangle);
+  EXPECT_EQ(in_memory.depth, from_stream.depth);
+}
+
+TEST(RasterStreaming, DeferredIsRefused) {
+  StreamedScene streamed = open_scene_stream("gen:sphere?tris=1000");
+  RenderSettings s = small();
+  s.deferred = true;
+  Stats stats;
+  try {
+    test::make("tiled")->render_stream(streamed.environment, *streamed.triangles, s, stats);
+    FAIL() << "deferred streaming should be refused";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("streaming"), std::string::npos) << e.what();
+  }
+}
+
+// ---- settings a rasterizer refuses ------------------------------------------------------
+
+TEST(RasterSettings, ShadowsNeedRayCasting) {
+  const Scene scene = load_scene("gen:sphere?tris=100");
+  RenderSettings s = small();
+  s.shadows = true;
+  for (const char* v : kVariants) {
+    try {
+      test::render(v, scene, s);
+      FAIL() << v;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("ray casting"), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(RasterSettings, UnknownOptionNamesTheKeyAndTheValidOnes) {
+  const Scene scene = load_scene("gen:sphere?tris=100");
+  RenderSettings s = small();
+  s.options["tile_size"] = "32";
+  try {
+    test::render("tiled", scene, s);
+    FAIL();
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("tile_size"), std::string::npos) << m;
+    EXPECT_NE(m.find("depth_test"), std::string::npos) << m;
+  }
+  s.options = {{"depth_test", "maybe"}};
+  EXPECT_THROW(test::render("bbox", scene, s), InputError);
+}
+
+TEST(RasterWireframe, EdgesAreDrawnOverTheImage) {
+  const Scene scene = load_scene("gen:sphere?tris=500");
+  RenderSettings s = small();
+  s.width = 128;
+  s.height = 96;
+  const Frame plain = test::render("tiled", scene, s);
+  for (LineAlgorithm a : {LineAlgorithm::Naive, LineAlgorithm::Dda, LineAlgorithm::Bresenham}) {
+    s.wireframe = a;
+    const Frame wire = test::render("tiled", scene, s);
+    EXPECT_EQ(plain.triangle, wire.triangle) << "lines change colour only";
+    size_t painted = 0;
+    for (size_t i = 0; i < wire.sample_count(); ++i) painted += wire.color[i] != plain.color[i];
+    EXPECT_GT(painted, wire.sample_count() / 20) << int(a);
+    EXPECT_TRUE(frames_identical(wire, test::render("bbox", scene, s))) << int(a);
+  }
+}
+
+}  // namespace
+}  // namespace rvr::raster
