@@ -1,0 +1,310 @@
+// Edge cases and contracts of the three ray casters: near plane, camera inside a mesh, empty
+// scene, test counts, shadows, determinism, options.
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "common/scene_loader.h"
+#include "raycast/culling.h"
+#include "raycast_test_util.h"
+
+namespace rvr::raycast {
+namespace {
+
+using testing::render;
+using testing::small_settings;
+using testing::triangle_scene;
+
+const char* const kRenderers[] = {"raycast:brute", "raycast:grid", "raycast:embree"};
+
+CameraParams looking_down_minus_z(float near, float far) {
+  CameraParams c;
+  c.eye = glm::vec3(0.0f);
+  c.target = glm::vec3(0.0f, 0.0f, -1.0f);
+  c.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  c.fov_y_degrees = 60.0f;
+  c.near = near;
+  c.far = far;
+  return c;
+}
+
+// A triangle that pierces the near plane (z from -0.5 to -4 with near = 1), in front of a
+// background wall at z = -10:
+//
+//    eye  near=1                      wall (id 1)
+//     o----|----------------------------|
+//          |   \___ triangle (id 0)     |
+//          |       \___                 |
+//     (part at depth < 1 is cut away: the wall shows through there)
+TEST(RaycastNearPlane, TriangleCutWhereItCrossesTheNearPlane) {
+  const Scene scene = triangle_scene(
+      {// id 0: slanted, from depth 0.5 at the bottom to depth 4 at the top
+       {-3.0f, -0.6f, -0.5f}, {3.0f, -0.6f, -0.5f}, {0.0f, 3.0f, -4.0f},
+       // id 1, 2: the wall
+       {-20.0f, -20.0f, -10.0f}, {20.0f, -20.0f, -10.0f}, {20.0f, 20.0f, -10.0f},
+       {-20.0f, -20.0f, -10.0f}, {20.0f, 20.0f, -10.0f}, {-20.0f, 20.0f, -10.0f}},
+      looking_down_minus_z(1.0f, 100.0f));
+  const RenderSettings settings = small_settings(96, 72);
+  const Camera camera = make_camera(scene, settings);
+  const Triangle tri = scene.mesh.triangle(0);
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    const Frame f = render(name, scene, settings);
+    int cut = 0, kept = 0, wrong = 0;
+    for (int y = 0; y < f.height; ++y)
+      for (int x = 0; x < f.width; ++x) {
+        const Ray ray = camera.ray_through({x + 0.5f, y + 0.5f});
+        const auto t = testing::ray_distance_double(glm::dvec3(ray.origin),
+                                                    glm::dvec3(ray.direction), tri);
+        if (!t || std::abs(*t - 1.0) < 1e-3) continue;  // off the triangle, or on the cut
+        const uint32_t id = f.triangle[f.index(x, y)];
+        if (*t < 1.0) {
+          ++cut;
+          if (id == 0) ++wrong;  // in front of the near plane: must not be seen
+          EXPECT_NE(id, kNoTriangle);  // the wall shows through
+        } else {
+          ++kept;
+          if (id != 0) ++wrong;
+          else EXPECT_NEAR(f.depth[f.index(x, y)], *t, 1e-4 * *t);
+        }
+      }
+    EXPECT_GT(cut, 50);
+    EXPECT_GT(kept, 50);
+    EXPECT_EQ(wrong, 0);
+  }
+}
+
+TEST(RaycastInsideMesh, CameraInsideSphereSeesItEverywhere) {
+  Scene scene = load_scene("gen:sphere?tris=4000");
+  scene.camera = looking_down_minus_z(0.01f, 10.0f);
+  scene.camera.target = glm::vec3(0.3f, 0.2f, -1.0f);
+  scene.camera.fov_y_degrees = 90.0f;
+  const RenderSettings settings = small_settings(64, 48);
+  const Camera camera = make_camera(scene, settings);
+  Frame reference;
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    const Frame f = render(name, scene, settings);
+    for (int y = 0; y < f.height; ++y)
+      for (int x = 0; x < f.width; ++x) {
+        const size_t i = f.index(x, y);
+        ASSERT_NE(f.triangle[i], kNoTriangle) << "pixel " << x << "," << y << " escaped";
+        // The unit sphere (tessellated: the chord is a little inside) at |t * dir| ~ 1.
+        const float distance = f.depth[i] * glm::length(camera.ray_through({x + 0.5f, y + 0.5f}).direction);
+        EXPECT_NEAR(distance, 1.0f, 0.02f);
+      }
+    if (reference.sample_count() == 0) reference = f;
+    else EXPECT_EQ(testing::compare_ids(reference, f, scene, camera).real, 0u);
+  }
+}
+
+TEST(RaycastEmptyScene, EveryPixelIsBackground) {
+  Scene scene;
+  scene.source = "empty";
+  scene.camera = looking_down_minus_z(0.1f, 10.0f);
+  scene.background = glm::vec3(0.25f, 0.5f, 0.75f);
+  RenderSettings settings = small_settings(32, 24);
+  settings.shadows = true;
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    Stats stats;
+    const Frame f = render(name, scene, settings, &stats);
+    for (size_t i = 0; i < f.sample_count(); ++i) {
+      ASSERT_EQ(f.triangle[i], kNoTriangle);
+      ASSERT_EQ(f.color[i], scene.background);
+      ASSERT_TRUE(std::isinf(f.depth[i]));
+    }
+    EXPECT_EQ(stats.count(counter::kRays), f.sample_count());
+  }
+}
+
+TEST(RaycastBrute, TestCountIsSamplesTimesTriangles) {
+  const Scene scene = load_scene("gen:soup?tris=200&seed=9");
+  for (int spp : {1, 4}) {
+    const RenderSettings settings = small_settings(40, 30, spp);
+    Stats stats;
+    const Frame f = render("raycast:brute", scene, settings, &stats);
+    EXPECT_EQ(stats.count(counter::kRays), f.sample_count());
+    EXPECT_EQ(stats.count(counter::kRayTriangleTests), f.sample_count() * scene.mesh.triangle_count());
+  }
+}
+
+TEST(RaycastGrid, VisitsCellsAndTestsFewerTrianglesThanBruteForce) {
+  const Scene scene = load_scene("gen:sphere?tris=20000");
+  Stats stats;
+  const Frame f = render("raycast:grid", scene, small_settings(64, 48), &stats);
+  EXPECT_GT(stats.count(counter::kGridCellsVisited), 0u);
+  EXPECT_LT(stats.count(counter::kRayTriangleTests), f.sample_count() * scene.mesh.triangle_count() / 50);
+  EXPECT_GT(stats.memory.peak(MemoryCategory::AccelerationStructure), 0);
+}
+
+TEST(RaycastGrid, DensityOptionKeepsTheImage) {
+  const Scene scene = load_scene("gen:terrain?tris=4000");
+  const RenderSettings settings = small_settings(64, 48);
+  const Frame reference = render("raycast:brute", scene, settings);
+  for (const char* density : {"0.25", "1", "8"}) {
+    RenderSettings s = settings;
+    s.options["density"] = density;
+    const Frame f = render("raycast:grid", scene, s);
+    EXPECT_EQ(f.triangle, reference.triangle) << "density " << density;
+  }
+}
+
+// A point light above a small square occluder over a large floor:
+//
+//        * light (0, 3, 0)
+//       [ ] occluder: y = 1, |x|,|z| <= 0.5
+//   ___________ floor: y = 0   -> shadow: |x|,|z| <= 0.75 (the occluder scaled by 3 / 2)
+Scene occluder_scene() {
+  Scene scene = triangle_scene(
+      {{-5, 0, -5}, {5, 0, 5}, {5, 0, -5}, {-5, 0, -5}, {-5, 0, 5}, {5, 0, 5},
+       {-0.5f, 1, -0.5f}, {0.5f, 1, 0.5f}, {0.5f, 1, -0.5f},
+       {-0.5f, 1, -0.5f}, {-0.5f, 1, 0.5f}, {0.5f, 1, 0.5f}},
+      {});
+  scene.camera.eye = glm::vec3(0.0f, 6.0f, 4.0f);
+  scene.camera.target = glm::vec3(0.0f);
+  scene.camera.near = 0.1f;
+  scene.camera.far = 50.0f;
+  scene.camera.fov_y_degrees = 50.0f;
+  Light light;
+  light.type = Light::Type::Point;
+  light.position = glm::vec3(0.0f, 3.0f, 0.0f);
+  light.intensity = 9.0f;
+  scene.lights = {light};
+  return scene;
+}
+
+TEST(RaycastShadows, FloorUnderOccluderIsDarkerElsewhereUnchanged) {
+  const Scene scene = occluder_scene();
+  RenderSettings lit = small_settings(96, 72);
+  RenderSettings shadowed = lit;
+  shadowed.shadows = true;
+  const Camera camera = make_camera(scene, lit);
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    const Frame plain = render(name, scene, lit);
+    Stats stats;
+    const Frame f = render(name, scene, shadowed, &stats);
+    int in_shadow = 0, in_light = 0, wrong = 0;
+    for (int y = 0; y < f.height; ++y)
+      for (int x = 0; x < f.width; ++x) {
+        const size_t i = f.index(x, y);
+        ASSERT_EQ(f.triangle[i], plain.triangle[i]);
+        if (f.triangle[i] == kNoTriangle || f.triangle[i] >= 2) continue;  // floor only
+        const Ray ray = camera.ray_through({x + 0.5f, y + 0.5f});
+        const glm::vec3 p = ray.origin + f.depth[i] * ray.direction;
+        const float m = std::max(std::abs(p.x), std::abs(p.z));
+        if (std::abs(m - 0.75f) < 0.02f) continue;  // the shadow's outline: either way
+        const bool dark = f.color[i].x < plain.color[i].x - 1e-4f;
+        if (m < 0.75f) {
+          ++in_shadow;
+          wrong += dark ? 0 : 1;
+        } else {
+          ++in_light;
+          wrong += (f.color[i] == plain.color[i]) ? 0 : 1;
+        }
+      }
+    EXPECT_GT(in_shadow, 30);
+    EXPECT_GT(in_light, 300);
+    EXPECT_EQ(wrong, 0);
+    EXPECT_GT(stats.count(counter::kShadowRays), 0u);
+  }
+}
+
+void expect_bit_identical(const Frame& a, const Frame& b) {
+  ASSERT_EQ(a.sample_count(), b.sample_count());
+  EXPECT_EQ(std::memcmp(a.color.data(), b.color.data(), a.color.size() * sizeof(glm::vec3)), 0);
+  EXPECT_EQ(std::memcmp(a.depth.data(), b.depth.data(), a.depth.size() * sizeof(float)), 0);
+  EXPECT_EQ(a.triangle, b.triangle);
+}
+
+TEST(RaycastDeterminism, OneAndTwoThreadsBitIdentical) {
+  const Scene scene = load_scene("gen:terrain?tris=6000");
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    RenderSettings s = small_settings(std::string(name) == "raycast:brute" ? 48 : 160,
+                                      std::string(name) == "raycast:brute" ? 36 : 120, 4);
+    s.shadows = true;
+    s.threads = 1;
+    const Frame one = render(name, scene, s);
+    s.threads = 2;
+    const Frame two = render(name, scene, s);
+    const Frame again = render(name, scene, s);
+    expect_bit_identical(one, two);
+    expect_bit_identical(two, again);
+  }
+}
+
+TEST(RaycastEmbree, EveryModeAndQualitySameTriangleIds) {
+  const Scene scene = load_scene("gen:sphere?tris=20000");
+  const RenderSettings settings = small_settings(160, 120);
+  const Camera camera = make_camera(scene, settings);
+  const Frame reference = render("raycast:embree", scene, settings);
+  for (const char* mode : {"packet", "packet4", "packet8", "packet16", "stream", "single"})
+    for (const char* quality : {"low", "medium", "high"}) {
+      RenderSettings s = settings;
+      s.options["mode"] = mode;
+      s.options["quality"] = quality;
+      s.shadows = true;
+      const Frame f = render("raycast:embree", scene, s);
+      const auto a = testing::compare_ids(reference, f, scene, camera);
+      EXPECT_EQ(a.real, 0u) << mode << " " << quality << ": " << a.first_real;
+    }
+}
+
+TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
+  const Scene scene = load_scene("gen:sphere?tris=20000");
+  Stats stats;
+  render("raycast:embree", scene, small_settings(64, 48), &stats);
+  EXPECT_GT(stats.memory.peak(MemoryCategory::AccelerationStructure),
+            int64_t(scene.mesh.triangle_count() * 16));
+  EXPECT_GT(stats.time(Phase::Build), 0.0);
+  EXPECT_GT(stats.time(Phase::Render), 0.0);
+}
+
+TEST(RaycastOptions, UnknownKeysAndValuesAreRefusedByName) {
+  const Scene scene = load_scene("gen:soup?tris=10");
+  for (const char* name : kRenderers) {
+    RenderSettings s = small_settings(8, 8);
+    s.options["bogus"] = "1";
+    try {
+      render(name, scene, s);
+      ADD_FAILURE() << name << " accepted an unknown option";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("bogus"), std::string::npos) << e.what();
+    }
+  }
+  RenderSettings s = small_settings(8, 8);
+  s.options["quality"] = "ultra";
+  EXPECT_THROW(render("raycast:embree", scene, s), InputError);
+  s.options = {{"mode", "packet32"}};
+  EXPECT_THROW(render("raycast:embree", scene, s), InputError);
+  s.options = {{"density", "-1"}};
+  EXPECT_THROW(render("raycast:grid", scene, s), InputError);
+  s.options = {};
+  s.wireframe = LineAlgorithm::Bresenham;
+  EXPECT_THROW(render("raycast:brute", scene, s), InputError);
+}
+
+TEST(RaycastCulling, NoBackFacingTriangleIsSeen) {
+  const Scene scene = load_scene("gen:soup?tris=400&seed=11");
+  RenderSettings s = small_settings(80, 60);
+  s.cull_backfaces = true;
+  const Camera camera = make_camera(scene, s);
+  for (const char* name : kRenderers) {
+    SCOPED_TRACE(name);
+    Stats stats;
+    const Frame f = render(name, scene, s, &stats);
+    EXPECT_GT(stats.count(counter::kTrianglesCulled), 0u);
+    for (uint32_t id : f.triangle) {
+      if (id == kNoTriangle) continue;
+      const Triangle t = scene.mesh.triangle(id);
+      ASSERT_FALSE(is_back_facing(t.p[0], t.p[1], t.p[2], camera.eye())) << "triangle " << id;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rvr::raycast
