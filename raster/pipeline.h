@@ -47,12 +47,12 @@ struct FrameContext {
 // Triangles per batch read from a stream: bounds the memory a stream needs whatever its length.
 inline constexpr size_t kStreamBatchTriangles = 1 << 16;
 
-// Calls fn(BatchView&) for each batch of a stream, booking what the stream holds (its own
-// resident data and one batch) under Scratch while it runs.
+// Calls fn(BatchView&) for each batch of a stream, booking one batch (the chunk the stream
+// fills for us) under Scratch while it runs. The stream's own resident data (an OBJ's
+// positions) is the caller's to book: it lives as long as the stream does.
 template <class Fn>
 void for_each_stream_batch(TriangleStream& stream, MemoryLedger& ledger, Fn&& fn) {
-  const int64_t scratch = int64_t(stream.resident_bytes() +
-                                  kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t)));
+  const int64_t scratch = int64_t(kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t)));
   ledger.add(MemoryCategory::Scratch, scratch);
   stream.for_each_chunk(kStreamBatchTriangles,
                         [&](std::span<const Triangle> triangles, std::span<const uint32_t> ids) {

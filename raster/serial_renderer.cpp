@@ -58,7 +58,7 @@ class SerialRenderer final : public Renderer {
              const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
     Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
                                   context.shading.background, settings.collect_cost, &stats.memory);
-    ZBuffer zbuffer(frame.sample_count(), stats.memory);
+    ZBuffer zbuffer(frame.depth.data());
     std::vector<glm::vec2> barycentrics;
     if (settings.deferred) {
       barycentrics.resize(frame.sample_count());
@@ -116,14 +116,13 @@ MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& se
   MemoryEstimate m;
   const uint64_t samples =
       uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
-  // Frame: colour, depth, id (+ cost); the z-buffer; the visibility buffer's barycentrics.
+  // Frame: colour, depth (= the z-buffer), id (+ cost); the visibility buffer's barycentrics.
   m.framebuffer_bytes = samples * (sizeof(glm::vec3) + sizeof(float) + sizeof(uint32_t)) +
-                        samples * sizeof(float) +
-                        (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
+                (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
                         (settings.collect_cost ? samples * sizeof(uint32_t) : 0);
-  // Bins: one SetupTriangle and about one tile entry per triangle (batches of at most 2^20).
+  // Bins: one SetupTriangle and about one tile entry per triangle, batches of 2^16.
   if (tiled) {
-    const uint64_t batch = std::min<uint64_t>(triangles, uint64_t(1) << 20);
+    const uint64_t batch = std::min<uint64_t>(triangles, uint64_t(1) << 16);
     m.acceleration_bytes = batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8);
   }
   return m;

@@ -43,7 +43,9 @@ inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe
 inline constexpr int kMidBlockSize = 16;       // second level
 inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
 inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
-inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 20;  // in-memory batch bound
+// In-memory meshes go through in batches too: the bins of 64K triangles (6 MB of setup)
+// stay in cache between binning and rasterization, and are reused batch after batch.
+inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 16;
 
 // Eight int64 lanes: GCC/Clang vector extensions, one zmm register with AVX-512, split by the
 // compiler into narrower registers (or scalars) without it.
@@ -80,6 +82,7 @@ struct TileGrid {
 void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
                  size_t begin, size_t end, Chunk& chunk, std::vector<uint32_t>& counts) {
   chunk.setups.clear();
+  chunk.setups.reserve(end - begin);  // one piece per triangle but for clipped fans
   chunk.counters = {};
   SetupTriangle pieces[kMaxClipTriangles];
   for (size_t i = begin; i < end; ++i) {
@@ -280,7 +283,7 @@ class TiledRenderer final : public Renderer {
              const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
     Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
                                   context.shading.background, settings.collect_cost, &stats.memory);
-    ZBuffer zbuffer(frame.sample_count(), stats.memory);
+    ZBuffer zbuffer(frame.depth.data());
     std::vector<glm::vec2> barycentrics;
     if (settings.deferred) {
       barycentrics.resize(frame.sample_count());

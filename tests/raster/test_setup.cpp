@@ -27,8 +27,7 @@ int32_t fx(double pixels) { return int32_t(std::lround(pixels * kSubpixelScale))
 std::vector<uint32_t> coverage(Traversal traversal, int w, int h,
                                const std::vector<std::array<glm::dvec2, 3>>& triangles) {
   Frame frame = Frame::allocate(w, h, 1, glm::vec3(0.0f), true, nullptr);
-  MemoryLedger ledger;
-  ZBuffer zbuffer(frame.sample_count(), ledger);
+  ZBuffer zbuffer(frame.depth.data());
   std::vector<glm::vec2> bary(frame.sample_count());
   ShadingContext shading;
   FrameTargets targets{&frame, &zbuffer, bary.data(), &shading, false, true};

@@ -1,0 +1,234 @@
+// raster/ benchmarks, shaped like Embree's tutorials/common/benchmark_render.h: scenes are
+// loaded once outside the timed loop, one warm-up render, then `for (auto _ : state)`;
+// rates are benchmark::Counter(..., kIsRate).
+//
+//   Render/<variant>/<scene>/<size>/threads:<n>   Mtris/s (triangles in) and Mpixels/s
+//   Fillrate/<size>px/threads:<n>                 the fill-rate sweep, shaped like Intel Masked
+//                                                 Occlusion Culling's FillrateTest: random
+//                                                 right triangles with legs of <size> pixels
+//   StreamRss/<mode>/tris:<n>                     peak RSS of a child `rvr render [--stream]`
+//                                                 at 1920x1080 spp 1 (fork/exec + wait4)
+//
+// Run: build/bench/raster/bench_raster --benchmark_format=json > raster.json
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <benchmark/benchmark.h>
+
+#include "common/scene_loader.h"
+#include "common/shading.h"
+#include "raster/renderers.h"
+
+namespace rvr::raster {
+namespace {
+
+const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
+const char* const kSphere = "gen:sphere?tris=1000000";
+
+const Scene& cached_scene(const std::string& source) {
+  static std::map<std::string, std::unique_ptr<Scene>> scenes;
+  auto& slot = scenes[source];
+  if (!slot) slot = std::make_unique<Scene>(load_scene(source));
+  return *slot;
+}
+
+std::unique_ptr<Renderer> make(const std::string& variant) {
+  if (variant == "full") return make_serial_renderer(Traversal::Full);
+  if (variant == "bbox") return make_serial_renderer(Traversal::BoundingBox);
+  if (variant == "scanline") return make_serial_renderer(Traversal::Scanline);
+  return make_tiled_renderer();
+}
+
+void run_render(benchmark::State& state, const Renderer& renderer, const Scene& scene,
+                const RenderSettings& settings) {
+  {
+    Stats warm_up;
+    renderer.render(scene, settings, warm_up);
+  }
+  uint64_t covered = 0;
+  double build = 0, render = 0, shade = 0;
+  for (auto _ : state) {
+    Stats stats;
+    Frame frame = renderer.render(scene, settings, stats);
+    benchmark::DoNotOptimize(frame.color.data());
+    covered = stats.count(counter::kSamplesCovered);
+    build = stats.time(Phase::Build);
+    render = stats.time(Phase::Render);
+    shade = stats.time(Phase::Shade);
+  }
+  const double iterations = double(state.iterations());
+  state.counters["Mtris/s"] =
+      benchmark::Counter(double(scene.mesh.triangle_count()) * iterations / 1e6,
+                         benchmark::Counter::kIsRate);
+  state.counters["Mpixels/s"] = benchmark::Counter(
+      double(settings.width) * settings.height * iterations / 1e6, benchmark::Counter::kIsRate);
+  state.counters["covered"] = double(covered);
+  state.counters["build_ms"] = build * 1e3;
+  state.counters["render_ms"] = render * 1e3;
+  state.counters["shade_ms"] = shade * 1e3;
+}
+
+void bench_variant(benchmark::State& state, std::string variant, std::string source, int width,
+                   int height, int threads, bool deferred) {
+  const Scene& scene = cached_scene(source);
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.threads = threads;
+  settings.shading = ShadingMode::Phong;
+  settings.deferred = deferred;
+  const auto renderer = make(variant);
+  run_render(state, *renderer, scene, settings);
+}
+
+// Random right triangles with legs of `size` pixels, at random positions and depths, facing
+// the camera (Masked Occlusion Culling's FillrateTest draws such triangles).
+Scene fillrate_scene(int size, int width, int height, size_t count) {
+  Scene scene;
+  scene.camera.eye = {0, 0, 0};
+  scene.camera.target = {0, 0, -1};
+  scene.camera.near = 0.1f;
+  scene.camera.far = 100.0f;
+  scene.camera.width = width;
+  scene.camera.height = height;
+  const Camera camera(scene.camera);
+  std::mt19937 rng{uint32_t(size)};
+  std::uniform_real_distribution<float> ux(0.0f, float(width - size)), uy(0.0f, float(height - size)),
+      depth(1.0f, 50.0f);
+  for (size_t i = 0; i < count; ++i) {
+    const glm::vec2 o{ux(rng), uy(rng)};
+    const float d = depth(rng);
+    const glm::vec2 corners[3] = {o, o + glm::vec2(float(size), 0.0f), o + glm::vec2(0.0f, float(size))};
+    for (const glm::vec2 c : corners) {
+      const Ray ray = camera.ray_through(c);
+      scene.mesh.positions.push_back(ray.origin + d * ray.direction);  // depth d exactly
+      scene.mesh.normals.push_back({0, 0, 1});
+    }
+    const uint32_t b = uint32_t(3 * i);
+    scene.mesh.indices.push_back({b, b + 1, b + 2});
+    scene.mesh.materials.push_back(0);
+  }
+  return scene;
+}
+
+void bench_fillrate(benchmark::State& state, int size, int threads) {
+  const int width = 1920, height = 1080;
+  const double area = 0.5 * size * size;
+  const size_t count = size_t(std::clamp(40e6 / area, 2000.0, 400000.0));
+  const Scene scene = fillrate_scene(size, width, height, count);
+  RenderSettings settings;
+  settings.width = width;
+  settings.height = height;
+  settings.threads = threads;
+  settings.shading = ShadingMode::TriangleId;  // cheap shading: the raster's own fill rate
+  const auto renderer = make_tiled_renderer();
+  {
+    Stats warm_up;
+    renderer->render(scene, settings, warm_up);
+  }
+  uint64_t covered = 0;
+  for (auto _ : state) {
+    Stats stats;
+    Frame frame = renderer->render(scene, settings, stats);
+    benchmark::DoNotOptimize(frame.color.data());
+    covered = stats.count(counter::kSamplesCovered);
+  }
+  const double iterations = double(state.iterations());
+  state.counters["Mtris/s"] =
+      benchmark::Counter(double(count) * iterations / 1e6, benchmark::Counter::kIsRate);
+  state.counters["Mpixels/s"] =
+      benchmark::Counter(double(covered) * iterations / 1e6, benchmark::Counter::kIsRate);
+  state.counters["triangles"] = double(count);
+}
+
+// Peak RSS (MiB) of `rvr render SOURCE --renderer raster:tiled [--stream] ...` run as a child.
+double child_peak_rss_mib(const std::string& source, bool stream) {
+  const std::string rvr = std::string(RVR_BINARY_DIR) + "/rvr";
+  const std::string out = std::filesystem::temp_directory_path() / "rvr_bench_stream.png";
+  std::vector<std::string> args = {rvr, "render", source, "--renderer", "raster:tiled",
+                                   "--size", "1920x1080", "--spp", "1", "--threads", "2",
+                                   "--shading", "flat", "--out", out};
+  if (stream) args.push_back("--stream");
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    if (!freopen("/dev/null", "w", stdout)) _exit(126);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  int status = 0;
+  rusage usage{};
+  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
+      WEXITSTATUS(status) != 0)
+    return -1.0;
+  return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+void bench_stream_rss(benchmark::State& state, bool stream) {
+  const int64_t tris = state.range(0);
+  const std::string source = "gen:sphere?tris=" + std::to_string(tris);
+  double rss = 0.0;
+  for (auto _ : state) rss = child_peak_rss_mib(source, stream);
+  if (rss < 0.0) {
+    state.SkipWithError("rvr render failed (is build/rvr built?)");
+    return;
+  }
+  state.counters["peak_rss_MiB"] = rss;
+  // colour, depth, id, z-buffer: 24 bytes per sample
+  state.counters["framebuffers_MiB"] = 1920.0 * 1080.0 * 24.0 / (1024.0 * 1024.0);
+}
+
+}  // namespace
+}  // namespace rvr::raster
+
+int main(int argc, char** argv) {
+  using namespace rvr::raster;
+  benchmark::Initialize(&argc, argv);
+  struct Case {
+    const char* scene_name;
+    const char* source;
+  };
+  const Case scenes[] = {{"bunny", kBunny}, {"sphere1M", kSphere}};
+  for (const Case& c : scenes) {
+    const std::string base = std::string("/") + c.scene_name;
+    // raster:full is quadratic (every screen sample per triangle): a small image only
+    benchmark::RegisterBenchmark(("Render/full" + base + "/96x54/threads:1").c_str(),
+                                 bench_variant, "full", c.source, 96, 54, 1, false)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+    for (const char* v : {"bbox", "scanline"})
+      benchmark::RegisterBenchmark((std::string("Render/") + v + base + "/1920x1080/threads:1").c_str(),
+                                   bench_variant, v, c.source, 1920, 1080, 1, false)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (int threads : {1, 2}) {
+      benchmark::RegisterBenchmark(("Render/tiled" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
+                                   bench_variant, "tiled", c.source, 1920, 1080, threads, false)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+      benchmark::RegisterBenchmark(("Render/tiled-deferred" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
+                                   bench_variant, "tiled", c.source, 1920, 1080, threads, true)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    }
+  }
+  for (int size : {10, 25, 50, 100, 250, 500})
+    for (int threads : {1, 2})
+      benchmark::RegisterBenchmark(("Fillrate/" + std::to_string(size) + "px/threads:" + std::to_string(threads)).c_str(),
+                                   bench_fillrate, size, threads)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("StreamRss/stream", bench_stream_rss, true)
+      ->Arg(100000)->Arg(1000000)->Arg(10000000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RegisterBenchmark("StreamRss/in-memory", bench_stream_rss, false)
+      ->Arg(100000)->Arg(1000000)->Arg(10000000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}
