@@ -32,32 +32,45 @@ Camera::Camera(const CameraParams& p) : params_(p) {
     throw_input_error("camera: image size must be at least 1x1, got " + std::to_string(p.width) +
                       "x" + std::to_string(p.height));
 
-  forward_ = glm::normalize(p.target - p.eye);
-  glm::vec3 side = glm::cross(forward_, p.up);
-  if (!(glm::length(side) > 1e-6f * glm::length(p.up)))
+  forward_d_ = glm::normalize(glm::dvec3(p.target) - glm::dvec3(p.eye));
+  const glm::dvec3 side = glm::cross(forward_d_, glm::dvec3(p.up));
+  if (!(glm::length(side) > 1e-6 * glm::length(glm::dvec3(p.up))))
     throw_input_error("camera: up " + str(p.up) + " is parallel to the view direction");
-  right_ = glm::normalize(side);
-  up_ = glm::cross(right_, forward_);
+  right_d_ = glm::normalize(side);
+  up_d_ = glm::cross(right_d_, forward_d_);
+  forward_ = glm::vec3(forward_d_);
+  right_ = glm::vec3(right_d_);
+  up_ = glm::vec3(up_d_);
 
-  tan_half_fov_y_ = std::tan(glm::radians(p.fov_y_degrees) * 0.5f);
-  aspect_ = float(p.width) / float(p.height);
-  view_from_world_ = glm::lookAtRH(p.eye, p.target, up_);
-  clip_from_view_ = glm::perspectiveRH_NO(glm::radians(p.fov_y_degrees), aspect_, p.near, p.far);
-  clip_from_world_ = clip_from_view_ * view_from_world_;
+  tan_half_fov_y_ = std::tan(glm::radians(double(p.fov_y_degrees)) * 0.5);
+  aspect_ = double(p.width) / double(p.height);
+  const glm::dvec3 eye(p.eye);
+  const glm::dmat4 view_from_world = glm::lookAtRH(eye, eye + forward_d_, up_d_);
+  const glm::dmat4 clip_from_view = glm::perspectiveRH_NO(glm::radians(double(p.fov_y_degrees)), aspect_,
+                                                          double(p.near), double(p.far));
+  clip_from_world_d_ = clip_from_view * view_from_world;
+  view_from_world_ = glm::mat4(view_from_world);
+  clip_from_view_ = glm::mat4(clip_from_view);
+  clip_from_world_ = glm::mat4(clip_from_world_d_);
 }
 
 Ray Camera::ray_through(glm::vec2 raster) const {
   // Invert raster_from_ndc, then scale the NDC square to the image plane at depth 1.
-  const float ndc_x = 2.0f * raster.x / float(params_.width) - 1.0f;
-  const float ndc_y = 1.0f - 2.0f * raster.y / float(params_.height);
-  const float x = ndc_x * tan_half_fov_y_ * aspect_;
-  const float y = ndc_y * tan_half_fov_y_;
-  return Ray{params_.eye, forward_ + x * right_ + y * up_, params_.near, params_.far};
+  const double ndc_x = 2.0 * raster.x / double(params_.width) - 1.0;
+  const double ndc_y = 1.0 - 2.0 * raster.y / double(params_.height);
+  const double x = ndc_x * tan_half_fov_y_ * aspect_;
+  const double y = ndc_y * tan_half_fov_y_;
+  return Ray{params_.eye, glm::vec3(forward_d_ + x * right_d_ + y * up_d_), params_.near, params_.far};
 }
 
 glm::vec2 Camera::project_to_raster(glm::vec3 world) const {
-  const glm::vec4 clip = clip_from_world_ * glm::vec4(world, 1.0f);
-  return raster_from_ndc(glm::vec2(clip) / clip.w);
+  return glm::vec2(project_to_raster_exact(glm::dvec3(world)));
+}
+
+glm::dvec2 Camera::project_to_raster_exact(glm::dvec3 world) const {
+  const glm::dvec4 clip = clip_from_world_d_ * glm::dvec4(world, 1.0);
+  const glm::dvec2 ndc = glm::dvec2(clip) / clip.w;
+  return {(ndc.x + 1.0) * 0.5 * double(params_.width), (1.0 - ndc.y) * 0.5 * double(params_.height)};
 }
 
 }  // namespace rvr

@@ -36,7 +36,9 @@ struct Ray {
 
 // A pinhole camera: derived once from CameraParams, then read-only. Ray generation and the
 // matrices come from the same numbers, so a world point projects to the raster position whose
-// ray passes through it (tests/common/test_camera.cpp checks this to 1e-3 pixel).
+// ray passes through it (tests/common/test_camera.cpp checks this to 1e-3 pixel). The basis
+// and matrices are derived in double precision and rounded once, so neither path inherits
+// the other's float error.
 class Camera {
  public:
   explicit Camera(const CameraParams& params);  // throws InputError on a degenerate camera
@@ -50,7 +52,10 @@ class Camera {
 
   // World -> raster (x, y) and depth, through the matrices. Only for points with depth > 0.
   glm::vec2 project_to_raster(glm::vec3 world) const;
-  float depth_of(glm::vec3 world) const { return glm::dot(world - params_.eye, forward_); }
+  glm::dvec2 project_to_raster_exact(glm::dvec3 world) const;  // in double throughout, for checks
+  float depth_of(glm::vec3 world) const {
+    return float(glm::dot(glm::dvec3(world) - glm::dvec3(params_.eye), forward_d_));
+  }
 
   glm::vec3 eye() const { return params_.eye; }
   glm::vec3 forward() const { return forward_; }  // unit, eye towards target
@@ -69,8 +74,10 @@ class Camera {
 
  private:
   CameraParams params_;
+  glm::dvec3 forward_d_, right_d_, up_d_;
+  double tan_half_fov_y_, aspect_;
+  glm::dmat4 clip_from_world_d_;
   glm::vec3 forward_, right_, up_;
-  float tan_half_fov_y_, aspect_;
   glm::mat4 view_from_world_, clip_from_view_, clip_from_world_;
 };
 

@@ -97,6 +97,7 @@ void load_obj(const std::string& path, Scene& scene) {
                                                   path, scene);
   TriangleMesh& mesh = scene.mesh;
   const size_t vertex_base = mesh.positions.size();
+  const size_t first_triangle = mesh.triangle_count();
   mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));  // uvs are kept for every vertex
   std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertex_of;
   std::vector<char> needs_normal;  // per new vertex: the file gave it no normal
@@ -145,22 +146,22 @@ void load_obj(const std::string& path, Scene& scene) {
     scene.parts.push_back(part);
   }
 
-  // Smooth normals where the file has none: area-weighted face normals summed per OBJ
-  // position, so vertices split only by their uv still share one normal.
+  // Smooth normals where the file has none, computed over OBJ positions, so vertices split
+  // only by their uv still share one normal.
   if (std::find(needs_normal.begin(), needs_normal.end(), 1) != needs_normal.end()) {
-    std::vector<glm::vec3> sum(attrib.vertices.size() / 3, glm::vec3(0.0f));
-    for (const glm::uvec3& t : mesh.indices) {
-      if (t[0] < vertex_base) continue;
-      const glm::vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                     mesh.positions[t[2]] - mesh.positions[t[0]]);
-      for (int k = 0; k < 3; ++k) sum[position_of[t[k] - vertex_base]] += n;
+    std::vector<glm::vec3> obj_positions(attrib.vertices.size() / 3);
+    for (size_t v = 0; v < obj_positions.size(); ++v)
+      obj_positions[v] = {attrib.vertices[3 * v], attrib.vertices[3 * v + 1], attrib.vertices[3 * v + 2]};
+    std::vector<glm::uvec3> obj_triangles;
+    obj_triangles.reserve(mesh.triangle_count());
+    for (size_t t = first_triangle; t < mesh.triangle_count(); ++t) {
+      const glm::uvec3 i = mesh.indices[t];
+      obj_triangles.emplace_back(position_of[i[0] - vertex_base], position_of[i[1] - vertex_base],
+                                 position_of[i[2] - vertex_base]);
     }
-    for (size_t v = 0; v < needs_normal.size(); ++v) {
-      if (!needs_normal[v]) continue;
-      const glm::vec3 n = sum[position_of[v]];
-      const float length = glm::length(n);
-      mesh.normals[vertex_base + v] = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
-    }
+    const std::vector<glm::vec3> normals = smooth_normals(obj_positions, obj_triangles);
+    for (size_t v = 0; v < needs_normal.size(); ++v)
+      if (needs_normal[v]) mesh.normals[vertex_base + v] = normals[position_of[v]];
   }
 }
 

@@ -1,5 +1,6 @@
 #include "common/scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -19,19 +20,30 @@ Bounds Scene::bounds() const {
   return b;
 }
 
-void generate_smooth_normals(TriangleMesh& mesh) {
-  // The cross product's length is twice the area, so summing it weights faces by area.
-  mesh.normals.assign(mesh.positions.size(), glm::vec3(0.0f));
-  for (const glm::uvec3& t : mesh.indices) {
-    const glm::vec3 n = glm::cross(mesh.positions[t[1]] - mesh.positions[t[0]],
-                                   mesh.positions[t[2]] - mesh.positions[t[0]]);
-    for (int k = 0; k < 3; ++k) mesh.normals[t[k]] += n;
+std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<glm::uvec3>& triangles) {
+  std::vector<glm::vec3> sum(positions.size(), glm::vec3(0.0f));
+  for (const glm::uvec3& t : triangles) {
+    const glm::vec3 face = glm::cross(positions[t[1]] - positions[t[0]], positions[t[2]] - positions[t[0]]);
+    const float length = glm::length(face);
+    if (!(length > 0.0f)) continue;  // degenerate: no direction to contribute
+    for (int k = 0; k < 3; ++k) {
+      const glm::vec3 a = positions[t[(k + 1) % 3]] - positions[t[k]];
+      const glm::vec3 b = positions[t[(k + 2) % 3]] - positions[t[k]];
+      const float la = glm::length(a), lb = glm::length(b);
+      if (!(la > 0.0f && lb > 0.0f)) continue;
+      const float angle = std::acos(std::clamp(glm::dot(a, b) / (la * lb), -1.0f, 1.0f));
+      sum[t[k]] += angle * (face / length);
+    }
   }
-  for (glm::vec3& n : mesh.normals) {
+  for (glm::vec3& n : sum) {
     const float length = glm::length(n);
     n = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
   }
+  return sum;
 }
+
+void generate_smooth_normals(TriangleMesh& mesh) { mesh.normals = smooth_normals(mesh.positions, mesh.indices); }
 
 CameraParams frame_bounds(const Bounds& bounds) {
   CameraParams camera;

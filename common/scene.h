@@ -101,7 +101,11 @@ struct Scene {
   Bounds bounds() const;
 };
 
-// Vertex normals as area-weighted face normals (for meshes that come without them).
+// Smooth vertex normals for meshes that come without them: each face's normal weighted by
+// its angle at the vertex (Thuermer and Wuethrich 1998), so how a polygon was split into
+// triangles does not tilt the result. One normal per entry of `positions`.
+std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,
+                                      const std::vector<glm::uvec3>& triangles);
 void generate_smooth_normals(TriangleMesh& mesh);
 
 // A camera that frames `bounds` from the +z side, looking at its centre, with near and far

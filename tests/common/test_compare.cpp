@@ -1,0 +1,75 @@
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/compare.h"
+#include "common/samples.h"
+
+namespace rvr {
+namespace {
+
+// One triangle filling the lower-left half of a 4x4 image seen head-on:
+//  camera at z = 1, fov 90, so z = 0 maps [-1, 1]^2 onto the image.
+struct Fixture {
+  Scene scene;
+  Fixture() {
+    scene.mesh.positions = {{-1, -1, 0}, {1, -1, 0}, {-1, 1, 0}};
+    scene.mesh.normals.assign(3, {0, 0, 1});
+    scene.mesh.uvs.assign(3, {0, 0});
+    scene.mesh.indices = {{0, 1, 2}};
+    scene.mesh.materials = {0};
+    scene.camera = CameraParams{{0, 0, 1}, {0, 0, 0}, {0, 1, 0}, 90.0f, 0.1f, 10.0f, 4, 4};
+  }
+};
+
+TEST(EdgeDistance, IsMeasuredInPixelsToTheProjectedEdges) {
+  Fixture f;
+  const Camera camera(f.scene.camera);
+  const Triangle t = f.scene.mesh.triangle(0);
+  // The hypotenuse runs from raster (4, 4) to (0, 0): the diagonal.
+  EXPECT_NEAR(edge_distance_pixels(camera, t, {2.0, 2.0}), 0.0, 1e-9);
+  EXPECT_NEAR(edge_distance_pixels(camera, t, {1.0, 2.0}), std::sqrt(0.5), 1e-6);
+  EXPECT_NEAR(edge_distance_pixels(camera, t, {0.5, 3.5}), 0.5, 1e-6);  // the left edge x = 0
+}
+
+TEST(EdgeDistance, TrianglesBehindTheEyeAreInfinitelyFar) {
+  Fixture f;
+  for (glm::vec3& p : f.scene.mesh.positions) p.z = 5.0f;
+  const Camera camera(f.scene.camera);
+  EXPECT_TRUE(std::isinf(edge_distance_pixels(camera, f.scene.mesh.triangle(0), {2.0, 2.0})));
+}
+
+TEST(CompareFrames, IdenticalFramesAgreeEverywhere) {
+  Fixture f;
+  const Camera camera(f.scene.camera);
+  Frame a = Frame::allocate(4, 4, 1, glm::vec3(0.0f), false, nullptr);
+  a.triangle[a.index(0, 3)] = 0;
+  a.color[a.index(0, 3)] = glm::vec3(1.0f);
+  const FrameComparison c = compare_frames(a, a, f.scene, camera);
+  EXPECT_EQ(c.samples, 16u);
+  EXPECT_EQ(c.covered, 1u);
+  EXPECT_EQ(c.id_mismatches, 0u);
+  EXPECT_EQ(c.pixels_differing, 0u);
+  EXPECT_TRUE(std::isinf(c.psnr_db));
+}
+
+TEST(CompareFrames, EdgeTiesAreToldApartFromRealDisagreements) {
+  Fixture f;
+  const Camera camera(f.scene.camera);
+  Frame a = Frame::allocate(4, 4, 1, glm::vec3(0.0f), false, nullptr);
+  Frame b = a;
+  // Pixel (1, 1) is centred on the hypotenuse: a tie. Pixel (0, 3) is deep inside: a bug.
+  a.triangle[a.index(1, 1)] = 0;
+  a.triangle[a.index(0, 3)] = 0;
+  a.color[a.index(0, 3)] = glm::vec3(1.0f);
+  const FrameComparison c = compare_frames(a, b, f.scene, camera);
+  EXPECT_EQ(c.id_mismatches, 2u);
+  EXPECT_EQ(c.id_mismatches_off_edge, 1u);
+  EXPECT_EQ(c.pixels_differing, 1u);
+  EXPECT_EQ(c.max_channel_difference, 255);
+  EXPECT_EQ(c.mismatch_mask[3 * 4 + 0], 1);
+  EXPECT_EQ(c.mismatch_mask[0], 0);
+}
+
+}  // namespace
+}  // namespace rvr

@@ -1,0 +1,132 @@
+// JSON scene files: every field of docs/scene-format.md, and every error.
+#include <gtest/gtest.h>
+
+#include "common/scene_loader.h"
+#include "tests/common/expect_error.h"
+#include "tests/common/temp_files.h"
+
+namespace rvr {
+namespace {
+
+using testing::expect_input_error;
+using testing::TempFolder;
+
+constexpr const char* kTriangleObj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+
+TEST(JsonScene, EveryFieldIsRead) {
+  TempFolder dir;
+  dir.write("models/tri.obj", kTriangleObj);
+  const std::string path = dir.write("scene.json", R"({
+    "meshes": [
+      {"source": "models/tri.obj", "translate": [10, 0, 0], "scale": 2,
+       "material": {"name": "gold", "kd": [0.8, 0.6, 0.2], "ks": [0.5, 0.5, 0.5], "ns": 50}},
+      {"source": "gen:sphere?tris=100", "rotate": {"axis": [0, 0, 1], "degrees": 90}, "scale": [1, 2, 3]}
+    ],
+    "camera": {"eye": [0, 0, 10], "target": [1, 2, 3], "up": [0, 1, 0], "fov": 30, "near": 0.5, "far": 50},
+    "lights": [
+      {"type": "point", "position": [1, 2, 3], "color": [1, 0.5, 0.25], "intensity": 4},
+      {"type": "directional", "direction": [0, -2, 0]}
+    ],
+    "background": [0.1, 0.2, 0.3],
+    "shading": "gouraud"
+  })");
+  const Scene scene = load_scene(path);
+  ASSERT_EQ(scene.parts.size(), 2u);
+  EXPECT_EQ(scene.parts[0].triangle_count, 1u);
+  EXPECT_EQ(scene.parts[1].first_triangle, 1u);
+  // translate * scale: (1, 0, 0) -> (12, 0, 0)
+  EXPECT_EQ(scene.mesh.triangle(0).p[1], glm::vec3(12, 0, 0));
+  const Material& gold = scene.materials[scene.mesh.materials[0]];
+  EXPECT_EQ(gold.name, "gold");
+  EXPECT_EQ(gold.kd, glm::vec3(0.8f, 0.6f, 0.2f));
+  EXPECT_EQ(gold.ns, 50.0f);
+  // scale (1, 2, 3), then rotate 90 degrees about z: the north pole (0, 1, 0) -> (-2, 0, 0)
+  const glm::vec3 pole = scene.mesh.positions[scene.mesh.indices[1][0]];
+  EXPECT_NEAR(pole.x, -2.0f, 1e-5f);
+  EXPECT_NEAR(pole.y, 0.0f, 1e-5f);
+  EXPECT_EQ(scene.camera.eye, glm::vec3(0, 0, 10));
+  EXPECT_EQ(scene.camera.target, glm::vec3(1, 2, 3));
+  EXPECT_EQ(scene.camera.fov_y_degrees, 30.0f);
+  EXPECT_EQ(scene.camera.near, 0.5f);
+  EXPECT_EQ(scene.camera.far, 50.0f);
+  ASSERT_EQ(scene.lights.size(), 2u);
+  EXPECT_EQ(scene.lights[0].type, Light::Type::Point);
+  EXPECT_EQ(scene.lights[0].intensity, 4.0f);
+  EXPECT_EQ(scene.lights[0].color, glm::vec3(1, 0.5f, 0.25f));
+  EXPECT_EQ(scene.lights[1].direction, glm::vec3(0, -1, 0));  // normalised
+  EXPECT_EQ(scene.background, glm::vec3(0.1f, 0.2f, 0.3f));
+  EXPECT_EQ(scene.shading, ShadingMode::Gouraud);
+}
+
+TEST(JsonScene, DefaultsFrameTheSceneWithAHeadlight) {
+  TempFolder dir;
+  dir.write("tri.obj", kTriangleObj);
+  const Scene scene = load_scene(dir.write("s.json", R"({"meshes": [{"source": "tri.obj"}]})"));
+  EXPECT_TRUE(scene.lights.empty());
+  EXPECT_EQ(scene.shading, ShadingMode::Phong);
+  const Camera camera(scene.camera);
+  EXPECT_GT(camera.depth_of({0.5f, 0.5f, 0.0f}), scene.camera.near);
+}
+
+TEST(JsonScene, SyntaxErrorNamesTheLine) {
+  TempFolder dir;
+  const std::string path = dir.write("bad.json", "{\n  \"meshes\": [\n    {\"source\": \"x.obj\",}\n  ]\n}\n");
+  expect_input_error([&] { load_scene(path); }, {"bad.json:3", "invalid JSON"});
+}
+
+TEST(JsonScene, UnknownFieldsAreErrorsNotIgnored) {
+  TempFolder dir;
+  dir.write("tri.obj", kTriangleObj);
+  expect_input_error([&] { load_scene(dir.write("a.json", R"({"meshes": [{"source": "tri.obj"}], "camra": {}})")); },
+                     {"a.json", "unknown field 'camra'", "camera"});
+  expect_input_error(
+      [&] { load_scene(dir.write("b.json", R"({"meshes": [{"source": "tri.obj", "scael": 2}]})")); },
+      {"b.json", "meshes[0]", "'scael'"});
+}
+
+TEST(JsonScene, WrongTypesNameTheField) {
+  TempFolder dir;
+  dir.write("tri.obj", kTriangleObj);
+  expect_input_error(
+      [&] { load_scene(dir.write("a.json", R"({"meshes": [{"source": "tri.obj"}], "camera": {"eye": [1, 2]}})")); },
+      {"a.json", "camera.eye", "3 numbers"});
+  expect_input_error(
+      [&] { load_scene(dir.write("b.json", R"({"meshes": [{"source": "tri.obj"}], "camera": {"fov": "wide"}})")); },
+      {"b.json", "camera.fov", "number"});
+  expect_input_error([&] { load_scene(dir.write("c.json", R"({"meshes": "tri.obj"})")); }, {"c.json", "meshes"});
+  expect_input_error([&] { load_scene(dir.write("d.json", R"({"meshes": []})")); }, {"d.json", "meshes"});
+  expect_input_error([&] { load_scene(dir.write("e.json", R"([1, 2])")); }, {"e.json", "object"});
+}
+
+TEST(JsonScene, BadValuesAreErrors) {
+  TempFolder dir;
+  dir.write("tri.obj", kTriangleObj);
+  auto scene_with = [&](const std::string& name, const std::string& extra) {
+    return dir.write(name, R"({"meshes": [{"source": "tri.obj"}], )" + extra + "}");
+  };
+  expect_input_error([&] { load_scene(scene_with("a.json", R"("shading": "toon")")); },
+                     {"a.json", "shading", "toon", "phong"});
+  expect_input_error([&] { load_scene(scene_with("b.json", R"("lights": [{"type": "spot"}])")); },
+                     {"b.json", "lights[0].type", "spot"});
+  expect_input_error([&] { load_scene(scene_with("c.json", R"("lights": [{"type": "directional", "direction": [0,0,0]}])")); },
+                     {"c.json", "direction"});
+  expect_input_error([&] { load_scene(dir.write("d.json", R"({"meshes": [{"source": "missing.obj"}]})")); },
+                     {"missing.obj"});
+  expect_input_error([&] { load_scene(dir.write("e.json", R"({"meshes": [{"source": "tri.obj", "scale": 0}]})")); },
+                     {"e.json", "scale"});
+  expect_input_error([&] { load_scene(dir.write("f.json", R"({"meshes": [{"source": "gen:cube"}]})")); },
+                     {"gen:cube", "unknown generator"});
+}
+
+TEST(JsonScene, MissingFileIsAnError) {
+  expect_input_error([] { load_scene("/nonexistent/scene.json"); }, {"/nonexistent/scene.json", "no such file"});
+}
+
+TEST(SceneLoader, UnknownKindsAreErrors) {
+  TempFolder dir;
+  expect_input_error([&] { load_scene(dir.write("a.ply", "ply\n")); }, {"a.ply", "unknown scene kind"});
+  expect_input_error([&] { load_scene(dir.path("")); }, {"folder"});
+}
+
+}  // namespace
+}  // namespace rvr

@@ -1,0 +1,205 @@
+// OBJ + MTL loading: polygons, normals, materials, textures, and every kind of bad input.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "common/image_io.h"
+#include "common/scene_loader.h"
+#include "tests/common/expect_error.h"
+#include "tests/common/temp_files.h"
+
+namespace rvr {
+namespace {
+
+using testing::expect_input_error;
+using testing::TempFolder;
+
+// A unit square as one quad, and a pentagon, without normals:
+//   3---2
+//   |   |      a quad -> 2 triangles, a pentagon -> 3 (fans from the first vertex)
+//   0---1
+constexpr const char* kQuadAndPentagon = R"(# test
+v 0 0 0
+v 1 0 0
+v 1 1 0
+v 0 1 0
+v 3 0 0
+v 4 0 0
+v 4.5 1 0
+v 3.5 2 0
+v 2.5 1 0
+f 1 2 3 4
+f 5 6 7 8 9
+)";
+
+TEST(ObjLoader, QuadsAndNgonsAreFanTriangulated) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("shapes.obj", kQuadAndPentagon));
+  ASSERT_EQ(scene.mesh.triangle_count(), 5u);
+  EXPECT_EQ(scene.mesh.positions[scene.mesh.indices[0][0]], glm::vec3(0, 0, 0));
+  // Every triangle keeps the polygon's counter-clockwise winding (+z normal).
+  for (size_t t = 0; t < scene.mesh.triangle_count(); ++t) {
+    const Triangle tri = scene.mesh.triangle(t);
+    EXPECT_GT(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]).z, 0.0f) << t;
+  }
+}
+
+TEST(ObjLoader, MissingNormalsAreGeneratedSmooth) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("shapes.obj", kQuadAndPentagon));
+  for (const glm::vec3& n : scene.mesh.normals) {
+    EXPECT_NEAR(glm::length(n), 1.0f, 1e-5f);
+    EXPECT_NEAR(n.z, 1.0f, 1e-5f);  // every face is in z = 0, counter-clockwise
+  }
+  // A tent: two faces meeting at a ridge get the average normal on the ridge.
+  const Scene tent = load_scene(dir.write("tent.obj", "v 0 0 0\nv 1 1 0\nv 2 0 0\nv 0 0 -1\nv 1 1 -1\nv 2 0 -1\n"
+                                                      "f 1 2 5 4\nf 2 3 6 5\n"));
+  for (size_t v = 0; v < tent.mesh.vertex_count(); ++v)
+    if (tent.mesh.positions[v].y == 1.0f) {
+      EXPECT_NEAR(tent.mesh.normals[v].x, 0.0f, 1e-5f);
+      EXPECT_NEAR(tent.mesh.normals[v].y, 1.0f, 1e-5f);
+    }
+}
+
+TEST(ObjLoader, FileNormalsAndUvsAreKept) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\n"
+                                                     "vn 0 0 2\nf 1/1/1 2/2/1 3/3/1\n"));
+  ASSERT_EQ(scene.mesh.triangle_count(), 1u);
+  const Triangle t = scene.mesh.triangle(0);
+  EXPECT_EQ(t.n[0], glm::vec3(0, 0, 1));  // normalised
+  EXPECT_EQ(t.uv[1], glm::vec2(1, 0));
+  EXPECT_EQ(t.uv[2], glm::vec2(0, 1));
+}
+
+TEST(ObjLoader, MaterialsComeFromTheMtl) {
+  TempFolder dir;
+  dir.write("m.mtl", "newmtl red\nKd 1 0 0\nKs 0.5 0.5 0.5\nNs 20\nnewmtl blue\nKd 0 0 1\n");
+  const Scene scene = load_scene(dir.write("m.obj", "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+                                                   "usemtl blue\nf 1 2 3\nusemtl red\nf 2 4 3\n"));
+  ASSERT_EQ(scene.mesh.triangle_count(), 2u);
+  const Material& first = scene.materials[scene.mesh.materials[0]];
+  const Material& second = scene.materials[scene.mesh.materials[1]];
+  EXPECT_EQ(first.name, "blue");
+  EXPECT_EQ(first.kd, glm::vec3(0, 0, 1));
+  EXPECT_EQ(second.name, "red");
+  EXPECT_EQ(second.ks, glm::vec3(0.5f));
+  EXPECT_EQ(second.ns, 20.0f);
+}
+
+TEST(ObjLoader, TexturesResolveAgainstTheObjFolder) {
+  TempFolder dir;
+  Image checker{2, 2, {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1), glm::vec3(1, 1, 1)}};
+  std::filesystem::create_directories(dir.path("model/tex"));
+  write_image(dir.path("model/tex/checker.png"), checker);
+  dir.write("model/t.mtl", "newmtl textured\nKd 1 1 1\nmap_Kd tex/checker.png\n");
+  const Scene scene = load_scene(dir.write("model/t.obj", "mtllib t.mtl\nusemtl textured\nv 0 0 0\nv 1 0 0\n"
+                                                         "v 0 1 0\nvt 0 0\nvt 1 0\nvt 0 1\nf 1/1 2/2 3/3\n"));
+  ASSERT_EQ(scene.textures.size(), 1u);
+  EXPECT_EQ(scene.textures[0].width, 2);
+  EXPECT_NEAR(scene.textures[0].texels[0].x, 1.0f, 1e-6f);  // top-left texel is red
+  EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd_texture, 0);
+}
+
+TEST(ObjLoader, MissingTextureIsAnErrorNamingIt) {
+  TempFolder dir;
+  dir.write("t.mtl", "newmtl textured\nmap_Kd nowhere.png\n");
+  const std::string obj = dir.write("t.obj", "mtllib t.mtl\nusemtl textured\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(obj); }, {"t.obj", "nowhere.png", "not found"});
+}
+
+TEST(ObjLoader, MissingMaterialLibraryIsAnError) {
+  TempFolder dir;
+  const std::string obj = dir.write("t.obj", "mtllib absent.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(obj); }, {"t.obj", "absent.mtl"});
+}
+
+TEST(ObjLoader, NoTextureCoordinatesIsFine) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(scene.mesh.triangle(0).uv[2], glm::vec2(0.0f));
+  EXPECT_TRUE(scene.textures.empty());
+}
+
+TEST(ObjLoader, NegativeIndicesCountFromTheEnd) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("t.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\n"));
+  ASSERT_EQ(scene.mesh.triangle_count(), 1u);
+  EXPECT_EQ(scene.mesh.triangle(0).p[1], glm::vec3(1, 0, 0));
+}
+
+TEST(ObjLoader, BareObjGetsACameraThatFramesIt) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("t.obj", "v 10 10 10\nv 12 10 10\nv 10 12 10\nf 1 2 3\n"));
+  const Camera camera(scene.camera);
+  for (const glm::vec3& p : scene.mesh.positions) {
+    const glm::vec2 r = camera.project_to_raster(p);
+    EXPECT_GE(r.x, 0.0f);
+    EXPECT_LE(r.x, float(camera.width()));
+    EXPECT_GE(r.y, 0.0f);
+    EXPECT_LE(r.y, float(camera.height()));
+    EXPECT_GT(camera.depth_of(p), scene.camera.near);
+    EXPECT_LT(camera.depth_of(p), scene.camera.far);
+  }
+  EXPECT_TRUE(scene.lights.empty());  // the headlight
+}
+
+TEST(ObjLoader, MissingFileIsAnError) {
+  expect_input_error([] { load_scene("/nonexistent/model.obj"); }, {"/nonexistent/model.obj", "no such file"});
+}
+
+TEST(ObjLoader, MalformedNumberNamesFileAndLine) {
+  TempFolder dir;
+  const std::string obj = dir.write("bad.obj", "v 0 0 0\nv 1 abc 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(obj); }, {"bad.obj:2", "abc"});
+}
+
+TEST(ObjLoader, NanAndInfVerticesAreRefused) {
+  TempFolder dir;
+  for (const char* bad : {"nan", "inf", "-inf", "1e999"}) {
+    const std::string obj = dir.write("bad.obj", std::string("v 0 0 0\nv 1 0 0\nv 0 ") + bad + " 0\nf 1 2 3\n");
+    expect_input_error([&] { load_scene(obj); }, {"bad.obj:3", bad});
+  }
+}
+
+TEST(ObjLoader, HugeCoordinatesAreRefused) {
+  TempFolder dir;
+  const std::string obj = dir.write("huge.obj", "v 0 0 0\nv 1e20 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(obj); }, {"huge.obj:2", "range"});
+}
+
+TEST(ObjLoader, BadFacesAreRefused) {
+  TempFolder dir;
+  expect_input_error([&] { load_scene(dir.write("a.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n")); },
+                     {"a.obj:4", "out of range"});
+  expect_input_error([&] { load_scene(dir.write("b.obj", "v 0 0 0\nv 1 0 0\nf 1 2\n")); },
+                     {"b.obj:3", "three"});
+  expect_input_error([&] { load_scene(dir.write("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n")); },
+                     {"c.obj:4", "'x'"});
+  expect_input_error([&] { load_scene(dir.write("d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n")); },
+                     {"d.obj:4", "texture coordinate"});
+}
+
+TEST(ObjLoader, StreamYieldsTheSameTrianglesInTheSameOrder) {
+  TempFolder dir;
+  const std::string obj = dir.write("shapes.obj", kQuadAndPentagon);
+  const Scene scene = load_scene(obj);
+  StreamedScene streamed = open_scene_stream(obj);
+  EXPECT_EQ(streamed.triangles->size_hint(), scene.mesh.triangle_count());
+  size_t seen = 0;
+  streamed.triangles->for_each_chunk(2, [&](std::span<const Triangle> tris, std::span<const uint32_t> ids) {
+    EXPECT_LE(tris.size(), 2u);
+    for (size_t k = 0; k < tris.size(); ++k) {
+      ASSERT_EQ(ids[k], seen);
+      const Triangle expected = scene.mesh.triangle(ids[k]);
+      for (int c = 0; c < 3; ++c) EXPECT_EQ(tris[k].p[c], expected.p[c]);
+      ++seen;
+    }
+  });
+  EXPECT_EQ(seen, scene.mesh.triangle_count());
+  EXPECT_EQ(streamed.environment.camera.eye, scene.camera.eye);
+}
+
+}  // namespace
+}  // namespace rvr
