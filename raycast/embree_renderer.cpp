@@ -49,6 +49,7 @@ struct alignas(64) TileScratch {
   std::vector<RTCRayHit> stream;  // stream and single modes: the camera rays
   std::vector<RTCRay> shadow_stream;
   std::vector<int> stream_slot;   // which slot each stream entry belongs to
+  std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
   RayCounters counters;
 };
 
@@ -119,50 +120,54 @@ inline void set_ray(RTCRay& r, glm::vec3 origin, glm::vec3 direction, float t_ne
   r.flags = 0;
 }
 
-inline Ray camera_ray(const EmbreeFrameJob& job, const SlotSample& ss) {
-  return job.camera.ray_through(sample_position(ss.x, ss.y, job.pattern[ss.s]));
-}
-
-inline Hit hit_from(const EmbreeScene& accel, unsigned geom, unsigned prim, float u, float v,
-                    float t) {
-  if (geom == RTC_INVALID_GEOMETRY_ID) return Hit{};
-  // t is the view depth: camera rays have dot(direction, forward) == 1 (common/camera.h).
-  return Hit{accel.triangle_id(prim), u, v, t};
-}
-
 // ---- Pass 1: camera rays -> hits, one function per mode ------------------------------------
 
 template <int W>
 void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots,
                           TileScratch& scratch) {
   RTCIntersectContext context = make_context(job.mode);
+  const CameraRays& rays = job.rays;
+  const glm::vec3 origin = rays.origin();
   for (int base = 0; base < slots; base += W) {
+    // Lane 0's sample; the packet's lanes follow four to a row of its 4x4 block.
+    const SlotSample first = slot_sample(tile, base);
+    const glm::ivec2 offset = job.pattern[size_t(first.s)];
+    const float ox = float(offset.x) / 16.0f, oy = float(offset.y) / 16.0f;  // as sample_position
     alignas(64) RTCRayHitNt<W> packet;
     alignas(64) int valid[W];
-    bool any = false;
+    alignas(64) float sample_x[W], sample_y[W];
+    int active = 0;
     for (int k = 0; k < W; ++k) {
-      const SlotSample ss = slot_sample(tile, base + k);
-      valid[k] = ss.inside ? -1 : 0;
-      if (!ss.inside) {
-        set_lane(packet.ray, k, job.camera.eye(), job.camera.forward(), 0.0f, 0.0f);
-        continue;
-      }
-      any = true;
-      const Ray ray = camera_ray(job, ss);
-      set_lane(packet.ray, k, ray.origin, ray.direction, ray.t_near, ray.t_far);
+      const int x = first.x + (k & 3), y = first.y + (k >> 2);
+      valid[k] = (x < tile.x1 && y < tile.y1) ? -1 : 0;
+      active += valid[k] & 1;
+      sample_x[k] = float(x) + ox;
+      sample_y[k] = float(y) + oy;
+    }
+    if (active == 0) continue;
+    // Simple loops over the lanes, which the compiler vectorises.
+    rays.directions(sample_x, sample_y, W, packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z);
+    for (int k = 0; k < W; ++k) {
+      packet.ray.org_x[k] = origin.x;
+      packet.ray.org_y[k] = origin.y;
+      packet.ray.org_z[k] = origin.z;
+      packet.ray.tnear[k] = rays.t_near();
+      packet.ray.time[k] = 0.0f;
+      packet.ray.tfar[k] = rays.t_far();
+      packet.ray.mask[k] = 0xFFFFFFFFu;
+      packet.ray.id[k] = 0;
+      packet.ray.flags[k] = 0;
       packet.hit.geomID[k] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][k] = RTC_INVALID_GEOMETRY_ID;
     }
-    if (!any) {
-      for (int k = 0; k < W; ++k) scratch.hits[size_t(base + k)] = Hit{};
-      continue;
-    }
     intersect_packet(valid, job.accel.handle(), &context, packet);
-    for (int k = 0; k < W; ++k)
-      scratch.hits[size_t(base + k)] =
-          valid[k] ? hit_from(job.accel, packet.hit.geomID[k], packet.hit.primID[k],
-                              packet.hit.u[k], packet.hit.v[k], packet.ray.tfar[k])
-                   : Hit{};
+    for (int k = 0; k < W; ++k) {
+      if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
+      // t is the view depth: camera rays have dot(direction, forward) == 1 (common/camera.h).
+      scratch.hits[size_t(base + k)] = Hit{job.accel.triangle_id(packet.hit.primID[k]),
+                                           packet.hit.u[k], packet.hit.v[k], packet.ray.tfar[k]};
+      scratch.hit_slots.push_back(uint16_t(base + k));
+    }
   }
 }
 
@@ -170,13 +175,13 @@ void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots
 void stage_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
   scratch.stream.clear();
   scratch.stream_slot.clear();
+  const CameraRays& rays = job.rays;
   for (int j = 0; j < slots; ++j) {
-    scratch.hits[size_t(j)] = Hit{};
     const SlotSample ss = slot_sample(tile, j);
     if (!ss.inside) continue;
-    const Ray ray = camera_ray(job, ss);
+    const glm::vec2 position = sample_position(ss.x, ss.y, job.pattern[size_t(ss.s)]);
     RTCRayHit rh;
-    set_ray(rh.ray, ray.origin, ray.direction, ray.t_near, ray.t_far);
+    set_ray(rh.ray, rays.origin(), rays.direction(position.x, position.y), rays.t_near(), rays.t_far());
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
     scratch.stream.push_back(rh);
@@ -187,8 +192,10 @@ void stage_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, T
 void collect_stream_hits(const EmbreeFrameJob& job, TileScratch& scratch) {
   for (size_t i = 0; i < scratch.stream.size(); ++i) {
     const RTCRayHit& rh = scratch.stream[i];
-    scratch.hits[size_t(scratch.stream_slot[i])] =
-        hit_from(job.accel, rh.hit.geomID, rh.hit.primID, rh.hit.u, rh.hit.v, rh.ray.tfar);
+    if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) continue;
+    const int slot = scratch.stream_slot[i];
+    scratch.hits[size_t(slot)] = Hit{job.accel.triangle_id(rh.hit.primID), rh.hit.u, rh.hit.v, rh.ray.tfar};
+    scratch.hit_slots.push_back(uint16_t(slot));
   }
 }
 
@@ -208,7 +215,9 @@ void trace_camera_single(const EmbreeFrameJob& job, const Tile& tile, int slots,
   collect_stream_hits(job, scratch);
 }
 
+// Fills scratch.hits for the slots that hit something, and lists them in scratch.hit_slots.
 void trace_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, TileScratch& scratch) {
+  scratch.hit_slots.clear();
   switch (job.mode) {
     case EmbreeMode::Packet4: return trace_camera_packets<4>(job, tile, slots, scratch);
     case EmbreeMode::Packet8: return trace_camera_packets<8>(job, tile, slots, scratch);
@@ -220,44 +229,42 @@ void trace_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots, T
 
 // ---- Pass 2: shadow rays -> visibility ------------------------------------------------------
 
+// Shadow rays go in packets of W consecutive hits (misses need none).
 template <int W>
-void trace_shadow_packets(const EmbreeFrameJob& job, int slots, size_t light, TileScratch& scratch) {
+void trace_shadow_packets(const EmbreeFrameJob& job, size_t light, TileScratch& scratch) {
   RTCIntersectContext context = make_context(job.mode);
   const size_t lights = job.shading.lights.size();
-  for (int base = 0; base < slots; base += W) {
+  const size_t count = scratch.hit_slots.size();
+  for (size_t base = 0; base < count; base += W) {
     alignas(64) RTCRayNt<W> packet;
     alignas(64) int valid[W];
-    bool any = false;
     for (int k = 0; k < W; ++k) {
-      const Hit& hit = scratch.hits[size_t(base + k)];
-      valid[k] = hit.valid() ? -1 : 0;
-      if (!hit.valid()) {
-        set_lane(packet, k, job.camera.eye(), job.camera.forward(), 0.0f, 0.0f);
+      valid[k] = base + size_t(k) < count ? -1 : 0;
+      if (!valid[k]) {
+        set_lane(packet, k, job.rays.origin(), glm::vec3(0.0f, 0.0f, 1.0f), 0.0f, 0.0f);
         continue;
       }
-      any = true;
+      const Hit& hit = scratch.hits[scratch.hit_slots[base + size_t(k)]];
       const SurfacePoint surface = surface_point(job.scene.mesh, hit.triangle, hit.b1, hit.b2);
       const ShadowRay ray = make_shadow_ray(job.shading.lights[light], surface.position,
                                             surface.normal, job.shadow_offset);
       set_lane(packet, k, ray.origin, ray.direction, 0.0f, ray.t_far);
     }
-    if (!any) continue;
     occluded_packet(valid, job.accel.handle(), &context, packet);
     // Embree marks an occluded ray by setting its tfar to -inf.
     for (int k = 0; k < W; ++k)
       if (valid[k])
-        scratch.visibility[size_t(base + k) * lights + light] =
+        scratch.visibility[size_t(scratch.hit_slots[base + size_t(k)]) * lights + light] =
             packet.tfar[k] == -std::numeric_limits<float>::infinity() ? 0.0f : 1.0f;
   }
 }
 
-void trace_shadow_rays_1(const EmbreeFrameJob& job, int slots, size_t light, TileScratch& scratch) {
+void trace_shadow_rays_1(const EmbreeFrameJob& job, size_t light, TileScratch& scratch) {
   const size_t lights = job.shading.lights.size();
   scratch.shadow_stream.clear();
   scratch.stream_slot.clear();
-  for (int j = 0; j < slots; ++j) {
-    const Hit& hit = scratch.hits[size_t(j)];
-    if (!hit.valid()) continue;
+  for (const uint16_t j : scratch.hit_slots) {
+    const Hit& hit = scratch.hits[j];
     const SurfacePoint surface = surface_point(job.scene.mesh, hit.triangle, hit.b1, hit.b2);
     const ShadowRay ray = make_shadow_ray(job.shading.lights[light], surface.position,
                                           surface.normal, job.shadow_offset);
@@ -279,14 +286,14 @@ void trace_shadow_rays_1(const EmbreeFrameJob& job, int slots, size_t light, Til
         scratch.shadow_stream[i].tfar == -std::numeric_limits<float>::infinity() ? 0.0f : 1.0f;
 }
 
-void trace_shadow_rays(const EmbreeFrameJob& job, int slots, TileScratch& scratch) {
+void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
   for (size_t light = 0; light < job.shading.lights.size(); ++light) {
     switch (job.mode) {
-      case EmbreeMode::Packet4: trace_shadow_packets<4>(job, slots, light, scratch); break;
-      case EmbreeMode::Packet8: trace_shadow_packets<8>(job, slots, light, scratch); break;
-      case EmbreeMode::Packet16: trace_shadow_packets<16>(job, slots, light, scratch); break;
+      case EmbreeMode::Packet4: trace_shadow_packets<4>(job, light, scratch); break;
+      case EmbreeMode::Packet8: trace_shadow_packets<8>(job, light, scratch); break;
+      case EmbreeMode::Packet16: trace_shadow_packets<16>(job, light, scratch); break;
       case EmbreeMode::Stream:
-      case EmbreeMode::Single: trace_shadow_rays_1(job, slots, light, scratch); break;
+      case EmbreeMode::Single: trace_shadow_rays_1(job, light, scratch); break;
     }
   }
 }
@@ -305,26 +312,21 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
 
   // Pass 1: every camera ray of the tile.
   trace_camera_rays(job, tile, slots, scratch);
-
-  uint64_t hits = 0;
-  if constexpr (!Shade) {
-    for (int j = 0; j < slots; ++j) hits += scratch.hits[size_t(j)].valid() ? 1 : 0;
-    return hits;
-  }
+  const uint64_t hits = scratch.hit_slots.size();
+  if constexpr (!Shade) return hits;
 
   // Pass 2: one shadow ray per light from every hit.
   const size_t lights = job.shading.lights.size();
-  if (job.shadows) trace_shadow_rays(job, slots, scratch);
+  if (job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits; misses keep the frame's background.
   const TriangleMesh& mesh = job.scene.mesh;
-  for (int j = 0; j < slots; ++j) {
-    const Hit& hit = scratch.hits[size_t(j)];
-    if (!hit.valid()) continue;
+  for (const uint16_t j : scratch.hit_slots) {
+    const Hit& hit = scratch.hits[j];
     const SlotSample ss = slot_sample(tile, j);
     const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-    frame->store(frame->index(ss.x, ss.y, ss.s), hit, shade(job.shading, mesh.triangle(hit.triangle), hit, lit));
-    ++hits;
+    frame->store(frame->index(ss.x, ss.y, ss.s), hit,
+                 shade(job.shading, mesh.triangle(hit.triangle), hit, lit));
   }
   counters.shaded += hits;
   if (job.shadows) counters.shadow_rays += hits * lights;
@@ -342,6 +344,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.stream.reserve(slots);
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
+    s.hit_slots.reserve(slots);
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   for_each_tile(
@@ -388,6 +391,7 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
     : accel(accel_),
       scene(scene_),
       camera(make_camera(scene_, settings)),
+      rays(camera),
       shading(make_shading_context(scene_, camera, settings.shading)),
       pattern(sample_pattern_sixteenths(settings.spp)),
       mode(mode_),

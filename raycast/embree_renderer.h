@@ -21,6 +21,7 @@
 #include "common/camera.h"
 #include "common/renderer.h"
 #include "common/shading.h"
+#include "raycast/camera_rays.h"
 #include "raycast/embree_scene.h"
 
 namespace rvr::raycast {
@@ -41,6 +42,7 @@ struct EmbreeFrameJob {
   const EmbreeScene& accel;
   const Scene& scene;
   Camera camera;
+  CameraRays rays;  // camera's rays, inline for packets (raycast/camera_rays.h)
   ShadingContext shading;
   std::span<const glm::ivec2> pattern;
   EmbreeMode mode;

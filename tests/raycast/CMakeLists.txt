@@ -1,5 +1,5 @@
 # Tests for raycast/: the watertight test, agreement of brute / grid / embree on every
 # built-in scene and seeded random views, and the edge cases of issue 3.
 rvr_add_test(rvr_raycast_tests
-  SOURCES test_watertight.cpp test_agreement.cpp test_raycast.cpp
+  SOURCES test_watertight.cpp test_camera_rays.cpp test_agreement.cpp test_raycast.cpp
   LIBS rvr_raycast rvr_common)

@@ -1,0 +1,259 @@
+// Ray casting benchmarks (issue 3, item 7), shaped like Embree's benchmark_render.h: scene
+// load and acceleration-structure build outside the timed loop, one warm-up frame, then
+// `for (auto _ : state)` over whole frames; rates as benchmark::Counter(..., kIsRate).
+//
+//   embree/SCENE/MODE/threads:N       full frame: camera rays, Phong under the headlight, store
+//   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
+//   embree_build/SCENE/QUALITY        the BVH build alone (2 threads)
+//   grid/SCENE/threads:N              raycast:grid's frame (grid built outside the loop)
+//   brute/SCENE/threads:N             raycast:brute at a small size
+//
+// SCENE is the bunny (/usr/share/glmark2/models/bunny.obj, its automatic camera) and a
+// 1M-triangle sphere (gen:sphere?tris=1000000, the generator's camera), 1920x1080, spp 1.
+//
+// Extra commands, for the comparison with Embree's viewer_stream (compare_viewer_stream.sh):
+//   bench_raycast --print-viewer-args SCENE    the viewer's --vp/--vi/--vu/--fov for our camera
+//   bench_raycast --write-obj SCENE FILE       the scene's mesh as an OBJ file
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <benchmark/benchmark.h>
+
+#include "common/renderer.h"
+#include "common/scene_loader.h"
+#include "raycast/brute.h"
+#include "raycast/cast_frame.h"
+#include "raycast/culling.h"
+#include "raycast/embree_renderer.h"
+#include "raycast/embree_scene.h"
+#include "raycast/grid.h"
+
+namespace {
+
+using namespace rvr;
+using namespace rvr::raycast;
+
+const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
+const char* const kSphere = "gen:sphere?tris=1000000";
+
+std::string scene_source(std::string_view name) { return name == "bunny" ? kBunny : kSphere; }
+
+// Scenes are loaded once per process and kept.
+const Scene& scene_named(std::string_view name) {
+  static std::map<std::string, std::unique_ptr<Scene>, std::less<>> cache;
+  auto it = cache.find(name);
+  if (it == cache.end())
+    it = cache.emplace(std::string(name), std::make_unique<Scene>(load_scene(scene_source(name)))).first;
+  return *it->second;
+}
+
+RenderSettings frame_settings(int width, int height, int threads) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.spp = 1;
+  s.threads = threads;
+  s.shading = ShadingMode::Phong;
+  return s;
+}
+
+void set_rate_counters(benchmark::State& state, uint64_t rays_per_frame) {
+  state.counters["Mrays/s"] = benchmark::Counter(double(rays_per_frame) * double(state.iterations()) / 1e6,
+                                                 benchmark::Counter::kIsRate);
+  state.counters["rays"] = double(rays_per_frame);
+}
+
+// The Embree scene of a scene name, built once (medium quality, 2 threads) and kept.
+const EmbreeScene& embree_scene_named(std::string_view name) {
+  static std::map<std::string, std::unique_ptr<EmbreeScene>, std::less<>> cache;
+  auto it = cache.find(name);
+  if (it == cache.end()) {
+    const Scene& scene = scene_named(name);
+    const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
+    it = cache.emplace(std::string(name), std::make_unique<EmbreeScene>(scene.mesh, triangles,
+                                                                       RTC_BUILD_QUALITY_MEDIUM, 2, nullptr))
+             .first;
+  }
+  return *it->second;
+}
+
+void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
+  const Scene& scene = scene_named(scene_name);
+  const RenderSettings settings = frame_settings(1920, 1080, threads);
+  const EmbreeFrameJob job(embree_scene_named(scene_name), scene, settings, mode);
+  Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
+  Stats stats;
+  render_embree_frame(job, frame, stats);  // warm-up
+  for (auto _ : state) {
+    render_embree_frame(job, frame, stats);
+    benchmark::DoNotOptimize(frame.color.data());
+    benchmark::ClobberMemory();
+  }
+  set_rate_counters(state, frame.sample_count());
+}
+
+void bm_embree_bare(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
+  const Scene& scene = scene_named(scene_name);
+  const RenderSettings settings = frame_settings(1920, 1080, threads);
+  const EmbreeFrameJob job(embree_scene_named(scene_name), scene, settings, mode);
+  uint64_t hits = trace_embree_frame(job);  // warm-up
+  for (auto _ : state) {
+    hits = trace_embree_frame(job);
+    benchmark::DoNotOptimize(hits);
+  }
+  state.counters["hits"] = double(hits);
+  set_rate_counters(state, uint64_t(settings.width) * uint64_t(settings.height));
+}
+
+void bm_embree_build(benchmark::State& state, std::string scene_name, RTCBuildQuality quality) {
+  const Scene& scene = scene_named(scene_name);
+  const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
+  MemoryLedger ledger;
+  for (auto _ : state) {
+    EmbreeScene accel(scene.mesh, triangles, quality, 2, &ledger);
+    benchmark::DoNotOptimize(accel.handle());
+  }
+  state.counters["Mtris/s"] = benchmark::Counter(double(triangles.size()) * double(state.iterations()) / 1e6,
+                                                 benchmark::Counter::kIsRate);
+  state.counters["bvh_MiB"] = double(ledger.peak(MemoryCategory::AccelerationStructure)) / (1 << 20);
+}
+
+template <class Tracer>
+void run_cast_frames(benchmark::State& state, const Scene& scene, const RenderSettings& settings,
+                     const Tracer& tracer) {
+  const Camera camera = make_camera(scene, settings);
+  Stats stats;
+  uint64_t rays = 0;
+  for (auto _ : state) {
+    Stats frame_stats;
+    Frame frame = cast_frame(scene, camera, settings, tracer, frame_stats, true);
+    benchmark::DoNotOptimize(frame.color.data());
+    rays = frame_stats.count(counter::kRays);
+    state.counters["tests/ray"] = double(frame_stats.count(counter::kRayTriangleTests)) / double(rays);
+    state.counters["cells/ray"] = double(frame_stats.count(counter::kGridCellsVisited)) / double(rays);
+  }
+  set_rate_counters(state, rays);
+}
+
+void bm_grid(benchmark::State& state, std::string scene_name, int width, int height, int threads) {
+  const Scene& scene = scene_named(scene_name);
+  const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
+  const UniformGrid grid(scene.mesh, triangles, kDefaultGridDensity);
+  state.counters["cells"] = double(grid.cell_count());
+  state.counters["refs/tri"] = double(grid.reference_count()) / double(triangles.size());
+  run_cast_frames(state, scene, frame_settings(width, height, threads), grid);
+}
+
+void bm_grid_build(benchmark::State& state, std::string scene_name) {
+  const Scene& scene = scene_named(scene_name);
+  const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
+  size_t bytes = 0;
+  for (auto _ : state) {
+    const UniformGrid grid(scene.mesh, triangles, kDefaultGridDensity);
+    bytes = grid.bytes();
+    benchmark::DoNotOptimize(bytes);
+  }
+  state.counters["grid_MiB"] = double(bytes) / (1 << 20);
+}
+
+void bm_brute(benchmark::State& state, std::string scene_name, int width, int height, int threads) {
+  const Scene& scene = scene_named(scene_name);
+  const BruteTracer tracer(scene.mesh, kept_triangles(scene.mesh, scene.camera.eye, false));
+  run_cast_frames(state, scene, frame_settings(width, height, threads), tracer);
+}
+
+void register_all() {
+  using benchmark::RegisterBenchmark;
+  const std::pair<EmbreeMode, const char*> modes[] = {{EmbreeMode::Packet16, "packet16"},
+                                                      {EmbreeMode::Packet8, "packet8"},
+                                                      {EmbreeMode::Packet4, "packet4"},
+                                                      {EmbreeMode::Stream, "stream"},
+                                                      {EmbreeMode::Single, "single"}};
+  for (const char* scene : {"bunny", "sphere1m"}) {
+    for (int threads : {1, 2})
+      for (const auto& [mode, mode_name] : modes) {
+        const std::string suffix = std::string(scene) + "/" + mode_name + "/threads:" + std::to_string(threads);
+        RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads)
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+        RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene, mode, threads)
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+      }
+    for (const auto& [quality, name] : {std::pair{RTC_BUILD_QUALITY_LOW, "low"},
+                                        std::pair{RTC_BUILD_QUALITY_MEDIUM, "medium"},
+                                        std::pair{RTC_BUILD_QUALITY_HIGH, "high"}})
+      RegisterBenchmark((std::string("embree_build/") + scene + "/" + name).c_str(), bm_embree_build,
+                        scene, quality)
+          ->Unit(benchmark::kMillisecond)->UseRealTime();
+    RegisterBenchmark((std::string("grid_build/") + scene).c_str(), bm_grid_build, scene)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    for (int threads : {1, 2})
+      RegisterBenchmark((std::string("grid/") + scene + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
+                        bm_grid, scene, 1920, 1080, threads)
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+    // Brute force tests every triangle per ray: small images only.
+    const int bw = std::string(scene) == "bunny" ? 96 : 32, bh = std::string(scene) == "bunny" ? 72 : 18;
+    for (int threads : {1, 2})
+      RegisterBenchmark((std::string("brute/") + scene + "/" + std::to_string(bw) + "x" + std::to_string(bh) +
+                         "/threads:" + std::to_string(threads)).c_str(),
+                        bm_brute, scene, bw, bh, threads)
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  }
+}
+
+// viewer_stream's camera arguments for our camera of a scene at 1920x1080.
+void print_viewer_args(std::string_view scene_name) {
+  const Scene& scene = scene_named(scene_name);
+  const Camera c = make_camera(scene, frame_settings(1920, 1080, 0));
+  const CameraParams& p = c.params();
+  std::printf("--vp %.9g %.9g %.9g --vi %.9g %.9g %.9g --vu %.9g %.9g %.9g --fov %.9g\n", p.eye.x, p.eye.y,
+              p.eye.z, p.target.x, p.target.y, p.target.z, c.up().x, c.up().y, c.up().z, p.fov_y_degrees);
+}
+
+void write_obj(std::string_view scene_name, const char* path) {
+  const Scene& scene = scene_named(scene_name);
+  std::ofstream out(path);
+  char line[128];
+  for (const glm::vec3& v : scene.mesh.positions) {
+    std::snprintf(line, sizeof line, "v %.9g %.9g %.9g\n", v.x, v.y, v.z);
+    out << line;
+  }
+  for (const glm::vec3& n : scene.mesh.normals) {
+    std::snprintf(line, sizeof line, "vn %.6g %.6g %.6g\n", n.x, n.y, n.z);
+    out << line;
+  }
+  for (const glm::uvec3& t : scene.mesh.indices) {
+    std::snprintf(line, sizeof line, "f %u//%u %u//%u %u//%u\n", t.x + 1, t.x + 1, t.y + 1, t.y + 1, t.z + 1,
+                  t.z + 1);
+    out << line;
+  }
+  if (!out) throw std::runtime_error(std::string("cannot write ") + path);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    if (argc == 3 && std::strcmp(argv[1], "--print-viewer-args") == 0) {
+      print_viewer_args(argv[2]);
+      return 0;
+    }
+    if (argc == 4 && std::strcmp(argv[1], "--write-obj") == 0) {
+      write_obj(argv[2], argv[3]);
+      return 0;
+    }
+    register_all();
+    benchmark::Initialize(&argc, argv);
+    if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+  } catch (const std::exception& e) {
+    std::cerr << "bench_raycast: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}
