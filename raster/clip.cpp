@@ -23,15 +23,14 @@ float distance(const ClipPlanes& planes, int plane, const glm::vec4& c) {
 }
 
 // Outcode bits: bit p set when outside guard plane p; bits 8.. for the frustum's sides.
-unsigned outcode(const ClipPlanes& planes, const glm::vec4& c) {
-  unsigned code = 0;
-  for (int p = 0; p < kPlaneCount; ++p)
-    if (distance(planes, p, c) < 0.0f) code |= 1u << p;
-  if (c.w + c.x < 0.0f) code |= 1u << 8;
-  if (c.w - c.x < 0.0f) code |= 1u << 9;
-  if (c.w + c.y < 0.0f) code |= 1u << 10;
-  if (c.w - c.y < 0.0f) code |= 1u << 11;
-  return code;
+inline unsigned outcode(const ClipPlanes& planes, const glm::vec4& c) {
+  // the same distances as distance(), written out so that they compile branch-free
+  const float gx = planes.guard_x * c.w, gy = planes.guard_y * c.w;
+  return unsigned(c.w - planes.near < 0.0f) << kNear | unsigned(planes.far - c.w < 0.0f) << kFar |
+         unsigned(gx + c.x < 0.0f) << kGuardLeft | unsigned(gx - c.x < 0.0f) << kGuardRight |
+         unsigned(gy + c.y < 0.0f) << kGuardBottom | unsigned(gy - c.y < 0.0f) << kGuardTop |
+         unsigned(c.w + c.x < 0.0f) << 8 | unsigned(c.w - c.x < 0.0f) << 9 |
+         unsigned(c.w + c.y < 0.0f) << 10 | unsigned(c.w - c.y < 0.0f) << 11;
 }
 
 // One Sutherland-Hodgman pass: keeps the part of `in` on the inside of `plane`.

@@ -51,6 +51,11 @@ inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 16;
 // compiler into narrower registers (or scalars) without it.
 typedef int64_t I64x8 __attribute__((vector_size(64)));
 
+// Fixed-point offsets of the 8 lanes (pixels (l & 3, l >> 2)) from the block's corner.
+constexpr I64x8 kLaneColumn = {0, 256, 512, 768, 0, 256, 512, 768};
+constexpr I64x8 kLaneRow = {0, 0, 0, 0, 256, 256, 256, 256};
+static_assert(kSubpixelScale == 256, "lane offsets assume 8 sub-pixel bits");
+
 inline unsigned lane_mask(I64x8 m) {
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
   return _mm512_movepi64_mask(__m512i(m));
@@ -140,19 +145,17 @@ class TileRasterizer {
     e_ = make_edges(t);
     for (int i = 0; i < 3; ++i) {
       // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1; rows 2-3 add two rows
-      for (int l = 0; l < 8; ++l)
-        lane_offset_[i][l] = e_.a[i] * kSubpixelScale * (l & 3) + e_.b[i] * kSubpixelScale * (l >> 2);
+      lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
       bias_[i] = I64x8{} + e_.bias[i];
     }
     // Start the descent at the smallest aligned block holding the whole box: most triangles
     // of a dense mesh fit one 4x4 block and skip the upper levels.
-    for (int size : {kLeafBlockSize, kMidBlockSize}) {
-      const int bx = box.x0 & ~(size - 1), by = box.y0 & ~(size - 1);
-      if (box.x1 <= bx + size && box.y1 <= by + size) {
-        block(bx, by, size, box);
-        return;
-      }
-    }
+    const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
+    if (box.x1 <= bx + kLeafBlockSize && box.y1 <= by + kLeafBlockSize)
+      return leaf(bx, by, box);  // one 4x4 block: its 16 lanes test faster than its corners
+    const int mx = box.x0 & ~(kMidBlockSize - 1), my = box.y0 & ~(kMidBlockSize - 1);
+    if (box.x1 <= mx + kMidBlockSize && box.y1 <= my + kMidBlockSize)
+      return block(mx, my, kMidBlockSize, box);
     block(tile.x0, tile.y0, kBinTileSize, box);
   }
 
@@ -207,12 +210,10 @@ class TileRasterizer {
 
   // A partial 4x4 block: all 16 pixels of one sample offset in two 8-lane vectors per edge.
   void leaf(int bx, int by, const Rect& r) {
-    // lanes outside r (the box or the screen) are masked off
-    unsigned valid[2] = {0, 0};
-    for (int l = 0; l < 16; ++l) {
-      const int x = bx + (l & 3), y = by + (l >> 2);
-      if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) valid[l >> 3] |= 1u << (l & 7);
-    }
+    // lanes outside r (the box or the screen) are masked off: 4 column bits, then per row
+    const unsigned columns = (0xFu >> (4 - (r.x1 - bx))) & (0xFu << (r.x0 - bx)) & 0xFu;
+    auto row_bits = [&](int row) { return by + row >= r.y0 && by + row < r.y1 ? columns : 0u; };
+    const unsigned valid[2] = {row_bits(0) | row_bits(1) << 4, row_bits(2) | row_bits(3) << 4};
     for (int s = 0; s < grid_.spp; ++s) {
       const int64_t px = sample_x(grid_, bx, s), py = sample_y(grid_, by, s);
       for (int half = 0; half < 2; ++half) {
