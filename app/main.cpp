@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);  // 0 for --help, 2 for usage errors
+    // CLI11 prints help or the usage error; we keep our codes: 0 for --help, 2 for misuse.
+    return app.exit(e) == 0 ? 0 : 2;
   }
 
   try {

@@ -1,1 +1,6 @@
-# tests for app/ (added with the app issue)
+# The rvr command end to end: exit codes, messages, files written.
+rvr_add_test(rvr_app_tests
+  SOURCES test_cli.cpp test_shading_on_images.cpp ../common/temp_files.cpp
+  LIBS rvr_app)
+target_compile_definitions(rvr_app_tests PRIVATE RVR_BINARY="$<TARGET_FILE:rvr>")
+add_dependencies(rvr_app_tests rvr)

@@ -1,0 +1,131 @@
+// The `rvr` binary as a user meets it: every bad input ends in one clear line and a
+// non-zero exit (1 for bad input, 2 for usage), and the main jobs write what they promise.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/common/temp_files.h"
+
+namespace rvr {
+namespace {
+
+struct CommandResult {
+  int exit_code;
+  std::string output;  // stdout and stderr together
+};
+
+CommandResult run(const std::string& arguments) {
+  const std::string command = std::string(RVR_BINARY) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  if (!pipe) return {-1, "popen failed"};
+  std::string output;
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// One line on stderr that names the culprit, exit code 1.
+void expect_bad_input(const std::string& arguments, const std::string& named) {
+  const CommandResult r = run(arguments);
+  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(named), std::string::npos) << "expected '" << named << "' in: " << r.output;
+  EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+TEST(Cli, HelpReadsWellAndListsRenderers) {
+  const CommandResult r = run("--help");
+  EXPECT_EQ(r.exit_code, 0);
+  for (const char* s : {"render", "compare", "info", "raycast:brute", "raster:tiled", "gen:"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s;
+  const CommandResult sub = run("render --help");
+  EXPECT_EQ(sub.exit_code, 0);
+  for (const char* s : {"--renderer", "--size", "--spp", "--shading", "--threads", "--repeat", "--stats"})
+    EXPECT_NE(sub.output.find(s), std::string::npos) << s;
+}
+
+TEST(Cli, UsageErrorsExitWithTwo) {
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("render").exit_code, 2);  // no scene
+  EXPECT_EQ(run("render gen:sphere --no-such-option").exit_code, 2);
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("render gen:sphere --spp many").exit_code, 2);
+}
+
+TEST(Cli, BadInputNamesTheCulprit) {
+  testing::TempFolder dir;
+  const std::string out = " --out " + dir.path("x.png");
+  expect_bad_input("render /nonexistent.obj" + out, "/nonexistent.obj");
+  const std::string malformed = dir.write("bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 oops\nf 1 2 3\n");
+  expect_bad_input("render " + malformed + out, "bad.obj:3");
+  const std::string nan_vertex = dir.write("nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_bad_input("render " + nan_vertex + out, "nan.obj:2");
+  const std::string inf_vertex = dir.write("inf.obj", "v 0 0 0\nv 1 0 0\nv 0 inf 0\nf 1 2 3\n");
+  expect_bad_input("render " + inf_vertex + out, "inf.obj:3");
+  const std::string bad_json = dir.write("bad.json", "{\n\"meshes\": [\n}\n");
+  expect_bad_input("render " + bad_json + out, "bad.json:3");
+  expect_bad_input("render gen:sphere --renderer raycast:magic" + out, "raycast:magic");
+  expect_bad_input("render gen:sphere --size 0x100" + out, "0x100");
+  expect_bad_input("render gen:sphere --size 100000x100000" + out, "100000x100000");
+  expect_bad_input("render gen:sphere --size wide" + out, "wide");
+  expect_bad_input("render gen:sphere --spp 3" + out, "3");
+  expect_bad_input("render gen:sphere --shading toon" + out, "toon");
+  expect_bad_input("render gen:cube" + out, "gen:cube");
+  expect_bad_input("render gen:sphere --option nonsense=1 -r raycast:embree" + out, "nonsense");
+  expect_bad_input("render gen:sphere --stream -r raycast:embree" + out, "cannot render a stream");
+}
+
+TEST(Cli, AbsurdSizeIsRefusedWithoutTouchingTheScene) {
+  // Refused before loading or allocating anything: a missing scene is not even noticed.
+  const CommandResult r = run("render /nonexistent.obj --size 100000x100000");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.output.find("100000x100000"), std::string::npos) << r.output;
+}
+
+TEST(Cli, RenderWritesImageDepthIdAndStats) {
+  testing::TempFolder dir;
+  const CommandResult r = run("render gen:sphere?tris=2000 -r raycast:brute --size 48x32 --repeat 3 --out " +
+                    dir.path("c.png") + " --depth-out " + dir.path("d.exr") + " --id-out " +
+                    dir.path("i.png") + " --stats " + dir.path("s.json"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"c.png", "d.exr", "i.png", "s.json"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path(f))) << f;
+  std::ifstream in(dir.path("s.json"));
+  const nlohmann::json stats = nlohmann::json::parse(in);
+  EXPECT_EQ(stats["renderer"], "raycast:brute");
+  EXPECT_EQ(stats["repeat"], 3);
+  EXPECT_EQ(stats["settings"]["width"], 48);
+  EXPECT_EQ(stats["counters"]["rays"], 48 * 32);
+  EXPECT_GT(stats["seconds"]["render"].get<double>(), 0.0);
+  EXPECT_GT(stats["memory"]["framebuffers"]["peak_bytes"].get<int64_t>(), 0);
+}
+
+TEST(Cli, InfoPrintsCountsAndExpectedMemory) {
+  const CommandResult r = run("info gen:sphere?tris=1000 --size 640x480");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"triangles  1020", "bounds", "materials", "raycast:embree", "raster:tiled", "MiB"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+}
+
+TEST(Cli, CompareWritesImagesAndAReport) {
+  testing::TempFolder dir;
+  const CommandResult r = run("compare gen:sphere?tris=5000 --size 96x64 --out " + dir.path("out"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* f : {"report.md", "report.json", "raycast_embree.png", "raster_tiled.png",
+                        "raycast_embree_vs_raster_tiled_mismatch.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir.path("out/") + f)) << f;
+  std::ifstream in(dir.path("out/report.json"));
+  const nlohmann::json report = nlohmann::json::parse(in);
+  const nlohmann::json& cmp = report["comparisons"]["raycast:embree vs raster:tiled"];
+  EXPECT_GT(cmp["covered_samples"].get<int>(), 1000);
+  EXPECT_EQ(cmp["id_mismatches_off_edge"], 0);
+}
+
+}  // namespace
+}  // namespace rvr
