@@ -320,13 +320,19 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   if (job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits; misses keep the frame's background.
+  // Neighbouring samples often hit the same triangle: its attributes are fetched once per run.
   const TriangleMesh& mesh = job.scene.mesh;
+  uint32_t fetched = kNoTriangle;
+  Triangle triangle;
   for (const uint16_t j : scratch.hit_slots) {
     const Hit& hit = scratch.hits[j];
+    if (hit.triangle != fetched) {
+      triangle = mesh.triangle(hit.triangle);
+      fetched = hit.triangle;
+    }
     const SlotSample ss = slot_sample(tile, j);
     const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-    frame->store(frame->index(ss.x, ss.y, ss.s), hit,
-                 shade(job.shading, mesh.triangle(hit.triangle), hit, lit));
+    frame->store(frame->index(ss.x, ss.y, ss.s), hit, shade(job.shading, triangle, hit, lit));
   }
   counters.shaded += hits;
   if (job.shadows) counters.shadow_rays += hits * lights;

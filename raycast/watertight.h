@@ -22,6 +22,10 @@ struct WatertightRay {
   glm::vec3 origin;
   int kx = 0, ky = 1, kz = 2;        // axis permutation: kz is the direction's largest axis
   float shear_x = 0.0f, shear_y = 0.0f, scale_z = 1.0f;  // Sx, Sy, Sz of the paper
+  // The permutation and shear as three rows: dot(row_x, a) == a[kx] - Sx * a[kz] exactly
+  // (the other terms are a product by 1 and a product by 0, both exact), so the test needs
+  // no run-time axis indexing.
+  glm::vec3 row_x{1, 0, 0}, row_y{0, 1, 0}, row_z{0, 0, 1};
 };
 
 inline WatertightRay prepare_watertight_ray(glm::vec3 origin, glm::vec3 direction) {
@@ -42,6 +46,14 @@ inline WatertightRay prepare_watertight_ray(glm::vec3 origin, glm::vec3 directio
   r.shear_x = direction[r.kx] / direction[r.kz];
   r.shear_y = direction[r.ky] / direction[r.kz];
   r.scale_z = 1.0f / direction[r.kz];
+  r.row_x = glm::vec3(0.0f);
+  r.row_y = glm::vec3(0.0f);
+  r.row_z = glm::vec3(0.0f);
+  r.row_x[r.kx] = 1.0f;
+  r.row_x[r.kz] = -r.shear_x;
+  r.row_y[r.ky] = 1.0f;
+  r.row_y[r.kz] = -r.shear_y;
+  r.row_z[r.kz] = r.scale_z;
   return r;
 }
 
@@ -56,20 +68,16 @@ struct TriangleHit {
 // triangle count; culling is the caller's business (raycast/culling.h).
 inline bool intersect_watertight(const WatertightRay& ray, glm::vec3 p0, glm::vec3 p1,
                                  glm::vec3 p2, float t_near, float t_far, TriangleHit& out) {
-  const int kx = ray.kx, ky = ray.ky, kz = ray.kz;
-
   // Step 1: vertices relative to the ray origin.
   const glm::vec3 a = p0 - ray.origin;
   const glm::vec3 b = p1 - ray.origin;
   const glm::vec3 c = p2 - ray.origin;
 
-  // Step 2: shear them so that the ray runs along +z through (0, 0).
-  const float ax = a[kx] - ray.shear_x * a[kz];
-  const float ay = a[ky] - ray.shear_y * a[kz];
-  const float bx = b[kx] - ray.shear_x * b[kz];
-  const float by = b[ky] - ray.shear_y * b[kz];
-  const float cx = c[kx] - ray.shear_x * c[kz];
-  const float cy = c[ky] - ray.shear_y * c[kz];
+  // Step 2: shear them so that the ray runs along +z through (0, 0): ax = a[kx] - Sx a[kz],
+  // ay = a[ky] - Sy a[kz], written as dot products with the ray's rows (bit for bit the same).
+  const float ax = glm::dot(ray.row_x, a), ay = glm::dot(ray.row_y, a);
+  const float bx = glm::dot(ray.row_x, b), by = glm::dot(ray.row_y, b);
+  const float cx = glm::dot(ray.row_x, c), cy = glm::dot(ray.row_y, c);
 
   // Step 3: the edge functions at (0, 0). u belongs to edge (1, 2), i.e. it is the weight of
   // vertex 0; v (edge 2-0) weighs vertex 1, w (edge 0-1) weighs vertex 2.
@@ -79,14 +87,17 @@ inline bool intersect_watertight(const WatertightRay& ray, glm::vec3 p0, glm::ve
 
   // Step 4: an edge function of exactly 0 is decided in double precision, as the paper does,
   // so that a ray through a shared edge gets the same answer from both triangles.
-  if (u == 0.0f || v == 0.0f || w == 0.0f) {
+  // (| rather than ||: one branch instead of three, since the outcome is hard to predict.)
+  if ((u == 0.0f) | (v == 0.0f) | (w == 0.0f)) {
     u = float(double(cx) * double(by) - double(cy) * double(bx));
     v = float(double(ax) * double(cy) - double(ay) * double(cx));
     w = float(double(bx) * double(ay) - double(by) * double(ax));
   }
 
   // Step 5: mixed signs => the ray passes outside the triangle (either winding is inside).
-  if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+  const bool some_negative = (u < 0.0f) | (v < 0.0f) | (w < 0.0f);
+  const bool some_positive = (u > 0.0f) | (v > 0.0f) | (w > 0.0f);
+  if (some_negative & some_positive) return false;
 
   // Step 6: determinant 0 => the ray lies in the triangle's plane, or the triangle is
   // degenerate: no hit.
@@ -94,9 +105,9 @@ inline bool intersect_watertight(const WatertightRay& ray, glm::vec3 p0, glm::ve
   if (det == 0.0f) return false;
 
   // Step 7: the scaled hit distance, then the ray parameter and barycentrics.
-  const float az = ray.scale_z * a[kz];
-  const float bz = ray.scale_z * b[kz];
-  const float cz = ray.scale_z * c[kz];
+  const float az = glm::dot(ray.row_z, a);  // Sz * a[kz]
+  const float bz = glm::dot(ray.row_z, b);
+  const float cz = glm::dot(ray.row_z, c);
   const float t_scaled = u * az + v * bz + w * cz;
   const float inv_det = 1.0f / det;
   const float t = t_scaled * inv_det;

@@ -1,5 +1,7 @@
 // The watertight ray/triangle test on its own (raycast/watertight.h).
+#include <cmath>
 #include <random>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,59 @@ TEST(Watertight, SharedEdgeHasNoCracks) {
     if (opposite && !a && !b) ++holes;
   }
   EXPECT_EQ(holes, 0);
+}
+
+// The paper's formulation with run-time axis indexing, as a reference for the row form
+// raycast/watertight.h uses (which claims to be bit-for-bit the same).
+bool paper_watertight(glm::vec3 o, glm::vec3 d, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2,
+                      TriangleHit& out) {
+  const float dir[3] = {d.x, d.y, d.z};
+  const float ad[3] = {std::abs(d.x), std::abs(d.y), std::abs(d.z)};
+  const int kz = (ad[0] > ad[1]) ? (ad[0] > ad[2] ? 0 : 2) : (ad[1] > ad[2] ? 1 : 2);
+  int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+  if (dir[kz] < 0.0f) std::swap(kx, ky);
+  const float sx = dir[kx] / dir[kz], sy = dir[ky] / dir[kz], sz = 1.0f / dir[kz];
+  const float a[3] = {p0.x - o.x, p0.y - o.y, p0.z - o.z};
+  const float b[3] = {p1.x - o.x, p1.y - o.y, p1.z - o.z};
+  const float c[3] = {p2.x - o.x, p2.y - o.y, p2.z - o.z};
+  const float ax = a[kx] - sx * a[kz], ay = a[ky] - sy * a[kz];
+  const float bx = b[kx] - sx * b[kz], by = b[ky] - sy * b[kz];
+  const float cx = c[kx] - sx * c[kz], cy = c[ky] - sy * c[kz];
+  float u = cx * by - cy * bx, v = ax * cy - ay * cx, w = bx * ay - by * ax;
+  if (u == 0.0f || v == 0.0f || w == 0.0f) {
+    u = float(double(cx) * double(by) - double(cy) * double(bx));
+    v = float(double(ax) * double(cy) - double(ay) * double(cx));
+    w = float(double(bx) * double(ay) - double(by) * double(ax));
+  }
+  if ((u < 0.0f || v < 0.0f || w < 0.0f) && (u > 0.0f || v > 0.0f || w > 0.0f)) return false;
+  const float det = u + v + w;
+  if (det == 0.0f) return false;
+  const float t_scaled = u * (sz * a[kz]) + v * (sz * b[kz]) + w * (sz * c[kz]);
+  const float inv_det = 1.0f / det;
+  out = {t_scaled * inv_det, v * inv_det, w * inv_det};
+  return true;
+}
+
+TEST(Watertight, RowFormIsBitIdenticalToThePapersIndexing) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> coord(-4.0f, 4.0f);
+  int hits = 0;
+  for (int trial = 0; trial < 100000; ++trial) {
+    const glm::vec3 o(coord(rng), coord(rng), coord(rng));
+    const glm::vec3 d(coord(rng), coord(rng), coord(rng));
+    const glm::vec3 p0(coord(rng), coord(rng), coord(rng)), p1(coord(rng), coord(rng), coord(rng)),
+        p2(coord(rng), coord(rng), coord(rng));
+    TriangleHit expected, got;
+    const bool e = paper_watertight(o, d, p0, p1, p2, expected);
+    const bool g = intersect_watertight(prepare_watertight_ray(o, d), p0, p1, p2, -1e30f, 1e30f, got);
+    ASSERT_EQ(e, g) << "trial " << trial;
+    if (!e) continue;
+    ++hits;
+    ASSERT_EQ(expected.t, got.t);
+    ASSERT_EQ(expected.b1, got.b1);
+    ASSERT_EQ(expected.b2, got.b2);
+  }
+  EXPECT_GT(hits, 1000);
 }
 
 TEST(Watertight, CloserPrefersNearerThenLowerId) {
