@@ -7,8 +7,8 @@ namespace rvr::raster {
 
 namespace {
 
-// The planes as signed distances: >= 0 inside. The first two are near and far; then the
-// frustum's side planes (trivial reject only) and the guard band's side planes (clipping).
+// The planes as signed distances: >= 0 inside: near, far, then the guard band's sides, in
+// the order of the outcode bits (clip.h).
 enum Plane { kNear, kFar, kGuardLeft, kGuardRight, kGuardBottom, kGuardTop, kPlaneCount };
 
 float distance(const ClipPlanes& planes, int plane, const glm::vec4& c) {
@@ -20,17 +20,6 @@ float distance(const ClipPlanes& planes, int plane, const glm::vec4& c) {
     case kGuardBottom: return planes.guard_y * c.w + c.y;
     default: return planes.guard_y * c.w - c.y;
   }
-}
-
-// Outcode bits: bit p set when outside guard plane p; bits 8.. for the frustum's sides.
-inline unsigned outcode(const ClipPlanes& planes, const glm::vec4& c) {
-  // the same distances as distance(), written out so that they compile branch-free
-  const float gx = planes.guard_x * c.w, gy = planes.guard_y * c.w;
-  return unsigned(c.w - planes.near < 0.0f) << kNear | unsigned(planes.far - c.w < 0.0f) << kFar |
-         unsigned(gx + c.x < 0.0f) << kGuardLeft | unsigned(gx - c.x < 0.0f) << kGuardRight |
-         unsigned(gy + c.y < 0.0f) << kGuardBottom | unsigned(gy - c.y < 0.0f) << kGuardTop |
-         unsigned(c.w + c.x < 0.0f) << 8 | unsigned(c.w - c.x < 0.0f) << 9 |
-         unsigned(c.w + c.y < 0.0f) << 10 | unsigned(c.w - c.y < 0.0f) << 11;
 }
 
 // One Sutherland-Hodgman pass: keeps the part of `in` on the inside of `plane`.
@@ -79,7 +68,7 @@ ClipResult clip_triangle(const ClipPlanes& planes, const glm::vec4 clip[3],
   }
   // Trivial accept: inside near, far and the guard band. (Outside the screen but inside the
   // band is fine: the bounding box clipped to the screen takes care of it.)
-  const unsigned clip_mask = (c0 | c1 | c2) & ((1u << kPlaneCount) - 1);
+  const unsigned clip_mask = (c0 | c1 | c2) & kClipPlaneBits;
   if (clip_mask == 0) return ClipResult::Inside;
 
   // Sutherland-Hodgman, one plane at a time, only the planes some vertex is outside of.

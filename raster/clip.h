@@ -34,6 +34,18 @@ struct ClipPlanes {
 
 enum class ClipResult { Inside, Culled, Clipped };
 
+// Outcode bits: 0-5 set when outside near, far or a guard-band side (these are clipped);
+// 8-11 when outside a side of the view frustum (trivial reject only).
+inline constexpr unsigned kClipPlaneBits = 0x3Fu;
+inline unsigned outcode(const ClipPlanes& planes, const glm::vec4& c) {
+  const float gx = planes.guard_x * c.w, gy = planes.guard_y * c.w;
+  return unsigned(c.w - planes.near < 0.0f) << 0 | unsigned(planes.far - c.w < 0.0f) << 1 |
+         unsigned(gx + c.x < 0.0f) << 2 | unsigned(gx - c.x < 0.0f) << 3 |
+         unsigned(gy + c.y < 0.0f) << 4 | unsigned(gy - c.y < 0.0f) << 5 |
+         unsigned(c.w + c.x < 0.0f) << 8 | unsigned(c.w - c.x < 0.0f) << 9 |
+         unsigned(c.w + c.y < 0.0f) << 10 | unsigned(c.w - c.y < 0.0f) << 11;
+}
+
 // Clips triangle (a, b, c) into `polygon` (a convex polygon, vertex_count vertices, in the
 // input's winding). Inside: polygon is the input unchanged; Culled: nothing remains.
 ClipResult clip_triangle(const ClipPlanes& planes, const glm::vec4 clip[3],

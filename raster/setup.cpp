@@ -67,7 +67,30 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
   // Step 2: vertex stage, world -> clip.
   glm::vec4 clip[3];
   for (int k = 0; k < 3; ++k) clip[k] = f.clip_from_world * glm::vec4(world[k], 1.0f);
-  // Step 3: clipping (near and far exactly, x and y only beyond the guard band).
+  // Step 3: clipping (near and far exactly, x and y only beyond the guard band). Most
+  // triangles lie inside the band: they skip the clipper (same arithmetic as its result).
+  const unsigned c0 = outcode(f.planes, clip[0]), c1 = outcode(f.planes, clip[1]),
+                 c2 = outcode(f.planes, clip[2]);
+  if (c0 & c1 & c2) {  // all outside one plane: nothing of it is visible
+    ++counters.culled;
+    return 0;
+  }
+  if (((c0 | c1 | c2) & kClipPlaneBits) == 0) {
+    ++counters.after_clipping;
+    int32_t x[3], y[3];
+    float inv_w[3];
+    for (int k = 0; k < 3; ++k) {
+      inv_w[k] = 1.0f / clip[k].w;
+      const glm::vec2 raster =
+          f.camera->raster_from_ndc(glm::vec2(clip[k].x * inv_w[k], clip[k].y * inv_w[k]));
+      x[k] = snap(raster.x);
+      y[k] = snap(raster.y);
+    }
+    static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
+    if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out[0])) return 1;
+    ++counters.degenerate;
+    return 0;
+  }
   ClipVertex polygon[kMaxClipVertices];
   int n = 0;
   const ClipResult result = clip_triangle(f.planes, clip, polygon, n);

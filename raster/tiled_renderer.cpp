@@ -153,6 +153,13 @@ class TileRasterizer {
     const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
     if (box.x1 <= bx + kLeafBlockSize && box.y1 <= by + kLeafBlockSize)
       return leaf(bx, by, box);  // one 4x4 block: its 16 lanes test faster than its corners
+    if (box.x1 - box.x0 <= kLeafBlockSize && box.y1 - box.y0 <= kLeafBlockSize) {
+      // small, but across block borders: its (at most four) leaf blocks, no corner tests
+      for (int y = by; y < box.y1; y += kLeafBlockSize)
+        for (int x = bx; x < box.x1; x += kLeafBlockSize)
+          leaf(x, y, intersect({x, y, x + kLeafBlockSize, y + kLeafBlockSize}, box));
+      return;
+    }
     const int mx = box.x0 & ~(kMidBlockSize - 1), my = box.y0 & ~(kMidBlockSize - 1);
     if (box.x1 <= mx + kMidBlockSize && box.y1 <= my + kMidBlockSize)
       return block(mx, my, kMidBlockSize, box);
@@ -187,9 +194,10 @@ class TileRasterizer {
     if (c == Coverage::None) return;
     if (c == Coverage::Full) return fill(r);
     if (size == kLeafBlockSize) return leaf(bx, by, r);
+    // the children that overlap r (aligned blocks of a quarter the size)
     const int child = size / 4;
-    for (int y = by; y < by + size; y += child)
-      for (int x = bx; x < bx + size; x += child) block(x, y, child, r);
+    for (int y = r.y0 & ~(child - 1); y < r.y1; y += child)
+      for (int x = r.x0 & ~(child - 1); x < r.x1; x += child) block(x, y, child, r);
   }
 
   // Trivially accepted: every sample is covered; edge values step incrementally.
