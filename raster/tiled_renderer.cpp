@@ -66,8 +66,9 @@ inline unsigned lane_mask(I64x8 m) {
 #endif
 }
 
-// One chunk's front-end output and bins.
-struct Chunk {
+// One chunk's front-end output and bins; cache-line aligned, since neighbouring chunks are
+// written by different threads.
+struct alignas(64) Chunk {
   std::vector<SetupTriangle> setups;   // in submission order
   std::vector<uint32_t> tile_start;    // per tile: first entry; tile_count + 1 values
   std::vector<uint32_t> entries;       // indices into setups, grouped by tile, order kept

@@ -10,6 +10,7 @@
 //                                                 at 1920x1080 spp 1 (fork/exec + wait4)
 //
 // Run: build/bench/raster/bench_raster --benchmark_format=json > raster.json
+#include <malloc.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -194,6 +195,12 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
 
 int main(int argc, char** argv) {
   using namespace rvr::raster;
+  // Every render allocates its Frame (48 MB at 1920x1080). glibc would hand such blocks back
+  // to the kernel on free and fault them in again next frame, and in this VM page faults cost
+  // more than the rendering; keep freed memory in the heap so that the timings measure
+  // rendering. (Child processes of the RSS check start fresh, unaffected.)
+  mallopt(M_MMAP_THRESHOLD, 1 << 30);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
   benchmark::Initialize(&argc, argv);
   struct Case {
     const char* scene_name;
