@@ -117,6 +117,8 @@ RenderResult render_repeated(const Renderer& renderer, const Scene& scene, const
   std::array<std::vector<double>, kPhaseCount> seconds;
   for (int r = 0; r < repeat; ++r) {
     Stats stats;
+    // The scene is loaded once, outside the render, but the render holds it all the while.
+    stats.memory.add(MemoryCategory::SceneGeometry, int64_t(scene.mesh.bytes()));
     Frame frame = renderer.render(scene, settings, stats);
     for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
     if (r + 1 == repeat) {
@@ -160,7 +162,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     std::array<std::vector<double>, kPhaseCount> seconds;
     for (int r = 0; r < c.repeat; ++r) {
       Stats stats;
-      stats.memory.add(MemoryCategory::Scratch, int64_t(streamed.triangles->resident_bytes()));
+      // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
+      stats.memory.add(MemoryCategory::SceneGeometry, int64_t(streamed.triangles->resident_bytes()));
       result.frame = renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
       for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
       if (r + 1 == c.repeat) {
@@ -357,12 +360,15 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
       const double fraction = cmp.covered ? 100.0 * double(cmp.id_mismatches) / double(cmp.covered) : 0.0;
       md << "**" << names[0] << " vs " << names[i] << "**: " << cmp.id_mismatches << " of " << cmp.covered
          << " covered samples see a different triangle (" << std::setprecision(3) << fraction << "%); "
-         << cmp.id_mismatches_off_edge << " of them lie farther than 1/128 pixel from an edge. "
+         << cmp.id_mismatches_off_edge << " of them lie farther than 1/128 pixel from an edge, of which "
+         << cmp.depth_ties << " are depth ties (surfaces at one depth) and " << cmp.unexplained
+         << " are unexplained. "
          << cmp.pixels_differing << " pixels differ in 8-bit colour, by at most " << cmp.max_channel_difference
          << " steps; PSNR " << (std::isfinite(cmp.psnr_db) ? std::to_string(cmp.psnr_db) + " dB" : std::string("infinite (identical)"))
          << ". Mismatching pixels: " << pair << "_mismatch.png\n\n";
       log << names[0] << " vs " << names[i] << ": " << cmp.id_mismatches << " id mismatches of "
-          << cmp.covered << " covered samples (" << cmp.id_mismatches_off_edge << " off-edge), "
+          << cmp.covered << " covered samples (" << cmp.id_mismatches_off_edge << " off-edge, "
+          << cmp.unexplained << " unexplained), "
           << cmp.pixels_differing << " pixels differ\n";
     }
     md << "A sample that lies on an edge shared by two triangles (or on a silhouette) within rounding "

@@ -60,6 +60,27 @@ double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm:
   return best;
 }
 
+std::optional<double> depth_along_sample(const Camera& camera, const Triangle& t, glm::dvec2 sample) {
+  // The ray in double: the same construction as Camera::ray_through, without its rounding.
+  const CameraParams& p = camera.params();
+  const double tan_half = std::tan(double(p.fov_y_degrees) * M_PI / 360.0);
+  const double aspect = double(p.width) / double(p.height);
+  const double x = (2.0 * sample.x / p.width - 1.0) * tan_half * aspect;
+  const double y = (1.0 - 2.0 * sample.y / p.height) * tan_half;
+  const glm::dvec3 d = glm::dvec3(camera.forward()) + x * glm::dvec3(camera.right()) + y * glm::dvec3(camera.up());
+  const glm::dvec3 p0(t.p[0]), e1 = glm::dvec3(t.p[1]) - p0, e2 = glm::dvec3(t.p[2]) - p0;
+  const glm::dvec3 pv = glm::cross(d, e2);
+  const double det = glm::dot(e1, pv);
+  if (det == 0.0) return std::nullopt;
+  const glm::dvec3 s = glm::dvec3(camera.eye()) - p0;
+  const double u = glm::dot(s, pv) / det;
+  const glm::dvec3 q = glm::cross(s, e1);
+  const double v = glm::dot(d, q) / det;
+  constexpr double kSlack = 1e-9;
+  if (u < -kSlack || v < -kSlack || u + v > 1.0 + kSlack) return std::nullopt;
+  return glm::dot(e2, q) / det;  // dot(d, forward) = 1, so the ray parameter is the depth
+}
+
 FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
                                const Camera& camera, double tie_distance_pixels) {
   if (a.width != b.width || a.height != b.height || a.spp != b.spp)
@@ -81,12 +102,31 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
         ++c.id_mismatches;
         c.mismatch_mask[size_t(y) * a.width + x] = 1;
         const glm::dvec2 sample(sample_position(x, y, pattern[s]));
-        bool tie = false;
+        bool edge_tie = false;
         for (uint32_t id : {ia, ib})
           if (id != kNoTriangle && id < scene.mesh.triangle_count() &&
               edge_distance_pixels(camera, scene.mesh.triangle(id), sample) <= tie_distance_pixels)
-            tie = true;
-        if (!tie) ++c.id_mismatches_off_edge;
+            edge_tie = true;
+        if (edge_tie) continue;
+        ++c.id_mismatches_off_edge;
+        auto depth = [&](uint32_t id) -> std::optional<double> {
+          if (id == kNoTriangle || id >= scene.mesh.triangle_count()) return std::nullopt;
+          return depth_along_sample(camera, scene.mesh.triangle(id), sample);
+        };
+        auto on_clip_plane = [&](std::optional<double> d) {
+          const double near = camera.params().near, far = camera.params().far;
+          return d && (std::abs(*d - near) <= 1e-5 * near || std::abs(*d - far) <= 1e-5 * far);
+        };
+        const auto da = depth(ia), db = depth(ib);
+        if ((da && db && std::abs(*da - *db) <= 1e-5 * std::max(*da, *db)) || on_clip_plane(da) ||
+            on_clip_plane(db)) {
+          ++c.depth_ties;
+          continue;
+        }
+        if (c.unexplained++ == 0)
+          c.first_unexplained = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") sample " +
+                                std::to_string(s) + ": triangle " + std::to_string(ia) + " vs " +
+                                std::to_string(ib);
       }
 
   const std::vector<glm::vec3> pa = a.resolve(), pb = b.resolve();
@@ -115,6 +155,8 @@ nlohmann::json FrameComparison::to_json() const {
           {"covered_samples", covered},
           {"id_mismatches", id_mismatches},
           {"id_mismatches_off_edge", id_mismatches_off_edge},
+          {"depth_ties", depth_ties},
+          {"unexplained_mismatches", unexplained},
           {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / covered : 0.0},
           {"pixels_differing", pixels_differing},
           {"max_channel_difference_8bit", max_channel_difference},

@@ -3,6 +3,7 @@
 // triangle, and how far apart the colours are. Disagreements on samples that lie on an edge
 // within rounding distance are ties, not bugs; edge_distance_pixels tells which those are.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ struct FrameComparison {
   uint64_t covered = 0;            // samples where either frame hit something
   uint64_t id_mismatches = 0;      // samples whose triangle ids differ
   uint64_t id_mismatches_off_edge = 0;  // of those, farther than the tie distance from an edge
+  uint64_t depth_ties = 0;         // of the off-edge ones: both at one depth, or on a clip plane
+  uint64_t unexplained = 0;        // off-edge and no depth tie: a bug in one of the loops
+  std::string first_unexplained;   // where the first one is, for the failure message
   uint64_t pixels_differing = 0;   // resolved pixels whose 8-bit sRGB values differ
   int max_channel_difference = 0;  // in 8-bit sRGB steps
   double rmse = 0.0;               // over resolved linear RGB
@@ -27,8 +31,10 @@ struct FrameComparison {
   nlohmann::json to_json() const;
 };
 
-// Samples whose ids differ are re-examined against the scene: a mismatch within
-// `tie_distance_pixels` of an edge of either candidate triangle counts as a tie.
+// Samples whose ids differ are re-examined against the scene, in double precision: a
+// mismatch within `tie_distance_pixels` of an edge of either candidate triangle is an edge
+// tie; one where both candidates lie at the same depth within 1e-5 (surfaces that cross),
+// or one lies on the near or far plane, is a depth tie. Anything else is unexplained.
 FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
                                const Camera& camera, double tie_distance_pixels = 1.0 / 128.0);
 
@@ -36,5 +42,10 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
 // the triangle's projection (infinite when it lies behind the eye). Tests use this to decide
 // whether a disagreement is a documented tie.
 double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample);
+
+// The view depth at which the ray through raster point `sample` meets the triangle's plane
+// inside the triangle, in double precision (Moeller-Trumbore with a 1e-9 slack); nullopt if
+// it misses.
+std::optional<double> depth_along_sample(const Camera& camera, const Triangle& triangle, glm::dvec2 sample);
 
 }  // namespace rvr

@@ -36,6 +36,16 @@ void raise_to(std::atomic<int64_t>& peak, int64_t value) {
 }
 }  // namespace
 
+MemoryLedger& MemoryLedger::operator=(const MemoryLedger& other) {
+  for (int c = 0; c < kMemoryCategoryCount; ++c) {
+    current_[c] = other.current_[c].load();
+    peak_[c] = other.peak_[c].load();
+  }
+  total_ = other.total_.load();
+  peak_total_ = other.peak_total_.load();
+  return *this;
+}
+
 void MemoryLedger::add(MemoryCategory category, int64_t bytes) {
   const int c = int(category);
   raise_to(peak_[c], current_[c].fetch_add(bytes, std::memory_order_relaxed) + bytes);

@@ -42,6 +42,9 @@ std::string_view to_string(MemoryCategory category);
 // from its build threads.
 class MemoryLedger {
  public:
+  MemoryLedger() = default;
+  MemoryLedger(const MemoryLedger& other) { *this = other; }
+  MemoryLedger& operator=(const MemoryLedger& other);  // a snapshot; not atomic as a whole
   void add(MemoryCategory category, int64_t bytes);  // negative to release
   void release(MemoryCategory category, int64_t bytes) { add(category, -bytes); }
   int64_t current(MemoryCategory category) const;

@@ -65,10 +65,36 @@ TEST(CompareFrames, EdgeTiesAreToldApartFromRealDisagreements) {
   const FrameComparison c = compare_frames(a, b, f.scene, camera);
   EXPECT_EQ(c.id_mismatches, 2u);
   EXPECT_EQ(c.id_mismatches_off_edge, 1u);
+  EXPECT_EQ(c.depth_ties, 0u);
+  EXPECT_EQ(c.unexplained, 1u);
+  EXPECT_NE(c.first_unexplained.find("pixel (0, 3)"), std::string::npos) << c.first_unexplained;
   EXPECT_EQ(c.pixels_differing, 1u);
   EXPECT_EQ(c.max_channel_difference, 255);
   EXPECT_EQ(c.mismatch_mask[3 * 4 + 0], 1);
   EXPECT_EQ(c.mismatch_mask[0], 0);
+}
+
+TEST(CompareFrames, CrossingSurfacesAreDepthTies) {
+  // A second triangle in the same plane: wherever both cover a sample, they lie at one
+  // depth and either may win.
+  Fixture f;
+  f.scene.mesh.positions.insert(f.scene.mesh.positions.end(), {{-1, -1, 0}, {1, -1, 0}, {1, 1, 0}});
+  f.scene.mesh.normals.assign(6, {0, 0, 1});
+  f.scene.mesh.uvs.assign(6, {0, 0});
+  f.scene.mesh.indices.push_back({3, 4, 5});
+  f.scene.mesh.materials.push_back(0);
+  const Camera camera(f.scene.camera);
+  Frame a = Frame::allocate(4, 4, 1, glm::vec3(0.0f), false, nullptr);
+  Frame b = a;
+  a.triangle[a.index(1, 3)] = 0;  // deep inside both triangles
+  b.triangle[b.index(1, 3)] = 1;
+  const FrameComparison c = compare_frames(a, b, f.scene, camera);
+  EXPECT_EQ(c.id_mismatches_off_edge, 1u);
+  EXPECT_EQ(c.depth_ties, 1u);
+  EXPECT_EQ(c.unexplained, 0u);
+  const auto depth = depth_along_sample(camera, f.scene.mesh.triangle(1), {1.5, 3.5});
+  ASSERT_TRUE(depth);
+  EXPECT_NEAR(*depth, 1.0, 1e-12);
 }
 
 }  // namespace
