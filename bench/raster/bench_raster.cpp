@@ -152,11 +152,11 @@ void bench_fillrate(benchmark::State& state, int size, int threads) {
 }
 
 // Peak RSS (MiB) of `rvr render SOURCE --renderer raster:tiled [--stream] ...` run as a child.
-double child_peak_rss_mib(const std::string& source, bool stream) {
+double child_peak_rss_mib(const std::string& source, bool stream, const char* size = "1920x1080") {
   const std::string rvr = std::string(RVR_BINARY_DIR) + "/rvr";
   const std::string out = std::filesystem::temp_directory_path() / "rvr_bench_stream.png";
   std::vector<std::string> args = {rvr, "render", source, "--renderer", "raster:tiled",
-                                   "--size", "1920x1080", "--spp", "1", "--threads", "2",
+                                   "--size", size, "--spp", "1", "--threads", "2",
                                    "--shading", "flat", "--out", out};
   if (stream) args.push_back("--stream");
   const pid_t pid = fork();
@@ -185,9 +185,12 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
     state.SkipWithError("rvr render failed (is build/rvr built?)");
     return;
   }
+  // The process without a frame or a mesh: shared libraries, TBB, the runtime.
+  static const double baseline = child_peak_rss_mib("gen:stack?layers=1", false, "16x16");
   state.counters["peak_rss_MiB"] = rss;
-  // colour, depth, id, z-buffer: 24 bytes per sample
-  state.counters["framebuffers_MiB"] = 1920.0 * 1080.0 * 24.0 / (1024.0 * 1024.0);
+  state.counters["above_baseline_MiB"] = rss - baseline;
+  // colour, depth (= the z-buffer), id: 20 bytes per sample
+  state.counters["framebuffers_MiB"] = 1920.0 * 1080.0 * 20.0 / (1024.0 * 1024.0);
 }
 
 }  // namespace
