@@ -320,8 +320,8 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   if (job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits; misses keep the frame's background.
-  // Neighbouring samples often hit the same triangle: its attributes are fetched once per run.
   const TriangleMesh& mesh = job.scene.mesh;
+  // Neighbouring samples often hit the same triangle: its attributes are fetched once per run.
   uint32_t fetched = kNoTriangle;
   Triangle triangle;
   for (const uint16_t j : scratch.hit_slots) {
@@ -455,10 +455,10 @@ MemoryEstimate EmbreeRenderer::estimate_memory(size_t triangles, size_t vertices
                                                const RenderSettings& settings) const {
   MemoryEstimate e;
   e.scene_bytes = mesh_bytes(triangles, vertices);
-  // Embree's copies of vertices (16 bytes each, padded) and indices, plus the BVH: about
-  // kEmbreeBytesPerTriangle per triangle at medium quality (measured with the memory monitor on
-  // the bunny and on a 1M-triangle sphere).
-  constexpr uint64_t kEmbreeBytesPerTriangle = 100;
+  // Embree's copies of vertices (12 bytes each) and indices (12), plus the BVH and its leaves:
+  // the memory monitor measured 125 bytes per triangle on the bunny (69,666 triangles) and 96
+  // on a 1M-triangle sphere at medium quality (bench_raycast's embree_build/*: bvh_MiB).
+  constexpr uint64_t kEmbreeBytesPerTriangle = 110;
   e.acceleration_bytes = uint64_t(vertices) * 12 + uint64_t(triangles) * (12 + kEmbreeBytesPerTriangle);
   e.framebuffer_bytes = frame_bytes(settings);
   return e;
