@@ -5,6 +5,7 @@
 //   embree/SCENE/MODE/threads:N       full frame: camera rays, Phong under the headlight, store
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
 //   embree_build/SCENE/QUALITY        the BVH build alone (2 threads)
+//   embree_quality/SCENE/QUALITY      full frames (packet16, 1 thread) over each build quality
 //   grid/SCENE/threads:N              raycast:grid's frame (grid built outside the loop)
 //   brute/SCENE/threads:N             raycast:brute at a small size
 //
@@ -68,24 +69,26 @@ void set_rate_counters(benchmark::State& state, uint64_t rays_per_frame) {
   state.counters["rays"] = double(rays_per_frame);
 }
 
-// The Embree scene of a scene name, built once (medium quality, 2 threads) and kept.
-const EmbreeScene& embree_scene_named(std::string_view name) {
-  static std::map<std::string, std::unique_ptr<EmbreeScene>, std::less<>> cache;
-  auto it = cache.find(name);
+// The Embree scene of a scene name, built once (2 threads) and kept; medium quality unless
+// asked (the renderer's default).
+const EmbreeScene& embree_scene_named(std::string_view name,
+                                      RTCBuildQuality quality) {
+  static std::map<std::pair<std::string, int>, std::unique_ptr<EmbreeScene>> cache;
+  const auto key = std::make_pair(std::string(name), int(quality));
+  auto it = cache.find(key);
   if (it == cache.end()) {
     const Scene& scene = scene_named(name);
     const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
-    it = cache.emplace(std::string(name), std::make_unique<EmbreeScene>(scene.mesh, triangles,
-                                                                       RTC_BUILD_QUALITY_MEDIUM, 2, nullptr))
-             .first;
+    it = cache.emplace(key, std::make_unique<EmbreeScene>(scene.mesh, triangles, quality, 2, nullptr)).first;
   }
   return *it->second;
 }
 
-void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
+void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads,
+                     RTCBuildQuality quality) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, threads);
-  const EmbreeFrameJob job(embree_scene_named(scene_name), scene, settings, mode);
+  const EmbreeFrameJob job(embree_scene_named(scene_name, quality), scene, settings, mode);
   Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
   Stats stats;
   render_embree_frame(job, frame, stats);  // warm-up
@@ -100,7 +103,7 @@ void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode
 void bm_embree_bare(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, threads);
-  const EmbreeFrameJob job(embree_scene_named(scene_name), scene, settings, mode);
+  const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene, settings, mode);
   uint64_t hits = trace_embree_frame(job);  // warm-up
   for (auto _ : state) {
     hits = trace_embree_frame(job);
@@ -178,17 +181,23 @@ void register_all() {
     for (int threads : {1, 2})
       for (const auto& [mode, mode_name] : modes) {
         const std::string suffix = std::string(scene) + "/" + mode_name + "/threads:" + std::to_string(threads);
-        RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads)
+        RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads,
+                          RTC_BUILD_QUALITY_MEDIUM)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
         RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene, mode, threads)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
       }
     for (const auto& [quality, name] : {std::pair{RTC_BUILD_QUALITY_LOW, "low"},
                                         std::pair{RTC_BUILD_QUALITY_MEDIUM, "medium"},
-                                        std::pair{RTC_BUILD_QUALITY_HIGH, "high"}})
+                                        std::pair{RTC_BUILD_QUALITY_HIGH, "high"}}) {
       RegisterBenchmark((std::string("embree_build/") + scene + "/" + name).c_str(), bm_embree_build,
                         scene, quality)
           ->Unit(benchmark::kMillisecond)->UseRealTime();
+      // What the build quality buys in traversal (one thread: CPU time is the thread's own).
+      RegisterBenchmark((std::string("embree_quality/") + scene + "/" + name + "/threads:1").c_str(),
+                        bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality)
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+    }
     RegisterBenchmark((std::string("grid_build/") + scene).c_str(), bm_grid_build, scene)
         ->Unit(benchmark::kMillisecond)->UseRealTime();
     for (int threads : {1, 2})
