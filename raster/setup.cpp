@@ -47,13 +47,46 @@ bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float in
   const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
   const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
   const int64_t last_offset = 15 * (kSubpixelScale / 16);
-  t.x_lo = int32_t(std::max<int64_t>(0, ceil_div(min_x - last_offset, kSubpixelScale)));
-  t.y_lo = int32_t(std::max<int64_t>(0, ceil_div(min_y - last_offset, kSubpixelScale)));
-  t.x_hi = int32_t(std::min<int64_t>(width - 1, floor_div(max_x, kSubpixelScale)));
-  t.y_hi = int32_t(std::min<int64_t>(height - 1, floor_div(max_y, kSubpixelScale)));
+  // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a))
+  t.x_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_x) >> kSubpixelBits)));
+  t.y_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_y) >> kSubpixelBits)));
+  t.x_hi = int32_t(std::min<int64_t>(width - 1, max_x >> kSubpixelBits));
+  t.y_hi = int32_t(std::min<int64_t>(height - 1, max_y >> kSubpixelBits));
   t.id = id;
   t.local = local;
   return true;
+}
+
+ProjectedVertex project_vertex(const FrontEnd& f, glm::vec3 world) {
+  ProjectedVertex v;
+  const glm::vec4 clip = f.clip_from_world * glm::vec4(world, 1.0f);
+  v.outcode = outcode(f.planes, clip);
+  // Only meaningful when the vertex needs no clipping (then w >= near > 0); otherwise the
+  // triangle takes the clipper, which starts again from the world positions.
+  v.inv_w = 1.0f / clip.w;
+  const glm::vec2 raster = f.camera->raster_from_ndc(glm::vec2(clip.x * v.inv_w, clip.y * v.inv_w));
+  v.x = snap(raster.x);
+  v.y = snap(raster.y);
+  return v;
+}
+
+int process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3],
+                               const glm::vec3 world[3], uint32_t id, uint32_t local,
+                               SetupTriangle out[kMaxClipTriangles], FrontEndCounters& counters) {
+  const bool culled = f.cull_backfaces && is_back_facing(world, f.eye);
+  if (culled || (v[0].outcode & v[1].outcode & v[2].outcode) ||
+      ((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits))
+    return process_triangle(f, world, id, local, out, counters);  // the general path
+  // Inside near, far and the guard band: the fast path of process_triangle, with the
+  // vertices projected once for all the triangles that share them (same arithmetic).
+  ++counters.in;
+  ++counters.after_clipping;
+  const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
+  const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
+  static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
+  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out[0])) return 1;
+  ++counters.degenerate;
+  return 0;
 }
 
 int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,

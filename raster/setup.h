@@ -98,6 +98,20 @@ int process_triangle(const FrontEnd& front_end, const glm::vec3 world[3], uint32
                      uint32_t local, SetupTriangle out[kMaxClipTriangles],
                      FrontEndCounters& counters);
 
+// A vertex run through the vertex stage once, for all the triangles that share it.
+struct ProjectedVertex {
+  int32_t x, y;      // snapped raster position, 1/256 pixel (valid when outcode has no clip bits)
+  float inv_w;       // 1 / view depth
+  uint32_t outcode;  // clip.h's outcode bits
+};
+ProjectedVertex project_vertex(const FrontEnd& front_end, glm::vec3 world);
+
+// process_triangle for a triangle whose vertices were projected with project_vertex: the same
+// result, bit for bit; triangles that need culling or clipping fall back to the general path.
+int process_projected_triangle(const FrontEnd& front_end, const ProjectedVertex vertices[3],
+                               const glm::vec3 world[3], uint32_t id, uint32_t local,
+                               SetupTriangle out[kMaxClipTriangles], FrontEndCounters& counters);
+
 // Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
 // data; false when its area is zero. Exposed for tests that build raster-space cases.
 bool setup_triangle(const int32_t x[3], const int32_t y[3], const float inv_w[3],

@@ -43,9 +43,11 @@ inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe
 inline constexpr int kMidBlockSize = 16;       // second level
 inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
 inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
-// In-memory meshes go through in batches too: the bins of 64K triangles (6 MB of setup)
-// stay in cache between binning and rasterization, and are reused batch after batch.
-inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 16;
+// In-memory meshes go through in batches too, so the bins (96 bytes of setup per triangle)
+// are reused batch after batch instead of growing with the mesh. 2^18 triangles (25 MB)
+// spread each batch over enough tiles for the threads to share the tile pass; 2^16 left
+// too few busy tiles per batch on a dense sphere.
+inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 18;
 
 // Eight int64 lanes: GCC/Clang vector extensions, one zmm register with AVX-512, split by the
 // compiler into narrower registers (or scalars) without it.
@@ -85,8 +87,10 @@ struct TileGrid {
 };
 
 // Step 1 (Build): front end and binning of one chunk.
+// `projected`: the mesh's vertices through project_vertex, or null (streamed batches).
 void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
-                 size_t begin, size_t end, Chunk& chunk, std::vector<uint32_t>& counts) {
+                 const ProjectedVertex* projected, size_t begin, size_t end, Chunk& chunk,
+                 std::vector<uint32_t>& counts) {
   chunk.setups.clear();
   chunk.setups.reserve(end - begin);  // one piece per triangle but for clipped fans
   chunk.counters = {};
@@ -94,7 +98,15 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
   for (size_t i = begin; i < end; ++i) {
     glm::vec3 p[3];
     batch.positions(i, p);
-    const int n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+    int n;
+    if (projected) {
+      const glm::uvec3 index = batch.mesh->indices[batch.first + i];
+      const ProjectedVertex v[3] = {projected[index.x], projected[index.y], projected[index.z]};
+      n = process_projected_triangle(front_end, v, p, batch.id(i), uint32_t(i), pieces,
+                                     chunk.counters);
+    } else {
+      n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+    }
     for (int k = 0; k < n; ++k)
       if (pieces[k].x_lo <= pieces[k].x_hi && pieces[k].y_lo <= pieces[k].y_hi)
         chunk.setups.push_back(pieces[k]);  // empty boxes (between samples, off screen) go
@@ -314,6 +326,22 @@ class TiledRenderer final : public Renderer {
     FrontEndCounters front_counters;
     int64_t booked_bins = 0;
 
+    // Vertex stage once per vertex for an in-memory mesh (each is shared by about six
+    // triangles); the result is the same as per triangle, so the image is too.
+    std::vector<ProjectedVertex> projected;
+    if (mesh) {
+      PhaseTimer timer(stats, Phase::Build);
+      projected.resize(mesh->vertex_count());
+      stats.memory.add(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
+      run_with_threads(threads, [&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, projected.size(), 1 << 14),
+                          [&](const tbb::blocked_range<size_t>& range) {
+          for (size_t v = range.begin(); v != range.end(); ++v)
+            projected[v] = project_vertex(context.front_end, mesh->positions[v]);
+        });
+      });
+    }
+
     for_each_batch([&](const BatchView& batch) {
       const size_t chunk_count = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
       if (chunks.size() < chunk_count) chunks.resize(chunk_count);
@@ -325,7 +353,8 @@ class TiledRenderer final : public Renderer {
             int worker = tbb::this_task_arena::current_thread_index();
             if (worker < 0 || worker > threads) worker = threads;
             for (size_t c = range.begin(); c != range.end(); ++c)
-              build_chunk(context.front_end, tiles, batch, c * kChunkTriangles,
+              build_chunk(context.front_end, tiles, batch, projected.empty() ? nullptr : projected.data(),
+                          c * kChunkTriangles,
                           std::min(batch.count, (c + 1) * kChunkTriangles), chunks[c],
                           counts[size_t(worker)]);
           });
@@ -357,6 +386,7 @@ class TiledRenderer final : public Renderer {
       if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
     });
     stats.memory.release(MemoryCategory::Bins, booked_bins);
+    stats.memory.release(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
     chunks.clear();
 
     RasterCounters total;
