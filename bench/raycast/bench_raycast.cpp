@@ -6,6 +6,8 @@
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
 //   embree_build/SCENE/QUALITY        the BVH build alone (2 threads)
 //   embree_quality/SCENE/QUALITY      full frames (packet16, 1 thread) over each build quality
+//   shade_only/SCENE                  shade() alone over one frame's hits (1 thread)
+//   fetch_and_shade/SCENE             TriangleMesh::triangle() + shade() over the same hits
 //   grid/SCENE/threads:N              raycast:grid's frame (grid built outside the loop)
 //   brute/SCENE/threads:N             raycast:brute at a small size
 //
@@ -126,6 +128,35 @@ void bm_embree_build(benchmark::State& state, std::string scene_name, RTCBuildQu
   state.counters["bvh_MiB"] = double(ledger.peak(MemoryCategory::AccelerationStructure)) / (1 << 20);
 }
 
+// Where the shading share of a frame goes: shade() alone on pre-fetched triangles, and the
+// attribute fetch (TriangleMesh::triangle) plus shade(), over the hits of one frame, in frame
+// order. (Barycentrics are not kept by a Frame; every hit is shaded at its triangle's centre.)
+void bm_shade(benchmark::State& state, std::string scene_name, bool fetch) {
+  const Scene& scene = scene_named(scene_name);
+  const RenderSettings settings = frame_settings(1920, 1080, 2);
+  const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene, settings,
+                           EmbreeMode::Packet16);
+  Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
+  Stats stats;
+  render_embree_frame(job, frame, stats);
+  std::vector<Hit> hits;
+  std::vector<Triangle> triangles;
+  for (size_t i = 0; i < frame.sample_count(); ++i)
+    if (frame.triangle[i] != kNoTriangle) {
+      hits.push_back(Hit{frame.triangle[i], 1.0f / 3.0f, 1.0f / 3.0f, frame.depth[i]});
+      if (!fetch) triangles.push_back(scene.mesh.triangle(frame.triangle[i]));
+    }
+  glm::vec3 sum(0.0f);
+  for (auto _ : state) {
+    for (size_t i = 0; i < hits.size(); ++i)
+      sum += shade(job.shading, fetch ? scene.mesh.triangle(hits[i].triangle) : triangles[i], hits[i]);
+    benchmark::DoNotOptimize(sum);
+  }
+  state.counters["ns/hit"] = benchmark::Counter(double(hits.size()) * double(state.iterations()) * 1e-9,
+                                                benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  state.counters["hits"] = double(hits.size());
+}
+
 template <class Tracer>
 void run_cast_frames(benchmark::State& state, const Scene& scene, const RenderSettings& settings,
                      const Tracer& tracer) {
@@ -198,6 +229,10 @@ void register_all() {
                         bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality)
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
     }
+    RegisterBenchmark((std::string("shade_only/") + scene + "/threads:1").c_str(), bm_shade, scene, false)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
+    RegisterBenchmark((std::string("fetch_and_shade/") + scene + "/threads:1").c_str(), bm_shade, scene, true)
+        ->Unit(benchmark::kMillisecond)->UseRealTime();
     RegisterBenchmark((std::string("grid_build/") + scene).c_str(), bm_grid_build, scene)
         ->Unit(benchmark::kMillisecond)->UseRealTime();
     for (int threads : {1, 2})
