@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/scene_loader.h"
 #include "raycast/culling.h"
+#include "raycast/embree_scene.h"
 #include "raycast_test_util.h"
 
 namespace rvr::raycast {
@@ -262,6 +263,35 @@ TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
             int64_t(scene.mesh.triangle_count() * 16));
   EXPECT_GT(stats.time(Phase::Build), 0.0);
   EXPECT_GT(stats.time(Phase::Render), 0.0);
+}
+
+// The device's error callback turns an Embree error into an exception with Embree's words.
+TEST(RaycastEmbree, DeviceErrorsBecomeExceptions) {
+  const Scene scene = load_scene("gen:soup?tris=10");
+  const std::vector<uint32_t> all = kept_triangles(scene.mesh, scene.camera.eye, false);
+  EmbreeScene accel(scene.mesh, all, RTC_BUILD_QUALITY_MEDIUM, 1, nullptr);
+  EXPECT_NO_THROW(accel.throw_if_error("checking a fresh scene"));
+  rtcSetSceneBuildQuality(accel.handle(), RTCBuildQuality(99));  // Embree refuses the value
+  try {
+    accel.throw_if_error("setting quality 99");
+    ADD_FAILURE() << "no exception";
+  } catch (const EmbreeError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("invalid"), std::string::npos) << message;
+    EXPECT_NE(message.find("setting quality 99"), std::string::npos) << message;
+  }
+  EXPECT_NO_THROW(accel.throw_if_error("after the error was reported"));  // reported once
+}
+
+TEST(RaycastSupersampling, SixteenSamplesPerPixelAgreeAndResolve) {
+  const Scene scene = load_scene("gen:terrain?tris=3000");
+  const RenderSettings settings = small_settings(32, 24, 16);
+  const Camera camera = make_camera(scene, settings);
+  const Frame brute = render("raycast:brute", scene, settings);
+  const Frame embree = render("raycast:embree", scene, settings);
+  ASSERT_EQ(embree.sample_count(), size_t(32 * 24 * 16));
+  EXPECT_EQ(testing::compare_ids(brute, embree, scene, camera).real, 0u);
+  EXPECT_EQ(embree.resolve().size(), size_t(32 * 24));
 }
 
 TEST(RaycastOptions, UnknownKeysAndValuesAreRefusedByName) {
