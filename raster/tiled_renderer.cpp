@@ -24,6 +24,8 @@
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/partitioner.h>
+#include <tbb/task_arena.h>
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
 #include <immintrin.h>
@@ -322,68 +324,80 @@ class TiledRenderer final : public Renderer {
                          (settings.height + kBinTileSize - 1) / kBinTileSize};
     std::vector<Chunk> chunks;
     std::vector<std::vector<uint32_t>> counts(size_t(threads) + 1);
-    auto raster_counters = std::vector<RasterCounters>(size_t(threads));
+    // one slot per worker, and a last one for a thread outside the arena (never expected)
+    auto raster_counters = std::vector<RasterCounters>(size_t(threads) + 1);
+    auto worker_index = [threads] {
+      const int worker = tbb::this_task_arena::current_thread_index();
+      return size_t(worker < 0 || worker >= threads ? threads : worker);
+    };
     FrontEndCounters front_counters;
     int64_t booked_bins = 0;
-
-    // Vertex stage once per vertex for an in-memory mesh (each is shared by about six
-    // triangles); the result is the same as per triangle, so the image is too.
     std::vector<ProjectedVertex> projected;
-    if (mesh) {
-      PhaseTimer timer(stats, Phase::Build);
-      projected.resize(mesh->vertex_count());
-      stats.memory.add(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
-      run_with_threads(threads, [&] {
+
+    // One arena of exactly `threads` threads for the whole frame: its workers stay awake
+    // from phase to phase instead of joining a new arena per batch.
+    run_with_threads(threads, [&] {
+      // Vertex stage once per vertex for an in-memory mesh (each is shared by about six
+      // triangles); the result is the same as per triangle, so the image is too.
+      if (mesh) {
+        PhaseTimer timer(stats, Phase::Build);
+        projected.resize(mesh->vertex_count());
+        stats.memory.add(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
         tbb::parallel_for(tbb::blocked_range<size_t>(0, projected.size(), 1 << 14),
                           [&](const tbb::blocked_range<size_t>& range) {
           for (size_t v = range.begin(); v != range.end(); ++v)
             projected[v] = project_vertex(context.front_end, mesh->positions[v]);
         });
-      });
-    }
+      }
 
-    for_each_batch([&](const BatchView& batch) {
-      const size_t chunk_count = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
-      if (chunks.size() < chunk_count) chunks.resize(chunk_count);
-      {
-        PhaseTimer timer(stats, Phase::Build);
-        run_with_threads(threads, [&] {
+      for_each_batch([&](const BatchView& batch) {
+        const size_t chunk_count = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
+        if (chunks.size() < chunk_count) chunks.resize(chunk_count);
+        {
+          // Build: front end and binning, one chunk per task.
+          PhaseTimer timer(stats, Phase::Build);
           tbb::parallel_for(tbb::blocked_range<size_t>(0, chunk_count, 1),
                             [&](const tbb::blocked_range<size_t>& range) {
-            int worker = tbb::this_task_arena::current_thread_index();
-            if (worker < 0 || worker > threads) worker = threads;
+            std::vector<uint32_t>& scratch = counts[worker_index()];
             for (size_t c = range.begin(); c != range.end(); ++c)
-              build_chunk(context.front_end, tiles, batch, projected.empty() ? nullptr : projected.data(),
-                          c * kChunkTriangles,
-                          std::min(batch.count, (c + 1) * kChunkTriangles), chunks[c],
-                          counts[size_t(worker)]);
-          });
-        });
-        int64_t bytes = 0;
-        for (const Chunk& chunk : chunks) bytes += int64_t(chunk.bytes());
-        stats.memory.add(MemoryCategory::Bins, bytes - booked_bins);
-        booked_bins = bytes;
-      }
-      {
-        PhaseTimer timer(stats, Phase::Render);
-        for_each_tile(settings.width, settings.height, threads, [&](const Tile& tile, int worker) {
-          FragmentWriter writer(targets, raster_counters[size_t(worker)]);
-          TileRasterizer rasterizer(context.grid, writer);
-          const Rect rect{tile.x0, tile.y0, tile.x1, tile.y1};
-          // bins are per tile of our 64x64 grid; for_each_tile walks the same grid
-          const size_t t = size_t(tile.y0 / kBinTileSize) * tiles.columns + tile.x0 / kBinTileSize;
-          for (size_t c = 0; c < chunk_count; ++c) {  // chunks in order ...
-            const Chunk& chunk = chunks[c];
-            for (uint32_t e = chunk.tile_start[t]; e < chunk.tile_start[t + 1]; ++e) {  // ... bins in order
-              const SetupTriangle& triangle = chunk.setups[chunk.entries[e]];
-              writer.begin(triangle, batch);
-              rasterizer.draw(triangle, rect);
+              build_chunk(context.front_end, tiles, batch,
+                          projected.empty() ? nullptr : projected.data(), c * kChunkTriangles,
+                          std::min(batch.count, (c + 1) * kChunkTriangles), chunks[c], scratch);
+          }, tbb::simple_partitioner());
+          int64_t bytes = 0;
+          for (const Chunk& chunk : chunks) bytes += int64_t(chunk.bytes());
+          stats.memory.add(MemoryCategory::Bins, bytes - booked_bins);
+          booked_bins = bytes;
+        }
+        {
+          // Render: frame -> tile -> block; a tile is one task, and writes only its pixels.
+          PhaseTimer timer(stats, Phase::Render);
+          tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 1),
+                            [&](const tbb::blocked_range<int>& range) {
+            FragmentWriter writer(targets, raster_counters[worker_index()]);
+            TileRasterizer rasterizer(context.grid, writer);
+            for (int t = range.begin(); t != range.end(); ++t) {
+              const int tx = t % tiles.columns, ty = t / tiles.columns;
+              const Rect rect{tx * kBinTileSize, ty * kBinTileSize,
+                              std::min(settings.width, (tx + 1) * kBinTileSize),
+                              std::min(settings.height, (ty + 1) * kBinTileSize)};
+              for (size_t c = 0; c < chunk_count; ++c) {  // chunks in order ...
+                const Chunk& chunk = chunks[c];
+                const uint32_t end = chunk.tile_start[size_t(t) + 1];
+                for (uint32_t e = chunk.tile_start[size_t(t)]; e < end; ++e) {  // ... bins in order
+                  // the bin is a list of indices: fetch the next triangle while this one draws
+                  if (e + 1 < end) __builtin_prefetch(&chunk.setups[chunk.entries[e + 1]]);
+                  const SetupTriangle& triangle = chunk.setups[chunk.entries[e]];
+                  writer.begin(triangle, batch);
+                  rasterizer.draw(triangle, rect);
+                }
+              }
             }
-          }
-        }, kBinTileSize);
-      }
-      for (size_t c = 0; c < chunk_count; ++c) front_counters.merge(chunks[c].counters);
-      if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
+          }, tbb::simple_partitioner());
+        }
+        for (size_t c = 0; c < chunk_count; ++c) front_counters.merge(chunks[c].counters);
+        if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
+      });
     });
     stats.memory.release(MemoryCategory::Bins, booked_bins);
     stats.memory.release(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
