@@ -4,6 +4,8 @@
 // whole packets or streams and shading runs over a tight loop.
 #include "raycast/embree_renderer.h"
 
+#include <algorithm>
+#include <cmath>
 #include <limits>
 #include <string>
 #include <vector>
@@ -309,6 +311,12 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   const int slots = kSlotsPerTilePerSample * spp;
   RayCounters& counters = scratch.counters;
   counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
+  scratch.hit_slots.clear();
+
+  // A tile off the scene's projected bounds: every ray misses, the background stays.
+  if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
+      tile.y0 >= job.covered.w)
+    return 0;
 
   // Pass 1: every camera ray of the tile.
   trace_camera_rays(job, tile, slots, scratch);
@@ -392,6 +400,38 @@ EmbreeMode parse_embree_mode(std::string_view name, int native_packet_width) {
                     "' is not valid; choose one of: packet, packet4, packet8, packet16, stream, single");
 }
 
+namespace {
+
+// The pixels the box of everything Embree holds can reach: the bounding rectangle of its eight
+// projected corners, widened by kCoverMargin pixels for the rounding of the projection
+// (common/camera.h: 1e-3 pixel). The whole image when a corner is not in front of the eye.
+constexpr int kCoverMargin = 2;
+
+glm::ivec4 covered_pixels(const EmbreeScene& accel, const Camera& camera) {
+  const glm::ivec4 all(0, 0, camera.width(), camera.height());
+  RTCBounds b;
+  rtcGetSceneBounds(accel.handle(), &b);
+  if (!(b.lower_x <= b.upper_x && b.lower_y <= b.upper_y && b.lower_z <= b.upper_z))
+    return glm::ivec4(0);  // empty scene: nothing to hit anywhere
+  glm::vec2 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+  for (int corner = 0; corner < 8; ++corner) {
+    const glm::vec3 p(corner & 1 ? b.upper_x : b.lower_x, corner & 2 ? b.upper_y : b.lower_y,
+                      corner & 4 ? b.upper_z : b.lower_z);
+    if (!(camera.depth_of(p) > 1e-3f * camera.params().near)) return all;
+    const glm::vec2 r = camera.project_to_raster(p);
+    lo = glm::min(lo, r);
+    hi = glm::max(hi, r);
+  }
+  if (!(std::isfinite(lo.x) && std::isfinite(lo.y) && std::isfinite(hi.x) && std::isfinite(hi.y)))
+    return all;
+  auto clamp_x = [&](float v) { return int(std::clamp(v, 0.0f, float(camera.width()))); };
+  auto clamp_y = [&](float v) { return int(std::clamp(v, 0.0f, float(camera.height()))); };
+  return {clamp_x(std::floor(lo.x) - kCoverMargin), clamp_y(std::floor(lo.y) - kCoverMargin),
+          clamp_x(std::ceil(hi.x) + kCoverMargin), clamp_y(std::ceil(hi.y) + kCoverMargin)};
+}
+
+}  // namespace
+
 EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
                                const RenderSettings& settings, EmbreeMode mode_)
     : accel(accel_),
@@ -403,7 +443,8 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
       mode(mode_),
       shadows(settings.shadows),
       shadow_offset(raycast::shadow_offset(scene_.bounds())),
-      threads(resolve_thread_count(settings.threads)) {}
+      threads(resolve_thread_count(settings.threads)),
+      covered(covered_pixels(accel_, camera)) {}
 
 void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats) {
   std::vector<TileScratch> scratch;

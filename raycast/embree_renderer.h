@@ -3,8 +3,10 @@
 // triangle" and with rays traced in groups.
 //
 //   frame:  tiles of 8x8 pixels in parallel (common/parallel.h)
-//   tile:   its 64 x spp samples in a fixed slot order (4x4-pixel blocks, sample by sample);
-//           pass 1 traces them all, pass 2 traces the shadow rays, pass 3 shades and stores
+//   tile:   skipped when it lies outside the scene's projected bounding box (all its rays would
+//           miss: the box test at the BVH's root, done once per tile instead of per ray);
+//           else its 64 x spp samples in a fixed slot order (4x4-pixel blocks, sample by
+//           sample): pass 1 traces them all, pass 2 the shadow rays, pass 3 shades and stores
 //   trace:  by mode (options["mode"]):
 //             packet    rtcIntersect16/8/4, the device's native width (the default: fastest on
 //                       this machine, see bench/raycast/bench_raycast.cpp and the issue's note)
@@ -49,6 +51,10 @@ struct EmbreeFrameJob {
   bool shadows;
   float shadow_offset;
   int threads;  // resolved: >= 1
+  // The pixels [x0, x1) x [y0, y1) the BVH's bounding box can cover on screen (its projected
+  // corners, plus a margin); a tile outside it misses everything and casts no rays. The whole
+  // image when a corner lies behind the eye.
+  glm::ivec4 covered;
 };
 
 // Traces, shades and stores every sample of `frame` (allocated for the job's size and spp);
