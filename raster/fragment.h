@@ -55,16 +55,25 @@ struct alignas(64) RasterCounters {
 // depth is 1 / sum((e_i / area) / w_i) = area / sum(q_i). One expression, in float, for every
 // variant: the e_i are exact integers, so every variant computes the same bits.
 struct Fragment {
-  float depth, b1, b2;
+  float q0, q1, q2;  // e_i / w_i
+  float inv_sum;     // 1 / sum(q_i)
+  float depth;       // view depth
 };
 
-inline Fragment interpolate(const SetupTriangle& t, int64_t e0, int64_t e1, int64_t e2) {
-  const float q0 = float(e0) * t.inv_w[0];
-  const float q1 = float(e1) * t.inv_w[1];
-  const float q2 = float(e2) * t.inv_w[2];
-  const float inv_sum = 1.0f / (q0 + q1 + q2);
-  return {float(t.area) * inv_sum, (q0 * t.b1[0] + q1 * t.b1[1] + q2 * t.b1[2]) * inv_sum,
-          (q0 * t.b2[0] + q1 * t.b2[1] + q2 * t.b2[2]) * inv_sum};
+// Step 1, what the depth test needs.
+inline Fragment interpolate_depth(const SetupTriangle& t, int64_t e0, int64_t e1, int64_t e2) {
+  Fragment f;
+  f.q0 = float(e0) * t.inv_w[0];
+  f.q1 = float(e1) * t.inv_w[1];
+  f.q2 = float(e2) * t.inv_w[2];
+  f.inv_sum = 1.0f / (f.q0 + f.q1 + f.q2);
+  f.depth = float(t.area) * f.inv_sum;
+  return f;
+}
+// Step 2, only for fragments that pass: the original triangle's barycentrics.
+inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment& f) {
+  return {(f.q0 * t.b1[0] + f.q1 * t.b1[1] + f.q2 * t.b1[2]) * f.inv_sum,
+          (f.q0 * t.b2[0] + f.q1 * t.b2[1] + f.q2 * t.b2[2]) * f.inv_sum};
 }
 
 // Everything fragments write into, shared by all threads (each sample belongs to one tile,
@@ -94,13 +103,14 @@ class FragmentWriter {
   void fragment(size_t sample, int64_t e0, int64_t e1, int64_t e2) {
     ++counters_.covered;
     if (cost_) ++cost_[sample];  // coverage count: overdraw and watertightness tests read it
-    const Fragment f = interpolate(*triangle_, e0, e1, e2);
+    const Fragment f = interpolate_depth(*triangle_, e0, e1, e2);
     if (targets_.depth_test && !targets_.zbuffer->test_and_set(sample, f.depth)) {
       ++counters_.failed;  // hidden: something nearer (or as near and earlier) is there
       return;
     }
     ++counters_.passed;
-    const Hit hit{triangle_->id, f.b1, f.b2, f.depth};
+    const glm::vec2 b = interpolate_barycentrics(*triangle_, f);
+    const Hit hit{triangle_->id, b.x, b.y, f.depth};
     if (targets_.deferred) {
       // Visibility buffer: remember the hit, shade once per sample after all triangles.
       targets_.frame->triangle[sample] = hit.triangle;
