@@ -6,10 +6,12 @@
 //     16x16 and 4x4 blocks, 64-bit setup;
 //   meshoptimizer src/rasterizer.cpp (zeux): fixed point with sub-pixel bits, top-left rule.
 //
-// Frame -> tile -> block (Embree's tutorials' structure):
-//   Build:  triangles are cut into chunks of kChunkTriangles; each chunk, in parallel, runs
-//           the front end (raster/setup.h) and bins its setup triangles into 64x64 tiles by
-//           bounding box (counting sort, so each chunk's bins keep triangle order).
+// Frame -> tile -> block (Embree's tutorials' structure), all in one TBB arena per frame:
+//   Vertex: an in-memory mesh's vertices go through the vertex stage once each, in parallel
+//           (project_vertex: clip space, outcode, divide, viewport, snap).
+//   Build:  triangles, in batches, are cut into chunks of kChunkTriangles; each chunk, in
+//           parallel, runs the front end (raster/setup.h) and bins its setup triangles into
+//           64x64 tiles by bounding box (counting sort, so each bin keeps triangle order).
 //   Render: tiles in parallel; each visits the chunks in order and each chunk's bin in order,
 //           so every sample sees its triangles in submission order whatever the schedule:
 //           deterministic, and bit-identical to the serial variants (same front end, same
@@ -17,7 +19,8 @@
 //   Per triangle in a tile: the 64x64 tile, then 16x16 blocks, then 4x4 blocks, each tested
 //   at its sample-extent corners: rejected (outside an edge), accepted (inside all three:
 //   every sample is covered, no more tests), or split; a 4x4 block left partial is evaluated
-//   for all its samples at once, 8 int64 lanes per vector.
+//   for all its samples at once, 8 int64 lanes per vector (AVX-512 where the build has it).
+//   Triangles whose box fits a 4x4 block (most, in a dense mesh) go straight to that level.
 #include <algorithm>
 #include <cstring>
 #include <vector>
@@ -60,7 +63,7 @@ constexpr I64x8 kLaneColumn = {0, 256, 512, 768, 0, 256, 512, 768};
 constexpr I64x8 kLaneRow = {0, 0, 0, 0, 256, 256, 256, 256};
 static_assert(kSubpixelScale == 256, "lane offsets assume 8 sub-pixel bits");
 
-inline unsigned lane_mask(I64x8 m) {
+inline unsigned lane_mask(const I64x8& m) {
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
   return _mm512_movepi64_mask(__m512i(m));
 #else
