@@ -151,11 +151,19 @@ void expect_matches_ray_cast(const Scene& scene, std::string_view variant, int e
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       const glm::vec2 p{x + 0.5f, y + 0.5f};
-      const auto hit = cast(camera.ray_through(p), tri);
+      const Ray ray = camera.ray_through(p);
+      const auto hit = cast(ray, tri);
       const bool raster_hit = frame.triangle[frame.index(x, y)] != kNoTriangle;
       if (raster_hit != hit.has_value()) {
-        EXPECT_LT(edge_distance_pixels(camera, tri, glm::dvec2(p)), 1.0 / 128.0)
-            << variant << ": coverage differs at pixel " << x << "," << y;
+        // a tie: within 1/128 pixel of an edge, or where the far plane cuts the triangle
+        Ray unbounded = ray;
+        unbounded.t_far = std::numeric_limits<float>::infinity();
+        const auto beyond = cast(unbounded, tri);
+        const bool at_far = beyond && std::abs(beyond->t - ray.t_far) < 1e-3 * ray.t_far;
+        if (!at_far) {
+          EXPECT_LT(edge_distance_pixels(camera, tri, glm::dvec2(p)), 1.0 / 128.0)
+              << variant << ": coverage differs at pixel " << x << "," << y;
+        }
         continue;
       }
       if (!hit) continue;
@@ -186,6 +194,15 @@ TEST(Clip, TriangleCrossingTheNearPlane) {
   // one vertex in front of the near plane (between eye and near), two beyond it
   const Scene s = one_triangle_scene({-1.0f, -0.8f, -0.2f}, {1.5f, -0.5f, -4.0f},
                                      {-0.5f, 1.2f, -6.0f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
+}
+
+TEST(Clip, TriangleCrossingTheFarPlane) {
+  CameraParams camera = looking_down_minus_z();
+  camera.far = 10.0f;
+  // from depth 4 to depth 30: the far plane (depth 10) cuts it across the view
+  const Scene s = one_triangle_scene({-2.0f, -1.5f, -4.0f}, {2.0f, -1.5f, -4.0f},
+                                     {0.0f, 12.0f, -30.0f}, camera);
   for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
 }
 
