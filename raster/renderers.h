@@ -12,8 +12,10 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal);
 // raster:tiled: binning, hierarchical tile tests, SIMD blocks, tiles in parallel.
 std::unique_ptr<Renderer> make_tiled_renderer();
 
-// Bytes a render will hold beyond the scene: frame, z-buffer, visibility buffer, bins.
-MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& settings,
-                                      bool tiled);
+// Bytes a render holds: the mesh it reads (in memory; a stream holds none of it), the frame
+// (whose depth channel is the z-buffer), the visibility buffer, and for raster:tiled the
+// bins of one batch and the projected vertices.
+MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
+                                      const RenderSettings& settings, bool tiled);
 
 }  // namespace rvr::raster

@@ -47,8 +47,9 @@ class SerialRenderer final : public Renderer {
     });
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t, const RenderSettings& settings) const override {
-    return estimate_raster_memory(triangles, settings, false);
+  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+                                 const RenderSettings& settings) const override {
+    return estimate_raster_memory(triangles, vertices, settings, false);
   }
 
  private:
@@ -111,9 +112,11 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal) {
   return std::make_unique<SerialRenderer>(traversal);
 }
 
-MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& settings,
-                                      bool tiled) {
+MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
+                                      const RenderSettings& settings, bool tiled) {
   MemoryEstimate m;
+  // The mesh as common/ holds it: positions, normals, uvs; indices and material ids.
+  m.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
   const uint64_t samples =
       uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
   // Frame: colour, depth (= the z-buffer), id (+ cost); the visibility buffer's barycentrics.
@@ -123,7 +126,8 @@ MemoryEstimate estimate_raster_memory(size_t triangles, const RenderSettings& se
   // Bins: one SetupTriangle and about one tile entry per triangle, batches of 2^18.
   if (tiled) {
     const uint64_t batch = std::min<uint64_t>(triangles, uint64_t(1) << 18);
-    m.acceleration_bytes = batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8);
+    m.acceleration_bytes = batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8) +
+                           vertices * sizeof(ProjectedVertex);
   }
   return m;
 }

@@ -299,8 +299,9 @@ class TiledRenderer final : public Renderer {
     });
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t, const RenderSettings& settings) const override {
-    return estimate_raster_memory(triangles, settings, true);
+  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+                                 const RenderSettings& settings) const override {
+    return estimate_raster_memory(triangles, vertices, settings, true);
   }
 
  private:
