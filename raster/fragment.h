@@ -101,9 +101,14 @@ class FragmentWriter {
   }
 
   void fragment(size_t sample, int64_t e0, int64_t e1, int64_t e2) {
+    fragment(sample, interpolate_depth(*triangle_, e0, e1, e2));
+  }
+
+  // The same, with step 1 of the interpolation done by the caller (raster:tiled does it for
+  // 8 samples at once with the same float operations, hence the same bits).
+  void fragment(size_t sample, const Fragment& f) {
     ++counters_.covered;
     if (cost_) ++cost_[sample];  // coverage count: overdraw and watertightness tests read it
-    const Fragment f = interpolate_depth(*triangle_, e0, e1, e2);
     if (targets_.depth_test && !targets_.zbuffer->test_and_set(sample, f.depth)) {
       ++counters_.failed;  // hidden: something nearer (or as near and earlier) is there
       return;

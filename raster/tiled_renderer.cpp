@@ -57,6 +57,7 @@ inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 18;
 // Eight int64 lanes: GCC/Clang vector extensions, one zmm register with AVX-512, split by the
 // compiler into narrower registers (or scalars) without it.
 typedef int64_t I64x8 __attribute__((vector_size(64)));
+typedef float F32x8 __attribute__((vector_size(32)));
 
 // Fixed-point offsets of the 8 lanes (pixels (l & 3, l >> 2)) from the block's corner.
 constexpr I64x8 kLaneColumn = {0, 256, 512, 768, 0, 256, 512, 768};
@@ -165,7 +166,9 @@ class TileRasterizer {
       // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1; rows 2-3 add two rows
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
       bias_[i] = I64x8{} + e_.bias[i];
+      inv_w_[i] = F32x8{} + t.inv_w[i];
     }
+    area_ = F32x8{} + float(t.area);
     // Start the descent at the smallest aligned block holding the whole box: most triangles
     // of a dense mesh fit one 4x4 block and skip the upper levels.
     const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
@@ -253,11 +256,19 @@ class TileRasterizer {
         }
         unsigned mask = lane_mask(inside) & valid[half];
         writer_.counters().edge_evaluations += 24;
+        if (!mask) continue;
+        // Step 1 of the interpolation for all 8 lanes: fragment.h's interpolate_depth, the
+        // same IEEE operations in the same order, so every lane gets the scalar path's bits.
+        const F32x8 q0 = __builtin_convertvector(e[0], F32x8) * inv_w_[0];
+        const F32x8 q1 = __builtin_convertvector(e[1], F32x8) * inv_w_[1];
+        const F32x8 q2 = __builtin_convertvector(e[2], F32x8) * inv_w_[2];
+        const F32x8 inv_sum = 1.0f / (q0 + q1 + q2);
+        const F32x8 depth = area_ * inv_sum;
         while (mask) {
           const int l = __builtin_ctz(mask);
           mask &= mask - 1;
           const int x = bx + (l & 3), y = by + 2 * half + (l >> 2);
-          writer_.fragment(grid_index(grid_, x, y, s), e[0][l], e[1][l], e[2][l]);
+          writer_.fragment(grid_index(grid_, x, y, s), Fragment{q0[l], q1[l], q2[l], inv_sum[l], depth[l]});
         }
       }
     }
@@ -269,6 +280,8 @@ class TileRasterizer {
   EdgeEquations e_;
   I64x8 lane_offset_[3];
   I64x8 bias_[3];
+  F32x8 inv_w_[3];  // the vertices' 1 / w, broadcast
+  F32x8 area_;      // float(area), broadcast
 };
 
 class TiledRenderer final : public Renderer {
