@@ -9,6 +9,8 @@
 //   StreamRss/<mode>/tris:<n>                     peak RSS of a child `rvr render [--stream]`
 //                                                 at 1920x1080 spp 1 (fork/exec + wait4)
 //
+// CPU time is the process's (all threads): on a machine shared with other work, wall-clock
+// speed-ups understate what the threads do; CPU per frame shows the parallel overhead.
 // Run: build/bench/raster/bench_raster --benchmark_format=json > raster.json
 #include <malloc.h>
 #include <sys/resource.h>
@@ -219,21 +221,21 @@ int main(int argc, char** argv) {
     for (const char* v : {"bbox", "scanline"})
       benchmark::RegisterBenchmark((std::string("Render/") + v + base + "/1920x1080/threads:1").c_str(),
                                    bench_variant, v, c.source, 1920, 1080, 1, false)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     for (int threads : {1, 2}) {
       benchmark::RegisterBenchmark(("Render/tiled" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
                                    bench_variant, "tiled", c.source, 1920, 1080, threads, false)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       benchmark::RegisterBenchmark(("Render/tiled-deferred" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
                                    bench_variant, "tiled", c.source, 1920, 1080, threads, true)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     }
   }
   for (int size : {10, 25, 50, 100, 250, 500})
     for (int threads : {1, 2})
       benchmark::RegisterBenchmark(("Fillrate/" + std::to_string(size) + "px/threads:" + std::to_string(threads)).c_str(),
                                    bench_fillrate, size, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("StreamRss/stream", bench_stream_rss, true)
       ->Arg(100000)->Arg(1000000)->Arg(10000000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::RegisterBenchmark("StreamRss/in-memory", bench_stream_rss, false)
