@@ -22,10 +22,11 @@ struct Worst {
   std::string where;
 } worst;
 
-void expect_loop_orders_agree(const std::string& source, int spp) {
-  SCOPED_TRACE(source + " spp " + std::to_string(spp));
+void expect_loop_orders_agree(const std::string& source, int spp,
+                              const std::string& caster = "raycast:embree") {
+  SCOPED_TRACE(source + " spp " + std::to_string(spp) + " vs " + caster);
   const RendererRegistry registry = all_renderers();
-  if (!registry.contains("raycast:embree")) GTEST_SKIP() << "raycast:embree not registered";
+  if (!registry.contains(caster)) GTEST_SKIP() << caster << " not registered";
   const Scene scene = load_scene(source);
   RenderSettings settings;
   settings.width = 320;
@@ -35,17 +36,18 @@ void expect_loop_orders_agree(const std::string& source, int spp) {
   settings.threads = 2;
   Stats raster_stats, raycast_stats;
   const Frame raster = registry.create("raster:tiled")->render(scene, settings, raster_stats);
-  const Frame raycast = registry.create("raycast:embree")->render(scene, settings, raycast_stats);
+  const Frame raycast = registry.create(caster)->render(scene, settings, raycast_stats);
   const Camera camera = make_camera(scene, settings);
   const FrameComparison c = compare_frames(raster, raycast, scene, camera, 1.0 / 128.0);
   ASSERT_GT(c.covered, 0u) << "the view shows nothing";
   const double fraction = double(c.id_mismatches) / double(c.covered);
-  std::printf("[ figures  ] %-40s spp %2d: covered %8llu, id mismatches %6llu (%.4f%%), "
+  std::printf("[ figures  ] %-15s %-34s spp %2d: covered %7llu, id mismatches %5llu (%.4f%%), "
               "off-edge %llu\n",
-              source.c_str(), spp, (unsigned long long)c.covered,
+              caster.c_str(), source.c_str(), spp, (unsigned long long)c.covered,
               (unsigned long long)c.id_mismatches, 100.0 * fraction,
               (unsigned long long)c.id_mismatches_off_edge);
-  if (fraction >= worst.fraction) worst = {fraction, source + " spp " + std::to_string(spp)};
+  if (fraction >= worst.fraction)
+    worst = {fraction, source + " spp " + std::to_string(spp) + " vs " + caster};
   EXPECT_EQ(c.id_mismatches_off_edge, 0u)
       << "samples farther than 1/128 pixel from any edge see different triangles";
   EXPECT_LT(fraction, 0.005) << "edge ties above 0.5% of covered samples";
@@ -58,11 +60,19 @@ TEST(LoopOrders, RasterTiledAgreesWithEmbreeOnEveryBuiltInScene) {
     for (int spp : {1, 4}) expect_loop_orders_agree(source, spp);
 }
 
+TEST(LoopOrders, RasterTiledAgreesWithTheGridOnEveryBuiltInScene) {
+  for (const char* source : {"gen:sphere?tris=20000", "gen:soup?tris=1000&seed=1",
+                             "gen:terrain?tris=20000&seed=1", "gen:stack?layers=4",
+                             "gen:plane?tris=20000"})
+    expect_loop_orders_agree(source, 1, "raycast:grid");
+}
+
 TEST(LoopOrders, RasterTiledAgreesWithEmbreeOnTheBunny) {
   const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
   if (!std::ifstream(bunny)) GTEST_SKIP() << bunny << " missing (apt-get install glmark2-data)";
   expect_loop_orders_agree(bunny, 1);
   expect_loop_orders_agree(bunny, 4);
+  expect_loop_orders_agree(bunny, 1, "raycast:grid");
 }
 
 TEST(LoopOrders, ZWorstFigure) {
