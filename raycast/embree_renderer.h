@@ -8,8 +8,10 @@
 //           else its 64 x spp samples in a fixed slot order (4x4-pixel blocks, sample by
 //           sample): pass 1 traces them all, pass 2 the shadow rays, pass 3 shades and stores
 //   trace:  by mode (options["mode"]):
-//             packet    rtcIntersect16/8/4, the device's native width (the default: fastest on
-//                       this machine, see bench/raycast/bench_raycast.cpp and the note)
+//             packet    rtcIntersect16/8/4, the device's native width: the default, fastest
+//                       here (bench_raycast, 1920x1080 bunny, 1 thread, full frame: packet16
+//                       21 ms, packet8 25, stream 28, packet4 35, single 60; the 1M-triangle
+//                       sphere: packet16 98 ms, stream 100, packet8 144, single 226)
 //             packet4|packet8|packet16   a fixed width
 //             stream    rtcIntersect1M over the tile, RTC_INTERSECT_CONTEXT_FLAG_COHERENT
 //             single    rtcIntersect1 per sample
