@@ -26,6 +26,7 @@ struct SetupTriangle {
   uint32_t id;         // global triangle id
   uint32_t local;      // index of the source triangle in its batch (for its attributes)
 };
+static_assert(sizeof(SetupTriangle) == 96, "bins hold one SetupTriangle per triangle");
 
 // The three edge functions of a SetupTriangle. e_i is the weight of vertex i: the edge
 // opposite it, from vertex i+1 to vertex i+2, evaluated at a sample p in fixed point:
