@@ -10,6 +10,7 @@
 
 #include "common/error.h"
 #include "common/scene_loader.h"
+#include "raster/pipeline.h"
 #include "raster_test_util.h"
 
 namespace rvr::raster {
@@ -275,6 +276,37 @@ TEST(RasterWireframe, EdgesAreDrawnOverTheImage) {
     EXPECT_GT(painted, wire.sample_count() / 20) << int(a);
     EXPECT_TRUE(frames_identical(wire, test::render("bbox", scene, s))) << int(a);
   }
+}
+
+}  // namespace
+}  // namespace rvr::raster
+
+namespace rvr::raster {
+namespace {
+
+// The ledger shows the framebuffers growing with spp (the frame's depth channel is the
+// z-buffer, so there is no second buffer), and raster:tiled's bins staying bounded.
+TEST(RasterMemory, FramebuffersGrowWithSppBinsStayBounded) {
+  const Scene scene = load_scene("gen:sphere?tris=20000");
+  int64_t framebuffers[3];
+  int i = 0;
+  for (int spp : {1, 4, 16}) {
+    RenderSettings s = small(spp);
+    Stats stats;
+    test::render("tiled", scene, s, &stats);
+    framebuffers[i++] = stats.memory.peak(MemoryCategory::Framebuffers);
+    EXPECT_GT(stats.memory.peak(MemoryCategory::Bins), 0);
+    EXPECT_EQ(stats.memory.current(MemoryCategory::Bins), 0) << "bins released at the end";
+  }
+  EXPECT_EQ(framebuffers[1], 4 * framebuffers[0]);
+  EXPECT_EQ(framebuffers[2], 16 * framebuffers[0]);
+  // a stream of a much larger mesh: bins and scratch bounded by one batch
+  StreamedScene streamed = open_scene_stream("gen:sphere?tris=400000");
+  RenderSettings s = small();
+  Stats stats;
+  test::make("tiled")->render_stream(streamed.environment, *streamed.triangles, s, stats);
+  EXPECT_LT(stats.memory.peak(MemoryCategory::Bins),
+            int64_t(kStreamBatchTriangles * (sizeof(SetupTriangle) + 16)));
 }
 
 }  // namespace
