@@ -1,6 +1,7 @@
 // Ray casting benchmarks (issue 3, item 7), shaped like Embree's benchmark_render.h: scene
 // load and acceleration-structure build outside the timed loop, one warm-up frame, then
-// `for (auto _ : state)` over whole frames; rates as benchmark::Counter(..., kIsRate).
+// `for (auto _ : state)` over whole frames; rates as benchmark::Counter(..., kIsRate) over
+// wall-clock time; the CPU column is the whole process's (all threads).
 //
 //   embree/SCENE/MODE/threads:N       full frame: camera rays, Phong under the headlight, store
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
@@ -214,38 +215,38 @@ void register_all() {
         const std::string suffix = std::string(scene) + "/" + mode_name + "/threads:" + std::to_string(threads);
         RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads,
                           RTC_BUILD_QUALITY_MEDIUM)
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
         RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene, mode, threads)
-            ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
       }
     for (const auto& [quality, name] : {std::pair{RTC_BUILD_QUALITY_LOW, "low"},
                                         std::pair{RTC_BUILD_QUALITY_MEDIUM, "medium"},
                                         std::pair{RTC_BUILD_QUALITY_HIGH, "high"}}) {
       RegisterBenchmark((std::string("embree_build/") + scene + "/" + name).c_str(), bm_embree_build,
                         scene, quality)
-          ->Unit(benchmark::kMillisecond)->UseRealTime();
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       // What the build quality buys in traversal (one thread: CPU time is the thread's own).
       RegisterBenchmark((std::string("embree_quality/") + scene + "/" + name + "/threads:1").c_str(),
                         bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality)
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(0.5);
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
     }
     RegisterBenchmark((std::string("shade_only/") + scene + "/threads:1").c_str(), bm_shade, scene, false)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     RegisterBenchmark((std::string("fetch_and_shade/") + scene + "/threads:1").c_str(), bm_shade, scene, true)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     RegisterBenchmark((std::string("grid_build/") + scene).c_str(), bm_grid_build, scene)
-        ->Unit(benchmark::kMillisecond)->UseRealTime();
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     for (int threads : {1, 2})
       RegisterBenchmark((std::string("grid/") + scene + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
                         bm_grid, scene, 1920, 1080, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(2);
     // Brute force tests every triangle per ray: small images only.
     const int bw = std::string(scene) == "bunny" ? 96 : 32, bh = std::string(scene) == "bunny" ? 72 : 18;
     for (int threads : {1, 2})
       RegisterBenchmark((std::string("brute/") + scene + "/" + std::to_string(bw) + "x" + std::to_string(bh) +
                          "/threads:" + std::to_string(threads)).c_str(),
                         bm_brute, scene, bw, bh, threads)
-          ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1);
   }
 }
 

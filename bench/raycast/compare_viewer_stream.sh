@@ -22,7 +22,7 @@ while [ "$round" -le "$rounds" ]; do
         --threads "$threads" --benchmark 4 16 2>&1 |
       awk -v s="$scene" -v t="$threads" '/BENCHMARK_RENDER_AVG /{printf "viewer_stream/%s/threads:%s %.3f\n", s, t, 1000/$2}' >> "$tmp/times"
     "$bench" --benchmark_filter="^embree(_bare)?/$scene/packet16/threads:$threads/" 2>/dev/null |
-      awk '/^embree/{sub("/min_time:0.500/real_time", "", $1); print $1, $2}' >> "$tmp/times"
+      awk '/^embree/{sub("/min_time.*$", "", $1); print $1, $2}' >> "$tmp/times"
   done
   round=$((round + 1))
 done
