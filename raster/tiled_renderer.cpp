@@ -369,7 +369,18 @@ class TiledRenderer final : public Renderer {
 
       for_each_batch([&](const BatchView& batch) {
         const size_t chunk_count = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
-        if (chunks.size() < chunk_count) chunks.resize(chunk_count);
+        if (chunks.size() < chunk_count) {
+          // Allocated here, on the calling thread, not by the workers: glibc gives each
+          // thread its own heap and trims a worker's heap as soon as a frame frees it, so
+          // bins allocated by workers page-fault in again every frame.
+          chunks.resize(chunk_count);
+          for (Chunk& chunk : chunks) {
+            chunk.setups.reserve(kChunkTriangles + kChunkTriangles / 8);
+            chunk.entries.reserve(2 * kChunkTriangles);
+            chunk.tile_start.reserve(size_t(tiles.count()) + 1);
+          }
+          for (auto& c : counts) c.reserve(size_t(tiles.count()) + 1);
+        }
         {
           // Build: front end and binning, one chunk per task.
           PhaseTimer timer(stats, Phase::Build);

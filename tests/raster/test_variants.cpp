@@ -306,7 +306,7 @@ TEST(RasterMemory, FramebuffersGrowWithSppBinsStayBounded) {
   Stats stats;
   test::make("tiled")->render_stream(streamed.environment, *streamed.triangles, s, stats);
   EXPECT_LT(stats.memory.peak(MemoryCategory::Bins),
-            int64_t(kStreamBatchTriangles * (sizeof(SetupTriangle) + 16)));
+            int64_t(kStreamBatchTriangles * 2 * sizeof(SetupTriangle)));
 }
 
 }  // namespace
