@@ -45,7 +45,9 @@ TEST(ShadingOnImages, FlatGivesOneColourPerTriangle) {
   for (size_t i = 0; i < f.sample_count(); ++i) {
     if (f.triangle[i] == kNoTriangle) continue;
     auto [it, inserted] = colour_of.emplace(f.triangle[i], f.color[i]);
-    if (!inserted) EXPECT_EQ(it->second, f.color[i]) << "triangle " << f.triangle[i];
+    if (!inserted) {
+      EXPECT_EQ(it->second, f.color[i]) << "triangle " << f.triangle[i];
+    }
   }
   EXPECT_GT(colour_of.size(), 50u);
 }
