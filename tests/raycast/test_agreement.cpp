@@ -3,7 +3,7 @@
 //
 // brute and grid run the same watertight test with the same tie-break, so they must agree
 // exactly, ids and depths. Embree runs its own robust test: a sample where it disagrees with
-// brute force counts as a tie when it lies within kTiePixels of an edge of either candidate
+// brute force counts as a tie when it lies within 1/128 pixel of an edge of either candidate
 // (common/compare.h edge_distance_pixels, double precision) or when both candidates are at the
 // same distance along the ray within 1e-5 (re-tested in double precision); any other
 // disagreement fails the test, and the ties must stay rare: at most 2% of samples (gen:stack
@@ -22,8 +22,6 @@
 namespace rvr::raycast {
 namespace {
 
-using testing::Agreement;
-using testing::compare_ids;
 using testing::render;
 using testing::small_settings;
 
@@ -60,12 +58,13 @@ void expect_agreement(const Scene& scene, const RenderSettings& settings, const 
     if (brute.triangle[i] != grid.triangle[i] || brute.depth[i] != grid.depth[i]) ++grid_differs;
   EXPECT_EQ(grid_differs, 0u) << what << ": grid and brute force must agree exactly";
 
-  const Agreement a = compare_ids(brute, embree, scene, camera);
-  std::cout << "[ ties     ] " << what << ": " << a.mismatches << " of " << a.samples
-            << " samples differ between brute and embree: " << a.edge_ties << " on edges, "
-            << a.depth_ties << " at equal depth, " << a.real << " real\n";
-  EXPECT_EQ(a.real, 0u) << what << ": " << a.first_real;
-  EXPECT_LE(a.edge_ties + a.depth_ties, a.samples / 50 + 2) << what << ": too many ties";
+  const FrameComparison a = compare_frames(brute, embree, scene, camera);
+  const uint64_t edge_ties = a.id_mismatches - a.id_mismatches_off_edge;
+  std::cout << "[ ties     ] " << what << ": " << a.id_mismatches << " of " << a.samples
+            << " samples differ between brute and embree: " << edge_ties << " on edges, "
+            << a.depth_ties << " at equal depth, " << a.unexplained << " real\n";
+  EXPECT_EQ(a.unexplained, 0u) << what << ": " << a.first_unexplained;
+  EXPECT_LE(edge_ties + a.depth_ties, a.samples / 50 + 2) << what << ": too many ties";
   size_t covered = 0;
   for (uint32_t id : brute.triangle) covered += id != kNoTriangle ? 1 : 0;
   EXPECT_GT(covered, brute.sample_count() / 20) << what << ": the view shows almost nothing";

@@ -56,9 +56,7 @@ TEST(RaycastNearPlane, TriangleCutWhereItCrossesTheNearPlane) {
     int cut = 0, kept = 0, wrong = 0;
     for (int y = 0; y < f.height; ++y)
       for (int x = 0; x < f.width; ++x) {
-        const Ray ray = camera.ray_through({x + 0.5f, y + 0.5f});
-        const auto t = testing::ray_distance_double(glm::dvec3(ray.origin),
-                                                    glm::dvec3(ray.direction), tri);
+        const auto t = depth_along_sample(camera, tri, {x + 0.5, y + 0.5});
         if (!t || std::abs(*t - 1.0) < 1e-3) continue;  // off the triangle, or on the cut
         const uint32_t id = f.triangle[f.index(x, y)];
         if (*t < 1.0) {
@@ -97,7 +95,7 @@ TEST(RaycastInsideMesh, CameraInsideSphereSeesItEverywhere) {
         EXPECT_NEAR(distance, 1.0f, 0.02f);
       }
     if (reference.sample_count() == 0) reference = f;
-    else EXPECT_EQ(testing::compare_ids(reference, f, scene, camera).real, 0u);
+    else EXPECT_EQ(compare_frames(reference, f, scene, camera).unexplained, 0u);
   }
 }
 
@@ -250,8 +248,8 @@ TEST(RaycastEmbree, EveryModeAndQualitySameTriangleIds) {
       s.options["quality"] = quality;
       s.shadows = true;
       const Frame f = render("raycast:embree", scene, s);
-      const auto a = testing::compare_ids(reference, f, scene, camera);
-      EXPECT_EQ(a.real, 0u) << mode << " " << quality << ": " << a.first_real;
+      const FrameComparison a = compare_frames(reference, f, scene, camera);
+      EXPECT_EQ(a.unexplained, 0u) << mode << " " << quality << ": " << a.first_unexplained;
     }
 }
 
@@ -290,7 +288,7 @@ TEST(RaycastSupersampling, SixteenSamplesPerPixelAgreeAndResolve) {
   const Frame brute = render("raycast:brute", scene, settings);
   const Frame embree = render("raycast:embree", scene, settings);
   ASSERT_EQ(embree.sample_count(), size_t(32 * 24 * 16));
-  EXPECT_EQ(testing::compare_ids(brute, embree, scene, camera).real, 0u);
+  EXPECT_EQ(compare_frames(brute, embree, scene, camera).unexplained, 0u);
   EXPECT_EQ(embree.resolve().size(), size_t(32 * 24));
 }
 
