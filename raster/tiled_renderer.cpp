@@ -175,8 +175,9 @@ class TileRasterizer {
     const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
     if (box.x1 <= bx + kLeafBlockSize && box.y1 <= by + kLeafBlockSize)
       return leaf(bx, by, box);  // one 4x4 block: its 16 lanes test faster than its corners
-    if (box.x1 - box.x0 <= kLeafBlockSize && box.y1 - box.y0 <= kLeafBlockSize) {
-      // small, but across block borders: its (at most four) leaf blocks, no corner tests
+    if ((box.x1 - 1) / kLeafBlockSize - box.x0 / kLeafBlockSize <= 1 &&
+        (box.y1 - 1) / kLeafBlockSize - box.y0 / kLeafBlockSize <= 1) {
+      // small: its (at most four) leaf blocks, without corner tests
       for (int y = by; y < box.y1; y += kLeafBlockSize)
         for (int x = bx; x < box.x1; x += kLeafBlockSize)
           leaf(x, y, intersect({x, y, x + kLeafBlockSize, y + kLeafBlockSize}, box));
