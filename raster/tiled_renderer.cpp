@@ -20,7 +20,8 @@
 //   at its sample-extent corners: rejected (outside an edge), accepted (inside all three:
 //   every sample is covered, no more tests), or split; a 4x4 block left partial is evaluated
 //   for all its samples at once, 8 int64 lanes per vector (AVX-512 where the build has it).
-//   Triangles whose box fits a 4x4 block (most, in a dense mesh) go straight to that level.
+//   Triangles whose box spans at most 3x3 leaf blocks (most, in a dense mesh) go straight
+//   to the leaves, without corner tests.
 #include <algorithm>
 #include <cstring>
 #include <vector>
@@ -175,9 +176,10 @@ class TileRasterizer {
     const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
     if (box.x1 <= bx + kLeafBlockSize && box.y1 <= by + kLeafBlockSize)
       return leaf(bx, by, box);  // one 4x4 block: its 16 lanes test faster than its corners
-    if ((box.x1 - 1) / kLeafBlockSize - box.x0 / kLeafBlockSize <= 1 &&
-        (box.y1 - 1) / kLeafBlockSize - box.y0 / kLeafBlockSize <= 1) {
-      // small: its (at most four) leaf blocks, without corner tests
+    if ((box.x1 - 1) / kLeafBlockSize - box.x0 / kLeafBlockSize <= 2 &&
+        (box.y1 - 1) / kLeafBlockSize - box.y0 / kLeafBlockSize <= 2) {
+      // small (within 3x3 leaf blocks): its leaf blocks directly; for boxes this size the
+      // corner tests of the 16x16 level cost more than the lanes they would save
       for (int y = by; y < box.y1; y += kLeafBlockSize)
         for (int x = bx; x < box.x1; x += kLeafBlockSize)
           leaf(x, y, intersect({x, y, x + kLeafBlockSize, y + kLeafBlockSize}, box));
