@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -17,16 +19,10 @@
 namespace rvr {
 namespace {
 
-struct Worst {
-  double fraction = 0.0;  // of covered samples, id mismatches (all of them)
-  std::string where;
-} worst;
-
-void expect_loop_orders_agree(const std::string& source, int spp,
-                              const std::string& caster = "raycast:embree") {
+// Renders one case both ways and checks it; returns the mismatch fraction of covered samples.
+double expect_loop_orders_agree(const RendererRegistry& registry, const std::string& source, int spp,
+                                const std::string& caster) {
   SCOPED_TRACE(source + " spp " + std::to_string(spp) + " vs " + caster);
-  const RendererRegistry registry = all_renderers();
-  if (!registry.contains(caster)) GTEST_SKIP() << caster << " not registered";
   const Scene scene = load_scene(source);
   RenderSettings settings;
   settings.width = 320;
@@ -39,46 +35,47 @@ void expect_loop_orders_agree(const std::string& source, int spp,
   const Frame raycast = registry.create(caster)->render(scene, settings, raycast_stats);
   const Camera camera = make_camera(scene, settings);
   const FrameComparison c = compare_frames(raster, raycast, scene, camera, 1.0 / 128.0);
-  ASSERT_GT(c.covered, 0u) << "the view shows nothing";
-  const double fraction = double(c.id_mismatches) / double(c.covered);
-  std::printf("[ figures  ] %-15s %-34s spp %2d: covered %7llu, id mismatches %5llu (%.4f%%), "
+  EXPECT_GT(c.covered, 0u) << "the view shows nothing";
+  const double fraction = c.covered ? double(c.id_mismatches) / double(c.covered) : 0.0;
+  std::printf("[ figures  ] %-15s %-46s spp %2d: covered %7llu, id mismatches %5llu (%.4f%%), "
               "off-edge %llu\n",
               caster.c_str(), source.c_str(), spp, (unsigned long long)c.covered,
               (unsigned long long)c.id_mismatches, 100.0 * fraction,
               (unsigned long long)c.id_mismatches_off_edge);
-  if (fraction >= worst.fraction)
-    worst = {fraction, source + " spp " + std::to_string(spp) + " vs " + caster};
   EXPECT_EQ(c.id_mismatches_off_edge, 0u)
-      << "samples farther than 1/128 pixel from any edge see different triangles";
+      << "samples farther than 1/128 pixel from any edge see different triangles: " << c.first_unexplained;
   EXPECT_LT(fraction, 0.005) << "edge ties above 0.5% of covered samples";
+  return fraction;
 }
 
-TEST(LoopOrders, RasterTiledAgreesWithEmbreeOnEveryBuiltInScene) {
-  for (const char* source : {"gen:sphere?tris=20000", "gen:soup?tris=1000&seed=1",
-                             "gen:terrain?tris=20000&seed=1", "gen:stack?layers=4",
-                             "gen:plane?tris=20000"})
-    for (int spp : {1, 4}) expect_loop_orders_agree(source, spp);
-}
-
-TEST(LoopOrders, RasterTiledAgreesWithTheGridOnEveryBuiltInScene) {
-  for (const char* source : {"gen:sphere?tris=20000", "gen:soup?tris=1000&seed=1",
-                             "gen:terrain?tris=20000&seed=1", "gen:stack?layers=4",
-                             "gen:plane?tris=20000"})
-    expect_loop_orders_agree(source, 1, "raycast:grid");
-}
-
-TEST(LoopOrders, RasterTiledAgreesWithEmbreeOnTheBunny) {
-  const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
-  if (!std::ifstream(bunny)) GTEST_SKIP() << bunny << " missing (apt-get install glmark2-data)";
-  expect_loop_orders_agree(bunny, 1);
-  expect_loop_orders_agree(bunny, 4);
-  expect_loop_orders_agree(bunny, 1, "raycast:grid");
-}
-
-TEST(LoopOrders, ZWorstFigure) {
-  std::printf("[ figures  ] worst id mismatch: %.4f%% of covered samples (%s)\n",
-              100.0 * worst.fraction, worst.where.c_str());
-  RecordProperty("worst_mismatch_percent", std::to_string(100.0 * worst.fraction));
+// One test over every case, so that the worst figure is taken over all of them (CTest runs
+// each TEST in its own process).
+TEST(LoopOrders, RasterTiledAgreesWithTheRayCastersOnEveryScene) {
+  const RendererRegistry registry = all_renderers();
+  std::vector<std::string> sources = {"gen:sphere?tris=20000", "gen:soup?tris=1000&seed=1",
+                                      "gen:terrain?tris=20000&seed=1", "gen:stack?layers=4",
+                                      "gen:plane?tris=20000"};
+  for (const char* mesh : {"/usr/share/glmark2/models/bunny.obj",
+                           RVR_SOURCE_DIR "/scenes/cornell_box.json"}) {
+    // The setup script installs both; a missing one is a broken installation, not a skip.
+    EXPECT_TRUE(std::ifstream(mesh).good()) << mesh << " missing: run scripts/setup.sh";
+    sources.push_back(mesh);
+  }
+  double worst = 0.0;
+  std::string where;
+  for (const std::string& source : sources)
+    for (const auto& [caster, spp] : {std::pair<const char*, int>{"raycast:embree", 1},
+                                      {"raycast:embree", 4}, {"raycast:grid", 1}}) {
+      if (!std::ifstream(source).good() && !source.starts_with("gen:")) continue;
+      const double fraction = expect_loop_orders_agree(registry, source, spp, caster);
+      if (fraction >= worst) {
+        worst = fraction;
+        where = source + " spp " + std::to_string(spp) + " vs " + caster;
+      }
+    }
+  std::printf("[ figures  ] worst id mismatch: %.4f%% of covered samples (%s)\n", 100.0 * worst,
+              where.c_str());
+  RecordProperty("worst_mismatch_percent", std::to_string(100.0 * worst));
 }
 
 }  // namespace
