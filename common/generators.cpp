@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_reduce.h>
 
 #include "common/error.h"
 #include "common/hit.h"
@@ -419,6 +420,23 @@ Scene generate_scene(const Generator& g, const std::string& uri) {
   });
   scene.parts.push_back({uri, 0, size_t(triangles)});
   return scene;
+}
+
+Bounds generator_bounds(const Generator& g) {
+  // min and max are exact, so the parallel reduction gives the same bounds in any order.
+  return tbb::parallel_reduce(
+      tbb::blocked_range<uint64_t>(0, g.vertex_count(), 1 << 14), Bounds{},
+      [&](const tbb::blocked_range<uint64_t>& r, Bounds b) {
+        for (uint64_t v = r.begin(); v < r.end(); ++v) b.grow(g.position(v));
+        return b;
+      },
+      [](Bounds a, const Bounds& b) {
+        if (!b.empty()) {
+          a.grow(b.lo);
+          a.grow(b.hi);
+        }
+        return a;
+      });
 }
 
 std::unique_ptr<TriangleStream> stream_generator(std::unique_ptr<Generator> generator) {

@@ -46,6 +46,7 @@ std::string generator_names();  // for help texts
 inline constexpr uint64_t kMaxGeneratedTriangles = 100'000'000;
 
 Scene generate_scene(const Generator& generator, const std::string& uri);
+Bounds generator_bounds(const Generator& generator);  // of every vertex, without a mesh
 std::unique_ptr<TriangleStream> stream_generator(std::unique_ptr<Generator> generator);
 
 }  // namespace rvr

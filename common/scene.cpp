@@ -15,6 +15,7 @@ size_t TriangleMesh::bytes() const {
 }
 
 Bounds Scene::bounds() const {
+  if (mesh.positions.empty()) return streamed_bounds;
   Bounds b;
   for (const glm::vec3& p : mesh.positions) b.grow(p);
   return b;

@@ -48,6 +48,7 @@ StreamedScene open_scene_stream(const std::string& source) {
     auto generator = make_generator(source);
     out.environment = generator->environment();
     out.environment.source = source;
+    out.environment.streamed_bounds = generator_bounds(*generator);
     out.triangles = stream_generator(std::move(generator));
     return out;
   }
@@ -63,6 +64,7 @@ StreamedScene open_scene_stream(const std::string& source) {
       for (const glm::vec3& p : t.p) bounds.grow(p);
   });
   out.environment.camera = frame_bounds(bounds);
+  out.environment.streamed_bounds = bounds;
   return out;
 }
 

@@ -21,7 +21,7 @@ Scene load_json_scene(const std::string& path);
 // A scene without its mesh (camera, lights, materials, background) plus a stream of its
 // triangles, for renderers that never hold the mesh. Works for gen: scenes and OBJ files.
 struct StreamedScene {
-  Scene environment;  // mesh empty; bounds known through `bounds`
+  Scene environment;  // mesh empty; its bounds in environment.streamed_bounds
   std::unique_ptr<TriangleStream> triangles;
 };
 StreamedScene open_scene_stream(const std::string& source);

@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "common/camera.h"
+#include "common/culling.h"
 #include "raster/clip.h"
 #include "raster/fixed_point.h"
 
@@ -86,12 +87,8 @@ struct FrontEnd {
 
 FrontEnd make_front_end(const Camera& camera, bool cull_backfaces);
 
-// Back-facing, the definition both renderers share (the ray casters use the same test):
-// a triangle is back-facing when dot((p1 - p0) x (p2 - p0), p0 - eye) >= 0 in world space,
-// i.e. it is wound clockwise as seen from the eye, or seen edge-on, or degenerate.
-inline bool is_back_facing(const glm::vec3 p[3], glm::vec3 eye) {
-  return glm::dot(glm::cross(p[1] - p[0], p[2] - p[0]), p[0] - eye) >= 0.0f;
-}
+// Back-facing as every renderer defines it (common/culling.h), for a world-space triangle.
+inline bool is_back_facing(const glm::vec3 p[3], glm::vec3 eye) { return rvr::is_back_facing(p[0], p[1], p[2], eye); }
 
 // Runs one world-space triangle through the front end. Writes 0..kMaxClipTriangles setup
 // triangles (non-degenerate, possibly with an empty bounding box) and returns how many.

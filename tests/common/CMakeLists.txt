@@ -2,6 +2,7 @@ rvr_add_test(rvr_common_tests
   SOURCES
     test_camera.cpp
     test_compare.cpp
+    test_culling.cpp
     test_frame.cpp
     test_generators.cpp
     test_image_io.cpp

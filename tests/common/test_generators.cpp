@@ -119,6 +119,9 @@ TEST(Generators, StreamGivesTheMeshTriangleByTriangle) {
     });
     EXPECT_EQ(seen, scene.mesh.triangle_count()) << uri;
     EXPECT_EQ(streamed.environment.camera.eye, scene.camera.eye);
+    // The depth view and anything else that needs the bounds sees the same box.
+    EXPECT_EQ(streamed.environment.bounds().lo, scene.bounds().lo) << uri;
+    EXPECT_EQ(streamed.environment.bounds().hi, scene.bounds().hi) << uri;
   }
 }
 

@@ -199,6 +199,7 @@ TEST(ObjLoader, StreamYieldsTheSameTrianglesInTheSameOrder) {
   });
   EXPECT_EQ(seen, scene.mesh.triangle_count());
   EXPECT_EQ(streamed.environment.camera.eye, scene.camera.eye);
+  EXPECT_EQ(streamed.environment.bounds().hi, scene.bounds().hi);
 }
 
 }  // namespace
