@@ -3,6 +3,7 @@ add_library(rvr_raster
   clip.cpp
   lines.cpp
   pipeline.cpp
+  render_targets.cpp
   register.cpp
   serial_renderer.cpp
   setup.cpp

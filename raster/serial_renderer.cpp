@@ -7,6 +7,7 @@
 
 #include "common/error.h"
 #include "raster/pipeline.h"
+#include "raster/render_targets.h"
 #include "raster/renderers.h"
 #include "raster/wireframe.h"
 
@@ -57,23 +58,11 @@ class SerialRenderer final : public Renderer {
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
              const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
-    Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
-                                  context.shading.background, settings.collect_cost, &stats.memory);
-    ZBuffer zbuffer(frame.depth.data());
-    std::vector<glm::vec2> barycentrics;
-    if (settings.deferred) {
-      barycentrics.resize(frame.sample_count());
-      stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics.size() * sizeof(glm::vec2)));
-    }
-    FrameTargets targets{&frame, &zbuffer, barycentrics.data(), &context.shading,
-                         context.options.depth_test, settings.deferred};
-    std::unique_ptr<LineMask> lines;
-    if (settings.wireframe != LineAlgorithm::None)
-      lines = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
-
+    RenderTargets buffers(context, settings, stats);
+    LineMask* lines = buffers.lines();
     FrontEndCounters front_counters;
     RasterCounters raster_counters;
-    FragmentWriter writer(targets, raster_counters);
+    FragmentWriter writer(buffers.targets(), raster_counters);
     {
       PhaseTimer timer(stats, Phase::Render);
       SetupTriangle pieces[kMaxClipTriangles];
@@ -91,16 +80,7 @@ class SerialRenderer final : public Renderer {
         if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
       });
     }
-    if (settings.deferred) {
-      PhaseTimer timer(stats, Phase::Shade);
-      shade_visibility_buffer(frame, barycentrics.data(), *mesh, context.shading, 1,
-                              raster_counters);
-      stats.memory.release(MemoryCategory::Framebuffers,
-                           int64_t(barycentrics.size() * sizeof(glm::vec2)));
-    }
-    if (lines) lines->paint(frame, kWireframeColor);
-    publish(stats, context, front_counters, raster_counters);
-    return frame;
+    return buffers.finish(context, settings, mesh, 1, front_counters, raster_counters, stats);
   }
 
   Traversal traversal_;

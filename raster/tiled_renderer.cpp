@@ -38,6 +38,7 @@
 #include "common/error.h"
 #include "common/parallel.h"
 #include "raster/pipeline.h"
+#include "raster/render_targets.h"
 #include "raster/renderers.h"
 #include "raster/wireframe.h"
 
@@ -326,20 +327,8 @@ class TiledRenderer final : public Renderer {
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
              const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
-    Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
-                                  context.shading.background, settings.collect_cost, &stats.memory);
-    ZBuffer zbuffer(frame.depth.data());
-    std::vector<glm::vec2> barycentrics;
-    if (settings.deferred) {
-      barycentrics.resize(frame.sample_count());
-      stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics.size() * sizeof(glm::vec2)));
-    }
-    FrameTargets targets{&frame, &zbuffer, barycentrics.data(), &context.shading,
-                         context.options.depth_test, settings.deferred};
-    std::unique_ptr<LineMask> lines;
-    if (settings.wireframe != LineAlgorithm::None)
-      lines = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
-
+    RenderTargets buffers(context, settings, stats);
+    LineMask* lines = buffers.lines();
     const int threads = context.threads;
     const TileGrid tiles{(settings.width + kBinTileSize - 1) / kBinTileSize,
                          (settings.height + kBinTileSize - 1) / kBinTileSize};
@@ -406,7 +395,7 @@ class TiledRenderer final : public Renderer {
           PhaseTimer timer(stats, Phase::Render);
           tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 1),
                             [&](const tbb::blocked_range<int>& range) {
-            FragmentWriter writer(targets, raster_counters[worker_index()]);
+            FragmentWriter writer(buffers.targets(), raster_counters[worker_index()]);
             TileRasterizer rasterizer(context.grid, writer);
             for (int t = range.begin(); t != range.end(); ++t) {
               const int tx = t % tiles.columns, ty = t / tiles.columns;
@@ -437,15 +426,7 @@ class TiledRenderer final : public Renderer {
 
     RasterCounters total;
     for (const RasterCounters& c : raster_counters) total.merge(c);
-    if (settings.deferred) {
-      PhaseTimer timer(stats, Phase::Shade);
-      shade_visibility_buffer(frame, barycentrics.data(), *mesh, context.shading, threads, total);
-      stats.memory.release(MemoryCategory::Framebuffers,
-                           int64_t(barycentrics.size() * sizeof(glm::vec2)));
-    }
-    if (lines) lines->paint(frame, kWireframeColor);
-    publish(stats, context, front_counters, total);
-    return frame;
+    return buffers.finish(context, settings, mesh, threads, front_counters, total, stats);
   }
 };
 

@@ -1,0 +1,32 @@
+#include "raster/render_targets.h"
+
+namespace rvr::raster {
+
+RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats)
+    : frame_(Frame::allocate(settings.width, settings.height, settings.spp, context.shading.background,
+                             settings.collect_cost, &stats.memory)),
+      zbuffer_(frame_.depth.data()) {
+  if (settings.deferred) {
+    barycentrics_.resize(frame_.sample_count());
+    stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics_.size() * sizeof(glm::vec2)));
+  }
+  if (settings.wireframe != LineAlgorithm::None)
+    lines_ = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
+  targets_ = FrameTargets{&frame_, &zbuffer_, barycentrics_.data(), &context.shading,
+                          context.options.depth_test, settings.deferred};
+}
+
+Frame RenderTargets::finish(const FrameContext& context, const RenderSettings& settings,
+                            const TriangleMesh* mesh, int shade_threads,
+                            const FrontEndCounters& front_end, RasterCounters& raster, Stats& stats) {
+  if (settings.deferred) {
+    PhaseTimer timer(stats, Phase::Shade);
+    shade_visibility_buffer(frame_, barycentrics_.data(), *mesh, context.shading, shade_threads, raster);
+    stats.memory.release(MemoryCategory::Framebuffers, int64_t(barycentrics_.size() * sizeof(glm::vec2)));
+  }
+  if (lines_) lines_->paint(frame_, kWireframeColor);
+  publish(stats, context, front_end, raster);
+  return std::move(frame_);
+}
+
+}  // namespace rvr::raster

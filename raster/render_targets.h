@@ -1,0 +1,44 @@
+#pragma once
+// The buffers a raster frame draws into, the same for every variant: the frame (whose depth
+// channel is the z-buffer), the visibility buffer in deferred mode, the wireframe mask; and
+// what every variant does after its last triangle (the deferred shading pass, the overlay,
+// the counters).
+#include <memory>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/frame.h"
+#include "common/renderer.h"
+#include "common/stats.h"
+#include "raster/fragment.h"
+#include "raster/pipeline.h"
+#include "raster/wireframe.h"
+#include "raster/zbuffer.h"
+
+namespace rvr::raster {
+
+class RenderTargets {
+ public:
+  RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats);
+  RenderTargets(const RenderTargets&) = delete;  // targets() points into the members
+  RenderTargets& operator=(const RenderTargets&) = delete;
+
+  const FrameTargets& targets() const { return targets_; }
+  LineMask* lines() { return lines_.get(); }
+
+  // Shades the visibility buffer (deferred; needs the in-memory mesh) on `shade_threads`
+  // threads, paints the wireframe, publishes the counters, and hands the frame over.
+  Frame finish(const FrameContext& context, const RenderSettings& settings, const TriangleMesh* mesh,
+               int shade_threads, const FrontEndCounters& front_end, RasterCounters& raster,
+               Stats& stats);
+
+ private:
+  Frame frame_;
+  ZBuffer zbuffer_;
+  std::vector<glm::vec2> barycentrics_;
+  std::unique_ptr<LineMask> lines_;
+  FrameTargets targets_;
+};
+
+}  // namespace rvr::raster
