@@ -16,6 +16,32 @@ void traverse_bbox(const SetupTriangle& t, const SampleGrid& grid, FragmentWrite
 // Edge walking: per scanline the exact span between the edges, filled incrementally.
 void traverse_scanline(const SetupTriangle& t, const SampleGrid& grid, FragmentWriter& writer);
 
+// The loop raster:full and raster:bbox share: every sample of the pixels [x_lo, x_hi] x
+// [y_lo, y_hi] tested against the three edges. The two variants differ only in the rectangle.
+inline void test_every_sample(const SetupTriangle& t, const SampleGrid& grid, int x_lo, int y_lo,
+                              int x_hi, int y_hi, FragmentWriter& writer) {
+  const EdgeEquations e = make_edges(t);
+  uint64_t evaluated = 0;
+  for (int y = y_lo; y <= y_hi; ++y) {
+    for (int x = x_lo; x <= x_hi; ++x) {
+      for (int s = 0; s < grid.spp; ++s) {
+        // the sample's position in fixed point (pixel corner + pattern offset)
+        const int64_t px = sample_x(grid, x, s), py = sample_y(grid, y, s);
+        // one edge function per vertex: its weight, times twice the area, exactly
+        const int64_t e0 = evaluate(e, 0, px, py);
+        const int64_t e1 = evaluate(e, 1, px, py);
+        const int64_t e2 = evaluate(e, 2, px, py);
+        ++evaluated;
+        // a negative weight (after the top-left bias) => the sample is outside the triangle
+        if (e0 + e.bias[0] < 0 || e1 + e.bias[1] < 0 || e2 + e.bias[2] < 0) continue;
+        // inside: interpolate, depth test, shade (raster/fragment.h)
+        writer.fragment(grid_index(grid, x, y, s), e0, e1, e2);
+      }
+    }
+  }
+  writer.counters().edge_evaluations += 3 * evaluated;
+}
+
 inline void traverse(Traversal kind, const SetupTriangle& t, const SampleGrid& grid,
                      FragmentWriter& writer) {
   switch (kind) {
