@@ -27,6 +27,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/keep_heap.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "raster/renderers.h"
@@ -200,12 +201,7 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
 
 int main(int argc, char** argv) {
   using namespace rvr::raster;
-  // Every render allocates its Frame (48 MB at 1920x1080). glibc would hand such blocks back
-  // to the kernel on free and fault them in again next frame, and in this VM page faults cost
-  // more than the rendering; keep freed memory in the heap so that the timings measure
-  // rendering. (Child processes of the RSS check start fresh, unaffected.)
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  rvr::bench::keep_freed_memory_in_heap();
   benchmark::Initialize(&argc, argv);
   struct Case {
     const char* scene_name;

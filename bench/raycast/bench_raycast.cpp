@@ -28,6 +28,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench/keep_heap.h"
 #include "common/renderer.h"
 #include "common/scene_loader.h"
 #include "raycast/brute.h"
@@ -292,6 +293,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     register_all();
+    rvr::bench::keep_freed_memory_in_heap();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
