@@ -329,8 +329,20 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     const RenderResult& r = results[i];
     md << "| " << names[i] << " | " << milliseconds(r.median_seconds[int(Phase::Build)]) << " | "
        << milliseconds(r.median_seconds[int(Phase::Render)]) << " | "
-       << milliseconds(r.median_seconds[int(Phase::Shade)]) << " | " << megabytes(r.stats.memory.peak_total())
+       << (r.median_seconds[int(Phase::Shade)] > 0.0 ? milliseconds(r.median_seconds[int(Phase::Shade)])
+                                                      : std::string("(in render)"))
+       << " | " << megabytes(r.stats.memory.peak_total())
        << " | " << file_name_for(names[i]) << ".png |\n";
+  }
+  md << "\nMemory (peak bytes per category of the ledger):\n\n| category |";
+  for (const std::string& n : names) md << " " << n << " |";
+  md << "\n|---|";
+  for (size_t i = 0; i < names.size(); ++i) md << "---|";
+  md << "\n";
+  for (int category = 0; category < kMemoryCategoryCount; ++category) {
+    md << "| " << to_string(MemoryCategory(category)) << " |";
+    for (const RenderResult& r : results) md << " " << megabytes(r.stats.memory.peak(MemoryCategory(category))) << " |";
+    md << "\n";
   }
   md << "\nCounters:\n\n| counter |";
   for (const std::string& n : names) md << " " << n << " |";
