@@ -146,7 +146,7 @@ void print_summary(std::ostream& log, std::string_view renderer, const RenderRes
 
 int run_render(const RenderCommand& c, std::ostream& log) {
   if (c.repeat < 1 || c.repeat > 1000) throw_input_error("--repeat must be 1 to 1000, got " + std::to_string(c.repeat));
-  check_frame_size(c.settings.width, c.settings.height, c.settings.spp);
+  check_render_settings(c.settings);
   const RendererRegistry registry = all_renderers();
   const std::unique_ptr<Renderer> renderer = registry.create(c.renderer);
   RenderSettings settings = c.settings;
@@ -221,6 +221,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
 // ---- rvr info ---------------------------------------------------------------------------
 
 int run_info(const InfoCommand& c, std::ostream& log) {
+  check_render_settings(c.settings);
   const Scene scene = load_scene(c.scene);
   const Bounds b = scene.bounds();
   log << "scene      " << c.scene << "\n";
@@ -282,7 +283,7 @@ std::string file_name_for(const std::string& renderer) {
 }  // namespace
 
 int run_compare(const CompareCommand& c, std::ostream& log) {
-  check_frame_size(c.settings.width, c.settings.height, c.settings.spp);
+  check_render_settings(c.settings);
   const RendererRegistry registry = all_renderers();
   const std::vector<std::string> names = c.renderers.empty() ? default_pair(registry, log) : c.renderers;
   std::vector<std::unique_ptr<Renderer>> renderers;

@@ -11,23 +11,29 @@ namespace rvr {
 
 namespace {
 std::string str(glm::vec3 v) {
-  return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+  return "(" + number_text(v.x) + ", " + number_text(v.y) + ", " + number_text(v.z) + ")";
 }
-bool finite(glm::vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
+bool finite(glm::vec3 v) {
+  auto ok = [](float c) { return std::isfinite(c) && std::abs(c) <= kMaxCoordinate; };
+  return ok(v.x) && ok(v.y) && ok(v.z);
+}
 }  // namespace
 
 Camera::Camera(const CameraParams& p) : params_(p) {
   if (!finite(p.eye) || !finite(p.target) || !finite(p.up))
-    throw_input_error("camera: eye, target and up must be finite, got eye " + str(p.eye) +
+    throw_input_error("camera: eye, target and up must be finite and within +-1e9, got eye " + str(p.eye) +
                       ", target " + str(p.target) + ", up " + str(p.up));
   if (!(glm::length(p.target - p.eye) > 0.0f))
     throw_input_error("camera: eye and target coincide at " + str(p.eye));
   if (!(p.fov_y_degrees > 0.0f && p.fov_y_degrees < 180.0f))
     throw_input_error("camera: fov must lie in (0, 180) degrees, got " +
-                      std::to_string(p.fov_y_degrees));
+                      number_text(p.fov_y_degrees));
   if (!(p.near > 0.0f && p.far > p.near && std::isfinite(p.far)))
-    throw_input_error("camera: need 0 < near < far, got near " + std::to_string(p.near) +
-                      ", far " + std::to_string(p.far));
+    throw_input_error("camera: need 0 < near < far, got near " + number_text(p.near) +
+                      ", far " + number_text(p.far));
+  if (p.near < kMinNear || double(p.far) / double(p.near) > kMaxDepthRatio)
+    throw_input_error("camera: near " + number_text(p.near) + " and far " + number_text(p.far) +
+                      " span too much depth: need near >= 1e-6 and far / near <= 1e8");
   if (p.width < 1 || p.height < 1)
     throw_input_error("camera: image size must be at least 1x1, got " + std::to_string(p.width) +
                       "x" + std::to_string(p.height));

@@ -15,6 +15,17 @@
 
 namespace rvr {
 
+// The largest coordinate magnitude a scene or camera may use. Float spacing there is about
+// 1e-7 of the value, and the renderers' products of coordinates (cross products, squared
+// lengths, the watertight test's scaled distance, which grows with the cube) must stay far
+// from float's 3.4e38: 1e9 keeps them below 1e28.
+inline constexpr double kMaxCoordinate = 1e9;
+
+// The depth range a camera may span: near >= kMinNear and far / near <= kMaxDepthRatio, so
+// that 1 / w stays finite in the rasterizer's interpolation and depth keeps its precision.
+inline constexpr double kMinNear = 1e-6;
+inline constexpr double kMaxDepthRatio = 1e8;
+
 // What a scene file says about the camera, plus the image size the render asks for.
 struct CameraParams {
   glm::vec3 eye{0.0f, 0.0f, 3.0f};

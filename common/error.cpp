@@ -1,5 +1,7 @@
 #include "common/error.h"
 
+#include <cstdio>
+
 namespace rvr {
 
 void throw_input_error(std::string_view file, int line, std::string_view message) {
@@ -13,5 +15,11 @@ void throw_input_error(std::string_view file, int line, std::string_view message
 }
 
 void throw_input_error(std::string_view message) { throw_input_error({}, 0, message); }
+
+std::string number_text(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%g", value);
+  return buffer;
+}
 
 }  // namespace rvr

@@ -19,4 +19,7 @@ class InputError : public std::runtime_error {
 [[noreturn]] void throw_input_error(std::string_view file, int line, std::string_view message);
 [[noreturn]] void throw_input_error(std::string_view message);
 
+// A number as a message shows it: 1e-30 stays 1e-30 (std::to_string would print 0.000000).
+std::string number_text(double value);
+
 }  // namespace rvr

@@ -85,8 +85,7 @@ void write_image(const std::string& path, const Image& image) {
       for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = linear_to_srgb8(image.pixels[i][c]);
     ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
   }
-  if (!ok) throw_input_error(path, 0, "cannot write image: " + out->geterror());
-  out->close();
+  if (!ok || !out->close()) throw_input_error(path, 0, "cannot write image: " + out->geterror());
 }
 
 Image read_image(const std::string& path) {
@@ -106,7 +105,8 @@ Image read_image(const std::string& path) {
   image.pixels.resize(size_t(spec.width) * spec.height);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     glm::vec3 rgb;
-    for (int c = 0; c < 3; ++c) rgb[c] = data[i * channels + std::min(c, channels - 1)];
+    // grey (+ alpha) files: the grey channel three times; alpha is not colour
+    for (int c = 0; c < 3; ++c) rgb[c] = data[i * channels + (channels < 3 ? 0 : c)];
     if (encoded)
       for (int c = 0; c < 3; ++c) rgb[c] = srgb_to_linear(rgb[c]);
     image.pixels[i] = rgb;
@@ -124,7 +124,7 @@ void write_depth_exr(const std::string& path, const Frame& frame) {
   spec.channelnames = {"Z"};
   if (!out->open(path, spec) || !out->write_image(OIIO::TypeDesc::FLOAT, depth.data()))
     throw_input_error(path, 0, "cannot write depth: " + out->geterror());
-  out->close();
+  if (!out->close()) throw_input_error(path, 0, "cannot write depth: " + out->geterror());
 }
 
 }  // namespace rvr

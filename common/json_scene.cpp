@@ -7,6 +7,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include "common/camera.h"
 #include "common/error.h"
 #include "common/generators.h"
 #include "common/obj_loader.h"
@@ -42,27 +43,31 @@ class Fields {
   }
   std::string path(const std::string& key) const { return where_.empty() ? key : where_ + "." + key; }
 
-  float number(const std::string& key, float fallback) {
+  // Numbers must be finite and lie in [lo, hi] (by default: what a float holds).
+  float number(const std::string& key, float fallback, double lo = -kFloatMax, double hi = kFloatMax) {
     const json* v = get(key);
     if (!v) return fallback;
-    if (!v->is_number() || !std::isfinite(v->get<double>())) fail("expected a finite number", key);
-    return v->get<float>();
+    return to_float(*v, key, lo, hi);
   }
-  glm::vec3 vec3(const std::string& key, glm::vec3 fallback) {
+  glm::vec3 vec3(const std::string& key, glm::vec3 fallback, double lo = -kFloatMax, double hi = kFloatMax) {
     const json* v = get(key);
     if (!v) return fallback;
-    return to_vec3(*v, key);
+    return to_vec3(*v, key, lo, hi);
   }
-  glm::vec3 to_vec3(const json& v, const std::string& key) const {
+  glm::vec3 to_vec3(const json& v, const std::string& key, double lo = -kFloatMax, double hi = kFloatMax) const {
     if (!v.is_array() || v.size() != 3) fail("expected an array of 3 numbers", key);
     glm::vec3 out;
-    for (int k = 0; k < 3; ++k) {
-      if (!v[k].is_number() || !std::isfinite(v[k].get<double>()))
-        fail("expected an array of 3 finite numbers", key);
-      out[k] = v[k].get<float>();
-    }
+    for (int k = 0; k < 3; ++k) out[k] = to_float(v[k], key, lo, hi);
     return out;
   }
+  float to_float(const json& v, const std::string& key, double lo, double hi) const {
+    if (!v.is_number() || !std::isfinite(v.get<double>())) fail("expected finite numbers", key);
+    const double d = v.get<double>();
+    if (d < lo || d > hi)
+      fail(number_text(d) + " is out of range [" + number_text(lo) + ", " + number_text(hi) + "]", key);
+    return float(d);
+  }
+  static constexpr double kFloatMax = 3.4e38;
   std::string string(const std::string& key, const std::string& fallback) {
     const json* v = get(key);
     if (!v) return fallback;
@@ -166,14 +171,14 @@ Scene load_json_scene(const std::string& path) {
       if (const json* r = m.get("rotate")) {
         Fields rotate(path, m.path("rotate"), *r);
         const glm::vec3 axis = rotate.vec3("axis", glm::vec3(0.0f, 1.0f, 0.0f));
-        const float degrees = rotate.number("degrees", 0.0f);
+        const float degrees = rotate.number("degrees", 0.0f, -1e6, 1e6);
         if (!(glm::length(axis) > 0.0f)) rotate.fail("must not be zero", "axis");
         world_from_object = glm::rotate(world_from_object, glm::radians(degrees), glm::normalize(axis));
       }
       if (const json* s = m.get("scale")) {
         glm::vec3 scale;
-        if (s->is_number()) scale = glm::vec3(s->get<float>());
-        else scale = m.to_vec3(*s, "scale");
+        if (s->is_number()) scale = glm::vec3(m.to_float(*s, "scale", -1e9, 1e9));
+        else scale = m.to_vec3(*s, "scale", -1e9, 1e9);
         if (!(std::isfinite(scale.x) && std::isfinite(scale.y) && std::isfinite(scale.z)) ||
             scale.x == 0.0f || scale.y == 0.0f || scale.z == 0.0f)
           m.fail("must be non-zero and finite", "scale");
@@ -185,9 +190,9 @@ Scene load_json_scene(const std::string& path) {
         Fields f(path, m.path("material"), *mat);
         Material override_material;
         override_material.name = f.string("name", "meshes[" + std::to_string(i) + "]");
-        override_material.kd = f.vec3("kd", override_material.kd);
-        override_material.ks = f.vec3("ks", override_material.ks);
-        override_material.ns = f.number("ns", override_material.ns);
+        override_material.kd = f.vec3("kd", override_material.kd, 0.0, 1e6);
+        override_material.ks = f.vec3("ks", override_material.ks, 0.0, 1e6);
+        override_material.ns = f.number("ns", override_material.ns, 1e-3, 1e6);
         part.materials.assign(1, override_material);
         part.textures.clear();
         std::fill(part.mesh.materials.begin(), part.mesh.materials.end(), 0u);
@@ -206,6 +211,11 @@ Scene load_json_scene(const std::string& path) {
       p.fov_y_degrees = cam.number("fov", p.fov_y_degrees);
       p.near = cam.number("near", p.near);
       p.far = cam.number("far", p.far);
+      try {
+        (void)Camera(p);  // checked now, so that the message names this file
+      } catch (const InputError& e) {
+        throw_input_error(path, 0, e.what());
+      }
     }
     if (const json* lights = top.get("lights")) {
       if (!lights->is_array()) top.fail("expected an array", "lights");
@@ -224,12 +234,12 @@ Scene load_json_scene(const std::string& path) {
         } else {
           l.fail("expected \"point\" or \"directional\", got \"" + type + "\"", "type");
         }
-        light.color = l.vec3("color", light.color);
-        light.intensity = l.number("intensity", light.intensity);
+        light.color = l.vec3("color", light.color, 0.0, 1e6);
+        light.intensity = l.number("intensity", light.intensity, 0.0, 1e30);
         scene.lights.push_back(light);
       }
     }
-    scene.background = top.vec3("background", scene.background);
+    scene.background = top.vec3("background", scene.background, 0.0, 1e6);
     const std::string shading = top.string("shading", "phong");
     const auto mode = parse_shading_mode(shading);
     if (!mode) top.fail("unknown mode '" + shading + "'; known modes: " + shading_mode_names(), "shading");

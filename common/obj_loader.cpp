@@ -64,8 +64,14 @@ uint32_t append_materials(const tinyobj::material_t* materials, size_t count,
 // tinyobjloader reports a missing MTL file only as a warning; we make it an error, since
 // rendering without the materials would be a silently wrong image.
 void check_warnings(const std::string& path, const std::string& warn) {
-  if (warn.find("not found") != std::string::npos || warn.find("Failed to load") != std::string::npos)
-    throw_input_error(path, 0, "material library: " + warn.substr(0, warn.find('\n')));
+  for (const char* fatal : {"not found", "Failed to load"}) {
+    const size_t at = warn.find(fatal);
+    if (at == std::string::npos) continue;
+    // quote the warning's own line, not just the first one
+    const size_t begin = warn.rfind('\n', at), end = warn.find('\n', at);
+    const size_t from = begin == std::string::npos ? 0 : begin + 1;
+    throw_input_error(path, 0, "materials: " + warn.substr(from, end == std::string::npos ? end : end - from));
+  }
 }
 
 struct VertexKey {
@@ -81,7 +87,17 @@ struct VertexKeyHash {
 
 }  // namespace
 
+void check_obj_path(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw_input_error(path, 0, "no such file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw_input_error(path, 0, "is not a file");
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (ext != ".obj") throw_input_error(path, 0, "expected an .obj mesh");
+}
+
 void load_obj(const std::string& path, Scene& scene) {
+  check_obj_path(path);
   validate_obj_text(path);
   tinyobj::ObjReaderConfig config;
   config.triangulate = false;  // we fan-triangulate, like the stream does
@@ -251,10 +267,12 @@ class ObjStream final : public TriangleStream {
 }  // namespace
 
 std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment) {
+  check_obj_path(path);
   validate_obj_text(path);
   struct Collect {
     std::vector<glm::vec3> positions;
     std::vector<tinyobj::material_t> materials;
+    std::vector<std::string> used_materials;  // every usemtl name, in order
     uint64_t triangles = 0;
   } collect;
   tinyobj::callback_t cb;
@@ -263,6 +281,9 @@ std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& 
   };
   cb.index_cb = [](void* user, tinyobj::index_t*, int n) {
     static_cast<Collect*>(user)->triangles += uint64_t(std::max(0, n - 2));
+  };
+  cb.usemtl_cb = [](void* user, const char* name, int) {
+    static_cast<Collect*>(user)->used_materials.emplace_back(name);
   };
   cb.mtllib_cb = [](void* user, const tinyobj::material_t* materials, int n) {
     auto& all = static_cast<Collect*>(user)->materials;
@@ -282,6 +303,10 @@ std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& 
   std::map<std::string, uint32_t> material_of;
   for (size_t i = 0; i < collect.materials.size(); ++i)
     material_of.emplace(collect.materials[i].name, base + uint32_t(i));
+  // As load_obj does: a material the MTL lacks would be a silently wrong image.
+  for (const std::string& name : collect.used_materials)
+    if (!material_of.count(name))
+      throw_input_error(path, 0, "materials: material '" + name + "' not found in the material library");
   return std::make_unique<ObjStream>(path, std::move(collect.positions), std::move(material_of),
                                      collect.triangles);
 }

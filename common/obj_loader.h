@@ -8,6 +8,9 @@
 
 namespace rvr {
 
+// Throws InputError unless `path` is an existing regular file named *.obj.
+void check_obj_path(const std::string& path);
+
 // Appends the OBJ's triangles, vertices and materials to `scene`.
 void load_obj(const std::string& path, Scene& scene);
 

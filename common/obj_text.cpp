@@ -72,8 +72,8 @@ void validate_obj_text(const std::string& path) {
   std::string text;
   while (std::getline(in, text)) {
     ++check.line;
-    const auto words = split_words(text);
-    if (words.empty() || words[0][0] == '#') continue;
+    const auto words = split_words(std::string_view(text).substr(0, text.find('#')));
+    if (words.empty()) continue;
     const std::string_view key = words[0];
     if (key == "v") {
       if (words.size() < 4 || words.size() > 7) check.fail("a vertex needs x y z");
@@ -93,6 +93,8 @@ void validate_obj_text(const std::string& path) {
       ++check.uvs;
     } else if (key == "f") {
       if (words.size() < 4) check.fail("a face needs at least three vertices");
+      // tinyobjloader keeps a face's vertex count in one byte
+      if (words.size() > 256) check.fail("faces of more than 255 vertices are not supported");
       for (size_t k = 1; k < words.size(); ++k) check.vertex_reference(words[k]);
     }
   }

@@ -31,7 +31,13 @@ struct RenderSettings {
   std::map<std::string, std::string, std::less<>> options;
 };
 
-// The camera a render uses: the scene's, at the settings' size.
+inline constexpr int kMaxThreads = 1024;
+
+// Throws InputError for a frame size, spp or thread count out of range (before anything is
+// allocated from them).
+void check_render_settings(const RenderSettings& settings);
+
+// The camera a render uses: the scene's, at the settings' size. Checks the settings first.
 Camera make_camera(const Scene& scene, const RenderSettings& settings);
 
 // Why a ray caster refuses a stream; the one wording for every renderer that cannot.

@@ -56,8 +56,8 @@ CameraParams frame_bounds(const Bounds& bounds) {
   camera.target = center;
   camera.eye = center + glm::vec3(0.0f, 0.0f, distance);
   camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
-  camera.near = std::max(distance - 2.0f * radius, distance * 1e-3f);
-  camera.far = distance + 2.0f * radius;
+  camera.near = std::max({distance - 2.0f * radius, distance * 1e-3f, float(kMinNear)});
+  camera.far = std::max(distance + 2.0f * radius, 2.0f * camera.near);
   return camera;
 }
 
@@ -68,7 +68,7 @@ void validate_mesh(const TriangleMesh& mesh, size_t material_count, const std::s
         std::abs(p.x) > kMaxCoordinate || std::abs(p.y) > kMaxCoordinate ||
         std::abs(p.z) > kMaxCoordinate)
       throw_input_error(source, 0,
-                        "vertex " + std::to_string(i) + " is not finite or beyond +-1e15 (" + std::to_string(p.x) +
+                        "vertex " + std::to_string(i) + " is not finite or beyond +-1e9 (" + std::to_string(p.x) +
                             ", " + std::to_string(p.y) + ", " + std::to_string(p.z) + ")");
   }
   for (size_t t = 0; t < mesh.indices.size(); ++t) {

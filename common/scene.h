@@ -113,10 +113,6 @@ void generate_smooth_normals(TriangleMesh& mesh);
 // planes that enclose it.
 CameraParams frame_bounds(const Bounds& bounds);
 
-// The largest coordinate magnitude a scene may use: beyond it, float spacing (about 1e-7 of
-// the value) leaves too little precision for a camera to resolve a triangle.
-inline constexpr double kMaxCoordinate = 1e15;
-
 // Throws InputError naming the first non-finite position, out-of-range index or material.
 void validate_mesh(const TriangleMesh& mesh, size_t material_count, const std::string& source);
 

@@ -462,6 +462,11 @@ uint64_t trace_embree_frame(const EmbreeFrameJob& job) {
 Frame EmbreeRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
   // Step 1: settings and options.
   check_settings(settings, name(), {"quality", "mode"});
+  // Embree does not report how many triangles a ray was tested against; an all-zero cost
+  // buffer would be a silently wrong heat map.
+  if (settings.collect_cost)
+    throw_input_error("raycast:embree cannot count per-sample work (Embree does not report it); "
+                      "use raycast:grid or raycast:brute for cost views");
   const RTCBuildQuality quality = parse_build_quality(
       option_choice(settings, name(), "quality", "medium", {"low", "medium", "high"}));
   const std::string mode_name =

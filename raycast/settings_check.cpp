@@ -20,7 +20,7 @@ std::string join(std::initializer_list<std::string_view> names) {
 
 void check_settings(const RenderSettings& settings, std::string_view renderer,
                     std::initializer_list<std::string_view> known_options) {
-  check_frame_size(settings.width, settings.height, settings.spp);
+  check_render_settings(settings);  // size, spp, threads
   for (const auto& [key, value] : settings.options) {
     if (std::find(known_options.begin(), known_options.end(), key) == known_options.end())
       throw_input_error(std::string(renderer) + ": unknown option '" + key + "' (=" + value +
@@ -29,9 +29,6 @@ void check_settings(const RenderSettings& settings, std::string_view renderer,
   if (settings.wireframe != LineAlgorithm::None)
     throw_input_error(std::string(renderer) +
                       ": wireframe drawing is a raster option; ray casters do not draw lines");
-  if (settings.threads < 0)
-    throw_input_error(std::string(renderer) + ": thread count must be >= 0 (0 = every core), got " +
-                      std::to_string(settings.threads));
 }
 
 std::string option_choice(const RenderSettings& settings, std::string_view renderer,

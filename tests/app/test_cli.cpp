@@ -79,6 +79,9 @@ TEST(Cli, BadInputNamesTheCulprit) {
   expect_bad_input("render gen:cube" + out, "gen:cube");
   expect_bad_input("render gen:sphere --option nonsense=1 -r raycast:embree" + out, "nonsense");
   expect_bad_input("render gen:sphere --stream -r raycast:embree" + out, "cannot render a stream");
+  expect_bad_input("render gen:sphere --threads -3" + out, "-3");
+  expect_bad_input("render gen:sphere --threads 2000000000 -r raster:tiled" + out, "2000000000");
+  expect_bad_input("info gen:sphere --spp 3", "3");
 }
 
 TEST(Cli, AbsurdSizeIsRefusedWithoutTouchingTheScene) {

@@ -124,6 +124,16 @@ TEST(Camera, DegenerateCamerasAreInputErrors) {
   p = CameraParams{};
   p.eye.x = std::numeric_limits<float>::quiet_NaN();
   EXPECT_THROW(Camera{p}, InputError);
+  p = CameraParams{};
+  p.eye.x = 1e12f;  // beyond kMaxCoordinate
+  EXPECT_THROW(Camera{p}, InputError);
+  p = CameraParams{};
+  p.near = 1e-30f;  // 1 / w would overflow in the rasterizer
+  EXPECT_THROW(Camera{p}, InputError);
+  p = CameraParams{};
+  p.near = 1e-3f;
+  p.far = 1e6f;  // a depth ratio of 1e9
+  EXPECT_THROW(Camera{p}, InputError);
 }
 
 }  // namespace

@@ -116,6 +116,15 @@ TEST(JsonScene, BadValuesAreErrors) {
                      {"e.json", "scale"});
   expect_input_error([&] { load_scene(dir.write("f.json", R"({"meshes": [{"source": "gen:cube"}]})")); },
                      {"gen:cube", "unknown generator"});
+  dir.write("other.ply", "ply\n");
+  expect_input_error([&] { load_scene(dir.write("g.json", R"({"meshes": [{"source": "other.ply"}]})")); },
+                     {"other.ply", ".obj"});
+  expect_input_error([&] { load_scene(scene_with("h.json", R"("lights": [{"type": "point", "intensity": -1}])")); },
+                     {"h.json", "lights[0].intensity", "-1"});
+  expect_input_error([&] { load_scene(scene_with("i.json", R"("background": [1e300, 0, 0])")); },
+                     {"i.json", "background", "1e+300"});
+  expect_input_error([&] { load_scene(scene_with("j.json", R"("camera": {"near": 1e-30})")); },
+                     {"camera", "1e-30"});
 }
 
 TEST(JsonScene, MissingFileIsAnError) {

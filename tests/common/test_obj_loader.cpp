@@ -5,6 +5,7 @@
 
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/obj_loader.h"
 #include "common/scene_loader.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
@@ -167,6 +168,17 @@ TEST(ObjLoader, HugeCoordinatesAreRefused) {
   TempFolder dir;
   const std::string obj = dir.write("huge.obj", "v 0 0 0\nv 1e20 0 0\nv 0 1 0\nf 1 2 3\n");
   expect_input_error([&] { load_scene(obj); }, {"huge.obj:2", "range"});
+  // 1e13 is finite in float, but the watertight test's scaled distance (the cube of it)
+  // would not be: refused too.
+  const std::string big = dir.write("big.obj", "v -1e13 -1e13 -5\nv 1e13 -1e13 -5\nv 0 1e13 -5\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(big); }, {"big.obj:1", "range"});
+}
+
+TEST(ObjLoader, NonObjMeshSourcesAreRefused) {
+  TempFolder dir;
+  Scene scene;
+  expect_input_error([&] { load_obj(dir.write("a.ply", "ply\n"), scene); }, {"a.ply", ".obj"});
+  expect_input_error([&] { load_obj(dir.path(""), scene); }, {"not a file"});
 }
 
 TEST(ObjLoader, BadFacesAreRefused) {
@@ -179,6 +191,31 @@ TEST(ObjLoader, BadFacesAreRefused) {
                      {"c.obj:4", "'x'"});
   expect_input_error([&] { load_scene(dir.write("d.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n")); },
                      {"d.obj:4", "texture coordinate"});
+}
+
+TEST(ObjLoader, FacesBeyondTinyobjloadersByteAreRefused) {
+  // tinyobjloader keeps a face's vertex count in one byte: 256 would silently become 0.
+  TempFolder dir;
+  std::string text;
+  for (int i = 0; i < 256; ++i) text += "v " + std::to_string(std::cos(i * 0.0245)) + " " + std::to_string(std::sin(i * 0.0245)) + " 0\n";
+  text += "f";
+  for (int i = 1; i <= 256; ++i) text += " " + std::to_string(i);
+  text += "\n";
+  expect_input_error([&] { load_scene(dir.write("big.obj", text)); }, {"big.obj:257", "255"});
+}
+
+TEST(ObjLoader, TrailingCommentsAreAllowed) {
+  TempFolder dir;
+  const Scene scene = load_scene(dir.write("c.obj", "v 0 0 0 # origin\nv 1 0 0  # x\nv 0 1 0\nf 1 2 3\n"));
+  EXPECT_EQ(scene.mesh.triangle_count(), 1u);
+}
+
+TEST(ObjLoader, UndefinedMaterialsAreErrorsLoadedOrStreamed) {
+  TempFolder dir;
+  dir.write("m.mtl", "newmtl red\nKd 1 0 0\n");
+  const std::string obj = dir.write("m.obj", "mtllib m.mtl\nusemtl blue\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(obj); }, {"m.obj", "blue"});
+  expect_input_error([&] { open_scene_stream(obj); }, {"m.obj", "blue"});
 }
 
 TEST(ObjLoader, StreamYieldsTheSameTrianglesInTheSameOrder) {

@@ -201,7 +201,8 @@ TEST(RasterStreaming, SameImageAsInMemory) {
 
 TEST(RasterStreaming, ObjStreamGivesTheSameTriangles) {
   const std::string bunny = "/usr/share/glmark2/models/bunny.obj";
-  if (!std::ifstream(bunny)) GTEST_SKIP() << bunny << " missing (apt-get install glmark2-data)";
+  // scripts/setup.sh installs it: a missing bunny is a broken installation, not a skip
+  ASSERT_TRUE(std::ifstream(bunny).good()) << bunny << " missing: run scripts/setup.sh";
   const Scene scene = load_scene(bunny);
   RenderSettings s = small(1, ShadingMode::TriangleId);
   s.width = 200;
