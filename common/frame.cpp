@@ -1,6 +1,10 @@
 #include "common/frame.h"
 
+#include <algorithm>
 #include <limits>
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
 #include <string>
 
 #include "common/error.h"
@@ -30,10 +34,18 @@ Frame Frame::allocate(int width, int height, int spp, glm::vec3 background, bool
   f.height = height;
   f.spp = spp;
   const size_t n = size_t(width) * height * spp;
-  f.color.assign(n, background);
-  f.depth.assign(n, std::numeric_limits<float>::infinity());
-  f.triangle.assign(n, kNoTriangle);
-  if (with_cost) f.cost.assign(n, 0);
+  f.color.resize(n);  // untouched so far (UninitializedAllocator)
+  f.depth.resize(n);
+  f.triangle.resize(n);
+  if (with_cost) f.cost.resize(n);
+  // The fill is the first touch of every page: in parallel, it faults them in on every core.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t(1) << 16), [&](const tbb::blocked_range<size_t>& r) {
+    std::fill(f.color.begin() + long(r.begin()), f.color.begin() + long(r.end()), background);
+    std::fill(f.depth.begin() + long(r.begin()), f.depth.begin() + long(r.end()),
+              std::numeric_limits<float>::infinity());
+    std::fill(f.triangle.begin() + long(r.begin()), f.triangle.begin() + long(r.end()), kNoTriangle);
+    if (with_cost) std::fill(f.cost.begin() + long(r.begin()), f.cost.begin() + long(r.end()), 0u);
+  });
   if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(f.bytes()));
   return f;
 }

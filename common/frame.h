@@ -3,6 +3,8 @@
 // stored pixel-major: index = (y * width + x) * spp + s), resolved to pixels on output.
 #include <cstddef>
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -12,6 +14,30 @@
 namespace rvr {
 
 class MemoryLedger;
+
+// std::allocator, except that resize() leaves elements default-initialised (for these
+// trivial types: untouched), so that a frame's pages are first touched by a parallel fill
+// instead of a serial one. The values are then set explicitly: nothing reads them before.
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitializedAllocator<U>;
+  };
+  UninitializedAllocator() = default;
+  template <class U>
+  UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using FrameBuffer = std::vector<T, UninitializedAllocator<T>>;
 
 // Largest image side and sample count accepted; checked before any allocation.
 inline constexpr int kMaxImageSide = 16384;
@@ -23,10 +49,10 @@ void check_frame_size(int width, int height, int spp);
 
 struct Frame {
   int width = 0, height = 0, spp = 1;
-  std::vector<glm::vec3> color;    // linear RGB
-  std::vector<float> depth;        // view depth; +inf where nothing was hit
-  std::vector<uint32_t> triangle;  // triangle id; kNoTriangle where nothing was hit
-  std::vector<uint32_t> cost;      // per-sample work (tests, fragments); empty unless asked for
+  FrameBuffer<glm::vec3> color;    // linear RGB
+  FrameBuffer<float> depth;        // view depth; +inf where nothing was hit
+  FrameBuffer<uint32_t> triangle;  // triangle id; kNoTriangle where nothing was hit
+  FrameBuffer<uint32_t> cost;      // per-sample work (tests, fragments); empty unless asked for
 
   // Checks the size, allocates, fills with background / +inf / kNoTriangle, and books the
   // bytes under Framebuffers when a ledger is given.

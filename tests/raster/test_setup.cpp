@@ -47,7 +47,7 @@ std::vector<uint32_t> coverage(Traversal traversal, int w, int h,
     writer.begin(t, batch);
     traverse(traversal, t, grid, writer);
   }
-  return frame.cost;
+  return {frame.cost.begin(), frame.cost.end()};
 }
 
 // The square with corners on pixel centres (1.5, 1.5) and (6.5, 6.5), cut into triangles
