@@ -14,9 +14,7 @@ Frame BruteRenderer::render(const Scene& scene, const RenderSettings& settings, 
   std::vector<uint32_t> triangles;
   {
     PhaseTimer timer(stats, Phase::Build);
-    triangles = kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces);
-    stats.add(counter::kTrianglesIn, scene.mesh.triangle_count());
-    stats.add(counter::kTrianglesCulled, scene.mesh.triangle_count() - triangles.size());
+    triangles = kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces, stats);
   }
   const BruteTracer tracer(scene.mesh, std::move(triangles));
   stats.memory.add(MemoryCategory::Scratch, int64_t(tracer.bytes()));

@@ -15,4 +15,12 @@ std::vector<uint32_t> kept_triangles(const TriangleMesh& mesh, glm::vec3 eye, bo
   return kept;
 }
 
+std::vector<uint32_t> kept_triangles(const TriangleMesh& mesh, glm::vec3 eye, bool cull_backfaces,
+                                     Stats& stats) {
+  std::vector<uint32_t> kept = kept_triangles(mesh, eye, cull_backfaces);
+  stats.add(counter::kTrianglesIn, mesh.triangle_count());
+  stats.add(counter::kTrianglesCulled, mesh.triangle_count() - kept.size());
+  return kept;
+}
+
 }  // namespace rvr::raycast

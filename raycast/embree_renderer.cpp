@@ -479,9 +479,7 @@ Frame EmbreeRenderer::render(const Scene& scene, const RenderSettings& settings,
   {
     PhaseTimer timer(stats, Phase::Build);
     const std::vector<uint32_t> triangles =
-        kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces);
-    stats.add(counter::kTrianglesIn, scene.mesh.triangle_count());
-    stats.add(counter::kTrianglesCulled, scene.mesh.triangle_count() - triangles.size());
+        kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces, stats);
     accel = std::make_unique<EmbreeScene>(scene.mesh, triangles, quality,
                                           resolve_thread_count(settings.threads), &stats.memory);
   }

@@ -34,9 +34,7 @@ Frame GridRenderer::render(const Scene& scene, const RenderSettings& settings, S
   {
     PhaseTimer timer(stats, Phase::Build);
     const std::vector<uint32_t> triangles =
-        kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces);
-    stats.add(counter::kTrianglesIn, scene.mesh.triangle_count());
-    stats.add(counter::kTrianglesCulled, scene.mesh.triangle_count() - triangles.size());
+        kept_triangles(scene.mesh, camera.eye(), settings.cull_backfaces, stats);
     grid = std::make_unique<UniformGrid>(scene.mesh, triangles, density);
   }
   stats.memory.add(MemoryCategory::AccelerationStructure, int64_t(grid->bytes()));
