@@ -110,16 +110,17 @@ struct RenderResult {
   std::array<double, kPhaseCount> median_seconds{};
 };
 
-// Renders `repeat` times and keeps each phase's median.
-RenderResult render_repeated(const Renderer& renderer, const Scene& scene, const RenderSettings& settings,
-                             int repeat, double load_seconds) {
+// Calls render_once(stats) `repeat` times, each with fresh Stats holding `resident_bytes` of
+// scene geometry (loaded once, outside the render, but held all the while), and keeps each
+// phase's median and the last run's frame, counters and memory.
+template <class RenderOnce>
+RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes, RenderOnce&& render_once) {
   RenderResult result;
   std::array<std::vector<double>, kPhaseCount> seconds;
   for (int r = 0; r < repeat; ++r) {
     Stats stats;
-    // The scene is loaded once, outside the render, but the render holds it all the while.
-    stats.memory.add(MemoryCategory::SceneGeometry, int64_t(scene.mesh.bytes()));
-    Frame frame = renderer.render(scene, settings, stats);
+    stats.memory.add(MemoryCategory::SceneGeometry, resident_bytes);
+    Frame frame = render_once(stats);
     for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
     if (r + 1 == repeat) {
       result.frame = std::move(frame);
@@ -131,6 +132,12 @@ RenderResult render_repeated(const Renderer& renderer, const Scene& scene, const
   for (int p = 0; p < kPhaseCount; ++p) result.median_seconds[p] = median(seconds[p]);
   result.median_seconds[int(Phase::Load)] = load_seconds;
   return result;
+}
+
+RenderResult render_repeated(const Renderer& renderer, const Scene& scene, const RenderSettings& settings,
+                             int repeat, double load_seconds) {
+  return render_repeated(repeat, load_seconds, int64_t(scene.mesh.bytes()),
+                         [&](Stats& stats) { return renderer.render(scene, settings, stats); });
 }
 
 void print_summary(std::ostream& log, std::string_view renderer, const RenderResult& r) {
@@ -159,20 +166,10 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     StreamedScene streamed = open_scene_stream(c.scene);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
-    std::array<std::vector<double>, kPhaseCount> seconds;
-    for (int r = 0; r < c.repeat; ++r) {
-      Stats stats;
-      // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
-      stats.memory.add(MemoryCategory::SceneGeometry, int64_t(streamed.triangles->resident_bytes()));
-      result.frame = renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
-      for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
-      if (r + 1 == c.repeat) {
-        result.stats.counters = stats.counters;
-        result.stats.memory.merge_peaks_from(stats.memory);
-      }
-    }
-    for (int p = 0; p < kPhaseCount; ++p) result.median_seconds[p] = median(seconds[p]);
-    result.median_seconds[int(Phase::Load)] = load;
+    // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
+    result = render_repeated(c.repeat, load, int64_t(streamed.triangles->resident_bytes()), [&](Stats& stats) {
+      return renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
+    });
     scene = std::move(streamed.environment);
   } else {
     scene = load_scene(c.scene);
