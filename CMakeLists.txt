@@ -24,6 +24,9 @@ endif()
 # No fused multiply-add contraction: scalar and SIMD paths must round alike so that
 # every raster variant gives bit-identical output.
 add_compile_options(-ffp-contract=off)
+# sqrt sets no errno, so the compiler may turn lane loops of square roots into vector ones
+# (common/shade_batch.cpp); results are unchanged: IEEE square roots round alike either way.
+add_compile_options(-fno-math-errno)
 if(RVR_NATIVE)
   add_compile_options(-march=native)
 endif()

@@ -15,6 +15,7 @@ add_library(rvr_common
   samples.cpp
   scene.cpp
   scene_loader.cpp
+  shade_batch.cpp
   shading.cpp
   stats.cpp
   texture.cpp

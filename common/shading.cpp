@@ -1,5 +1,6 @@
 #include "common/shading.h"
 
+#include "common/shading_steps.h"
 #include "common/texture.h"
 
 #include <algorithm>
@@ -19,49 +20,23 @@ constexpr std::array<std::pair<ShadingMode, std::string_view>, 7> kModeNames{{
     {ShadingMode::Barycentric, "barycentric"},
 }};
 
-// The point being lit. Only what the lights need is normalised, and only when they need it:
-// shading runs once per visible sample, so every square root and division here shows up in
-// the frame time.
-struct SurfacePoint {
-  glm::vec3 position;
-  glm::vec3 to_eye;  // not normalised
-};
-
-// v / |v| with one square root and one division; (0, 0, 1) for the zero vector.
-glm::vec3 safe_normalize(glm::vec3 v) {
-  const float length2 = glm::dot(v, v);
-  return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : glm::vec3(0.0f, 0.0f, 1.0f);
-}
+using shading_steps::face_normal;
+using shading_steps::interpolate;
+using shading_steps::blinn_phong;
+using shading_steps::light_sample;
+using shading_steps::safe_normalize;
+using shading_steps::sees_back;
 
 // Blinn-Phong from every light at one point with one unit normal (already facing the viewer).
-glm::vec3 light_point(const ShadingContext& c, const Material& m, glm::vec3 kd,
-                      const SurfacePoint& s, glm::vec3 n, const float* visibility) {
+glm::vec3 light_point(const ShadingContext& c, const Material& m, glm::vec3 kd, glm::vec3 position,
+                      glm::vec3 to_eye, glm::vec3 n, const float* visibility) {
   glm::vec3 color = c.ambient * kd;
   const bool specular = m.ks != glm::vec3(0.0f);
-  const glm::vec3 view = specular ? safe_normalize(s.to_eye) : glm::vec3(0.0f);
-  for (size_t i = 0; i < c.lights.size(); ++i) {
-    if (visibility && visibility[i] == 0.0f) continue;
-    const Light& light = c.lights[i];
-    glm::vec3 to_light;
-    float intensity = light.intensity;
-    if (light.type == Light::Type::Directional) {
-      to_light = -light.direction;
-    } else {
-      const glm::vec3 d = light.position - s.position;
-      const float d2 = glm::dot(d, d);
-      if (!(d2 > 0.0f)) continue;
-      to_light = d * (1.0f / std::sqrt(d2));
-      intensity /= d2;
-    }
-    const float n_dot_l = glm::dot(n, to_light);
-    if (n_dot_l <= 0.0f) continue;  // the light is behind the surface
-    glm::vec3 contribution = kd * n_dot_l;
-    if (specular) {
-      const float n_dot_h = glm::dot(n, safe_normalize(to_light + view));
-      if (n_dot_h > 0.0f) contribution += m.ks * std::pow(n_dot_h, m.ns);
-    }
-    color += (intensity * light.color) * contribution;
-  }
+  const glm::vec3 view = specular ? safe_normalize(to_eye) : glm::vec3(0.0f);
+  for (size_t i = 0; i < c.lights.size(); ++i)
+    if (!visibility || visibility[i] != 0.0f)
+      color += blinn_phong(light_sample(c.lights[i], position), c.lights[i].color, kd, m.ks, m.ns,
+                           specular, n, view);
   return color;
 }
 
@@ -123,8 +98,7 @@ ShadingContext make_shading_context(const Scene& scene, const Camera& camera, Sh
 }
 
 glm::vec3 hit_position(const Triangle& t, const Hit& hit) {
-  const float b0 = 1.0f - hit.b1 - hit.b2;
-  return b0 * t.p[0] + hit.b1 * t.p[1] + hit.b2 * t.p[2];
+  return interpolate(hit.b1, hit.b2, t.p[0], t.p[1], t.p[2]);
 }
 
 glm::vec3 id_color(uint32_t triangle) {
@@ -153,15 +127,13 @@ glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
   }
 
   const Material& m = c.materials[t.material];
-  SurfacePoint s;
-  s.position = hit_position(t, hit);
-  s.to_eye = c.eye - s.position;
-  // Two-sided: the side the viewer sees decides which way every normal of this triangle
-  // faces. Only the sign matters, so neither vector is normalised for it.
-  const glm::vec3 face = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-  const bool flip = glm::dot(face, s.to_eye) < 0.0f;
+  const glm::vec3 position = interpolate(hit.b1, hit.b2, t.p[0], t.p[1], t.p[2]);
+  const glm::vec3 to_eye = c.eye - position;
+  const glm::vec3 face = face_normal(t.p[0], t.p[1], t.p[2]);
+  // Two-sided: the side the viewer sees decides which way every normal of this triangle faces.
+  const bool flip = sees_back(face, to_eye);
   auto oriented = [flip](glm::vec3 n) { return flip ? -n : n; };
-  const glm::vec3 interpolated = b0 * t.n[0] + hit.b1 * t.n[1] + hit.b2 * t.n[2];
+  const glm::vec3 interpolated = interpolate(hit.b1, hit.b2, t.n[0], t.n[1], t.n[2]);
 
   if (c.mode == ShadingMode::Normal) return 0.5f * (oriented(safe_normalize(interpolated)) + 1.0f);
 
@@ -173,21 +145,22 @@ glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
 
   switch (c.mode) {
     case ShadingMode::Flat:
-      return light_point(c, m, kd, s, oriented(safe_normalize(face)), light_visibility);
+      return light_point(c, m, kd, position, to_eye, oriented(safe_normalize(face)), light_visibility);
     case ShadingMode::Gouraud: {
       // Lit at the three vertices, each with its own view direction, then interpolated.
       glm::vec3 color(0.0f);
       const float w[3] = {b0, hit.b1, hit.b2};
       for (int k = 0; k < 3; ++k) {
-        const SurfacePoint v{t.p[k], c.eye - t.p[k]};
         glm::vec3 kd_k = m.kd;
         if (m.kd_texture >= 0) kd_k *= sample_bilinear(c.textures[m.kd_texture], t.uv[k]);
-        color += w[k] * light_point(c, m, kd_k, v, oriented(t.n[k]), light_visibility);
+        color += w[k] * light_point(c, m, kd_k, t.p[k], c.eye - t.p[k], oriented(t.n[k]),
+                                    light_visibility);
       }
       return color;
     }
     default:
-      return light_point(c, m, kd, s, oriented(safe_normalize(interpolated)), light_visibility);
+      return light_point(c, m, kd, position, to_eye, oriented(safe_normalize(interpolated)),
+                         light_visibility);
   }
 }
 

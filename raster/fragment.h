@@ -10,6 +10,7 @@
 
 #include "common/frame.h"
 #include "common/scene.h"
+#include "common/shade_batch.h"
 #include "common/shading.h"
 #include "raster/batch.h"
 #include "raster/fixed_point.h"
@@ -43,7 +44,7 @@ struct alignas(64) RasterCounters {
   uint64_t covered = 0;           // samples inside a triangle (fragments)
   uint64_t passed = 0;            // depth tests passed
   uint64_t failed = 0;            // depth tests failed
-  uint64_t shaded = 0;            // shade() calls
+  uint64_t shaded = 0;            // samples shaded
   void merge(const RasterCounters& o) {
     edge_evaluations += o.edge_evaluations; covered += o.covered; passed += o.passed;
     failed += o.failed; shaded += o.shaded;
@@ -92,7 +93,15 @@ class FragmentWriter {
  public:
   FragmentWriter(const FrameTargets& targets, RasterCounters& counters)
       : targets_(targets), counters_(counters),
-        cost_(targets.frame->cost.empty() ? nullptr : targets.frame->cost.data()) {}
+        cost_(targets.frame->cost.empty() ? nullptr : targets.frame->cost.data()),
+        batch_shader_(*targets.shading) {}
+  // Forward shading keeps up to kShadeLanes passing fragments waiting, of one triangle or
+  // several, and shades them together (common/shade_batch.h); the owner calls flush() after
+  // its last triangle. Waiting fragments are stored in the order they passed, so where a later
+  // one covers the same sample it is stored last, as it would be one at a time; and nothing
+  // reads colours before the flush (the depth test reads the z-buffer, written at once).
+  FragmentWriter(const FragmentWriter&) = delete;
+  FragmentWriter& operator=(const FragmentWriter&) = delete;
 
   void begin(const SetupTriangle& t, const BatchView& batch) {
     triangle_ = &t;
@@ -129,7 +138,18 @@ class FragmentWriter {
       have_attributes_ = true;
     }
     ++counters_.shaded;
-    targets_.frame->store(sample, hit, shade(*targets_.shading, attributes_, hit));
+    waiting_[batch_shader_.size()] = {sample, hit};
+    batch_shader_.add(attributes_, hit);
+    if (batch_shader_.full()) flush();
+  }
+
+  // Shades and stores the fragments that wait.
+  void flush() {
+    if (batch_shader_.size() == 0) return;
+    const int n = batch_shader_.size();
+    glm::vec3 colors[kShadeLanes];
+    batch_shader_.shade(colors);
+    for (int k = 0; k < n; ++k) targets_.frame->store(waiting_[k].sample, waiting_[k].hit, colors[k]);
   }
 
   RasterCounters& counters() { return counters_; }
@@ -142,6 +162,12 @@ class FragmentWriter {
   const BatchView* batch_ = nullptr;
   Triangle attributes_;
   bool have_attributes_ = false;
+  ShadeBatch batch_shader_;
+  struct Waiting {
+    size_t sample;
+    Hit hit;
+  };
+  Waiting waiting_[kShadeLanes];
 };
 
 }  // namespace rvr::raster

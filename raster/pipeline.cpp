@@ -1,11 +1,13 @@
 #include "raster/pipeline.h"
 
 #include <atomic>
+#include <memory>
 #include <string>
 
 #include "common/error.h"
 #include "common/parallel.h"
 #include "common/samples.h"
+#include "common/shade_batch.h"
 
 namespace rvr::raster {
 
@@ -89,17 +91,30 @@ void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics,
                              const TriangleMesh& mesh, const ShadingContext& shading,
                              int threads, RasterCounters& counters) {
   auto per_worker = std::vector<RasterCounters>(size_t(threads));
+  std::vector<std::unique_ptr<ShadeBatch>> batches;
+  for (int t = 0; t < threads; ++t) batches.push_back(std::make_unique<ShadeBatch>(shading));
   for_each_tile(frame.width, frame.height, threads, [&](const Tile& tile, int worker) {
     RasterCounters& c = per_worker[size_t(worker)];
+    // The covered samples of the tile, sixteen at a time through the SIMD batch shader.
+    ShadeBatch& batch = *batches[size_t(worker)];
+    size_t samples[kShadeLanes];
+    glm::vec3 colors[kShadeLanes];
+    auto flush = [&] {
+      const int n = batch.size();
+      batch.shade(colors);
+      for (int k = 0; k < n; ++k) frame.color[samples[k]] = colors[k];
+      c.shaded += uint64_t(n);
+    };
     for (int y = tile.y0; y < tile.y1; ++y)
       for (int x = tile.x0; x < tile.x1; ++x)
         for (int s = 0; s < frame.spp; ++s) {
           const size_t i = frame.index(x, y, s);
           if (frame.triangle[i] == kNoTriangle) continue;  // background stays
-          const Hit hit{frame.triangle[i], barycentrics[i].x, barycentrics[i].y, frame.depth[i]};
-          frame.color[i] = shade(shading, mesh.triangle(hit.triangle), hit);
-          ++c.shaded;
+          samples[batch.size()] = i;
+          batch.add(mesh, Hit{frame.triangle[i], barycentrics[i].x, barycentrics[i].y, frame.depth[i]});
+          if (batch.full()) flush();
         }
+    flush();
   });
   for (const RasterCounters& c : per_worker) counters.merge(c);
 }

@@ -69,7 +69,7 @@ void for_each_stream_batch(TriangleStream& stream, MemoryLedger& ledger, Fn&& fn
 void publish(Stats& stats, const FrameContext& context, const FrontEndCounters& front_end,
              const RasterCounters& raster);
 
-// Deferred mode's second pass: one shade() per covered sample, from the visibility buffer.
+// Deferred mode's second pass: each covered sample shaded once, from the visibility buffer.
 void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics,
                              const TriangleMesh& mesh, const ShadingContext& shading,
                              int threads, RasterCounters& counters);

@@ -79,6 +79,7 @@ class SerialRenderer final : public Renderer {
         }
         if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
       });
+      writer.flush();
     }
     return buffers.finish(context, settings, mesh, 1, front_counters, raster_counters, stats);
   }

@@ -414,6 +414,7 @@ class TiledRenderer final : public Renderer {
                 }
               }
             }
+            writer.flush();
           }, tbb::simple_partitioner());
         }
         for (size_t c = 0; c < chunk_count; ++c) front_counters.merge(chunks[c].counters);

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include "common/frame.h"
 #include "common/parallel.h"
 #include "common/samples.h"
+#include "common/shade_batch.h"
 #include "raycast/cast_frame.h"
 #include "raycast/culling.h"
 #include "raycast/memory_estimate.h"
@@ -52,6 +54,7 @@ struct alignas(64) TileScratch {
   std::vector<RTCRay> shadow_stream;
   std::vector<int> stream_slot;   // which slot each stream entry belongs to
   std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
+  std::unique_ptr<ShadeBatch> batch;
   RayCounters counters;
 };
 
@@ -327,20 +330,23 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   const size_t lights = job.shading.lights.size();
   if (job.shadows) trace_shadow_rays(job, scratch);
 
-  // Pass 3: shade the hits; misses keep the frame's background.
-  const TriangleMesh& mesh = job.scene.mesh;
-  // Neighbouring samples often hit the same triangle: its attributes are fetched once per run.
-  uint32_t fetched = kNoTriangle;
-  Triangle triangle;
-  for (const uint16_t j : scratch.hit_slots) {
-    const Hit& hit = scratch.hits[j];
-    if (hit.triangle != fetched) {
-      triangle = mesh.triangle(hit.triangle);
-      fetched = hit.triangle;
+  // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), and
+  // store them; misses keep the frame's background.
+  ShadeBatch& batch = *scratch.batch;
+  glm::vec3 colors[kShadeLanes];
+  const size_t count = scratch.hit_slots.size();
+  for (size_t first = 0; first < count; first += kShadeLanes) {
+    const size_t last = std::min(count, first + kShadeLanes);
+    for (size_t h = first; h < last; ++h) {
+      const uint16_t j = scratch.hit_slots[h];
+      batch.add(job.scene.mesh, scratch.hits[j], job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr);
     }
-    const SlotSample ss = slot_sample(tile, j);
-    const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-    frame->store(frame->index(ss.x, ss.y, ss.s), hit, shade(job.shading, triangle, hit, lit));
+    batch.shade(colors);
+    for (size_t h = first; h < last; ++h) {
+      const uint16_t j = scratch.hit_slots[h];
+      const SlotSample ss = slot_sample(tile, j);
+      frame->store(frame->index(ss.x, ss.y, ss.s), scratch.hits[j], colors[h - first]);
+    }
   }
   counters.shaded += hits;
   if (job.shadows) counters.shadow_rays += hits * lights;
@@ -359,6 +365,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
+    if (Shade && !s.batch) s.batch = std::make_unique<ShadeBatch>(job.shading);
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   for_each_tile(

@@ -9,6 +9,7 @@
 //   embree_quality/SCENE/QUALITY      full frames (packet16, 1 thread) over each build quality
 //   shade_only/SCENE                  shade() alone over one frame's hits (1 thread)
 //   fetch_and_shade/SCENE             TriangleMesh::triangle() + shade() over the same hits
+//   shade_batch/SCENE                 the same hits through ShadeBatch (fetch included): SIMD lanes
 //   grid/SCENE/threads:N              raycast:grid's frame (grid built outside the loop)
 //   brute/SCENE/threads:N             raycast:brute at a small size
 //
@@ -31,6 +32,7 @@
 #include "bench/keep_heap.h"
 #include "common/renderer.h"
 #include "common/scene_loader.h"
+#include "common/shade_batch.h"
 #include "raycast/brute.h"
 #include "raycast/cast_frame.h"
 #include "raycast/culling.h"
@@ -130,10 +132,13 @@ void bm_embree_build(benchmark::State& state, std::string scene_name, RTCBuildQu
   state.counters["bvh_MiB"] = double(ledger.peak(MemoryCategory::AccelerationStructure)) / (1 << 20);
 }
 
-// Where the shading share of a frame goes: shade() alone on pre-fetched triangles, and the
-// attribute fetch (TriangleMesh::triangle) plus shade(), over the hits of one frame, in frame
-// order. (Barycentrics are not kept by a Frame; every hit is shaded at its triangle's centre.)
-void bm_shade(benchmark::State& state, std::string scene_name, bool fetch) {
+// Where the shading share of a frame goes: shade() alone on pre-fetched triangles, the
+// attribute fetch (TriangleMesh::triangle) plus shade(), and ShadeBatch (fetch included), over
+// the hits of one frame, in frame order. (Barycentrics are not kept by a Frame; every hit is
+// shaded at its triangle's centre.)
+enum class ShadePath { Prefetched, FetchAndShade, Batch };
+
+void bm_shade(benchmark::State& state, std::string scene_name, ShadePath path) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, 2);
   const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene, settings,
@@ -146,12 +151,28 @@ void bm_shade(benchmark::State& state, std::string scene_name, bool fetch) {
   for (size_t i = 0; i < frame.sample_count(); ++i)
     if (frame.triangle[i] != kNoTriangle) {
       hits.push_back(Hit{frame.triangle[i], 1.0f / 3.0f, 1.0f / 3.0f, frame.depth[i]});
-      if (!fetch) triangles.push_back(scene.mesh.triangle(frame.triangle[i]));
+      if (path == ShadePath::Prefetched) triangles.push_back(scene.mesh.triangle(frame.triangle[i]));
     }
   glm::vec3 sum(0.0f);
+  ShadeBatch batch(job.shading);
+  glm::vec3 colors[kShadeLanes];
   for (auto _ : state) {
-    for (size_t i = 0; i < hits.size(); ++i)
-      sum += shade(job.shading, fetch ? scene.mesh.triangle(hits[i].triangle) : triangles[i], hits[i]);
+    switch (path) {
+      case ShadePath::Prefetched:
+        for (size_t i = 0; i < hits.size(); ++i) sum += shade(job.shading, triangles[i], hits[i]);
+        break;
+      case ShadePath::FetchAndShade:
+        for (const Hit& hit : hits) sum += shade(job.shading, scene.mesh.triangle(hit.triangle), hit);
+        break;
+      case ShadePath::Batch:
+        for (size_t first = 0; first < hits.size(); first += kShadeLanes) {
+          const size_t n = std::min(hits.size() - first, size_t(kShadeLanes));
+          for (size_t k = 0; k < n; ++k) batch.add(scene.mesh, hits[first + k]);
+          batch.shade(colors);
+          for (size_t k = 0; k < n; ++k) sum += colors[k];
+        }
+        break;
+    }
     benchmark::DoNotOptimize(sum);
   }
   state.counters["ns/hit"] = benchmark::Counter(double(hits.size()) * double(state.iterations()) * 1e-9,
@@ -231,10 +252,11 @@ void register_all() {
                         bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality)
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
     }
-    RegisterBenchmark((std::string("shade_only/") + scene + "/threads:1").c_str(), bm_shade, scene, false)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
-    RegisterBenchmark((std::string("fetch_and_shade/") + scene + "/threads:1").c_str(), bm_shade, scene, true)
-        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+    for (const auto& [path, name] : {std::pair{ShadePath::Prefetched, "shade_only/"},
+                                     std::pair{ShadePath::FetchAndShade, "fetch_and_shade/"},
+                                     std::pair{ShadePath::Batch, "shade_batch/"}})
+      RegisterBenchmark((std::string(name) + scene + "/threads:1").c_str(), bm_shade, scene, path)
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     RegisterBenchmark((std::string("grid_build/") + scene).c_str(), bm_grid_build, scene)
         ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     for (int threads : {1, 2})

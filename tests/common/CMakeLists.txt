@@ -10,6 +10,7 @@ rvr_add_test(rvr_common_tests
     test_obj_loader.cpp
     test_registry.cpp
     test_samples.cpp
+    test_shade_batch.cpp
     test_shading.cpp
     test_stats.cpp
     temp_files.cpp

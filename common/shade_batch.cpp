@@ -1,0 +1,153 @@
+#include "common/shade_batch.h"
+
+#include <algorithm>
+
+#include "common/shading_steps.h"
+
+namespace rvr {
+
+using namespace shading_steps;
+
+ShadeBatch::ShadeBatch(const ShadingContext& context)
+    : context_(context),
+      lit_(context.lights.size() * kShadeLanes, 1.0f),
+      scalar_lit_(context.lights.size() * kShadeLanes, 1.0f) {
+  const bool vector_mode = context.mode == ShadingMode::Phong || context.mode == ShadingMode::Flat;
+  for (const Material& m : context.materials)
+    vector_material_.push_back(vector_mode && m.kd_texture < 0 && m.ks == glm::vec3(0.0f));
+}
+
+void ShadeBatch::set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal) {
+  for (int a = 0; a < 3; ++a) {
+    p_[v][a][lane] = position[a];
+    n_[v][a][lane] = normal[a];
+  }
+}
+
+void ShadeBatch::set_surface(int lane, const Material& m, const Hit& hit) {
+  for (int a = 0; a < 3; ++a) kd_[a][lane] = m.kd[a];
+  b1_[lane] = hit.b1;
+  b2_[lane] = hit.b2;
+}
+
+void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
+  const size_t lights = context_.lights.size();
+  any_visibility_ = true;
+  has_visibility_[lane] = true;
+  for (size_t i = 0; i < lights; ++i) {
+    lit_[i * kShadeLanes + size_t(lane)] = light_visibility[i];
+    scalar_lit_[size_t(lane) * lights + i] = light_visibility[i];
+  }
+}
+
+void ShadeBatch::add(const Triangle& t, const Hit& hit, const float* light_visibility) {
+  const int lane = count_++;
+  from_mesh_[lane] = false;
+  hit_[lane] = hit;
+  if (light_visibility) add_visibility(lane, light_visibility);
+  scalar_[lane] = !vector_material_[t.material];
+  if (scalar_[lane]) {
+    triangle_[lane] = t;
+    return;
+  }
+  for (int v = 0; v < 3; ++v) set_vertex(lane, v, t.p[v], t.n[v]);
+  set_surface(lane, context_.materials[t.material], hit);
+}
+
+// The attributes of the lanes added from the mesh, in passes over all of them: each pass's
+// loads are independent of one another, so their cache misses overlap instead of queueing
+// behind each other (material and indices first, then the vertices they name).
+void ShadeBatch::fetch_from_mesh() {
+  const TriangleMesh& mesh = *mesh_;
+  uint32_t material[kShadeLanes];
+  glm::uvec3 index[kShadeLanes];
+  for (int k = 0; k < count_; ++k)
+    if (from_mesh_[k]) {
+      material[k] = mesh.materials[hit_[k].triangle];
+      index[k] = mesh.indices[hit_[k].triangle];
+    }
+  for (int k = 0; k < count_; ++k) {
+    if (!from_mesh_[k]) continue;
+    from_mesh_[k] = false;
+    scalar_[k] = !vector_material_[material[k]];
+    if (scalar_[k]) {
+      triangle_[k] = mesh.triangle(hit_[k].triangle);
+      continue;
+    }
+    for (int v = 0; v < 3; ++v) set_vertex(k, v, mesh.positions[index[k][v]], mesh.normals[index[k][v]]);
+    set_surface(k, context_.materials[material[k]], hit_[k]);
+  }
+  mesh_ = nullptr;
+}
+
+namespace {
+inline glm::vec3 lane_vec(const float (&v)[3][kShadeLanes], int k) { return {v[0][k], v[1][k], v[2][k]}; }
+inline void set_lane(float (&v)[3][kShadeLanes], int k, glm::vec3 x) {
+  v[0][k] = x.x;
+  v[1][k] = x.y;
+  v[2][k] = x.z;
+}
+}  // namespace
+
+// Every lane, used or not (unused lanes compute on stale or zero values and are never read):
+// fixed-length loops without branches between lanes, so each one is a few vector instructions.
+template <bool kFlat>
+void ShadeBatch::shade_vector_lanes() {
+  const glm::vec3 eye = context_.eye, ambient = context_.ambient;
+  // As shade(): the point, the face, the side seen, the normal facing the viewer.
+  for (int k = 0; k < kShadeLanes; ++k) {
+    const glm::vec3 p0 = lane_vec(p_[0], k), p1 = lane_vec(p_[1], k), p2 = lane_vec(p_[2], k);
+    const glm::vec3 position = interpolate(b1_[k], b2_[k], p0, p1, p2);
+    const glm::vec3 face = face_normal(p0, p1, p2);
+    const bool flip = sees_back(face, eye - position);
+    const glm::vec3 n =
+        kFlat ? safe_normalize(face)
+              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k), lane_vec(n_[1], k),
+                                           lane_vec(n_[2], k)));
+    set_lane(position_, k, position);
+    set_lane(normal_, k, flip ? -n : n);
+    set_lane(color_, k, ambient * lane_vec(kd_, k));
+  }
+  // As light_point(), without the specular term: one light at a time over all lanes.
+  for (size_t i = 0; i < context_.lights.size(); ++i) {
+    const Light& light = context_.lights[i];
+    const float* lit = &lit_[i * kShadeLanes];
+    auto add_term = [&](int k, const LightSample& sample) {
+      const glm::vec3 term = blinn_phong(sample, light.color, lane_vec(kd_, k), glm::vec3(0.0f), 0.0f,
+                                         false, lane_vec(normal_, k), glm::vec3(0.0f));
+      const glm::vec3 color = lane_vec(color_, k);
+      set_lane(color_, k, lit[k] != 0.0f ? color + term : color);
+    };
+    if (light.type == Light::Type::Directional) {
+      const LightSample sample = directional_light(light);
+      for (int k = 0; k < kShadeLanes; ++k) add_term(k, sample);
+    } else {
+      for (int k = 0; k < kShadeLanes; ++k) add_term(k, point_light(light, lane_vec(position_, k)));
+    }
+  }
+}
+
+void ShadeBatch::shade(glm::vec3* colors) {
+  if (mesh_) fetch_from_mesh();
+  bool any_vector = false;
+  for (int k = 0; k < count_; ++k) any_vector |= !scalar_[k];
+  if (any_vector) {
+    if (context_.mode == ShadingMode::Flat)
+      shade_vector_lanes<true>();
+    else
+      shade_vector_lanes<false>();
+  }
+  const size_t lights = context_.lights.size();
+  for (int k = 0; k < count_; ++k)
+    colors[k] = scalar_[k] ? rvr::shade(context_, triangle_[k], hit_[k],
+                                        has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
+                           : lane_vec(color_, k);
+  if (any_visibility_) {  // back to all lit for the next batch
+    std::fill(lit_.begin(), lit_.end(), 1.0f);
+    std::fill(std::begin(has_visibility_), std::end(has_visibility_), false);
+    any_visibility_ = false;
+  }
+  count_ = 0;
+}
+
+}  // namespace rvr

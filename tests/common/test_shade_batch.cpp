@@ -1,0 +1,146 @@
+// ShadeBatch, the SIMD fast path beside shade(): the same colours to the bit, in every mode,
+// for every kind of material and light, whether the batch is full or not, and however its
+// hits were added.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <random>
+
+#include "common/scene_loader.h"
+#include "common/shade_batch.h"
+#include "common/shading.h"
+
+namespace rvr {
+namespace {
+
+bool same_bits(glm::vec3 a, glm::vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// A sphere seen from outside and from inside (back faces), with four materials: plain, a
+// different colour, specular, textured; three lights (directional, point, point).
+Scene test_scene() {
+  Scene scene = load_scene("gen:sphere?tris=2000");
+  scene.materials.push_back(Material{"red", {0.9f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, 32.0f, -1});
+  scene.materials.push_back(Material{"shiny", {0.3f, 0.5f, 0.7f}, {0.5f, 0.5f, 0.5f}, 20.0f, -1});
+  Texture texture;
+  texture.width = texture.height = 2;
+  texture.texels = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
+  scene.textures.push_back(texture);
+  scene.materials.push_back(Material{"textured", {1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 32.0f, 0});
+  scene.mesh.uvs.assign(scene.mesh.positions.size(), glm::vec2(0.3f, 0.6f));
+  for (size_t t = 0; t < scene.mesh.materials.size(); ++t) scene.mesh.materials[t] = uint32_t(t % 4);
+  Light sun;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
+  Light lamp;
+  lamp.type = Light::Type::Point;
+  lamp.position = scene.camera.eye + glm::vec3(0.5f, 1.0f, 0.0f);
+  lamp.intensity = 4.0f;
+  lamp.color = {1.0f, 0.9f, 0.8f};
+  Light inside = lamp;
+  inside.position = glm::vec3(0.0f);  // inside the sphere: lights the back faces
+  scene.lights = {sun, lamp, inside};
+  return scene;
+}
+
+struct Sample {
+  Hit hit;
+  float visibility[3];
+  bool with_visibility;
+};
+
+std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t count) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::uniform_int_distribution<uint32_t> triangle(0, uint32_t(scene.mesh.triangle_count() - 1));
+  std::vector<Sample> samples(count);
+  for (Sample& s : samples) {
+    float b1 = unit(rng), b2 = unit(rng);
+    if (b1 + b2 > 1.0f) b1 = 1.0f - b1, b2 = 1.0f - b2;
+    s.hit = Hit{triangle(rng), b1, b2, 1.0f + unit(rng)};
+    for (float& v : s.visibility) v = unit(rng) < 0.3f ? 0.0f : 1.0f;
+    s.with_visibility = unit(rng) < 0.5f;
+  }
+  return samples;
+}
+
+// Shades `samples` in batches of `lanes` (adding by triangle or from the mesh) and compares
+// every colour with shade()'s.
+void expect_batch_matches_shade(const Scene& scene, const Camera& camera, ShadingMode mode,
+                                int lanes, bool from_mesh) {
+  const ShadingContext context = make_shading_context(scene, camera, mode);
+  const std::vector<Sample> samples = random_samples(scene, 7u + uint32_t(lanes), 997);
+  ShadeBatch batch(context);
+  glm::vec3 colors[kShadeLanes];
+  size_t mismatches = 0, first = 0;
+  for (size_t begin = 0; begin < samples.size(); begin += size_t(lanes)) {
+    const size_t end = std::min(samples.size(), begin + size_t(lanes));
+    for (size_t i = begin; i < end; ++i) {
+      const Sample& s = samples[i];
+      const float* lit = s.with_visibility ? s.visibility : nullptr;
+      if (from_mesh)
+        batch.add(scene.mesh, s.hit, lit);
+      else
+        batch.add(scene.mesh.triangle(s.hit.triangle), s.hit, lit);
+    }
+    ASSERT_EQ(batch.size(), int(end - begin));
+    batch.shade(colors);
+    EXPECT_EQ(batch.size(), 0);
+    for (size_t i = begin; i < end; ++i) {
+      const Sample& s = samples[i];
+      const glm::vec3 expected = shade(context, scene.mesh.triangle(s.hit.triangle), s.hit,
+                                       s.with_visibility ? s.visibility : nullptr);
+      if (!same_bits(colors[i - begin], expected) && mismatches++ == 0) first = i;
+    }
+  }
+  EXPECT_EQ(mismatches, 0u) << to_string(mode) << ", " << lanes << " lanes"
+                            << (from_mesh ? ", from the mesh" : ", by triangle")
+                            << "; first mismatch: sample " << first;
+}
+
+TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
+  const Scene scene = test_scene();
+  CameraParams inside = scene.camera;
+  inside.eye = glm::vec3(0.0f, 0.0f, 0.1f);
+  inside.near = 1e-3f;
+  for (const CameraParams& params : {scene.camera, inside})
+    for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud,
+                             ShadingMode::Normal, ShadingMode::Depth, ShadingMode::TriangleId,
+                             ShadingMode::Barycentric})
+      for (int lanes : {1, 5, kShadeLanes})
+        for (bool from_mesh : {false, true})
+          expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh);
+}
+
+TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {
+  // No lights of its own: the headlight; one plain material: every lane on the vector path.
+  const Scene scene = load_scene("gen:sphere?tris=5000");
+  for (int lanes : {3, kShadeLanes})
+    expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, true);
+}
+
+TEST(ShadeBatch, ShadowedLanesGetOnlyAmbient) {
+  Scene scene = load_scene("gen:sphere?tris=200");
+  const ShadingContext context = make_shading_context(scene, Camera(scene.camera), ShadingMode::Phong);
+  ShadeBatch batch(context);
+  const float shadowed = 0.0f;
+  // The triangle that faces the headlight most squarely: lit, above the ambient term.
+  uint32_t facing = 0;
+  float best = 0.0f;
+  for (uint32_t t = 0; t < scene.mesh.triangle_count(); ++t) {
+    const Triangle tri = scene.mesh.triangle(t);
+    const float c = std::abs(glm::dot(glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0])),
+                                      context.forward));
+    if (c > best) best = c, facing = t;
+  }
+  const Hit hit{facing, 0.3f, 0.3f, 1.0f};
+  batch.add(scene.mesh, hit, nullptr);
+  batch.add(scene.mesh, hit, &shadowed);
+  glm::vec3 colors[kShadeLanes];
+  batch.shade(colors);
+  const glm::vec3 ambient = context.ambient * scene.materials[0].kd;
+  EXPECT_TRUE(same_bits(colors[1], ambient));
+  EXPECT_NE(colors[0], colors[1]);
+}
+
+}  // namespace
+}  // namespace rvr
