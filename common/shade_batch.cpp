@@ -1,6 +1,7 @@
 #include "common/shade_batch.h"
 
 #include <algorithm>
+#include <cassert>
 
 #include "common/shading_steps.h"
 
@@ -13,8 +14,11 @@ ShadeBatch::ShadeBatch(const ShadingContext& context)
       lit_(context.lights.size() * kShadeLanes, 1.0f),
       scalar_lit_(context.lights.size() * kShadeLanes, 1.0f) {
   const bool vector_mode = context.mode == ShadingMode::Phong || context.mode == ShadingMode::Flat;
-  for (const Material& m : context.materials)
+  for (const Material& m : context.materials) {
     vector_material_.push_back(vector_mode && m.kd_texture < 0 && m.ks == glm::vec3(0.0f));
+    kd_table_.push_back(m.kd);
+  }
+  single_material_ = context.materials.size() == 1;
 }
 
 void ShadeBatch::set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal) {
@@ -24,8 +28,8 @@ void ShadeBatch::set_vertex(int lane, int v, glm::vec3 position, glm::vec3 norma
   }
 }
 
-void ShadeBatch::set_surface(int lane, const Material& m, const Hit& hit) {
-  for (int a = 0; a < 3; ++a) kd_[a][lane] = m.kd[a];
+void ShadeBatch::set_surface(int lane, uint32_t material, const Hit& hit) {
+  for (int a = 0; a < 3; ++a) kd_[a][lane] = kd_table_[material][a];
   b1_[lane] = hit.b1;
   b2_[lane] = hit.b2;
 }
@@ -41,8 +45,8 @@ void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
 }
 
 void ShadeBatch::add(const Triangle& t, const Hit& hit, const float* light_visibility) {
+  assert(!mesh_);  // one way of adding per batch
   const int lane = count_++;
-  from_mesh_[lane] = false;
   hit_[lane] = hit;
   if (light_visibility) add_visibility(lane, light_visibility);
   scalar_[lane] = !vector_material_[t.material];
@@ -51,33 +55,38 @@ void ShadeBatch::add(const Triangle& t, const Hit& hit, const float* light_visib
     return;
   }
   for (int v = 0; v < 3; ++v) set_vertex(lane, v, t.p[v], t.n[v]);
-  set_surface(lane, context_.materials[t.material], hit);
+  set_surface(lane, t.material, hit);
 }
 
-// The attributes of the lanes added from the mesh, in passes over all of them: each pass's
-// loads are independent of one another, so their cache misses overlap instead of queueing
-// behind each other (material and indices first, then the vertices they name).
+// The attributes of every lane, fetched from the mesh in loops over all sixteen lanes, one
+// attribute at a time: sixteen independent loads whose cache misses overlap, not a chain of
+// dependent loads per hit. Unused lanes fetch lane 0's triangle.
 void ShadeBatch::fetch_from_mesh() {
   const TriangleMesh& mesh = *mesh_;
-  uint32_t material[kShadeLanes];
-  glm::uvec3 index[kShadeLanes];
-  for (int k = 0; k < count_; ++k)
-    if (from_mesh_[k]) {
-      material[k] = mesh.materials[hit_[k].triangle];
-      index[k] = mesh.indices[hit_[k].triangle];
-    }
-  for (int k = 0; k < count_; ++k) {
-    if (!from_mesh_[k]) continue;
-    from_mesh_[k] = false;
-    scalar_[k] = !vector_material_[material[k]];
-    if (scalar_[k]) {
-      triangle_[k] = mesh.triangle(hit_[k].triangle);
-      continue;
-    }
-    for (int v = 0; v < 3; ++v) set_vertex(k, v, mesh.positions[index[k][v]], mesh.normals[index[k][v]]);
-    set_surface(k, context_.materials[material[k]], hit_[k]);
-  }
   mesh_ = nullptr;
+  uint32_t triangle[kShadeLanes];
+  uint32_t material[kShadeLanes];
+  for (int k = 0; k < kShadeLanes; ++k) triangle[k] = hit_[k < count_ ? k : 0].triangle;
+  for (int k = 0; k < kShadeLanes; ++k) material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
+  uint32_t index[3][kShadeLanes];
+  for (int v = 0; v < 3; ++v)
+    for (int k = 0; k < kShadeLanes; ++k) index[v][k] = mesh.indices[triangle[k]][v];
+  for (int v = 0; v < 3; ++v)
+    for (int a = 0; a < 3; ++a) {
+      for (int k = 0; k < kShadeLanes; ++k) p_[v][a][k] = mesh.positions[index[v][k]][a];
+      for (int k = 0; k < kShadeLanes; ++k) n_[v][a][k] = mesh.normals[index[v][k]][a];
+    }
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[material[k]][a];
+  for (int k = 0; k < kShadeLanes; ++k) {
+    b1_[k] = hit_[k].b1;
+    b2_[k] = hit_[k].b2;
+  }
+  // Lanes whose material needs shade() itself take their whole triangle.
+  for (int k = 0; k < count_; ++k) {
+    scalar_[k] = !vector_material_[material[k]];
+    if (scalar_[k]) triangle_[k] = mesh.triangle(triangle[k]);
+  }
 }
 
 namespace {

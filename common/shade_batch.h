@@ -33,11 +33,11 @@ class ShadeBatch {
   void add(const Triangle& triangle, const Hit& hit, const float* light_visibility = nullptr);
 
   // The same, with the triangle's attributes fetched from the mesh when the batch is shaded
-  // (all lanes' fetches together, so that their cache misses overlap). One mesh per batch.
+  // (all lanes' fetches together, so that their cache misses overlap). A batch takes its hits
+  // all from one mesh or all by triangle.
   void add(const TriangleMesh& mesh, const Hit& hit, const float* light_visibility = nullptr) {
     const int lane = count_++;
     mesh_ = &mesh;
-    from_mesh_[lane] = true;
     hit_[lane] = hit;
     if (light_visibility) add_visibility(lane, light_visibility);
   }
@@ -48,7 +48,7 @@ class ShadeBatch {
 
  private:
   void set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal);
-  void set_surface(int lane, const Material& m, const Hit& hit);
+  void set_surface(int lane, uint32_t material, const Hit& hit);
   void add_visibility(int lane, const float* light_visibility);
   void fetch_from_mesh();
   template <bool kFlat>
@@ -56,15 +56,16 @@ class ShadeBatch {
 
   const ShadingContext& context_;
   std::vector<uint8_t> vector_material_;  // per material: 1 where its hits take the vector path
+  std::vector<glm::vec3> kd_table_;       // per material: its diffuse colour
+  bool single_material_;                  // the mesh's material ids are all 0
   int count_ = 0;
 
   // Per lane.
   Hit hit_[kShadeLanes];
-  bool from_mesh_[kShadeLanes] = {};  // added from mesh_, attributes not fetched yet
   bool scalar_[kShadeLanes] = {};     // shaded by shade() from triangle_
   bool has_visibility_[kShadeLanes] = {};
   Triangle triangle_[kShadeLanes];
-  const TriangleMesh* mesh_ = nullptr;
+  const TriangleMesh* mesh_ = nullptr;  // set while the lanes added from it wait to be fetched
 
   // Vector lanes, structure of arrays: [vertex][axis][lane] and [axis][lane].
   alignas(64) float p_[3][3][kShadeLanes] = {};
