@@ -110,9 +110,11 @@ struct RenderResult {
   std::array<double, kPhaseCount> median_seconds{};
 };
 
-// Calls render_once(stats) `repeat` times, each with fresh Stats holding `resident_bytes` of
-// scene geometry (loaded once, outside the render, but held all the while), and keeps each
-// phase's median and the last run's frame, counters and memory.
+// Calls render_once(stats, frame) `repeat` times, each with fresh Stats holding
+// `resident_bytes` of scene geometry (loaded once, outside the render, but held all the while)
+// and the same frame (so repeats after the first reuse its buffers, as frame after frame of
+// a real-time renderer would), and keeps each phase's median and the last run's frame,
+// counters and memory.
 template <class RenderOnce>
 RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes, RenderOnce&& render_once) {
   RenderResult result;
@@ -120,10 +122,9 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
   for (int r = 0; r < repeat; ++r) {
     Stats stats;
     stats.memory.add(MemoryCategory::SceneGeometry, resident_bytes);
-    Frame frame = render_once(stats);
+    render_once(stats, result.frame);
     for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
     if (r + 1 == repeat) {
-      result.frame = std::move(frame);
       result.stats.counters = stats.counters;
       result.stats.seconds = stats.seconds;
       result.stats.memory.merge_peaks_from(stats.memory);
@@ -137,7 +138,7 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene, const RenderSettings& settings,
                              int repeat, double load_seconds) {
   return render_repeated(repeat, load_seconds, int64_t(scene.mesh.bytes()),
-                         [&](Stats& stats) { return renderer.render(scene, settings, stats); });
+                         [&](Stats& stats, Frame& frame) { renderer.render_into(scene, settings, stats, frame); });
 }
 
 void print_summary(std::ostream& log, std::string_view renderer, const RenderResult& r) {
@@ -167,8 +168,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
-    result = render_repeated(c.repeat, load, int64_t(streamed.triangles->resident_bytes()), [&](Stats& stats) {
-      return renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
+    result = render_repeated(c.repeat, load, int64_t(streamed.triangles->resident_bytes()), [&](Stats& stats, Frame& frame) {
+      frame = renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
     });
     scene = std::move(streamed.environment);
   } else {

@@ -28,26 +28,32 @@ void check_frame_size(int width, int height, int spp) {
 
 Frame Frame::allocate(int width, int height, int spp, glm::vec3 background, bool with_cost,
                       MemoryLedger* ledger) {
-  check_frame_size(width, height, spp);
   Frame f;
-  f.width = width;
-  f.height = height;
-  f.spp = spp;
-  const size_t n = size_t(width) * height * spp;
-  f.color.resize(n);  // untouched so far (UninitializedAllocator)
-  f.depth.resize(n);
-  f.triangle.resize(n);
-  if (with_cost) f.cost.resize(n);
-  // The fill is the first touch of every page: in parallel, it faults them in on every core.
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t(1) << 16), [&](const tbb::blocked_range<size_t>& r) {
-    std::fill(f.color.begin() + long(r.begin()), f.color.begin() + long(r.end()), background);
-    std::fill(f.depth.begin() + long(r.begin()), f.depth.begin() + long(r.end()),
-              std::numeric_limits<float>::infinity());
-    std::fill(f.triangle.begin() + long(r.begin()), f.triangle.begin() + long(r.end()), kNoTriangle);
-    if (with_cost) std::fill(f.cost.begin() + long(r.begin()), f.cost.begin() + long(r.end()), 0u);
-  });
-  if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(f.bytes()));
+  f.reset(width, height, spp, background, with_cost, ledger);
   return f;
+}
+
+void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool with_cost,
+                  MemoryLedger* ledger) {
+  check_frame_size(width_, height_, spp_);
+  width = width_;
+  height = height_;
+  spp = spp_;
+  const size_t n = size_t(width) * height * spp;
+  color.resize(n);  // new elements untouched so far (UninitializedAllocator)
+  depth.resize(n);
+  triangle.resize(n);
+  cost.resize(with_cost ? n : 0);
+  // In a new frame the fill is the first touch of every page: in parallel, it faults them in
+  // on every core.
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t(1) << 16), [&](const tbb::blocked_range<size_t>& r) {
+    std::fill(color.begin() + long(r.begin()), color.begin() + long(r.end()), background);
+    std::fill(depth.begin() + long(r.begin()), depth.begin() + long(r.end()),
+              std::numeric_limits<float>::infinity());
+    std::fill(triangle.begin() + long(r.begin()), triangle.begin() + long(r.end()), kNoTriangle);
+    if (with_cost) std::fill(cost.begin() + long(r.begin()), cost.begin() + long(r.end()), 0u);
+  });
+  if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(bytes()));
 }
 
 size_t Frame::bytes() const {

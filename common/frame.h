@@ -58,6 +58,10 @@ struct Frame {
   // bytes under Framebuffers when a ledger is given.
   static Frame allocate(int width, int height, int spp, glm::vec3 background, bool with_cost,
                         MemoryLedger* ledger);
+  // The same for this frame, reusing its buffers' memory where it is large enough: a renderer
+  // that draws frame after frame into one Frame pays for its pages once, not per frame.
+  void reset(int width, int height, int spp, glm::vec3 background, bool with_cost,
+             MemoryLedger* ledger);
 
   size_t sample_count() const { return color.size(); }
   size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }

@@ -56,8 +56,18 @@ class Renderer {
   virtual ~Renderer() = default;
   virtual std::string_view name() const = 0;
 
-  // Renders the scene. Throws InputError for settings the renderer cannot honour.
-  virtual Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const = 0;
+  // Renders the scene into `frame`, reusing its buffers where their memory suffices (what a
+  // renderer drawing frame after frame does, as a real-time renderer or OpenGL keeps its
+  // framebuffer: benchmarks, `rvr render --repeat`); whatever the frame held before, the image
+  // is the same. Throws InputError for settings the renderer cannot honour.
+  virtual void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                           Frame& frame) const = 0;
+  // The same into a new frame.
+  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+    Frame frame;
+    render_into(scene, settings, stats, frame);
+    return frame;
+  }
 
   // Renders triangles as they stream by; `environment` supplies camera, lights, materials and
   // background (its mesh is ignored). Ray casters refuse: they need the whole scene.

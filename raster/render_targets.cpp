@@ -2,10 +2,12 @@
 
 namespace rvr::raster {
 
-RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats)
-    : frame_(Frame::allocate(settings.width, settings.height, settings.spp, context.shading.background,
-                             settings.collect_cost, &stats.memory)),
-      zbuffer_(frame_.depth.data()) {
+RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats,
+                             Frame&& storage)
+    : frame_(std::move(storage)), zbuffer_(nullptr) {
+  frame_.reset(settings.width, settings.height, settings.spp, context.shading.background,
+               settings.collect_cost, &stats.memory);
+  zbuffer_ = ZBuffer(frame_.depth.data());
   if (settings.deferred) {
     barycentrics_.resize(frame_.sample_count());
     stats.memory.add(MemoryCategory::Framebuffers, int64_t(barycentrics_.size() * sizeof(glm::vec2)));

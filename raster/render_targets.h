@@ -20,7 +20,9 @@ namespace rvr::raster {
 
 class RenderTargets {
  public:
-  RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats);
+  // `storage`: a frame whose buffers are reused (reset to the settings' size and cleared).
+  RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats,
+                Frame&& storage);
   RenderTargets(const RenderTargets&) = delete;  // targets() points into the members
   RenderTargets& operator=(const RenderTargets&) = delete;
 

@@ -28,9 +28,10 @@ class SerialRenderer final : public Renderer {
   explicit SerialRenderer(Traversal traversal) : traversal_(traversal) {}
   std::string_view name() const override { return traversal_name(traversal_); }
 
-  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override {
+  void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                   Frame& frame) const override {
     FrameContext context(scene, settings, name(), false);
-    return draw(context, settings, stats, &scene.mesh, [&](auto&& fn) {
+    frame = draw(context, settings, stats, &scene.mesh, std::move(frame), [&](auto&& fn) {
       BatchView batch;  // the whole mesh, one batch
       batch.mesh = &scene.mesh;
       batch.count = scene.mesh.triangle_count();
@@ -43,7 +44,7 @@ class SerialRenderer final : public Renderer {
   Frame render_stream(const Scene& environment, TriangleStream& triangles,
                       const RenderSettings& settings, Stats& stats) const override {
     FrameContext context(environment, settings, name(), true);
-    return draw(context, settings, stats, nullptr, [&](auto&& fn) {
+    return draw(context, settings, stats, nullptr, Frame{}, [&](auto&& fn) {
       for_each_stream_batch(triangles, stats.memory, fn);
     });
   }
@@ -55,10 +56,11 @@ class SerialRenderer final : public Renderer {
 
  private:
   // for_each_batch(fn) calls fn(const BatchView&) for each batch of triangles, in id order.
+  // `storage`: a frame whose buffers the image reuses.
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
-             const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
-    RenderTargets buffers(context, settings, stats);
+             const TriangleMesh* mesh, Frame&& storage, ForEachBatch&& for_each_batch) const {
+    RenderTargets buffers(context, settings, stats, std::move(storage));
     LineMask* lines = buffers.lines();
     FrontEndCounters front_counters;
     RasterCounters raster_counters;

@@ -293,9 +293,10 @@ class TiledRenderer final : public Renderer {
  public:
   std::string_view name() const override { return "raster:tiled"; }
 
-  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override {
+  void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                   Frame& frame) const override {
     FrameContext context(scene, settings, name(), false);
-    return draw(context, settings, stats, &scene.mesh, [&](auto&& fn) {
+    frame = draw(context, settings, stats, &scene.mesh, std::move(frame), [&](auto&& fn) {
       const size_t total = scene.mesh.triangle_count();
       for (size_t first = 0; first < total; first += kMemoryBatchTriangles) {
         BatchView batch;  // a range of the mesh
@@ -312,7 +313,7 @@ class TiledRenderer final : public Renderer {
   Frame render_stream(const Scene& environment, TriangleStream& triangles,
                       const RenderSettings& settings, Stats& stats) const override {
     FrameContext context(environment, settings, name(), true);
-    return draw(context, settings, stats, nullptr, [&](auto&& fn) {
+    return draw(context, settings, stats, nullptr, Frame{}, [&](auto&& fn) {
       for_each_stream_batch(triangles, stats.memory, fn);
     });
   }
@@ -324,10 +325,11 @@ class TiledRenderer final : public Renderer {
 
  private:
   // for_each_batch(fn) calls fn(const BatchView&) for each batch of triangles, in id order.
+  // `storage`: a frame whose buffers the image reuses.
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
-             const TriangleMesh* mesh, ForEachBatch&& for_each_batch) const {
-    RenderTargets buffers(context, settings, stats);
+             const TriangleMesh* mesh, Frame&& storage, ForEachBatch&& for_each_batch) const {
+    RenderTargets buffers(context, settings, stats, std::move(storage));
     LineMask* lines = buffers.lines();
     const int threads = context.threads;
     const TileGrid tiles{(settings.width + kBinTileSize - 1) / kBinTileSize,

@@ -23,7 +23,7 @@ class ZBuffer {
   }
 
  private:
-  float* depth_;  // Frame::depth, cleared to +inf by Frame::allocate
+  float* depth_;  // Frame::depth, cleared to +inf by Frame::reset
 };
 
 }  // namespace rvr::raster

@@ -63,7 +63,8 @@ class BruteTracer {
 class BruteRenderer final : public Renderer {
  public:
   std::string_view name() const override { return "raycast:brute"; }
-  Frame render(const Scene& scene, const RenderSettings& settings, Stats& stats) const override;
+  void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                   Frame& frame) const override;
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override;
 };

@@ -6,7 +6,8 @@
 
 namespace rvr::raycast {
 
-Frame BruteRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+void BruteRenderer::render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                                Frame& frame) const {
   check_settings(settings, name(), {});
   const Camera camera = make_camera(scene, settings);
 
@@ -18,9 +19,8 @@ Frame BruteRenderer::render(const Scene& scene, const RenderSettings& settings, 
   }
   const BruteTracer tracer(scene.mesh, std::move(triangles));
   stats.memory.add(MemoryCategory::Scratch, int64_t(tracer.bytes()));
-  Frame frame = cast_frame(scene, camera, settings, tracer, stats, false);
+  cast_frame(scene, camera, settings, tracer, stats, false, frame);
   stats.memory.release(MemoryCategory::Scratch, int64_t(tracer.bytes()));
-  return frame;
 }
 
 MemoryEstimate BruteRenderer::estimate_memory(size_t triangles, size_t vertices,

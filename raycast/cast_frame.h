@@ -113,13 +113,13 @@ void cast_tile(const CastJob<Tracer>& job, const Tile& tile, RayCounters& counte
     for (int x = tile.x0; x < tile.x1; ++x) cast_pixel(job, x, y, counters, visibility);
 }
 
-// Frame: allocates it, casts every tile on settings.threads threads, books the counters.
+// Frame: resets it, casts every tile on settings.threads threads, books the counters.
 template <class Tracer>
-Frame cast_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings,
-                 const Tracer& tracer, Stats& stats, bool with_cells) {
+void cast_frame(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                const Tracer& tracer, Stats& stats, bool with_cells, Frame& frame) {
   const ShadingContext shading = make_shading_context(scene, camera, settings.shading);
-  Frame frame = Frame::allocate(settings.width, settings.height, settings.spp, shading.background,
-                                settings.collect_cost, &stats.memory);
+  frame.reset(settings.width, settings.height, settings.spp, shading.background,
+              settings.collect_cost, &stats.memory);
   const CastJob<Tracer> job{scene,         camera,
                             shading,       tracer,
                             sample_pattern_sixteenths(settings.spp),
@@ -138,7 +138,6 @@ Frame cast_frame(const Scene& scene, const Camera& camera, const RenderSettings&
     });
   }
   add_counters(stats, counters, frame.sample_count(), with_cells);
-  return frame;
 }
 
 }  // namespace rvr::raycast

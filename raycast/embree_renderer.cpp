@@ -466,7 +466,8 @@ uint64_t trace_embree_frame(const EmbreeFrameJob& job) {
   return run_frame<false>(job, nullptr, scratch);
 }
 
-Frame EmbreeRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+void EmbreeRenderer::render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                                 Frame& frame) const {
   // Step 1: settings and options.
   check_settings(settings, name(), {"quality", "mode"});
   // Embree does not report how many triangles a ray was tested against; an all-zero cost
@@ -493,13 +494,12 @@ Frame EmbreeRenderer::render(const Scene& scene, const RenderSettings& settings,
 
   // Step 3: trace and shade every tile.
   const EmbreeFrameJob job(*accel, scene, settings, parse_embree_mode(mode_name, accel->native_packet_width()));
-  Frame frame = Frame::allocate(settings.width, settings.height, settings.spp,
-                                job.shading.background, settings.collect_cost, &stats.memory);
+  frame.reset(settings.width, settings.height, settings.spp, job.shading.background,
+              settings.collect_cost, &stats.memory);
   {
     PhaseTimer timer(stats, Phase::Render);
     render_embree_frame(job, frame, stats);
   }
-  return frame;
 }
 
 MemoryEstimate EmbreeRenderer::estimate_memory(size_t triangles, size_t vertices,

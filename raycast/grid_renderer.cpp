@@ -25,7 +25,8 @@ float grid_density(const RenderSettings& settings) {
 }
 }  // namespace
 
-Frame GridRenderer::render(const Scene& scene, const RenderSettings& settings, Stats& stats) const {
+void GridRenderer::render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
+                               Frame& frame) const {
   check_settings(settings, name(), {"density"});
   const float density = grid_density(settings);
   const Camera camera = make_camera(scene, settings);
@@ -38,9 +39,8 @@ Frame GridRenderer::render(const Scene& scene, const RenderSettings& settings, S
     grid = std::make_unique<UniformGrid>(scene.mesh, triangles, density);
   }
   stats.memory.add(MemoryCategory::AccelerationStructure, int64_t(grid->bytes()));
-  Frame frame = cast_frame(scene, camera, settings, *grid, stats, true);
+  cast_frame(scene, camera, settings, *grid, stats, true, frame);
   stats.memory.release(MemoryCategory::AccelerationStructure, int64_t(grid->bytes()));
-  return frame;
 }
 
 MemoryEstimate GridRenderer::estimate_memory(size_t triangles, size_t vertices,

@@ -54,15 +54,17 @@ std::unique_ptr<Renderer> make(const std::string& variant) {
 
 void run_render(benchmark::State& state, const Renderer& renderer, const Scene& scene,
                 const RenderSettings& settings) {
+  // Frame after frame into one Frame, as llvmpipe and Embree's viewers keep their framebuffer.
+  Frame frame;
   {
     Stats warm_up;
-    renderer.render(scene, settings, warm_up);
+    renderer.render_into(scene, settings, warm_up, frame);
   }
   uint64_t covered = 0;
   double build = 0, render = 0, shade = 0;
   for (auto _ : state) {
     Stats stats;
-    Frame frame = renderer.render(scene, settings, stats);
+    renderer.render_into(scene, settings, stats, frame);
     benchmark::DoNotOptimize(frame.color.data());
     covered = stats.count(counter::kSamplesCovered);
     build = stats.time(Phase::Build);
@@ -135,14 +137,15 @@ void bench_fillrate(benchmark::State& state, int size, int threads) {
   settings.threads = threads;
   settings.shading = ShadingMode::TriangleId;  // cheap shading: the raster's own fill rate
   const auto renderer = make_tiled_renderer();
+  Frame frame;
   {
     Stats warm_up;
-    renderer->render(scene, settings, warm_up);
+    renderer->render_into(scene, settings, warm_up, frame);
   }
   uint64_t covered = 0;
   for (auto _ : state) {
     Stats stats;
-    Frame frame = renderer->render(scene, settings, stats);
+    renderer->render_into(scene, settings, stats, frame);
     benchmark::DoNotOptimize(frame.color.data());
     covered = stats.count(counter::kSamplesCovered);
   }

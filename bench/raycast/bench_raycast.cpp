@@ -186,9 +186,10 @@ void run_cast_frames(benchmark::State& state, const Scene& scene, const RenderSe
   const Camera camera = make_camera(scene, settings);
   Stats stats;
   uint64_t rays = 0;
+  Frame frame;
   for (auto _ : state) {
     Stats frame_stats;
-    Frame frame = cast_frame(scene, camera, settings, tracer, frame_stats, true);
+    cast_frame(scene, camera, settings, tracer, frame_stats, true, frame);
     benchmark::DoNotOptimize(frame.color.data());
     rays = frame_stats.count(counter::kRays);
     state.counters["tests/ray"] = double(frame_stats.count(counter::kRayTriangleTests)) / double(rays);
