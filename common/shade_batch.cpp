@@ -44,7 +44,7 @@ void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
   }
 }
 
-void ShadeBatch::add(const Triangle& t, const Hit& hit, const float* light_visibility) {
+void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) {
   assert(!mesh_);  // one way of adding per batch
   const int lane = count_++;
   hit_[lane] = hit;

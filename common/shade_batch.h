@@ -29,13 +29,15 @@ class ShadeBatch {
   bool full() const { return count_ == kShadeLanes; }
 
   // Adds a valid hit (not full()). light_visibility as for shade(): one entry per context
-  // light, or null for all lit; it is read now, not kept.
-  void add(const Triangle& triangle, const Hit& hit, const float* light_visibility = nullptr);
+  // light, or null for all lit; it is read now, not kept. (The hit comes by value, in
+  // registers: a renderer builds it just before, and a 16-byte load of it from memory would
+  // wait for the stores that built it.)
+  void add(const Triangle& triangle, Hit hit, const float* light_visibility = nullptr);
 
   // The same, with the triangle's attributes fetched from the mesh when the batch is shaded
   // (all lanes' fetches together, so that their cache misses overlap). A batch takes its hits
   // all from one mesh or all by triangle.
-  void add(const TriangleMesh& mesh, const Hit& hit, const float* light_visibility = nullptr) {
+  void add(const TriangleMesh& mesh, Hit hit, const float* light_visibility = nullptr) {
     const int lane = count_++;
     mesh_ = &mesh;
     hit_[lane] = hit;
