@@ -113,7 +113,7 @@ struct RenderResult {
 // Calls render_once(stats, frame) `repeat` times, each with fresh Stats holding
 // `resident_bytes` of scene geometry (loaded once, outside the render, but held all the while)
 // and the same frame (so repeats after the first reuse its buffers, as frame after frame of
-// a real-time renderer would), and keeps each phase's median and the last run's frame,
+// a real-time renderer would; a streamed render makes a new frame each time), and keeps each phase's median and the last run's frame,
 // counters and memory.
 template <class RenderOnce>
 RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes, RenderOnce&& render_once) {

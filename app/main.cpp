@@ -61,7 +61,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--depth-out", render.depth_out, "depth buffer: .exr raw view depth, or .png grey");
   render_cmd->add_option("--id-out", render.id_out, "triangle-id buffer as colours (.png)");
   render_cmd->add_option("--stats", render.stats_out, "write the run's Stats (times, counters, memory) as JSON");
-  render_cmd->add_option("--repeat", render.repeat, "render N times into one frame (repeats reuse its buffers); report each phase's median")->capture_default_str();
+  render_cmd->add_option("--repeat", render.repeat, "render N times, into one frame unless streaming; report each phase's median")->capture_default_str();
   render_cmd->add_flag("--stream", render.stream, "raster only: stream triangles, never holding the mesh");
 
   rvr::CompareCommand compare;

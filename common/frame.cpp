@@ -33,8 +33,8 @@ Frame Frame::allocate(int width, int height, int spp, glm::vec3 background, bool
   return f;
 }
 
-void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool with_cost,
-                  MemoryLedger* ledger) {
+void Frame::resize_for_overwrite(int width_, int height_, int spp_, bool with_cost,
+                                 MemoryLedger* ledger) {
   check_frame_size(width_, height_, spp_);
   width = width_;
   height = height_;
@@ -44,6 +44,13 @@ void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool 
   depth.resize(n);
   triangle.resize(n);
   cost.resize(with_cost ? n : 0);
+  if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(bytes()));
+}
+
+void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool with_cost,
+                  MemoryLedger* ledger) {
+  resize_for_overwrite(width_, height_, spp_, with_cost, ledger);
+  const size_t n = sample_count();
   // In a new frame the fill is the first touch of every page: in parallel, it faults them in
   // on every core.
   tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t(1) << 16), [&](const tbb::blocked_range<size_t>& r) {
@@ -53,7 +60,6 @@ void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool 
     std::fill(triangle.begin() + long(r.begin()), triangle.begin() + long(r.end()), kNoTriangle);
     if (with_cost) std::fill(cost.begin() + long(r.begin()), cost.begin() + long(r.end()), 0u);
   });
-  if (ledger) ledger->add(MemoryCategory::Framebuffers, int64_t(bytes()));
 }
 
 size_t Frame::bytes() const {

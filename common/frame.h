@@ -59,9 +59,13 @@ struct Frame {
   static Frame allocate(int width, int height, int spp, glm::vec3 background, bool with_cost,
                         MemoryLedger* ledger);
   // The same for this frame, reusing its buffers' memory where it is large enough: a renderer
-  // that draws frame after frame into one Frame pays for its pages once, not per frame.
+  // that draws frame after frame into one Frame pays for its pages once, not per frame. The
+  // ledger gets the bytes in use (a frame reused at a smaller size keeps its larger pages).
   void reset(int width, int height, int spp, glm::vec3 background, bool with_cost,
              MemoryLedger* ledger);
+  // reset() without the fill, for a renderer that writes every sample itself; what the
+  // buffers hold until then is unspecified.
+  void resize_for_overwrite(int width, int height, int spp, bool with_cost, MemoryLedger* ledger);
 
   size_t sample_count() const { return color.size(); }
   size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }

@@ -45,7 +45,8 @@ void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
 }
 
 void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) {
-  assert(!mesh_);  // one way of adding per batch
+  assert(count_ < kShadeLanes && !mesh_);  // room, and one way of adding per batch
+  by_triangle_ = true;
   const int lane = count_++;
   hit_[lane] = hit;
   if (light_visibility) add_visibility(lane, light_visibility);
@@ -67,7 +68,8 @@ void ShadeBatch::fetch_from_mesh() {
   uint32_t triangle[kShadeLanes];
   uint32_t material[kShadeLanes];
   for (int k = 0; k < kShadeLanes; ++k) triangle[k] = hit_[k < count_ ? k : 0].triangle;
-  for (int k = 0; k < kShadeLanes; ++k) material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
+  for (int k = 0; k < kShadeLanes; ++k)
+    material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
   uint32_t index[3][kShadeLanes];
   for (int v = 0; v < 3; ++v)
     for (int k = 0; k < kShadeLanes; ++k) index[v][k] = mesh.indices[triangle[k]][v];
@@ -90,7 +92,9 @@ void ShadeBatch::fetch_from_mesh() {
 }
 
 namespace {
-inline glm::vec3 lane_vec(const float (&v)[3][kShadeLanes], int k) { return {v[0][k], v[1][k], v[2][k]}; }
+inline glm::vec3 lane_vec(const float (&v)[3][kShadeLanes], int k) {
+  return {v[0][k], v[1][k], v[2][k]};
+}
 inline void set_lane(float (&v)[3][kShadeLanes], int k, glm::vec3 x) {
   v[0][k] = x.x;
   v[1][k] = x.y;
@@ -109,10 +113,9 @@ void ShadeBatch::shade_vector_lanes() {
     const glm::vec3 position = interpolate(b1_[k], b2_[k], p0, p1, p2);
     const glm::vec3 face = face_normal(p0, p1, p2);
     const bool flip = sees_back(face, eye - position);
-    const glm::vec3 n =
-        kFlat ? safe_normalize(face)
-              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k), lane_vec(n_[1], k),
-                                           lane_vec(n_[2], k)));
+    const glm::vec3 n = kFlat ? safe_normalize(face)
+                              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
+                                                           lane_vec(n_[1], k), lane_vec(n_[2], k)));
     set_lane(position_, k, position);
     set_lane(normal_, k, flip ? -n : n);
     set_lane(color_, k, ambient * lane_vec(kd_, k));
@@ -122,8 +125,8 @@ void ShadeBatch::shade_vector_lanes() {
     const Light& light = context_.lights[i];
     const float* lit = &lit_[i * kShadeLanes];
     auto add_term = [&](int k, const LightSample& sample) {
-      const glm::vec3 term = blinn_phong(sample, light.color, lane_vec(kd_, k), glm::vec3(0.0f), 0.0f,
-                                         false, lane_vec(normal_, k), glm::vec3(0.0f));
+      const glm::vec3 term = blinn_phong(sample, light.color, lane_vec(kd_, k), glm::vec3(0.0f),
+                                         0.0f, false, lane_vec(normal_, k), glm::vec3(0.0f));
       const glm::vec3 color = lane_vec(color_, k);
       set_lane(color_, k, lit[k] != 0.0f ? color + term : color);
     };
@@ -148,15 +151,17 @@ void ShadeBatch::shade(glm::vec3* colors) {
   }
   const size_t lights = context_.lights.size();
   for (int k = 0; k < count_; ++k)
-    colors[k] = scalar_[k] ? rvr::shade(context_, triangle_[k], hit_[k],
-                                        has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
-                           : lane_vec(color_, k);
+    colors[k] = scalar_[k]
+                    ? rvr::shade(context_, triangle_[k], hit_[k],
+                                 has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
+                    : lane_vec(color_, k);
   if (any_visibility_) {  // back to all lit for the next batch
     std::fill(lit_.begin(), lit_.end(), 1.0f);
     std::fill(std::begin(has_visibility_), std::end(has_visibility_), false);
     any_visibility_ = false;
   }
   count_ = 0;
+  by_triangle_ = false;
 }
 
 }  // namespace rvr

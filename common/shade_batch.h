@@ -8,10 +8,10 @@
 // instead of sixteen dependent chains. Each lane goes through shade()'s own inline steps
 // (common/shading_steps.h), so the bits are shade()'s; other modes and materials go through
 // shade() itself, lane by lane. tests/common/test_shade_batch.cpp checks both.
+#include <cassert>
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "common/hit.h"
 #include "common/scene.h"
@@ -23,7 +23,8 @@ inline constexpr int kShadeLanes = 16;
 
 class ShadeBatch {
  public:
-  explicit ShadeBatch(const ShadingContext& context);
+  explicit ShadeBatch(const ShadingContext& context);  // kept by reference
+  explicit ShadeBatch(ShadingContext&&) = delete;      // so not a temporary
 
   int size() const { return count_; }
   bool full() const { return count_ == kShadeLanes; }
@@ -38,6 +39,7 @@ class ShadeBatch {
   // (all lanes' fetches together, so that their cache misses overlap). A batch takes its hits
   // all from one mesh or all by triangle.
   void add(const TriangleMesh& mesh, Hit hit, const float* light_visibility = nullptr) {
+    assert(count_ < kShadeLanes && !by_triangle_ && (!mesh_ || mesh_ == &mesh));
     const int lane = count_++;
     mesh_ = &mesh;
     hit_[lane] = hit;
@@ -64,10 +66,11 @@ class ShadeBatch {
 
   // Per lane.
   Hit hit_[kShadeLanes];
-  bool scalar_[kShadeLanes] = {};     // shaded by shade() from triangle_
+  bool scalar_[kShadeLanes] = {};  // shaded by shade() from triangle_
   bool has_visibility_[kShadeLanes] = {};
   Triangle triangle_[kShadeLanes];
   const TriangleMesh* mesh_ = nullptr;  // set while the lanes added from it wait to be fetched
+  bool by_triangle_ = false;            // lanes were added by triangle
 
   // Vector lanes, structure of arrays: [vertex][axis][lane] and [axis][lane].
   alignas(64) float p_[3][3][kShadeLanes] = {};

@@ -1,13 +1,12 @@
 #pragma once
 // The arithmetic of shading, step by step, as inline functions of plain values: shade()
-// (common/shading.cpp) and shade_batch() (common/shade_batch.cpp) are both written with
+// (common/shading.cpp) and ShadeBatch (common/shade_batch.cpp) are both written with
 // them, so a hit shaded one at a time and in a batch of SIMD lanes goes through the same IEEE
 // operations in the same order (the build has no FMA contraction) and gets the same bits.
 //
 // Shading runs once per visible sample: every square root and division here shows up in the
 // frame time, so only what the lights need is normalised, and only when they need it.
 #include <cmath>
-
 #include <glm/glm.hpp>
 
 #include "common/scene.h"

@@ -88,7 +88,8 @@ struct FrameTargets {
   bool deferred = false;
 };
 
-// Writes fragments of one triangle at a time. Inline and non-virtual: called per sample.
+// Writes the fragments of one triangle after another (begin() names the triangle). Inline and
+// non-virtual: called per sample.
 class FragmentWriter {
  public:
   FragmentWriter(const FrameTargets& targets, RasterCounters& counters)

@@ -305,8 +305,22 @@ void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
 
 // ---- Tile and frame ------------------------------------------------------------------------
 
-// Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade and store. With Shade == false
-// only pass 1 runs (the bare loop of the benchmark) and the hits are counted.
+// Every sample of the tile as a miss: background, +inf, no triangle. The frame is not cleared
+// before a render (Frame::resize_for_overwrite): each tile writes all of its samples.
+void store_misses(const EmbreeFrameJob& job, const Tile& tile, Frame& frame) {
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const auto first = std::ptrdiff_t(frame.index(tile.x0, y));
+    const auto last = std::ptrdiff_t(frame.index(tile.x1, y));
+    std::fill(frame.color.begin() + first, frame.color.begin() + last, job.shading.background);
+    std::fill(frame.depth.begin() + first, frame.depth.begin() + last,
+              std::numeric_limits<float>::infinity());
+    std::fill(frame.triangle.begin() + first, frame.triangle.begin() + last, kNoTriangle);
+  }
+}
+
+// Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade and store (misses first, then
+// the hits over them). With Shade == false only pass 1 runs (the bare loop of the benchmark)
+// and the hits are counted.
 template <bool Shade>
 uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
                      TileScratch& scratch) {
@@ -315,8 +329,9 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   RayCounters& counters = scratch.counters;
   counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
   scratch.hit_slots.clear();
+  if constexpr (Shade) store_misses(job, tile, *frame);
 
-  // A tile off the scene's projected bounds: every ray misses, the background stays.
+  // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
       tile.y0 >= job.covered.w)
     return 0;
@@ -331,7 +346,7 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   if (job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), and
-  // store them; misses keep the frame's background.
+  // store them over the misses.
   ShadeBatch& batch = *scratch.batch;
   glm::vec3 colors[kShadeLanes];
   const size_t count = scratch.hit_slots.size();
@@ -339,7 +354,8 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
     const size_t last = std::min(count, first + kShadeLanes);
     for (size_t h = first; h < last; ++h) {
       const uint16_t j = scratch.hit_slots[h];
-      batch.add(job.scene.mesh, scratch.hits[j], job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr);
+      const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
+      batch.add(job.scene.mesh, scratch.hits[j], lit);
     }
     batch.shade(colors);
     for (size_t h = first; h < last; ++h) {
@@ -365,7 +381,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
-    if (Shade && !s.batch) s.batch = std::make_unique<ShadeBatch>(job.shading);
+    if (Shade) s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   for_each_tile(
@@ -494,8 +510,7 @@ void EmbreeRenderer::render_into(const Scene& scene, const RenderSettings& setti
 
   // Step 3: trace and shade every tile.
   const EmbreeFrameJob job(*accel, scene, settings, parse_embree_mode(mode_name, accel->native_packet_width()));
-  frame.reset(settings.width, settings.height, settings.spp, job.shading.background,
-              settings.collect_cost, &stats.memory);
+  frame.resize_for_overwrite(settings.width, settings.height, settings.spp, false, &stats.memory);
   {
     PhaseTimer timer(stats, Phase::Render);
     render_embree_frame(job, frame, stats);

@@ -59,8 +59,8 @@ struct EmbreeFrameJob {
   glm::ivec4 covered;
 };
 
-// Traces, shades and stores every sample of `frame` (allocated for the job's size and spp);
-// adds rays, shadow rays, shaded samples to stats.
+// Traces, shades and stores every sample of `frame` (sized for the job's size and spp; misses
+// are written too, so it needs no clearing); adds rays, shadow rays, shaded samples to stats.
 void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats);
 
 // The bare loop: the same camera rays through the same tiles and the same trace calls, with no

@@ -28,7 +28,8 @@ Scene test_scene() {
   scene.textures.push_back(texture);
   scene.materials.push_back(Material{"textured", {1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 32.0f, 0});
   scene.mesh.uvs.assign(scene.mesh.positions.size(), glm::vec2(0.3f, 0.6f));
-  for (size_t t = 0; t < scene.mesh.materials.size(); ++t) scene.mesh.materials[t] = uint32_t(t % 4);
+  for (size_t t = 0; t < scene.mesh.materials.size(); ++t)
+    scene.mesh.materials[t] = uint32_t(t % 4);
   Light sun;
   sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
   Light lamp;
@@ -103,9 +104,9 @@ TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
   inside.eye = glm::vec3(0.0f, 0.0f, 0.1f);
   inside.near = 1e-3f;
   for (const CameraParams& params : {scene.camera, inside})
-    for (ShadingMode mode : {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud,
-                             ShadingMode::Normal, ShadingMode::Depth, ShadingMode::TriangleId,
-                             ShadingMode::Barycentric})
+    for (ShadingMode mode :
+         {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+          ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
       for (int lanes : {1, 5, kShadeLanes})
         for (bool from_mesh : {false, true})
           expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh);
@@ -120,7 +121,8 @@ TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {
 
 TEST(ShadeBatch, ShadowedLanesGetOnlyAmbient) {
   Scene scene = load_scene("gen:sphere?tris=200");
-  const ShadingContext context = make_shading_context(scene, Camera(scene.camera), ShadingMode::Phong);
+  const ShadingContext context =
+      make_shading_context(scene, Camera(scene.camera), ShadingMode::Phong);
   ShadeBatch batch(context);
   const float shadowed = 0.0f;
   // The triangle that faces the headlight most squarely: lit, above the ambient term.
@@ -128,8 +130,8 @@ TEST(ShadeBatch, ShadowedLanesGetOnlyAmbient) {
   float best = 0.0f;
   for (uint32_t t = 0; t < scene.mesh.triangle_count(); ++t) {
     const Triangle tri = scene.mesh.triangle(t);
-    const float c = std::abs(glm::dot(glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0])),
-                                      context.forward));
+    const float c = std::abs(glm::dot(
+        glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0])), context.forward));
     if (c > best) best = c, facing = t;
   }
   const Hit hit{facing, 0.3f, 0.3f, 1.0f};

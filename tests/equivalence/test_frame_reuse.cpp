@@ -1,10 +1,10 @@
 // Renderer::render_into reuses a frame's buffers: whatever the frame held before (another
 // scene, another size, other settings), every registered renderer draws the image that a
 // fresh render() gives, to the bit.
+#include <gtest/gtest.h>
+
 #include <cstring>
 #include <string>
-
-#include <gtest/gtest.h>
 
 #include "app/renderers.h"
 #include "common/scene_loader.h"
@@ -50,7 +50,8 @@ TEST(FrameReuse, EveryRendererDrawsTheFreshImageIntoAUsedFrame) {
     EXPECT_TRUE(same_bytes(used.triangle, fresh.triangle));
     // And again at the same size, over its own last image.
     renderer->render_into(sphere, settings_of(w, h, 1, ShadingMode::Phong), stats, used);
-    const Frame sphere_fresh = renderer->render(sphere, settings_of(w, h, 1, ShadingMode::Phong), stats);
+    const Frame sphere_fresh =
+        renderer->render(sphere, settings_of(w, h, 1, ShadingMode::Phong), stats);
     EXPECT_TRUE(same_bytes(used.color, sphere_fresh.color));
     EXPECT_TRUE(same_bytes(used.triangle, sphere_fresh.triangle));
   }
