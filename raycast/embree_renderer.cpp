@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -308,6 +309,26 @@ void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
 // Every sample of the tile as a miss: background, +inf, no triangle. The frame is not cleared
 // before a render (Frame::resize_for_overwrite): each tile writes all of its samples.
 void store_misses(const EmbreeFrameJob& job, const Tile& tile, Frame& frame) {
+  if (frame.spp == 1 && tile.x1 - tile.x0 == kTileSize) {
+    // The common case: rows of 8 samples, copied from a row of misses in a few vector
+    // stores each (a generic fill stores a 12-byte colour as three floats).
+    static_assert(kTileSize == 8);
+    struct alignas(64) MissRow {
+      glm::vec3 color[kTileSize];
+      float depth[kTileSize];
+      uint32_t triangle[kTileSize];
+    } row;
+    std::fill(std::begin(row.color), std::end(row.color), job.shading.background);
+    std::fill(std::begin(row.depth), std::end(row.depth), std::numeric_limits<float>::infinity());
+    std::fill(std::begin(row.triangle), std::end(row.triangle), kNoTriangle);
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      const size_t first = frame.index(tile.x0, y);
+      std::memcpy(&frame.color[first], row.color, sizeof row.color);
+      std::memcpy(&frame.depth[first], row.depth, sizeof row.depth);
+      std::memcpy(&frame.triangle[first], row.triangle, sizeof row.triangle);
+    }
+    return;
+  }
   for (int y = tile.y0; y < tile.y1; ++y) {
     const auto first = std::ptrdiff_t(frame.index(tile.x0, y));
     const auto last = std::ptrdiff_t(frame.index(tile.x1, y));
