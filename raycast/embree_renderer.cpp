@@ -47,6 +47,14 @@ inline SlotSample slot_sample(const Tile& tile, int slot) {
   return {x, y, s, x < tile.x1 && y < tile.y1};
 }
 
+// A tile row of misses at spp 1, prepared once per frame and copied into the frame row by
+// row: a few vector stores each, where a generic fill stores a 12-byte colour as three floats.
+struct alignas(64) MissRow {
+  glm::vec3 color[kTileSize];
+  float depth[kTileSize];
+  uint32_t triangle[kTileSize];
+};
+
 // One worker's scratch, reused from tile to tile: no allocation per pixel.
 struct alignas(64) TileScratch {
   std::vector<Hit> hits;          // per slot
@@ -56,6 +64,7 @@ struct alignas(64) TileScratch {
   std::vector<int> stream_slot;   // which slot each stream entry belongs to
   std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
   std::unique_ptr<ShadeBatch> batch;
+  MissRow misses;
   RayCounters counters;
 };
 
@@ -308,19 +317,9 @@ void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
 
 // Every sample of the tile as a miss: background, +inf, no triangle. The frame is not cleared
 // before a render (Frame::resize_for_overwrite): each tile writes all of its samples.
-void store_misses(const EmbreeFrameJob& job, const Tile& tile, Frame& frame) {
-  if (frame.spp == 1 && tile.x1 - tile.x0 == kTileSize) {
-    // The common case: rows of 8 samples, copied from a row of misses in a few vector
-    // stores each (a generic fill stores a 12-byte colour as three floats).
-    static_assert(kTileSize == 8);
-    struct alignas(64) MissRow {
-      glm::vec3 color[kTileSize];
-      float depth[kTileSize];
-      uint32_t triangle[kTileSize];
-    } row;
-    std::fill(std::begin(row.color), std::end(row.color), job.shading.background);
-    std::fill(std::begin(row.depth), std::end(row.depth), std::numeric_limits<float>::infinity());
-    std::fill(std::begin(row.triangle), std::end(row.triangle), kNoTriangle);
+void store_misses(const EmbreeFrameJob& job, const Tile& tile, const MissRow& row,
+                  Frame& frame) {
+  if (frame.spp == 1 && tile.x1 - tile.x0 == kTileSize) {  // the common case: a whole row
     for (int y = tile.y0; y < tile.y1; ++y) {
       const size_t first = frame.index(tile.x0, y);
       std::memcpy(&frame.color[first], row.color, sizeof row.color);
@@ -350,7 +349,7 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   RayCounters& counters = scratch.counters;
   counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
   scratch.hit_slots.clear();
-  if constexpr (Shade) store_misses(job, tile, *frame);
+  if constexpr (Shade) store_misses(job, tile, scratch.misses, *frame);
 
   // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
@@ -402,7 +401,13 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
-    if (Shade) s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
+    if (Shade) {
+      s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
+      std::fill(std::begin(s.misses.color), std::end(s.misses.color), job.shading.background);
+      std::fill(std::begin(s.misses.depth), std::end(s.misses.depth),
+                std::numeric_limits<float>::infinity());
+      std::fill(std::begin(s.misses.triangle), std::end(s.misses.triangle), kNoTriangle);
+    }
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   for_each_tile(
