@@ -50,16 +50,20 @@ void Frame::resize_for_overwrite(int width_, int height_, int spp_, bool with_co
 void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool with_cost,
                   MemoryLedger* ledger) {
   resize_for_overwrite(width_, height_, spp_, with_cost, ledger);
-  const size_t n = sample_count();
-  // In a new frame the fill is the first touch of every page: in parallel, it faults them in
-  // on every core.
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, n, size_t(1) << 16), [&](const tbb::blocked_range<size_t>& r) {
-    std::fill(color.begin() + long(r.begin()), color.begin() + long(r.end()), background);
-    std::fill(depth.begin() + long(r.begin()), depth.begin() + long(r.end()),
-              std::numeric_limits<float>::infinity());
-    std::fill(triangle.begin() + long(r.begin()), triangle.begin() + long(r.end()), kNoTriangle);
-    if (with_cost) std::fill(cost.begin() + long(r.begin()), cost.begin() + long(r.end()), 0u);
-  });
+  clear_all(background);
+}
+
+void Frame::clear_all(glm::vec3 background) {
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, sample_count(), size_t(1) << 16),
+                    [&](const tbb::blocked_range<size_t>& r) { clear(r.begin(), r.end(), background); });
+}
+
+void Frame::clear(size_t first, size_t last, glm::vec3 background) {
+  const auto b = std::ptrdiff_t(first), e = std::ptrdiff_t(last);
+  std::fill(color.begin() + b, color.begin() + e, background);
+  std::fill(depth.begin() + b, depth.begin() + e, std::numeric_limits<float>::infinity());
+  std::fill(triangle.begin() + b, triangle.begin() + e, kNoTriangle);
+  if (!cost.empty()) std::fill(cost.begin() + b, cost.begin() + e, 0u);
 }
 
 size_t Frame::bytes() const {

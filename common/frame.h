@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <new>
 #include <utility>
 #include <vector>
 
@@ -15,9 +16,14 @@ namespace rvr {
 
 class MemoryLedger;
 
-// std::allocator, except that resize() leaves elements default-initialised (for these
-// trivial types: untouched), so that a frame's pages are first touched by a parallel fill
-// instead of a serial one. The values are then set explicitly: nothing reads them before.
+// std::allocator, except that
+//  - resize() leaves elements default-initialised (for these trivial types: untouched), so
+//    that a frame's pages are first touched by a parallel fill instead of a serial one; the
+//    values are then set explicitly, and nothing reads them before;
+//  - storage is aligned to a cache line (kFrameAlignment), so that rows of a frame whose width
+//    is a multiple of 16 start on a line, where a renderer can write them with non-temporal
+//    stores (common/streaming_copy.h).
+inline constexpr size_t kFrameAlignment = 64;
 template <class T>
 struct UninitializedAllocator : std::allocator<T> {
   template <class U>
@@ -27,6 +33,12 @@ struct UninitializedAllocator : std::allocator<T> {
   UninitializedAllocator() = default;
   template <class U>
   UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
+  T* allocate(size_t n) {
+    return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(kFrameAlignment)));
+  }
+  void deallocate(T* p, size_t n) noexcept {
+    ::operator delete(p, n * sizeof(T), std::align_val_t(kFrameAlignment));
+  }
   template <class U>
   void construct(U* p) noexcept {
     ::new (static_cast<void*>(p)) U;
@@ -66,6 +78,10 @@ struct Frame {
   // reset() without the fill, for a renderer that writes every sample itself; what the
   // buffers hold until then is unspecified.
   void resize_for_overwrite(int width, int height, int spp, bool with_cost, MemoryLedger* ledger);
+  // Samples [first, last) as nothing drawn: background, +inf, kNoTriangle, cost 0.
+  void clear(size_t first, size_t last, glm::vec3 background);
+  // Every sample so, in parallel (for a new frame, the first touch of its pages, on every core).
+  void clear_all(glm::vec3 background);
 
   size_t sample_count() const { return color.size(); }
   size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }

@@ -17,6 +17,7 @@
 #include "common/parallel.h"
 #include "common/samples.h"
 #include "common/shade_batch.h"
+#include "common/streaming_copy.h"
 #include "raycast/cast_frame.h"
 #include "raycast/culling.h"
 #include "raycast/memory_estimate.h"
@@ -27,10 +28,14 @@ namespace rvr::raycast {
 
 namespace {
 
-// Tiles are kTileSize (8) pixels square: four 4x4-pixel blocks of 16 samples each.
-constexpr int kSlotsPerTilePerSample = kTileSize * kTileSize;
+// Tiles are 16 pixels square: sixteen 4x4-pixel blocks of 16 samples each. 16 pixels make a
+// tile row of whole cache lines in each of the frame's buffers (16 colours are 192 bytes), so
+// a finished tile goes out with non-temporal stores (TileImage).
+constexpr int kEmbreeTileSize = 16;
+constexpr int kBlocksPerTileRow = kEmbreeTileSize / 4;
+constexpr int kSlotsPerTilePerSample = kEmbreeTileSize * kEmbreeTileSize;
 
-// Slot j of a tile: sample s = j / 64; within it four 4x4 blocks (left-right, top-bottom);
+// Slot j of a tile: sample s = j / 256; within it sixteen 4x4 blocks (left-right, top-bottom);
 // within a block 16 lanes, row by row. A packet of 16 is one block, of 8 half a block (4x2),
 // of 4 one block row, so each packet covers a compact patch of the image.
 struct SlotSample {
@@ -42,17 +47,49 @@ inline SlotSample slot_sample(const Tile& tile, int slot) {
   const int s = slot / kSlotsPerTilePerSample;
   const int r = slot % kSlotsPerTilePerSample;
   const int block = r / 16, lane = r % 16;
-  const int x = tile.x0 + (block % 2) * 4 + lane % 4;
-  const int y = tile.y0 + (block / 2) * 4 + lane / 4;
+  const int x = tile.x0 + (block % kBlocksPerTileRow) * 4 + lane % 4;
+  const int y = tile.y0 + (block / kBlocksPerTileRow) * 4 + lane / 4;
   return {x, y, s, x < tile.x1 && y < tile.y1};
 }
 
-// A tile row of misses at spp 1, prepared once per frame and copied into the frame row by
-// row: a few vector stores each, where a generic fill stores a 12-byte colour as three floats.
-struct alignas(64) MissRow {
-  glm::vec3 color[kTileSize];
-  float depth[kTileSize];
-  uint32_t triangle[kTileSize];
+// A tile's samples laid out as its rows stand in the frame (pixel-major, kEmbreeTileSize * spp
+// samples a row), built in cache and copied out whole: every sample of the frame is written
+// once, in full cache lines, with nothing read first (common/streaming_copy.h). Between tiles
+// it holds only misses (background, +inf, no triangle): a tile's hits are stored over them,
+// the rows copied out, and the hit samples set back to misses.
+struct TileImage {
+  std::vector<glm::vec3> color;
+  std::vector<float> depth;
+  std::vector<uint32_t> triangle;
+  int spp = 1;
+
+  void prepare(int spp_, glm::vec3 background) {
+    spp = spp_;
+    const size_t n = size_t(kSlotsPerTilePerSample) * size_t(spp);
+    color.assign(n, background);
+    depth.assign(n, std::numeric_limits<float>::infinity());
+    triangle.assign(n, kNoTriangle);
+  }
+  size_t index(const Tile& tile, const SlotSample& ss) const {
+    return (size_t(ss.y - tile.y0) * kEmbreeTileSize + size_t(ss.x - tile.x0)) * size_t(spp) +
+           size_t(ss.s);
+  }
+  // Row by row into the frame, whose samples there it replaces.
+  void copy_to(const Tile& tile, Frame& frame) const {
+    const size_t row_samples = size_t(tile.x1 - tile.x0) * size_t(spp);
+    for (int y = tile.y0; y < tile.y1; ++y) {
+      const size_t from = size_t(y - tile.y0) * kEmbreeTileSize * size_t(spp);
+      const size_t to = frame.index(tile.x0, y);
+      streaming_copy(&frame.color[to], &color[from], row_samples * sizeof(glm::vec3));
+      streaming_copy(&frame.depth[to], &depth[from], row_samples * sizeof(float));
+      streaming_copy(&frame.triangle[to], &triangle[from], row_samples * sizeof(uint32_t));
+    }
+  }
+  void store(size_t i, const Hit& hit, glm::vec3 rgb) {
+    color[i] = rgb;
+    depth[i] = hit.depth;
+    triangle[i] = hit.triangle;
+  }
 };
 
 // One worker's scratch, reused from tile to tile: no allocation per pixel.
@@ -64,7 +101,7 @@ struct alignas(64) TileScratch {
   std::vector<int> stream_slot;   // which slot each stream entry belongs to
   std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
   std::unique_ptr<ShadeBatch> batch;
-  MissRow misses;
+  TileImage image;
   RayCounters counters;
 };
 
@@ -315,32 +352,10 @@ void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
 
 // ---- Tile and frame ------------------------------------------------------------------------
 
-// Every sample of the tile as a miss: background, +inf, no triangle. The frame is not cleared
-// before a render (Frame::resize_for_overwrite): each tile writes all of its samples.
-void store_misses(const EmbreeFrameJob& job, const Tile& tile, const MissRow& row,
-                  Frame& frame) {
-  if (frame.spp == 1 && tile.x1 - tile.x0 == kTileSize) {  // the common case: a whole row
-    for (int y = tile.y0; y < tile.y1; ++y) {
-      const size_t first = frame.index(tile.x0, y);
-      std::memcpy(&frame.color[first], row.color, sizeof row.color);
-      std::memcpy(&frame.depth[first], row.depth, sizeof row.depth);
-      std::memcpy(&frame.triangle[first], row.triangle, sizeof row.triangle);
-    }
-    return;
-  }
-  for (int y = tile.y0; y < tile.y1; ++y) {
-    const auto first = std::ptrdiff_t(frame.index(tile.x0, y));
-    const auto last = std::ptrdiff_t(frame.index(tile.x1, y));
-    std::fill(frame.color.begin() + first, frame.color.begin() + last, job.shading.background);
-    std::fill(frame.depth.begin() + first, frame.depth.begin() + last,
-              std::numeric_limits<float>::infinity());
-    std::fill(frame.triangle.begin() + first, frame.triangle.begin() + last, kNoTriangle);
-  }
-}
-
-// Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade and store (misses first, then
-// the hits over them). With Shade == false only pass 1 runs (the bare loop of the benchmark)
-// and the hits are counted.
+// Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade into the tile's image, which then
+// replaces the tile's samples in the frame: the frame is not cleared before a render
+// (Frame::resize_for_overwrite), each tile writes all of its samples, misses too. With
+// Shade == false only pass 1 runs (the bare loop of the benchmark) and the hits are counted.
 template <bool Shade>
 uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
                      TileScratch& scratch) {
@@ -349,12 +364,13 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   RayCounters& counters = scratch.counters;
   counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
   scratch.hit_slots.clear();
-  if constexpr (Shade) store_misses(job, tile, scratch.misses, *frame);
 
   // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
-      tile.y0 >= job.covered.w)
+      tile.y0 >= job.covered.w) {
+    if constexpr (Shade) scratch.image.copy_to(tile, *frame);
     return 0;
+  }
 
   // Pass 1: every camera ray of the tile.
   trace_camera_rays(job, tile, slots, scratch);
@@ -365,9 +381,10 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   const size_t lights = job.shading.lights.size();
   if (job.shadows) trace_shadow_rays(job, scratch);
 
-  // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), and
-  // store them over the misses.
+  // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), into the
+  // tile's image over its misses; copy the image out, and put its misses back.
   ShadeBatch& batch = *scratch.batch;
+  TileImage& image = scratch.image;
   glm::vec3 colors[kShadeLanes];
   const size_t count = scratch.hit_slots.size();
   for (size_t first = 0; first < count; first += kShadeLanes) {
@@ -380,10 +397,13 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
     batch.shade(colors);
     for (size_t h = first; h < last; ++h) {
       const uint16_t j = scratch.hit_slots[h];
-      const SlotSample ss = slot_sample(tile, j);
-      frame->store(frame->index(ss.x, ss.y, ss.s), scratch.hits[j], colors[h - first]);
+      image.store(image.index(tile, slot_sample(tile, j)), scratch.hits[j], colors[h - first]);
     }
   }
+  image.copy_to(tile, *frame);
+  const Hit miss{kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()};
+  for (const uint16_t j : scratch.hit_slots)
+    image.store(image.index(tile, slot_sample(tile, j)), miss, job.shading.background);
   counters.shaded += hits;
   if (job.shadows) counters.shadow_rays += hits * lights;
   return hits;
@@ -403,10 +423,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.hit_slots.reserve(slots);
     if (Shade) {
       s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
-      std::fill(std::begin(s.misses.color), std::end(s.misses.color), job.shading.background);
-      std::fill(std::begin(s.misses.depth), std::end(s.misses.depth),
-                std::numeric_limits<float>::infinity());
-      std::fill(std::begin(s.misses.triangle), std::end(s.misses.triangle), kNoTriangle);
+      s.image.prepare(spp, job.shading.background);
     }
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
@@ -414,8 +431,10 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
       job.camera.width(), job.camera.height(), job.threads,
       [&](const Tile& tile, int worker) {
         hits[size_t(worker)] += render_tile<Shade>(job, tile, frame, scratch[size_t(worker)]);
+        // the tile's non-temporal stores, visible before the frame is handed on
+        if (Shade) streaming_copy_fence();
       },
-      kTileSize);
+      kEmbreeTileSize);
   job.accel.throw_if_error(Shade ? "rendering" : "tracing");
   uint64_t total = 0;
   for (uint64_t h : hits) total += h;

@@ -13,5 +13,6 @@ rvr_add_test(rvr_common_tests
     test_shade_batch.cpp
     test_shading.cpp
     test_stats.cpp
+    test_streaming_copy.cpp
     temp_files.cpp
   LIBS rvr_common)
