@@ -2,6 +2,11 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstring>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 #include "common/shading_steps.h"
 
@@ -59,9 +64,44 @@ void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) 
   set_surface(lane, t.material, hit);
 }
 
-// The attributes of every lane, fetched from the mesh in loops over all sixteen lanes, one
-// attribute at a time: sixteen independent loads whose cache misses overlap, not a chain of
-// dependent loads per hit. Unused lanes fetch lane 0's triangle.
+namespace {
+
+// rows[a][k] = items[at[k]][a] for all sixteen lanes, for arrays of 3-component, 12-byte items
+// (glm::vec3, glm::uvec3): the step from the mesh's structure of arrays... of structures, to
+// the batch's structure of arrays. With SSE each item is one unaligned 16-byte load (the
+// item and the first 4 bytes of the next, unused), and four lanes are transposed in registers
+// (_MM_TRANSPOSE4_PS): 4 loads and 8 shuffles where one value at a time takes 12 loads and
+// 12 stores. The last item of an array has no next one to over-read; it is read from a copy.
+// The values are moved, never computed on, so the bits are the items'.
+template <class Item, class Out>
+void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)[3][kShadeLanes]) {
+  static_assert(sizeof(Item) == 12 && sizeof(Out) == 4, "three 4-byte components");
+#if defined(__SSE2__)
+  const size_t last = items.size() - 1;
+  alignas(16) float last_item[4] = {};
+  std::memcpy(last_item, &items[last], sizeof(Item));
+  auto row = [&](int k) {
+    const float* item = at[k] == last ? last_item : reinterpret_cast<const float*>(&items[at[k]]);
+    return _mm_loadu_ps(item);
+  };
+  for (int k = 0; k < kShadeLanes; k += 4) {
+    __m128 r0 = row(k), r1 = row(k + 1), r2 = row(k + 2), r3 = row(k + 3);
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    _mm_storeu_ps(reinterpret_cast<float*>(&rows[0][k]), r0);
+    _mm_storeu_ps(reinterpret_cast<float*>(&rows[1][k]), r1);
+    _mm_storeu_ps(reinterpret_cast<float*>(&rows[2][k]), r2);
+  }
+#else
+  for (int a = 0; a < 3; ++a)
+    for (int k = 0; k < kShadeLanes; ++k) rows[a][k] = items[at[k]][a];
+#endif
+}
+
+}  // namespace
+
+// The attributes of every lane, fetched from the mesh one attribute at a time for all sixteen
+// lanes: sixteen independent loads whose cache misses overlap, not a chain of dependent loads
+// per hit. Unused lanes fetch lane 0's triangle.
 void ShadeBatch::fetch_from_mesh() {
   const TriangleMesh& mesh = *mesh_;
   mesh_ = nullptr;
@@ -71,13 +111,11 @@ void ShadeBatch::fetch_from_mesh() {
   for (int k = 0; k < kShadeLanes; ++k)
     material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
   uint32_t index[3][kShadeLanes];
-  for (int v = 0; v < 3; ++v)
-    for (int k = 0; k < kShadeLanes; ++k) index[v][k] = mesh.indices[triangle[k]][v];
-  for (int v = 0; v < 3; ++v)
-    for (int a = 0; a < 3; ++a) {
-      for (int k = 0; k < kShadeLanes; ++k) p_[v][a][k] = mesh.positions[index[v][k]][a];
-      for (int k = 0; k < kShadeLanes; ++k) n_[v][a][k] = mesh.normals[index[v][k]][a];
-    }
+  gather_rows(mesh.indices, triangle, index);
+  for (int v = 0; v < 3; ++v) {
+    gather_rows(mesh.positions, index[v], p_[v]);
+    gather_rows(mesh.normals, index[v], n_[v]);
+  }
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[material[k]][a];
   for (int k = 0; k < kShadeLanes; ++k) {
