@@ -6,6 +6,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include "common/streaming_copy.h"
+
 namespace rvr {
 
 int resolve_thread_count(int requested) {
@@ -39,6 +41,7 @@ void for_each_tile(int width, int height, int threads,
   threads = resolve_thread_count(threads);
   if (threads == 1) {
     for (int i = 0; i < tile_count; ++i) tile_fn(make_tile(i), 0);
+    streaming_copy_fence();
     return;
   }
   tbb::task_arena arena(threads);
@@ -46,6 +49,7 @@ void for_each_tile(int width, int height, int threads,
     tbb::parallel_for(tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
       const int worker = tbb::this_task_arena::current_thread_index();
       for (int i = r.begin(); i < r.end(); ++i) tile_fn(make_tile(i), worker);
+      streaming_copy_fence();  // once per range: a fence waits for every store in flight
     });
   });
 }

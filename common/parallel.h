@@ -18,7 +18,9 @@ int resolve_thread_count(int requested);  // 0 -> every core
 
 // Calls tile_fn(tile, worker) for every tile of a width x height image, on `threads`
 // threads (1: the calling thread, in order). worker is in [0, threads) and lets callers keep
-// per-thread counters without sharing. tile_size defaults to kTileSize.
+// per-thread counters without sharing. tile_size defaults to kTileSize. tile_fn may write with
+// non-temporal stores (common/streaming_copy.h): each worker fences them before it reports its
+// tiles done, so they are all visible when for_each_tile returns.
 void for_each_tile(int width, int height, int threads,
                    const std::function<void(const Tile&, int worker)>& tile_fn,
                    int tile_size = kTileSize);

@@ -431,8 +431,6 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
       job.camera.width(), job.camera.height(), job.threads,
       [&](const Tile& tile, int worker) {
         hits[size_t(worker)] += render_tile<Shade>(job, tile, frame, scratch[size_t(worker)]);
-        // the tile's non-temporal stores, visible before the frame is handed on
-        if (Shade) streaming_copy_fence();
       },
       kEmbreeTileSize);
   job.accel.throw_if_error(Shade ? "rendering" : "tracing");
