@@ -134,13 +134,18 @@ class FragmentWriter {
       return;
     }
     // Forward shading: every passing fragment is shaded, overdraw costs shading.
-    if (!have_attributes_) {
-      attributes_ = batch_->attributes(triangle_->local);
-      have_attributes_ = true;
-    }
     ++counters_.shaded;
     waiting_[batch_shader_.size()] = {sample, hit};
-    batch_shader_.add(attributes_, hit);
+    if (batch_->mesh) {
+      // in memory: the batch fetches the attributes of all its lanes at once when it shades
+      batch_shader_.add(*batch_->mesh, hit);
+    } else {
+      if (!have_attributes_) {
+        attributes_ = batch_->attributes(triangle_->local);
+        have_attributes_ = true;
+      }
+      batch_shader_.add(attributes_, hit);
+    }
     if (batch_shader_.full()) flush();
   }
 
