@@ -2,11 +2,13 @@
 // raycast:embree: the same pixels-then-triangles loop, with Embree's BVH in place of "every
 // triangle" and with rays traced in groups.
 //
-//   frame:  tiles of 8x8 pixels in parallel (common/parallel.h)
+//   frame:  tiles of 16x16 pixels in parallel (common/parallel.h)
 //   tile:   skipped when it lies outside the scene's projected bounding box (all its rays would
 //           miss: the box test at the BVH's root, done once per tile instead of per ray);
-//           else its 64 x spp samples in a fixed slot order (4x4-pixel blocks, sample by
-//           sample): pass 1 traces them all, pass 2 the shadow rays, pass 3 shades and stores
+//           else its 256 x spp samples in a fixed slot order (4x4-pixel blocks, sample by
+//           sample): pass 1 traces them all, pass 2 the shadow rays, pass 3 shades them into
+//           the tile's image in cache, which goes to the frame row by row with non-temporal
+//           stores (common/streaming_copy.h), misses included
 //   trace:  by mode (options["mode"]):
 //             packet    rtcIntersect16/8/4, the device's native width: the default, fastest
 //                       here (bench_raycast, 1920x1080 bunny, 1 thread, full frame: packet16

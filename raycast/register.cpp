@@ -16,7 +16,7 @@ void register_renderers(RendererRegistry& registry) {
                "ray casting through a uniform grid, Amanatides-Woo 3D-DDA (options: density)",
                [] { return std::make_unique<GridRenderer>(); });
   registry.add("raycast:embree",
-               "ray casting with Embree's BVH, packets over 8x8 tiles (options: quality, mode)",
+               "ray casting with Embree's BVH, packets over 16x16 tiles (options: quality, mode)",
                [] { return std::make_unique<EmbreeRenderer>(); });
 }
 
