@@ -27,4 +27,19 @@ while [ "$round" -le "$rounds" ]; do
   round=$((round + 1))
 done
 echo "best of $rounds rounds, ms per 1920x1080 frame ($threads threads):"
-awk '{ if (!($1 in best) || $2 < best[$1]) best[$1] = $2 } END { for (k in best) printf "  %-45s %8.2f\n", k, best[k] }' "$tmp/times" | sort
+awk -v t="$threads" '
+  { if (!($1 in best) || $2 < best[$1]) best[$1] = $2 }
+  END {
+    printf "  %-9s %14s %12s %14s %14s %12s\n", "model", "viewer_stream", "embree", "embree_bare",
+           "embree/viewer", "embree/bare"
+    split("bunny sphere1m", models, " ")
+    for (m = 1; m <= 2; ++m) {
+      vs = "viewer_stream/" models[m] "/threads:" t
+      full = "embree/" models[m] "/packet16/threads:" t
+      bare = "embree_bare/" models[m] "/packet16/threads:" t
+      if (!(vs in best) || !(full in best) || !(bare in best)) { printf "  %-9s missing\n", models[m]; continue }
+      printf "  %-9s %14.2f %12.2f %14.2f %14.2f %12.2f\n", models[m], best[vs], best[full],
+             best[bare], best[full] / best[vs], best[full] / best[bare]
+    }
+  }' "$tmp/times"
+echo "targets at 2 threads: embree/viewer <= 1.00, embree/bare <= 1.15"
