@@ -1,7 +1,7 @@
 # raycast/: pixels-then-triangles. Depends on common/ only.
 #   brute   every triangle per ray (the teaching path)
 #   grid    uniform grid, Amanatides-Woo 3D-DDA
-#   embree  Embree 3 BVH, packets / streams / single rays over 8x8 tiles
+#   embree  Embree 3 BVH, packets / streams / single rays over 16x16 tiles
 add_library(rvr_raycast
   brute_renderer.cpp
   cast_frame.cpp

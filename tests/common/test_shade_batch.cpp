@@ -119,6 +119,58 @@ TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {
     expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, true);
 }
 
+// A batch added from the mesh reads each vertex and index as 16 bytes, 12 of its own and 4 of
+// the next; the last of each array has no next and is read from a copy. Here the last triangle
+// and the last vertex stand in every lane position (of the four a transpose takes), in arrays
+// exactly as long as they hold: an over-read is an ASan report, a wrong copy a wrong colour.
+TEST(ShadeBatch, TheLastVertexAndTriangleOfTheMeshInEveryLane) {
+  Scene scene = load_scene("gen:sphere?tris=200");
+  TriangleMesh& mesh = scene.mesh;
+  const ShadingContext context = make_shading_context(scene, Camera(scene.camera), ShadingMode::Phong);
+  // A copy of the triangle that faces the headlight most squarely (lit, so that reading any
+  // of its values wrong changes its colour), appended with three new vertices: the last
+  // triangle, made of the last vertices.
+  uint32_t facing = 0;
+  float best = 0.0f;
+  for (uint32_t t = 0; t < mesh.triangle_count(); ++t) {
+    const Triangle tri = mesh.triangle(t);
+    const float c = std::abs(glm::dot(
+        glm::normalize(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0])), context.forward));
+    if (c > best) best = c, facing = t;
+  }
+  const uint32_t first_new = uint32_t(mesh.positions.size());
+  for (int v = 0; v < 3; ++v) {
+    const uint32_t from = mesh.indices[facing][v];
+    mesh.positions.push_back(mesh.positions[from] * 1.01f);
+    mesh.normals.push_back(mesh.normals[from]);
+  }
+  if (!mesh.uvs.empty()) mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));
+  mesh.indices.push_back(glm::uvec3(first_new, first_new + 1, first_new + 2));
+  mesh.materials.push_back(0);
+  mesh.positions.shrink_to_fit();
+  mesh.normals.shrink_to_fit();
+  mesh.indices.shrink_to_fit();
+  mesh.materials.shrink_to_fit();
+  const uint32_t last_triangle = uint32_t(mesh.triangle_count() - 1);
+  ShadeBatch batch(context);
+  for (int position = 0; position < 4; ++position) {
+    std::vector<Hit> hits;
+    for (int k = 0; k < kShadeLanes; ++k) {
+      const float b = 0.05f * float(k % 7);
+      // the last triangle at lane position `position` of each group of four, others between
+      const uint32_t t = k % 4 == position ? last_triangle : uint32_t(k * 13) % last_triangle;
+      hits.push_back(Hit{t, b, 0.5f - b, 2.0f});
+      batch.add(mesh, hits.back());
+    }
+    glm::vec3 colors[kShadeLanes];
+    batch.shade(colors);
+    for (int k = 0; k < kShadeLanes; ++k)
+      EXPECT_TRUE(same_bits(colors[k], shade(context, mesh.triangle(hits[size_t(k)].triangle),
+                                             hits[size_t(k)], nullptr)))
+          << "lane " << k << ", last triangle at position " << position;
+  }
+}
+
 TEST(ShadeBatch, ShadowedLanesGetOnlyAmbient) {
   Scene scene = load_scene("gen:sphere?tris=200");
   const ShadingContext context =

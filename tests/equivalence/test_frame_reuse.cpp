@@ -54,6 +54,17 @@ TEST(FrameReuse, EveryRendererDrawsTheFreshImageIntoAUsedFrame) {
         renderer->render(sphere, settings_of(w, h, 1, ShadingMode::Phong), stats);
     EXPECT_TRUE(same_bytes(used.color, sphere_fresh.color));
     EXPECT_TRUE(same_bytes(used.triangle, sphere_fresh.triangle));
+    // And a scene with nothing in it over that image: every sample must be written back to
+    // the background, also where a renderer skips work (raycast:embree's tiles off the
+    // scene's bounds, raster:tiled's tiles without triangles).
+    Scene empty = sphere;
+    empty.mesh = TriangleMesh{};
+    renderer->render_into(empty, settings_of(w, h, 1, ShadingMode::Phong), stats, used);
+    const Frame empty_fresh = renderer->render(empty, settings_of(w, h, 1, ShadingMode::Phong), stats);
+    EXPECT_TRUE(same_bytes(used.color, empty_fresh.color));
+    EXPECT_TRUE(same_bytes(used.depth, empty_fresh.depth));
+    EXPECT_TRUE(same_bytes(used.triangle, empty_fresh.triangle));
+    for (const uint32_t id : used.triangle) ASSERT_EQ(id, kNoTriangle);
   }
 }
 

@@ -112,6 +112,21 @@ TEST(RaycastAgreement, SeededRandomViewsSameTriangleIds) {
   }
 }
 
+// raycast:embree works in 16x16 tiles whose rows go to the frame in whole cache lines where
+// they can (common/streaming_copy.h): widths that are not a multiple of 16 give tiles cut at
+// the right edge and rows that fall back to memcpy, at every sample count.
+TEST(RaycastAgreement, PartialTilesAtOddSizesSameTriangleIds) {
+  const Scene scene = load_scene("gen:sphere?tris=2000");
+  for (const auto& [width, height] : {std::pair{37, 23}, std::pair{17, 5}, std::pair{1, 1}})
+    for (const int spp : {1, 4, 16}) {
+      RenderSettings settings = small_settings(width, height, spp);
+      settings.shadows = true;
+      expect_agreement(scene, settings,
+                       std::to_string(width) + "x" + std::to_string(height) + " spp " +
+                           std::to_string(spp));
+    }
+}
+
 TEST(RaycastAgreement, FourSamplesPerPixelSameTriangleIds) {
   const Scene scene = load_scene("gen:sphere?tris=3000");
   expect_agreement(scene, small_settings(64, 48, 4), "gen:sphere spp 4");
