@@ -25,11 +25,8 @@ class MemoryLedger;
 //    stores (common/streaming_copy.h).
 inline constexpr size_t kFrameAlignment = 64;
 template <class T>
-struct UninitializedAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitializedAllocator<U>;
-  };
+struct UninitializedAllocator {  // complete in itself: nothing unaligned to inherit
+  using value_type = T;
   UninitializedAllocator() = default;
   template <class U>
   UninitializedAllocator(const UninitializedAllocator<U>&) noexcept {}
@@ -46,6 +43,10 @@ struct UninitializedAllocator : std::allocator<T> {
   template <class U, class... Args>
   void construct(U* p, Args&&... args) {
     ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+  template <class U>
+  bool operator==(const UninitializedAllocator<U>&) const noexcept {
+    return true;  // stateless: any one frees what another allocated
   }
 };
 template <class T>
