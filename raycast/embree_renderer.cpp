@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <limits>
 #include <memory>
 #include <string>
@@ -30,7 +29,7 @@ namespace {
 
 // Tiles are 16 pixels square: sixteen 4x4-pixel blocks of 16 samples each. 16 pixels make a
 // tile row of whole cache lines in each of the frame's buffers (16 colours are 192 bytes), so
-// a finished tile goes out with non-temporal stores (TileImage).
+// a finished tile goes out with non-temporal stores (copy_tile_image).
 constexpr int kEmbreeTileSize = 16;
 constexpr int kBlocksPerTileRow = kEmbreeTileSize / 4;
 constexpr int kSlotsPerTilePerSample = kEmbreeTileSize * kEmbreeTileSize;
@@ -52,45 +51,25 @@ inline SlotSample slot_sample(const Tile& tile, int slot) {
   return {x, y, s, x < tile.x1 && y < tile.y1};
 }
 
-// A tile's samples laid out as its rows stand in the frame (pixel-major, kEmbreeTileSize * spp
-// samples a row), built in cache and copied out whole: every sample of the frame is written
-// once, in full cache lines, with nothing read first (common/streaming_copy.h). Between tiles
-// it holds only misses (background, +inf, no triangle): a tile's hits are stored over them,
-// the rows copied out, and the hit samples set back to misses.
-struct TileImage {
-  std::vector<glm::vec3> color;
-  std::vector<float> depth;
-  std::vector<uint32_t> triangle;
-  int spp = 1;
+// A tile's samples are shaded into a small Frame of the tile's size (TileScratch::image), built
+// in cache and copied out whole: every sample of the frame is written once, in full cache
+// lines, with nothing read first (common/streaming_copy.h). Between tiles the image holds only
+// misses: a tile's hits are stored over them, the rows copied out, and the hit samples set back
+// to misses.
+size_t tile_image_index(const Tile& tile, const SlotSample& ss, const Frame& image) {
+  return image.index(ss.x - tile.x0, ss.y - tile.y0, ss.s);
+}
 
-  void prepare(int spp_, glm::vec3 background) {
-    spp = spp_;
-    const size_t n = size_t(kSlotsPerTilePerSample) * size_t(spp);
-    color.assign(n, background);
-    depth.assign(n, std::numeric_limits<float>::infinity());
-    triangle.assign(n, kNoTriangle);
+// The tile's rows of `image` into the frame, whose samples there they replace.
+void copy_tile_image(const Frame& image, const Tile& tile, Frame& frame) {
+  const size_t row_samples = size_t(tile.x1 - tile.x0) * size_t(image.spp);
+  for (int y = tile.y0; y < tile.y1; ++y) {
+    const size_t from = image.index(0, y - tile.y0), to = frame.index(tile.x0, y);
+    streaming_copy(&frame.color[to], &image.color[from], row_samples * sizeof(glm::vec3));
+    streaming_copy(&frame.depth[to], &image.depth[from], row_samples * sizeof(float));
+    streaming_copy(&frame.triangle[to], &image.triangle[from], row_samples * sizeof(uint32_t));
   }
-  size_t index(const Tile& tile, const SlotSample& ss) const {
-    return (size_t(ss.y - tile.y0) * kEmbreeTileSize + size_t(ss.x - tile.x0)) * size_t(spp) +
-           size_t(ss.s);
-  }
-  // Row by row into the frame, whose samples there it replaces.
-  void copy_to(const Tile& tile, Frame& frame) const {
-    const size_t row_samples = size_t(tile.x1 - tile.x0) * size_t(spp);
-    for (int y = tile.y0; y < tile.y1; ++y) {
-      const size_t from = size_t(y - tile.y0) * kEmbreeTileSize * size_t(spp);
-      const size_t to = frame.index(tile.x0, y);
-      streaming_copy(&frame.color[to], &color[from], row_samples * sizeof(glm::vec3));
-      streaming_copy(&frame.depth[to], &depth[from], row_samples * sizeof(float));
-      streaming_copy(&frame.triangle[to], &triangle[from], row_samples * sizeof(uint32_t));
-    }
-  }
-  void store(size_t i, const Hit& hit, glm::vec3 rgb) {
-    color[i] = rgb;
-    depth[i] = hit.depth;
-    triangle[i] = hit.triangle;
-  }
-};
+}
 
 // One worker's scratch, reused from tile to tile: no allocation per pixel.
 struct alignas(64) TileScratch {
@@ -101,7 +80,7 @@ struct alignas(64) TileScratch {
   std::vector<int> stream_slot;   // which slot each stream entry belongs to
   std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
   std::unique_ptr<ShadeBatch> batch;
-  TileImage image;
+  Frame image;  // kEmbreeTileSize square: the tile being shaded
   RayCounters counters;
 };
 
@@ -368,7 +347,7 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
       tile.y0 >= job.covered.w) {
-    if constexpr (Shade) scratch.image.copy_to(tile, *frame);
+    if constexpr (Shade) copy_tile_image(scratch.image, tile, *frame);
     return 0;
   }
 
@@ -384,7 +363,7 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), into the
   // tile's image over its misses; copy the image out, and put its misses back.
   ShadeBatch& batch = *scratch.batch;
-  TileImage& image = scratch.image;
+  Frame& image = scratch.image;
   glm::vec3 colors[kShadeLanes];
   const size_t count = scratch.hit_slots.size();
   for (size_t first = 0; first < count; first += kShadeLanes) {
@@ -397,13 +376,14 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
     batch.shade(colors);
     for (size_t h = first; h < last; ++h) {
       const uint16_t j = scratch.hit_slots[h];
-      image.store(image.index(tile, slot_sample(tile, j)), scratch.hits[j], colors[h - first]);
+      image.store(tile_image_index(tile, slot_sample(tile, j), image), scratch.hits[j],
+                  colors[h - first]);
     }
   }
-  image.copy_to(tile, *frame);
+  copy_tile_image(image, tile, *frame);
   const Hit miss{kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()};
   for (const uint16_t j : scratch.hit_slots)
-    image.store(image.index(tile, slot_sample(tile, j)), miss, job.shading.background);
+    image.store(tile_image_index(tile, slot_sample(tile, j), image), miss, job.shading.background);
   counters.shaded += hits;
   if (job.shadows) counters.shadow_rays += hits * lights;
   return hits;
@@ -423,7 +403,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.hit_slots.reserve(slots);
     if (Shade) {
       s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
-      s.image.prepare(spp, job.shading.background);
+      s.image.reset(kEmbreeTileSize, kEmbreeTileSize, spp, job.shading.background, false, nullptr);
     }
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
