@@ -24,6 +24,10 @@ ShadeBatch::ShadeBatch(const ShadingContext& context)
     kd_table_.push_back(m.kd);
   }
   single_material_ = context.materials.size() == 1;
+  uniform_vector_ = single_material_ && vector_material_[0];
+  if (uniform_vector_)
+    for (int a = 0; a < 3; ++a)
+      for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[0][a];
 }
 
 void ShadeBatch::set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal) {
@@ -77,13 +81,11 @@ template <class Item, class Out>
 void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)[3][kShadeLanes]) {
   static_assert(sizeof(Item) == 12 && sizeof(Out) == 4, "three 4-byte components");
 #if defined(__SSE2__)
+  const float* data = reinterpret_cast<const float*>(items.data());
   const size_t last = items.size() - 1;
   alignas(16) float last_item[4] = {};
   std::memcpy(last_item, &items[last], sizeof(Item));
-  auto row = [&](int k) {
-    const float* item = at[k] == last ? last_item : reinterpret_cast<const float*>(&items[at[k]]);
-    return _mm_loadu_ps(item);
-  };
+  auto row = [&](int k) { return _mm_loadu_ps(at[k] == last ? last_item : data + 3 * size_t(at[k])); };
   for (int k = 0; k < kShadeLanes; k += 4) {
     __m128 r0 = row(k), r1 = row(k + 1), r2 = row(k + 2), r3 = row(k + 3);
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
@@ -97,31 +99,53 @@ void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)
 #endif
 }
 
+// triangle[k], b1[k], b2[k] = hits[k]'s, for all sixteen lanes: a Hit is 16 bytes (the id
+// and three floats), so four hits are one 4x4 transpose.
+void split_hits(const Hit (&hits)[kShadeLanes], uint32_t (&triangle)[kShadeLanes],
+                float (&b1)[kShadeLanes], float (&b2)[kShadeLanes]) {
+  static_assert(sizeof(Hit) == 16 && alignof(Hit) == 4, "an id and three floats");
+#if defined(__SSE2__)
+  for (int k = 0; k < kShadeLanes; k += 4) {
+    const float* h = reinterpret_cast<const float*>(&hits[k]);
+    __m128 r0 = _mm_loadu_ps(h), r1 = _mm_loadu_ps(h + 4), r2 = _mm_loadu_ps(h + 8),
+           r3 = _mm_loadu_ps(h + 12);
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(&triangle[k]), _mm_castps_si128(r0));
+    _mm_storeu_ps(&b1[k], r1);
+    _mm_storeu_ps(&b2[k], r2);
+  }
+#else
+  for (int k = 0; k < kShadeLanes; ++k) {
+    triangle[k] = hits[k].triangle;
+    b1[k] = hits[k].b1;
+    b2[k] = hits[k].b2;
+  }
+#endif
+}
+
 }  // namespace
 
 // The attributes of every lane, fetched from the mesh one attribute at a time for all sixteen
 // lanes: sixteen independent loads whose cache misses overlap, not a chain of dependent loads
-// per hit. Unused lanes fetch lane 0's triangle.
+// per hit. Unused lanes repeat lane 0's hit.
 void ShadeBatch::fetch_from_mesh() {
   const TriangleMesh& mesh = *mesh_;
   mesh_ = nullptr;
+  for (int k = count_; k < kShadeLanes; ++k) hit_[k] = hit_[0];
   uint32_t triangle[kShadeLanes];
-  uint32_t material[kShadeLanes];
-  for (int k = 0; k < kShadeLanes; ++k) triangle[k] = hit_[k < count_ ? k : 0].triangle;
-  for (int k = 0; k < kShadeLanes; ++k)
-    material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
+  split_hits(hit_, triangle, b1_, b2_);
   uint32_t index[3][kShadeLanes];
   gather_rows(mesh.indices, triangle, index);
   for (int v = 0; v < 3; ++v) {
     gather_rows(mesh.positions, index[v], p_[v]);
     gather_rows(mesh.normals, index[v], n_[v]);
   }
+  if (uniform_vector_) return;
+  uint32_t material[kShadeLanes];
+  for (int k = 0; k < kShadeLanes; ++k)
+    material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[material[k]][a];
-  for (int k = 0; k < kShadeLanes; ++k) {
-    b1_[k] = hit_[k].b1;
-    b2_[k] = hit_[k].b2;
-  }
   // Lanes whose material needs shade() itself take their whole triangle.
   for (int k = 0; k < count_; ++k) {
     scalar_[k] = !vector_material_[material[k]];
@@ -177,10 +201,33 @@ void ShadeBatch::shade_vector_lanes() {
   }
 }
 
+// colors[k] = lane k of color_, for the batch's lanes: per four lanes one 4x4 transpose (the
+// fourth row unused) and a 16-byte store per lane, whose fourth float the next lane's store
+// overwrites; the group's last lane stores only its 12 bytes.
+void ShadeBatch::write_vector_colors(glm::vec3* colors) const {
+  int k = 0;
+#if defined(__SSE2__)
+  static_assert(sizeof(glm::vec3) == 12, "three packed floats");
+  for (; k + 4 <= count_; k += 4) {
+    __m128 r0 = _mm_load_ps(&color_[0][k]), r1 = _mm_load_ps(&color_[1][k]),
+           r2 = _mm_load_ps(&color_[2][k]), r3 = _mm_setzero_ps();
+    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
+    float* out = reinterpret_cast<float*>(&colors[k]);
+    _mm_storeu_ps(out, r0);
+    _mm_storeu_ps(out + 3, r1);
+    _mm_storeu_ps(out + 6, r2);
+    _mm_storel_pi(reinterpret_cast<__m64*>(out + 9), r3);
+    _mm_store_ss(out + 11, _mm_movehl_ps(r3, r3));
+  }
+#endif
+  for (; k < count_; ++k) colors[k] = lane_vec(color_, k);
+}
+
 void ShadeBatch::shade(glm::vec3* colors) {
   if (mesh_) fetch_from_mesh();
-  bool any_vector = false;
-  for (int k = 0; k < count_; ++k) any_vector |= !scalar_[k];
+  bool any_vector = uniform_vector_ && count_ > 0;
+  if (!uniform_vector_)
+    for (int k = 0; k < count_; ++k) any_vector |= !scalar_[k];
   if (any_vector) {
     if (context_.mode == ShadingMode::Flat)
       shade_vector_lanes<true>();
@@ -188,11 +235,14 @@ void ShadeBatch::shade(glm::vec3* colors) {
       shade_vector_lanes<false>();
   }
   const size_t lights = context_.lights.size();
-  for (int k = 0; k < count_; ++k)
-    colors[k] = scalar_[k]
-                    ? rvr::shade(context_, triangle_[k], hit_[k],
-                                 has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
-                    : lane_vec(color_, k);
+  if (uniform_vector_)
+    write_vector_colors(colors);
+  else
+    for (int k = 0; k < count_; ++k)
+      colors[k] = scalar_[k]
+                      ? rvr::shade(context_, triangle_[k], hit_[k],
+                                   has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
+                      : lane_vec(color_, k);
   if (any_visibility_) {  // back to all lit for the next batch
     std::fill(lit_.begin(), lit_.end(), 1.0f);
     std::fill(std::begin(has_visibility_), std::end(has_visibility_), false);

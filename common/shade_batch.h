@@ -55,6 +55,7 @@ class ShadeBatch {
   void set_surface(int lane, uint32_t material, const Hit& hit);
   void add_visibility(int lane, const float* light_visibility);
   void fetch_from_mesh();
+  void write_vector_colors(glm::vec3* colors) const;
   template <bool kFlat>
   void shade_vector_lanes();
 
@@ -62,10 +63,13 @@ class ShadeBatch {
   std::vector<uint8_t> vector_material_;  // per material: 1 where its hits take the vector path
   std::vector<glm::vec3> kd_table_;       // per material: its diffuse colour
   bool single_material_;                  // the mesh's material ids are all 0
+  // Single material on the vector path: kd_ holds its colour in every lane for good, and no
+  // lane ever goes to shade(), so the per-lane material steps are skipped.
+  bool uniform_vector_;
   int count_ = 0;
 
   // Per lane.
-  Hit hit_[kShadeLanes];
+  alignas(64) Hit hit_[kShadeLanes];
   bool scalar_[kShadeLanes] = {};  // shaded by shade() from triangle_
   bool has_visibility_[kShadeLanes] = {};
   Triangle triangle_[kShadeLanes];
