@@ -1,14 +1,17 @@
 #pragma once
-// Camera rays for whole packets at once: Camera::ray_through's arithmetic, inline, so the
-// compiler can vectorise it over a packet's lanes. The operations are the same as in
-// common/camera.cpp, in the same order (and the build forbids FMA contraction), so the rays are
-// bit-identical to ray_through's; tests/raycast/test_camera_rays.cpp checks that they stay so.
-// (Moving ray_through itself inline into common/camera.h would make this file unnecessary.)
+// Camera rays for raycast:embree: Camera::ray_through's arithmetic inline, and for packets by
+// table (SampleDirections: a direction is a column's term plus a row's, with no division per
+// ray). The operations are the same as in common/camera.cpp, in the same order (and the build
+// forbids FMA contraction), so the rays are bit-identical to ray_through's;
+// tests/raycast/test_camera_rays.cpp checks that they stay so.
 #include <cmath>
+#include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "common/camera.h"
+#include "common/samples.h"
 
 namespace rvr::raycast {
 
@@ -30,29 +33,20 @@ class CameraRays {
   }
 
   // The direction of the ray through raster position (x, y); dot(direction, forward) == 1.
-  glm::vec3 direction(float x, float y) const {
-    const double ndc_x = 2.0 * x / width_ - 1.0;
-    const double ndc_y = 1.0 - 2.0 * y / height_;
-    const double sx = ndc_x * tan_half_ * aspect_;
-    const double sy = ndc_y * tan_half_;
-    return glm::vec3(forward_ + sx * right_ + sy * up_);
-  }
+  glm::vec3 direction(float x, float y) const { return glm::vec3(column_term(x) + row_term(y)); }
 
-  // Directions for n <= 16 raster positions, into separate x, y, z arrays (a packet's layout).
-  // The same arithmetic as direction(), written on scalars so that the compiler vectorises it.
-  void directions(const float* x, const float* y, int n, float* dx, float* dy, float* dz) const {
-    const double fx = forward_.x, fy = forward_.y, fz = forward_.z;
-    const double rx = right_.x, ry = right_.y, rz = right_.z;
-    const double ux = up_.x, uy = up_.y, uz = up_.z;
-    for (int k = 0; k < n; ++k) {
-      const double ndc_x = 2.0 * double(x[k]) / width_ - 1.0;
-      const double ndc_y = 1.0 - 2.0 * double(y[k]) / height_;
-      const double sx = ndc_x * tan_half_ * aspect_;
-      const double sy = ndc_y * tan_half_;
-      dx[k] = float(fx + sx * rx + sy * ux);
-      dy[k] = float(fy + sx * ry + sy * uy);
-      dz[k] = float(fz + sx * rz + sy * uz);
-    }
+  // direction() is forward + sx * right + sy * up, summed left to right: its first two terms
+  // depend on x alone and the last on y alone, so tables of them per column and per row
+  // (SampleDirections) give every direction with three additions and the same bits.
+  glm::dvec3 column_term(float x) const {
+    const double ndc_x = 2.0 * double(x) / width_ - 1.0;
+    const double sx = ndc_x * tan_half_ * aspect_;
+    return forward_ + sx * right_;
+  }
+  glm::dvec3 row_term(float y) const {
+    const double ndc_y = 1.0 - 2.0 * double(y) / height_;
+    const double sy = ndc_y * tan_half_;
+    return sy * up_;
   }
 
   glm::vec3 origin() const { return origin_; }
@@ -64,6 +58,40 @@ class CameraRays {
   double tan_half_, aspect_, width_, height_;
   glm::vec3 origin_;
   float t_near_, t_far_;
+};
+
+// CameraRays' column and row terms for every sample position of a width x height image, one
+// table per sample of the pattern: a packet's directions without a division. Columns and rows
+// run on past the image by `margin` positions, for packet lanes beyond its edge.
+class SampleDirections {
+ public:
+  SampleDirections(const CameraRays& rays, std::span<const glm::ivec2> pattern_sixteenths,
+                   int width, int height, int margin)
+      : columns_(size_t(width + margin)), rows_(size_t(height + margin)) {
+    for (const glm::ivec2 offset : pattern_sixteenths) {
+      for (size_t x = 0; x < columns_; ++x)
+        column_.push_back(rays.column_term(sample_position(int(x), 0, offset).x));
+      for (size_t y = 0; y < rows_; ++y)
+        row_.push_back(rays.row_term(sample_position(0, int(y), offset).y));
+    }
+  }
+
+  // Directions for the n lanes of a packet on sample s whose lane k lies at column
+  // x0 + k % 4 and row y0 + k / 4 (a 4-wide block), into a packet's x, y, z arrays.
+  void packet(int s, int x0, int y0, int n, float* dx, float* dy, float* dz) const {
+    const glm::dvec3* column = &column_[size_t(s) * columns_ + size_t(x0)];
+    const glm::dvec3* row = &row_[size_t(s) * rows_ + size_t(y0)];
+    for (int k = 0; k < n; ++k) {
+      const glm::dvec3 c = column[k & 3], r = row[k >> 2];
+      dx[k] = float(c.x + r.x);
+      dy[k] = float(c.y + r.y);
+      dz[k] = float(c.z + r.z);
+    }
+  }
+
+ private:
+  size_t columns_, rows_;
+  std::vector<glm::dvec3> column_, row_;  // [sample][column], [sample][row]
 };
 
 }  // namespace rvr::raycast

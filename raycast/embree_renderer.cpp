@@ -162,22 +162,17 @@ void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots
   for (int base = 0; base < slots; base += W) {
     // Lane 0's sample; the packet's lanes follow four to a row of its 4x4 block.
     const SlotSample first = slot_sample(tile, base);
-    const glm::ivec2 offset = job.pattern[size_t(first.s)];
-    const float ox = float(offset.x) / 16.0f, oy = float(offset.y) / 16.0f;  // as sample_position
     alignas(64) RTCRayHitNt<W> packet;
     alignas(64) int valid[W];
-    alignas(64) float sample_x[W], sample_y[W];
     int active = 0;
     for (int k = 0; k < W; ++k) {
       const int x = first.x + (k & 3), y = first.y + (k >> 2);
       valid[k] = (x < tile.x1 && y < tile.y1) ? -1 : 0;
       active += valid[k] & 1;
-      sample_x[k] = float(x) + ox;
-      sample_y[k] = float(y) + oy;
     }
     if (active == 0) continue;
-    // Simple loops over the lanes, which the compiler vectorises.
-    rays.directions(sample_x, sample_y, W, packet.ray.dir_x, packet.ray.dir_y, packet.ray.dir_z);
+    job.directions.packet(first.s, first.x, first.y, W, packet.ray.dir_x, packet.ray.dir_y,
+                          packet.ray.dir_z);
     for (int k = 0; k < W; ++k) {
       packet.ray.org_x[k] = origin.x;
       packet.ray.org_y[k] = origin.y;
@@ -486,6 +481,7 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
       rays(camera),
       shading(make_shading_context(scene_, camera, settings.shading)),
       pattern(sample_pattern_sixteenths(settings.spp)),
+      directions(rays, pattern, camera.width(), camera.height(), kEmbreeTileSize),
       mode(mode_),
       shadows(settings.shadows),
       shadow_offset(raycast::shadow_offset(scene_.bounds())),

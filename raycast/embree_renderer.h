@@ -51,6 +51,7 @@ struct EmbreeFrameJob {
   CameraRays rays;  // camera's rays, inline for packets (raycast/camera_rays.h)
   ShadingContext shading;
   std::span<const glm::ivec2> pattern;
+  SampleDirections directions;  // the packets' ray directions, by table (raycast/camera_rays.h)
   EmbreeMode mode;
   bool shadows;
   float shadow_offset;
