@@ -115,8 +115,10 @@ TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
 TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {
   // No lights of its own: the headlight; one plain material: every lane on the vector path.
   const Scene scene = load_scene("gen:sphere?tris=5000");
-  for (int lanes : {3, kShadeLanes})
-    expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, true);
+  // 3 and 5 lanes: colours written out lane by lane, and four by a transpose plus one.
+  for (int lanes : {3, 5, kShadeLanes})
+    for (bool from_mesh : {false, true})
+      expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, from_mesh);
 }
 
 // A batch added from the mesh reads each vertex and index as 16 bytes, 12 of its own and 4 of
