@@ -326,13 +326,21 @@ void trace_shadow_rays(const EmbreeFrameJob& job, TileScratch& scratch) {
 
 // ---- Tile and frame ------------------------------------------------------------------------
 
+// How much of a tile's work runs: the renderer's is Shade; the other two are the benchmark's
+// decomposition of it (render_embree_frame, store_embree_frame, trace_embree_frame).
+enum class TileWork {
+  Trace,  // pass 1 alone; the hits are counted, nothing is stored
+  Store,  // the tile image stored as Shade stores it, each hit white: no fetch, no shading
+  Shade,  // everything
+};
+
 // Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade into the tile's image, which then
 // replaces the tile's samples in the frame: the frame is not cleared before a render
-// (Frame::resize_for_overwrite), each tile writes all of its samples, misses too. With
-// Shade == false only pass 1 runs (the bare loop of the benchmark) and the hits are counted.
-template <bool Shade>
+// (Frame::resize_for_overwrite), each tile writes all of its samples, misses too.
+template <TileWork Work>
 uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
                      TileScratch& scratch) {
+  constexpr bool kStores = Work != TileWork::Trace;
   const int spp = int(job.pattern.size());
   const int slots = kSlotsPerTilePerSample * spp;
   RayCounters& counters = scratch.counters;
@@ -342,33 +350,36 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
       tile.y0 >= job.covered.w) {
-    if constexpr (Shade) copy_tile_image(scratch.image, tile, *frame);
+    if constexpr (kStores) copy_tile_image(scratch.image, tile, *frame);
     return 0;
   }
 
   // Pass 1: every camera ray of the tile.
   trace_camera_rays(job, tile, slots, scratch);
   const uint64_t hits = scratch.hit_slots.size();
-  if constexpr (!Shade) return hits;
+  if constexpr (!kStores) return hits;
 
   // Pass 2: one shadow ray per light from every hit.
   const size_t lights = job.shading.lights.size();
-  if (job.shadows) trace_shadow_rays(job, scratch);
+  if (Work == TileWork::Shade && job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), into the
-  // tile's image over its misses; copy the image out, and put its misses back.
+  // tile's image over its misses (Store: white); copy the image out, and put its misses back.
   ShadeBatch& batch = *scratch.batch;
   Frame& image = scratch.image;
   glm::vec3 colors[kShadeLanes];
+  if constexpr (Work == TileWork::Store) std::fill(std::begin(colors), std::end(colors), glm::vec3(1.0f));
   const size_t count = scratch.hit_slots.size();
   for (size_t first = 0; first < count; first += kShadeLanes) {
     const size_t last = std::min(count, first + kShadeLanes);
-    for (size_t h = first; h < last; ++h) {
-      const uint16_t j = scratch.hit_slots[h];
-      const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-      batch.add(job.scene.mesh, scratch.hits[j], lit);
+    if constexpr (Work == TileWork::Shade) {
+      for (size_t h = first; h < last; ++h) {
+        const uint16_t j = scratch.hit_slots[h];
+        const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
+        batch.add(job.scene.mesh, scratch.hits[j], lit);
+      }
+      batch.shade(colors);
     }
-    batch.shade(colors);
     for (size_t h = first; h < last; ++h) {
       const uint16_t j = scratch.hit_slots[h];
       image.store(tile_image_index(tile, slot_sample(tile, j), image), scratch.hits[j],
@@ -379,12 +390,14 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   const Hit miss{kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()};
   for (const uint16_t j : scratch.hit_slots)
     image.store(tile_image_index(tile, slot_sample(tile, j), image), miss, job.shading.background);
-  counters.shaded += hits;
-  if (job.shadows) counters.shadow_rays += hits * lights;
+  if constexpr (Work == TileWork::Shade) {
+    counters.shaded += hits;
+    if (job.shadows) counters.shadow_rays += hits * lights;
+  }
   return hits;
 }
 
-template <bool Shade>
+template <TileWork Work>
 uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScratch>& scratch) {
   const int spp = int(job.pattern.size());
   const size_t slots = size_t(kSlotsPerTilePerSample) * size_t(spp);
@@ -396,7 +409,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
-    if (Shade) {
+    if (Work != TileWork::Trace) {
       s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
       s.image.reset(kEmbreeTileSize, kEmbreeTileSize, spp, job.shading.background, false, nullptr);
     }
@@ -405,10 +418,10 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
   for_each_tile(
       job.camera.width(), job.camera.height(), job.threads,
       [&](const Tile& tile, int worker) {
-        hits[size_t(worker)] += render_tile<Shade>(job, tile, frame, scratch[size_t(worker)]);
+        hits[size_t(worker)] += render_tile<Work>(job, tile, frame, scratch[size_t(worker)]);
       },
       kEmbreeTileSize);
-  job.accel.throw_if_error(Shade ? "rendering" : "tracing");
+  job.accel.throw_if_error(Work == TileWork::Shade ? "rendering" : "tracing");
   uint64_t total = 0;
   for (uint64_t h : hits) total += h;
   return total;
@@ -490,15 +503,20 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
 
 void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats) {
   std::vector<TileScratch> scratch;
-  run_frame<true>(job, &frame, scratch);
+  run_frame<TileWork::Shade>(job, &frame, scratch);
   std::vector<RayCounters> counters;
   for (const TileScratch& s : scratch) counters.push_back(s.counters);
   add_counters(stats, counters, frame.sample_count(), false);
 }
 
+void store_embree_frame(const EmbreeFrameJob& job, Frame& frame) {
+  std::vector<TileScratch> scratch;
+  run_frame<TileWork::Store>(job, &frame, scratch);
+}
+
 uint64_t trace_embree_frame(const EmbreeFrameJob& job) {
   std::vector<TileScratch> scratch;
-  return run_frame<false>(job, nullptr, scratch);
+  return run_frame<TileWork::Trace>(job, nullptr, scratch);
 }
 
 void EmbreeRenderer::render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,

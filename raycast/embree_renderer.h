@@ -66,6 +66,11 @@ struct EmbreeFrameJob {
 // are written too, so it needs no clearing); adds rays, shadow rays, shaded samples to stats.
 void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats);
 
+// render_embree_frame's frame without shading: the same depths and triangle ids, the same
+// tile images copied out the same way, but every hit white and no shadow rays; the benchmark's
+// middle step between the bare loop and the full frame (what writing the frame costs).
+void store_embree_frame(const EmbreeFrameJob& job, Frame& frame);
+
 // The bare loop: the same camera rays through the same tiles and the same trace calls, with no
 // shading and nothing stored. Returns how many samples hit something.
 uint64_t trace_embree_frame(const EmbreeFrameJob& job);

@@ -4,7 +4,11 @@
 // wall-clock time; the CPU column is the whole process's (all threads).
 //
 //   embree/SCENE/MODE/threads:N       full frame: camera rays, Phong under the headlight, store
+//   embree_store/SCENE/MODE/threads:N the full frame's stores (depth, id, tile images copied
+//                                     out) with every hit white: no fetch, no shading
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
+//                                     or stored; so bare -> store is what writing the frame
+//                                     costs, store -> embree what shading costs
 //   embree_build/SCENE/QUALITY        the BVH build alone (2 threads)
 //   embree_quality/SCENE/QUALITY      full frames (packet16, 1 thread) over each build quality
 //   shade_only/SCENE                  shade() alone over one frame's hits (1 thread)
@@ -100,6 +104,20 @@ void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode
   render_embree_frame(job, frame, stats);  // warm-up
   for (auto _ : state) {
     render_embree_frame(job, frame, stats);
+    benchmark::DoNotOptimize(frame.color.data());
+    benchmark::ClobberMemory();
+  }
+  set_rate_counters(state, frame.sample_count());
+}
+
+void bm_embree_store(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
+  const Scene& scene = scene_named(scene_name);
+  const RenderSettings settings = frame_settings(1920, 1080, threads);
+  const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene, settings, mode);
+  Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
+  store_embree_frame(job, frame);  // warm-up
+  for (auto _ : state) {
+    store_embree_frame(job, frame);
     benchmark::DoNotOptimize(frame.color.data());
     benchmark::ClobberMemory();
   }
@@ -238,6 +256,8 @@ void register_all() {
         const std::string suffix = std::string(scene) + "/" + mode_name + "/threads:" + std::to_string(threads);
         RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads,
                           RTC_BUILD_QUALITY_MEDIUM)
+            ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
+        RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_store, scene, mode, threads)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
         RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene, mode, threads)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);

@@ -8,6 +8,7 @@
 #include "common/error.h"
 #include "common/scene_loader.h"
 #include "raycast/culling.h"
+#include "raycast/embree_renderer.h"
 #include "raycast/embree_scene.h"
 #include "raycast_test_util.h"
 
@@ -261,6 +262,33 @@ TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
             int64_t(scene.mesh.triangle_count() * 16));
   EXPECT_GT(stats.time(Phase::Build), 0.0);
   EXPECT_GT(stats.time(Phase::Render), 0.0);
+}
+
+// The benchmark's middle step (store_embree_frame) writes what the renderer writes, except the
+// colour: the same depths and ids, white where a ray hit, the background where none did; and
+// the bare loop counts exactly the samples that hit.
+TEST(RaycastEmbree, StoreStepWritesTheFramesDepthsAndIdsInWhite) {
+  const Scene scene = load_scene("gen:sphere?tris=20000");
+  const RenderSettings settings = small_settings(83, 61);  // partial tiles at the right and bottom
+  const std::vector<uint32_t> all = kept_triangles(scene.mesh, scene.camera.eye, false);
+  const EmbreeScene accel(scene.mesh, all, RTC_BUILD_QUALITY_MEDIUM, 2, nullptr);
+  const EmbreeFrameJob job(accel, scene, settings, EmbreeMode::Packet16);
+  Frame shaded = Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.3f), false, nullptr);
+  Frame stored = Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.7f), false, nullptr);
+  Stats stats;
+  render_embree_frame(job, shaded, stats);
+  store_embree_frame(job, stored);
+  size_t hits = 0;
+  for (size_t i = 0; i < shaded.sample_count(); ++i) {
+    ASSERT_EQ(stored.triangle[i], shaded.triangle[i]) << "sample " << i;
+    ASSERT_EQ(std::memcmp(&stored.depth[i], &shaded.depth[i], sizeof(float)), 0) << "sample " << i;
+    const bool hit = shaded.triangle[i] != kNoTriangle;
+    hits += hit;
+    ASSERT_EQ(stored.color[i], hit ? glm::vec3(1.0f) : job.shading.background) << "sample " << i;
+  }
+  EXPECT_GT(hits, 0u);
+  EXPECT_LT(hits, shaded.sample_count());
+  EXPECT_EQ(trace_embree_frame(job), hits);
 }
 
 // The device's error callback turns an Embree error into an exception with Embree's words.
