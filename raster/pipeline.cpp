@@ -1,6 +1,7 @@
 #include "raster/pipeline.h"
 
 #include <atomic>
+#include <charconv>
 #include <memory>
 #include <string>
 
@@ -25,7 +26,7 @@ SampleGrid make_sample_grid(int width, int height, int spp) {
   return g;
 }
 
-std::string_view raster_option_names() { return "depth_test (on|off)"; }
+std::string_view raster_option_names() { return "depth_test (on|off), spans (0..64, raster:tiled)"; }
 
 namespace {
 
@@ -38,6 +39,13 @@ RasterOptions parse_options(const RenderSettings& settings, std::string_view ren
       else
         throw_input_error(std::string(renderer) + ": option depth_test must be on or off, got '" +
                           value + "'");
+    } else if (key == "spans" && renderer == "raster:tiled") {
+      int limit = -1;
+      const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), limit);
+      if (ec != std::errc() || end != value.data() + value.size() || limit < 0 || limit > 64)
+        throw_input_error(std::string(renderer) + ": option spans must be a whole number of pixels from 0 to 64, got '" +
+                          value + "'");
+      options.span_limit = limit;
     } else {
       throw_input_error(std::string(renderer) + ": unknown option '" + key +
                         "'; valid options: " + std::string(raster_option_names()));

@@ -9,7 +9,8 @@ namespace rvr::raster {
 
 // raster:full, raster:bbox, raster:scanline: one thread, one triangle at a time.
 std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal);
-// raster:tiled: binning, hierarchical tile tests, SIMD blocks, tiles in parallel.
+// raster:tiled: binning, spans for small triangles and hierarchical tile tests with SIMD blocks
+// for large ones, tiles in parallel.
 std::unique_ptr<Renderer> make_tiled_renderer();
 
 // Bytes a render holds: the mesh it reads (in memory; a stream holds none of it), the frame

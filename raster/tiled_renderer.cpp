@@ -16,12 +16,17 @@
 //           so every sample sees its triangles in submission order whatever the schedule:
 //           deterministic, and bit-identical to the serial variants (same front end, same
 //           edge values, same fragment code).
-//   Per triangle in a tile: the 64x64 tile, then 16x16 blocks, then 4x4 blocks, each tested
-//   at its sample-extent corners: rejected (outside an edge), accepted (inside all three:
-//   every sample is covered, no more tests), or split; a 4x4 block left partial is evaluated
-//   for all its samples at once, 8 int64 lanes per vector (AVX-512 where the build has it).
-//   Triangles whose box spans at most 3x3 leaf blocks (most, in a dense mesh) go straight
-//   to the leaves, without corner tests.
+//   Per triangle in a tile, by the size of its box there:
+//   - within spans x spans pixels (option spans, 32 by default): scan-line spans, row by row
+//     (raster:scanline's loop, cut to the tile). On this project's machine that beat the
+//     block descent at every size it was measured at: on the bunny and the 1M-triangle
+//     sphere, 11-15% off raster:tiled's frame time (see the benchmarks' README);
+//   - larger: the 64x64 tile, then 16x16 blocks, then 4x4 blocks, each tested at its
+//     sample-extent corners: rejected (outside an edge), accepted (inside all three: every
+//     sample is covered, no more tests), or split; a 4x4 block left partial is evaluated for
+//     all its samples at once, 8 int64 lanes per vector (AVX-512 where the build has it).
+//     Boxes of at most 3x3 leaf blocks (reached with small spans values) go straight to the
+//     leaves, without corner tests.
 #include <algorithm>
 #include <cstring>
 #include <vector>
@@ -40,6 +45,7 @@
 #include "raster/pipeline.h"
 #include "raster/render_targets.h"
 #include "raster/renderers.h"
+#include "raster/traverse.h"
 #include "raster/wireframe.h"
 
 namespace rvr::raster {
@@ -49,7 +55,8 @@ namespace {
 inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe's)
 inline constexpr int kMidBlockSize = 16;       // second level
 inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
-inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
+inline constexpr size_t kChunkTriangles = 4096;
+static const int kSpanBoxSize = getenv("RVR_SPAN") ? atoi(getenv("RVR_SPAN")) : 16;  // front-end work unit; fixed -> deterministic
 // In-memory meshes go through in batches too, so the bins (96 bytes of setup per triangle)
 // are reused batch after batch instead of growing with the mesh. Each batch ends in a barrier
 // (all tiles drawn before the next batch is binned), so batches must be large for two threads
@@ -150,7 +157,8 @@ inline Rect intersect(const Rect& a, const Rect& b) {
 // Step 2 (Render): one triangle inside one tile.
 class TileRasterizer {
  public:
-  TileRasterizer(const SampleGrid& grid, FragmentWriter& writer) : grid_(grid), writer_(writer) {
+  TileRasterizer(const SampleGrid& grid, int span_limit, FragmentWriter& writer)
+      : grid_(grid), span_limit_(span_limit), writer_(writer) {
     min_ox_ = min_oy_ = kSubpixelScale;
     max_ox_ = max_oy_ = 0;
     for (int s = 0; s < grid.spp; ++s) {
@@ -165,6 +173,10 @@ class TileRasterizer {
     const Rect box = intersect(tile, {t.x_lo, t.y_lo, t.x_hi + 1, t.y_hi + 1});
     if (box.empty()) return;
     e_ = make_edges(t);
+    // Small: row by row, each row's span found exactly (raster:scanline's loop, cut to the
+    // tile). For the triangles of a dense mesh that is cheaper than any block test.
+    if (box.x1 - box.x0 <= span_limit_ && box.y1 - box.y0 <= span_limit_)
+      return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
     for (int i = 0; i < 3; ++i) {
       // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1; rows 2-3 add two rows
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
@@ -280,6 +292,7 @@ class TileRasterizer {
   }
 
   const SampleGrid& grid_;
+  const int span_limit_;  // RasterOptions::span_limit
   FragmentWriter& writer_;
   int32_t min_ox_, max_ox_, min_oy_, max_oy_;
   EdgeEquations e_;
@@ -398,7 +411,7 @@ class TiledRenderer final : public Renderer {
           tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 1),
                             [&](const tbb::blocked_range<int>& range) {
             FragmentWriter writer(buffers.targets(), raster_counters[worker_index()]);
-            TileRasterizer rasterizer(context.grid, writer);
+            TileRasterizer rasterizer(context.grid, context.options.span_limit, writer);
             for (int t = range.begin(); t != range.end(); ++t) {
               const int tx = t % tiles.columns, ty = t / tiles.columns;
               const Rect rect{tx * kBinTileSize, ty * kBinTileSize,

@@ -15,6 +15,11 @@ void traverse_full(const SetupTriangle& t, const SampleGrid& grid, FragmentWrite
 void traverse_bbox(const SetupTriangle& t, const SampleGrid& grid, FragmentWriter& writer);
 // Edge walking: per scanline the exact span between the edges, filled incrementally.
 void traverse_scanline(const SetupTriangle& t, const SampleGrid& grid, FragmentWriter& writer);
+// Its loop over the rows [y_lo, y_hi] with spans cut to the columns [x_lo, x_hi], for a
+// triangle's edges e: raster:scanline gives the triangle's whole box, raster:tiled a small
+// triangle's part of one tile.
+void scan_spans(const EdgeEquations& e, const SampleGrid& grid, int x_lo, int y_lo, int x_hi,
+                int y_hi, FragmentWriter& writer);
 
 // The loop raster:full and raster:bbox share: every sample of the pixels [x_lo, x_hi] x
 // [y_lo, y_hi] tested against the three edges. The two variants differ only in the rectangle.

@@ -28,15 +28,19 @@ void narrow_span(int64_t step, int64_t k, int64_t& lo, int64_t& hi) {
 }  // namespace
 
 void traverse_scanline(const SetupTriangle& t, const SampleGrid& grid, FragmentWriter& writer) {
-  const EdgeEquations e = make_edges(t);
+  scan_spans(make_edges(t), grid, t.x_lo, t.y_lo, t.x_hi, t.y_hi, writer);
+}
+
+void scan_spans(const EdgeEquations& e, const SampleGrid& grid, int x_lo, int y_lo, int x_hi,
+                int y_hi, FragmentWriter& writer) {
   uint64_t evaluated = 0;
   // one lattice per sample offset: each is an ordinary pixel grid shifted by the offset
   for (int s = 0; s < grid.spp; ++s) {
-    for (int y = t.y_lo; y <= t.y_hi; ++y) {
+    for (int y = y_lo; y <= y_hi; ++y) {
       const int64_t py = sample_y(grid, y, s);
       const int64_t px0 = sample_x(grid, 0, s);  // the row's sample at column 0
       // edge walking: intersect the three half-planes with this row
-      int64_t lo = t.x_lo, hi = t.x_hi;
+      int64_t lo = x_lo, hi = x_hi;
       int64_t row[3], step[3];
       for (int i = 0; i < 3; ++i) {
         row[i] = evaluate(e, i, px0, py);      // edge value at column 0 (no bias)

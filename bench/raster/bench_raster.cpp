@@ -83,8 +83,9 @@ void run_render(benchmark::State& state, const Renderer& renderer, const Scene& 
   state.counters["shade_ms"] = shade * 1e3;
 }
 
+// spans: raster:tiled's option (raster/pipeline.h), or empty for its default.
 void bench_variant(benchmark::State& state, std::string variant, std::string source, int width,
-                   int height, int threads, bool deferred) {
+                   int height, int threads, bool deferred, std::string spans) {
   const Scene& scene = cached_scene(source);
   RenderSettings settings;
   settings.width = width;
@@ -92,6 +93,7 @@ void bench_variant(benchmark::State& state, std::string variant, std::string sou
   settings.threads = threads;
   settings.shading = ShadingMode::Phong;
   settings.deferred = deferred;
+  if (!spans.empty()) settings.options["spans"] = spans;
   const auto renderer = make(variant);
   run_render(state, *renderer, scene, settings);
 }
@@ -126,7 +128,7 @@ Scene fillrate_scene(int size, int width, int height, size_t count) {
   return scene;
 }
 
-void bench_fillrate(benchmark::State& state, int size, int threads) {
+void bench_fillrate(benchmark::State& state, int size, int threads, std::string spans) {
   const int width = 1920, height = 1080;
   const double area = 0.5 * size * size;
   const size_t count = size_t(std::clamp(40e6 / area, 2000.0, 400000.0));
@@ -136,6 +138,7 @@ void bench_fillrate(benchmark::State& state, int size, int threads) {
   settings.height = height;
   settings.threads = threads;
   settings.shading = ShadingMode::TriangleId;  // cheap shading: the raster's own fill rate
+  if (!spans.empty()) settings.options["spans"] = spans;
   const auto renderer = make_tiled_renderer();
   Frame frame;
   {
@@ -215,26 +218,33 @@ int main(int argc, char** argv) {
     const std::string base = std::string("/") + c.scene_name;
     // raster:full is quadratic (every screen sample per triangle): a small image only
     benchmark::RegisterBenchmark(("Render/full" + base + "/96x54/threads:1").c_str(),
-                                 bench_variant, "full", c.source, 96, 54, 1, false)
+                                 bench_variant, "full", c.source, 96, 54, 1, false, "")
         ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
     for (const char* v : {"bbox", "scanline"})
       benchmark::RegisterBenchmark((std::string("Render/") + v + base + "/1920x1080/threads:1").c_str(),
-                                   bench_variant, v, c.source, 1920, 1080, 1, false)
+                                   bench_variant, v, c.source, 1920, 1080, 1, false, "")
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     for (int threads : {1, 2}) {
       benchmark::RegisterBenchmark(("Render/tiled" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
-                                   bench_variant, "tiled", c.source, 1920, 1080, threads, false)
+                                   bench_variant, "tiled", c.source, 1920, 1080, threads, false, "")
+          ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+      benchmark::RegisterBenchmark(("Render/tiled-descent" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
+                                   bench_variant, "tiled", c.source, 1920, 1080, threads, false, "0")
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       benchmark::RegisterBenchmark(("Render/tiled-deferred" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
-                                   bench_variant, "tiled", c.source, 1920, 1080, threads, true)
+                                   bench_variant, "tiled", c.source, 1920, 1080, threads, true, "")
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
     }
   }
   for (int size : {10, 25, 50, 100, 250, 500})
     for (int threads : {1, 2})
       benchmark::RegisterBenchmark(("Fillrate/" + std::to_string(size) + "px/threads:" + std::to_string(threads)).c_str(),
-                                   bench_fillrate, size, threads)
+                                   bench_fillrate, size, threads, "")
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+  for (int size : {10, 25, 50, 100, 250, 500})
+    benchmark::RegisterBenchmark(("Fillrate-descent/" + std::to_string(size) + "px/threads:1").c_str(),
+                                 bench_fillrate, size, 1, "0")
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
   benchmark::RegisterBenchmark("StreamRss/stream", bench_stream_rss, true)
       ->Arg(100000)->Arg(1000000)->Arg(10000000)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
   benchmark::RegisterBenchmark("StreamRss/in-memory", bench_stream_rss, false)

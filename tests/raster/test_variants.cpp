@@ -75,6 +75,33 @@ TEST(RasterVariants, BitIdenticalOnSeededRandomViews) {
   EXPECT_GT(clipped, 0u) << "the random views never exercised the clipper";
 }
 
+// raster:tiled fills a triangle's part of a tile by spans up to the option's size and by the
+// block descent above it: every limit gives raster:bbox's bits, on the built-in scenes and on
+// views close enough that triangles cover whole tiles (the descent's accepted blocks).
+TEST(RasterTiled, EverySpanLimitGivesTheSameBits) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> unit(-1.0f, 1.0f);
+  for (const char* uri : kScenes) {
+    Scene scene = load_scene(uri);
+    for (int view = 0; view < 3; ++view) {
+      if (view > 0) {  // closer than the generator's camera
+        scene.camera.eye = 0.9f * glm::normalize(glm::vec3(unit(rng), unit(rng), unit(rng)) + 1.5f);
+        scene.camera.target = glm::vec3(0.0f);
+        scene.camera.near = 0.05f;
+      }
+      RenderSettings settings = small(view == 2 ? 4 : 1);
+      settings.width = 190;
+      settings.height = 131;
+      const Frame reference = test::render("bbox", scene, settings);
+      for (const char* limit : {"0", "5", "32", "64"}) {
+        settings.options["spans"] = limit;
+        EXPECT_TRUE(frames_identical(reference, test::render("tiled", scene, settings)))
+            << uri << " view " << view << ": raster:tiled spans=" << limit << " vs raster:bbox";
+      }
+    }
+  }
+}
+
 TEST(RasterVariants, DeferredGivesTheForwardImage) {
   const Scene scene = load_scene("gen:terrain?tris=5000&seed=4");
   RenderSettings settings = small(4);
@@ -259,6 +286,13 @@ TEST(RasterSettings, UnknownOptionNamesTheKeyAndTheValidOnes) {
     EXPECT_NE(m.find("depth_test"), std::string::npos) << m;
   }
   s.options = {{"depth_test", "maybe"}};
+  EXPECT_THROW(test::render("bbox", scene, s), InputError);
+  for (const char* bad : {"65", "-1", "8px", ""}) {
+    s.options = {{"spans", bad}};
+    EXPECT_THROW(test::render("tiled", scene, s), InputError) << "spans=" << bad;
+  }
+  s.options = {{"spans", "16"}};  // raster:tiled's alone
+  EXPECT_NO_THROW(test::render("tiled", scene, s));
   EXPECT_THROW(test::render("bbox", scene, s), InputError);
 }
 
