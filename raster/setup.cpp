@@ -1,6 +1,7 @@
 #include "raster/setup.h"
 
 #include <algorithm>
+#include <cassert>
 #include <utility>
 
 namespace rvr::raster {
@@ -70,13 +71,15 @@ ProjectedVertex project_vertex(const FrontEnd& f, glm::vec3 world) {
   return v;
 }
 
-int process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3],
-                               const glm::vec3 world[3], uint32_t id, uint32_t local,
-                               SetupTriangle out[kMaxClipTriangles], FrontEndCounters& counters) {
-  const bool culled = f.cull_backfaces && is_back_facing(world, f.eye);
-  if (culled || (v[0].outcode & v[1].outcode & v[2].outcode) ||
-      ((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits))
-    return process_triangle(f, world, id, local, out, counters);  // the general path
+bool projected_path_applies(const FrontEnd& f, const ProjectedVertex v[3]) {
+  return !f.cull_backfaces && !(v[0].outcode & v[1].outcode & v[2].outcode) &&
+         !((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits);
+}
+
+int process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3], uint32_t id,
+                               uint32_t local, SetupTriangle out[kMaxClipTriangles],
+                               FrontEndCounters& counters) {
+  assert(projected_path_applies(f, v));
   // Inside near, far and the guard band: the fast path of process_triangle, with the
   // vertices projected once for all the triangles that share them (same arithmetic).
   ++counters.in;

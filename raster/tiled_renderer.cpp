@@ -112,15 +112,19 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
   chunk.counters = {};
   SetupTriangle pieces[kMaxClipTriangles];
   for (size_t i = begin; i < end; ++i) {
-    glm::vec3 p[3];
-    batch.positions(i, p);
     int n;
+    ProjectedVertex v[3];
     if (projected) {
       const glm::uvec3 index = batch.mesh->indices[batch.first + i];
-      const ProjectedVertex v[3] = {projected[index.x], projected[index.y], projected[index.z]};
-      n = process_projected_triangle(front_end, v, p, batch.id(i), uint32_t(i), pieces,
-                                     chunk.counters);
-    } else {
+      v[0] = projected[index.x];
+      v[1] = projected[index.y];
+      v[2] = projected[index.z];
+    }
+    if (projected && projected_path_applies(front_end, v)) {
+      n = process_projected_triangle(front_end, v, batch.id(i), uint32_t(i), pieces, chunk.counters);
+    } else {  // streamed, or to be culled or clipped: from the world positions
+      glm::vec3 p[3];
+      batch.positions(i, p);
       n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
     }
     for (int k = 0; k < n; ++k)
