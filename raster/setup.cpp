@@ -76,9 +76,8 @@ bool projected_path_applies(const FrontEnd& f, const ProjectedVertex v[3]) {
          !((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits);
 }
 
-int process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3], uint32_t id,
-                               uint32_t local, SetupTriangle out[kMaxClipTriangles],
-                               FrontEndCounters& counters) {
+bool process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3], uint32_t id,
+                                uint32_t local, SetupTriangle& out, FrontEndCounters& counters) {
   assert(projected_path_applies(f, v));
   // Inside near, far and the guard band: the fast path of process_triangle, with the
   // vertices projected once for all the triangles that share them (same arithmetic).
@@ -87,9 +86,9 @@ int process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3], ui
   const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
   const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
   static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
-  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out[0])) return 1;
+  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out)) return true;
   ++counters.degenerate;
-  return 0;
+  return false;
 }
 
 int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,

@@ -107,11 +107,12 @@ ProjectedVertex project_vertex(const FrontEnd& front_end, glm::vec3 world);
 // Whether a triangle whose vertices were projected with project_vertex can skip the general
 // path: no culling asked, and inside near, far and the guard band (not wholly outside one
 // plane either). Then process_projected_triangle gives process_triangle's result, bit for bit,
-// without the world positions; otherwise process_triangle must run.
+// without the world positions (one piece, or none when degenerate: false); otherwise
+// process_triangle must run.
 bool projected_path_applies(const FrontEnd& front_end, const ProjectedVertex vertices[3]);
-int process_projected_triangle(const FrontEnd& front_end, const ProjectedVertex vertices[3],
-                               uint32_t id, uint32_t local, SetupTriangle out[kMaxClipTriangles],
-                               FrontEndCounters& counters);
+bool process_projected_triangle(const FrontEnd& front_end, const ProjectedVertex vertices[3],
+                                uint32_t id, uint32_t local, SetupTriangle& out,
+                                FrontEndCounters& counters);
 
 // Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
 // data; false when its area is zero. Exposed for tests that build raster-space cases.

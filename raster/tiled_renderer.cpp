@@ -41,6 +41,7 @@
 #endif
 
 #include "common/error.h"
+#include "common/frame.h"
 #include "common/parallel.h"
 #include "raster/pipeline.h"
 #include "raster/render_targets.h"
@@ -87,7 +88,9 @@ inline unsigned lane_mask(const I64x8& m) {
 // One chunk's front-end output and bins; cache-line aligned, since neighbouring chunks are
 // written by different threads.
 struct alignas(64) Chunk {
-  std::vector<SetupTriangle> setups;   // in submission order
+  // In submission order. Uninitialised when grown (common/frame.h's allocator): the front end
+  // writes each setup straight into its slot, with no copy from a scratch triangle.
+  std::vector<SetupTriangle, UninitializedAllocator<SetupTriangle>> setups;
   std::vector<uint32_t> tile_start;    // per tile: first entry; tile_count + 1 values
   std::vector<uint32_t> entries;       // indices into setups, grouped by tile, order kept
   FrontEndCounters counters;
@@ -107,12 +110,17 @@ struct TileGrid {
 void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
                  const ProjectedVertex* projected, size_t begin, size_t end, Chunk& chunk,
                  std::vector<uint32_t>& counts) {
-  chunk.setups.clear();
-  chunk.setups.reserve(end - begin);  // one piece per triangle but for clipped fans
+  auto& setups = chunk.setups;
   chunk.counters = {};
+  // One piece per triangle but for clipped fans; room for a whole fan is kept at the end.
+  setups.resize(end - begin + kMaxClipTriangles);
+  size_t kept = 0;
+  auto keeps = [](const SetupTriangle& t) {  // empty boxes (between samples, off screen) go
+    return t.x_lo <= t.x_hi && t.y_lo <= t.y_hi;
+  };
   SetupTriangle pieces[kMaxClipTriangles];
   for (size_t i = begin; i < end; ++i) {
-    int n;
+    if (setups.size() - kept < kMaxClipTriangles) setups.resize(setups.size() + setups.size() / 8 + kMaxClipTriangles);
     ProjectedVertex v[3];
     if (projected) {
       const glm::uvec3 index = batch.mesh->indices[batch.first + i];
@@ -121,16 +129,18 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
       v[2] = projected[index.z];
     }
     if (projected && projected_path_applies(front_end, v)) {
-      n = process_projected_triangle(front_end, v, batch.id(i), uint32_t(i), pieces, chunk.counters);
+      SetupTriangle& slot = setups[kept];
+      if (process_projected_triangle(front_end, v, batch.id(i), uint32_t(i), slot, chunk.counters) && keeps(slot))
+        ++kept;
     } else {  // streamed, or to be culled or clipped: from the world positions
       glm::vec3 p[3];
       batch.positions(i, p);
-      n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+      const int n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+      for (int k = 0; k < n; ++k)
+        if (keeps(pieces[k])) setups[kept++] = pieces[k];
     }
-    for (int k = 0; k < n; ++k)
-      if (pieces[k].x_lo <= pieces[k].x_hi && pieces[k].y_lo <= pieces[k].y_hi)
-        chunk.setups.push_back(pieces[k]);  // empty boxes (between samples, off screen) go
   }
+  setups.resize(kept);
   // Counting sort by tile: count, prefix sum, place. Stable, so each bin keeps the order.
   counts.assign(size_t(tiles.count()) + 1, 0);
   for (const SetupTriangle& t : chunk.setups)
