@@ -56,8 +56,7 @@ namespace {
 inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe's)
 inline constexpr int kMidBlockSize = 16;       // second level
 inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
-inline constexpr size_t kChunkTriangles = 4096;
-static const int kSpanBoxSize = getenv("RVR_SPAN") ? atoi(getenv("RVR_SPAN")) : 16;  // front-end work unit; fixed -> deterministic
+inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
 // In-memory meshes go through in batches too, so the bins (96 bytes of setup per triangle)
 // are reused batch after batch instead of growing with the mesh. Each batch ends in a barrier
 // (all tiles drawn before the next batch is binned), so batches must be large for two threads
@@ -120,7 +119,8 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
   };
   SetupTriangle pieces[kMaxClipTriangles];
   for (size_t i = begin; i < end; ++i) {
-    if (setups.size() - kept < kMaxClipTriangles) setups.resize(setups.size() + setups.size() / 8 + kMaxClipTriangles);
+    if (setups.size() - kept < kMaxClipTriangles)
+      setups.resize(setups.size() + setups.size() / 8 + kMaxClipTriangles);
     ProjectedVertex v[3];
     if (projected) {
       const glm::uvec3 index = batch.mesh->indices[batch.first + i];
@@ -130,7 +130,8 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
     }
     if (projected && projected_path_applies(front_end, v)) {
       SetupTriangle& slot = setups[kept];
-      if (process_projected_triangle(front_end, v, batch.id(i), uint32_t(i), slot, chunk.counters) && keeps(slot))
+      if (process_projected_triangle(front_end, v, batch.id(i), uint32_t(i), slot, chunk.counters) &&
+          keeps(slot))
         ++kept;
     } else {  // streamed, or to be culled or clipped: from the world positions
       glm::vec3 p[3];

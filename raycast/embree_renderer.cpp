@@ -365,7 +365,6 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
 
   // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), into the
   // tile's image over its misses (Store: white); copy the image out, and put its misses back.
-  ShadeBatch& batch = *scratch.batch;
   Frame& image = scratch.image;
   glm::vec3 colors[kShadeLanes];
   if constexpr (Work == TileWork::Store) std::fill(std::begin(colors), std::end(colors), glm::vec3(1.0f));
@@ -373,6 +372,7 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   for (size_t first = 0; first < count; first += kShadeLanes) {
     const size_t last = std::min(count, first + kShadeLanes);
     if constexpr (Work == TileWork::Shade) {
+      ShadeBatch& batch = *scratch.batch;
       for (size_t h = first; h < last; ++h) {
         const uint16_t j = scratch.hit_slots[h];
         const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
@@ -409,10 +409,9 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.shadow_stream.reserve(slots);
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
-    if (Work != TileWork::Trace) {
-      s.batch = std::make_unique<ShadeBatch>(job.shading);  // scratch lives one frame
+    if (Work == TileWork::Shade) s.batch = std::make_unique<ShadeBatch>(job.shading);  // one frame
+    if (Work != TileWork::Trace)
       s.image.reset(kEmbreeTileSize, kEmbreeTileSize, spp, job.shading.background, false, nullptr);
-    }
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   for_each_tile(

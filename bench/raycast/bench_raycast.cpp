@@ -94,30 +94,19 @@ const EmbreeScene& embree_scene_named(std::string_view name,
   return *it->second;
 }
 
+// shaded: the renderer's frame (render_embree_frame); else its stores alone, every hit white
+// (store_embree_frame).
 void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads,
-                     RTCBuildQuality quality) {
+                     RTCBuildQuality quality, bool shaded) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, threads);
   const EmbreeFrameJob job(embree_scene_named(scene_name, quality), scene, settings, mode);
   Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
   Stats stats;
-  render_embree_frame(job, frame, stats);  // warm-up
+  auto draw = [&] { shaded ? render_embree_frame(job, frame, stats) : store_embree_frame(job, frame); };
+  draw();  // warm-up
   for (auto _ : state) {
-    render_embree_frame(job, frame, stats);
-    benchmark::DoNotOptimize(frame.color.data());
-    benchmark::ClobberMemory();
-  }
-  set_rate_counters(state, frame.sample_count());
-}
-
-void bm_embree_store(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
-  const Scene& scene = scene_named(scene_name);
-  const RenderSettings settings = frame_settings(1920, 1080, threads);
-  const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene, settings, mode);
-  Frame frame = Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
-  store_embree_frame(job, frame);  // warm-up
-  for (auto _ : state) {
-    store_embree_frame(job, frame);
+    draw();
     benchmark::DoNotOptimize(frame.color.data());
     benchmark::ClobberMemory();
   }
@@ -255,9 +244,10 @@ void register_all() {
       for (const auto& [mode, mode_name] : modes) {
         const std::string suffix = std::string(scene) + "/" + mode_name + "/threads:" + std::to_string(threads);
         RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode, threads,
-                          RTC_BUILD_QUALITY_MEDIUM)
+                          RTC_BUILD_QUALITY_MEDIUM, true)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
-        RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_store, scene, mode, threads)
+        RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, scene, mode, threads,
+                          RTC_BUILD_QUALITY_MEDIUM, false)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
         RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene, mode, threads)
             ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
@@ -270,7 +260,7 @@ void register_all() {
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
       // What the build quality buys in traversal (one thread: CPU time is the thread's own).
       RegisterBenchmark((std::string("embree_quality/") + scene + "/" + name + "/threads:1").c_str(),
-                        bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality)
+                        bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality, true)
           ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->MinTime(0.5);
     }
     for (const auto& [path, name] : {std::pair{ShadePath::Prefetched, "shade_only/"},
