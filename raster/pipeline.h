@@ -25,9 +25,10 @@ namespace rvr::raster {
 //   depth_test = on | off   off: every fragment is written, last wins (for watertightness
 //                           tests: with collect_cost, Frame::cost counts fragments per sample)
 //   spans = 0..64           raster:tiled only: a triangle whose part of a tile fits within
-//                           spans x spans pixels is filled by scan-line spans, a larger one
-//                           descends through 16x16 and 4x4 blocks; 0 always descends, 64
-//                           never does (tiles are 64 pixels)
+//                           spans x spans pixels is filled by scan-line spans (rows of one
+//                           8-lane vector where it is at most 8 wide), a larger one descends
+//                           through 16x16 and 4x4 blocks; 0 always descends, 64 never does
+//                           (tiles are 64 pixels)
 inline constexpr int kDefaultSpanLimit = 32;
 struct RasterOptions {
   bool depth_test = true;

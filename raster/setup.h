@@ -43,8 +43,9 @@ struct EdgeEquations {
   int64_t bias[3];
 };
 
-inline EdgeEquations make_edges(const SetupTriangle& t) {
-  EdgeEquations e;
+// Written in place (a caller keeping e in a member reads it back lane by lane; building a
+// temporary and copying it made the copy's wide loads wait on the narrow stores).
+inline void make_edges(const SetupTriangle& t, EdgeEquations& e) {
   for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;  // the edge j -> k, opposite vertex i
     const int64_t dx = int64_t(t.x[k]) - t.x[j];
@@ -55,6 +56,10 @@ inline EdgeEquations make_edges(const SetupTriangle& t) {
     const bool top_left = dy < 0 || (dy == 0 && dx > 0);  // the top-left fill rule
     e.bias[i] = top_left ? 0 : -1;
   }
+}
+inline EdgeEquations make_edges(const SetupTriangle& t) {
+  EdgeEquations e;
+  make_edges(t, e);
   return e;
 }
 

@@ -17,6 +17,9 @@
 //           deterministic, and bit-identical to the serial variants (same front end, same
 //           edge values, same fragment code).
 //   Per triangle in a tile, by the size of its box there:
+//   - at most 8 pixels wide and spans high: each sample row one 8-lane vector of edge
+//     values (most triangles of a dense mesh); on the 1M-triangle sphere 5% off the frame
+//     time at 1 thread against the spans below;
 //   - within spans x spans pixels (option spans, 32 by default): scan-line spans, row by row
 //     (raster:scanline's loop, cut to the tile). On this project's machine that beat the
 //     block descent at every size it was measured at: on the bunny and the 1M-triangle
@@ -72,6 +75,9 @@ typedef float F32x8 __attribute__((vector_size(32)));
 // Fixed-point offsets of the 8 lanes (pixels (l & 3, l >> 2)) from the block's corner.
 constexpr I64x8 kLaneColumn = {0, 256, 512, 768, 0, 256, 512, 768};
 constexpr I64x8 kLaneRow = {0, 0, 0, 0, 256, 256, 256, 256};
+// The lanes of one row (TileRasterizer::narrow).
+inline constexpr int kRowLanes = 8;
+constexpr I64x8 kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
 static_assert(kSubpixelScale == 256, "lane offsets assume 8 sub-pixel bits");
 
 inline unsigned lane_mask(const I64x8& m) {
@@ -187,18 +193,19 @@ class TileRasterizer {
   void draw(const SetupTriangle& t, const Rect& tile) {
     const Rect box = intersect(tile, {t.x_lo, t.y_lo, t.x_hi + 1, t.y_hi + 1});
     if (box.empty()) return;
-    e_ = make_edges(t);
-    // Small: row by row, each row's span found exactly (raster:scanline's loop, cut to the
-    // tile). For the triangles of a dense mesh that is cheaper than any block test.
-    if (box.x1 - box.x0 <= span_limit_ && box.y1 - box.y0 <= span_limit_)
-      return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
+    make_edges(t, e_);
     for (int i = 0; i < 3; ++i) {
-      // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1; rows 2-3 add two rows
-      lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
       bias_[i] = I64x8{} + e_.bias[i];
       inv_w_[i] = F32x8{} + t.inv_w[i];
     }
     area_ = F32x8{} + float(t.area);
+    if (box.x1 - box.x0 <= kRowLanes && box.y1 - box.y0 <= span_limit_) return narrow(box);
+    // Small: row by row, each row's span found exactly (raster:scanline's loop, cut to the
+    // tile). For the triangles of a dense mesh that is cheaper than any block test.
+    if (box.x1 - box.x0 <= span_limit_ && box.y1 - box.y0 <= span_limit_)
+      return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
+    for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
+      lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
     // Start the descent at the smallest aligned block holding the whole box: most triangles
     // of a dense mesh fit one 4x4 block and skip the upper levels.
     const int bx = box.x0 & ~(kLeafBlockSize - 1), by = box.y0 & ~(kLeafBlockSize - 1);
@@ -281,28 +288,59 @@ class TileRasterizer {
         if (!valid[half]) continue;
         const int64_t row = py + int64_t(2 * half) * kSubpixelScale;
         I64x8 e[3];
-        I64x8 inside = I64x8{} - 1;
-        for (int i = 0; i < 3; ++i) {
-          e[i] = lane_offset_[i] + evaluate(e_, i, px, row);
-          inside &= (e[i] + bias_[i]) >= 0;  // the top-left rule, per lane
-        }
-        unsigned mask = lane_mask(inside) & valid[half];
-        writer_.counters().edge_evaluations += 24;
-        if (!mask) continue;
-        // Step 1 of the interpolation for all 8 lanes: fragment.h's interpolate_depth, the
-        // same IEEE operations in the same order, so every lane gets the scalar path's bits.
-        const F32x8 q0 = __builtin_convertvector(e[0], F32x8) * inv_w_[0];
-        const F32x8 q1 = __builtin_convertvector(e[1], F32x8) * inv_w_[1];
-        const F32x8 q2 = __builtin_convertvector(e[2], F32x8) * inv_w_[2];
-        const F32x8 inv_sum = 1.0f / (q0 + q1 + q2);
-        const F32x8 depth = area_ * inv_sum;
-        while (mask) {
-          const int l = __builtin_ctz(mask);
-          mask &= mask - 1;
-          const int x = bx + (l & 3), y = by + 2 * half + (l >> 2);
-          writer_.fragment(grid_index(grid_, x, y, s), Fragment{q0[l], q1[l], q2[l], inv_sum[l], depth[l]});
-        }
+        const unsigned mask = test_lanes(lane_offset_, px, row, e) & valid[half];
+        write_lanes(e, mask, [&](int l) {
+          return grid_index(grid_, bx + (l & 3), by + 2 * half + (l >> 2), s);
+        });
       }
+    }
+  }
+
+  // A box at most kRowLanes pixels wide: each sample row in one vector, lane l at column
+  // box.x0 + l. Per row, three broadcasts, adds and compares instead of scan_spans' three
+  // divisions (the triangles of a dense mesh are a few pixels wide). Pairing two rows of 4
+  // lanes for boxes at most 4 wide measured no faster.
+  void narrow(const Rect& box) {
+    const unsigned valid = 0xFFu >> (kRowLanes - (box.x1 - box.x0));
+    I64x8 column[3];
+    for (int i = 0; i < 3; ++i) column[i] = (kLaneIndex + box.x0) * (e_.a[i] * kSubpixelScale);
+    for (int s = 0; s < grid_.spp; ++s) {
+      const int64_t px = sample_x(grid_, 0, s);
+      for (int y = box.y0; y < box.y1; ++y) {
+        I64x8 e[3];
+        const unsigned mask = test_lanes(column, px, sample_y(grid_, y, s), e) & valid;
+        write_lanes(e, mask, [&](int l) { return grid_index(grid_, box.x0 + l, y, s); });
+      }
+    }
+  }
+
+  // The edge values e of 8 samples, at (px, py) plus each lane's offset, and which lanes
+  // they cover: bit l for lane l.
+  unsigned test_lanes(const I64x8 (&offset)[3], int64_t px, int64_t py, I64x8 (&e)[3]) {
+    I64x8 inside = I64x8{} - 1;
+    for (int i = 0; i < 3; ++i) {
+      e[i] = offset[i] + evaluate(e_, i, px, py);
+      inside &= (e[i] + bias_[i]) >= 0;  // the top-left rule, per lane
+    }
+    writer_.counters().edge_evaluations += 24;
+    return lane_mask(inside);
+  }
+
+  // The fragments of the lanes in mask; sample_of(l) is lane l's sample index. Step 1 of the
+  // interpolation is done for all 8 lanes: fragment.h's interpolate_depth, the same IEEE
+  // operations in the same order, so every lane gets the scalar path's bits.
+  template <class SampleOfLane>
+  void write_lanes(const I64x8 (&e)[3], unsigned mask, SampleOfLane sample_of) {
+    if (!mask) return;
+    const F32x8 q0 = __builtin_convertvector(e[0], F32x8) * inv_w_[0];
+    const F32x8 q1 = __builtin_convertvector(e[1], F32x8) * inv_w_[1];
+    const F32x8 q2 = __builtin_convertvector(e[2], F32x8) * inv_w_[2];
+    const F32x8 inv_sum = 1.0f / (q0 + q1 + q2);
+    const F32x8 depth = area_ * inv_sum;
+    while (mask) {
+      const int l = __builtin_ctz(mask);
+      mask &= mask - 1;
+      writer_.fragment(sample_of(l), Fragment{q0[l], q1[l], q2[l], inv_sum[l], depth[l]});
     }
   }
 
