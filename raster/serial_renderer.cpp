@@ -106,9 +106,9 @@ MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
   m.framebuffer_bytes = samples * (sizeof(glm::vec3) + sizeof(float) + sizeof(uint32_t)) +
                 (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
                         (settings.collect_cost ? samples * sizeof(uint32_t) : 0);
-  // Bins: one SetupTriangle and about one tile entry per triangle, batches of 2^19.
+  // Bins: one SetupTriangle and about one tile entry per triangle, a batch at a time.
   if (tiled) {
-    const uint64_t batch = std::min<uint64_t>(triangles, uint64_t(1) << 19);
+    const uint64_t batch = std::min<uint64_t>(triangles, kMemoryBatchTriangles);
     m.acceleration_bytes = batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8) +
                            vertices * sizeof(ProjectedVertex);
   }

@@ -60,12 +60,6 @@ inline constexpr int kBinTileSize = 64;        // pixels per tile side (llvmpipe
 inline constexpr int kMidBlockSize = 16;       // second level
 inline constexpr int kLeafBlockSize = 4;       // SIMD level: 4x4 pixels, two 8-lane vectors
 inline constexpr size_t kChunkTriangles = 4096;  // front-end work unit; fixed -> deterministic
-// In-memory meshes go through in batches too, so the bins (96 bytes of setup per triangle)
-// are reused batch after batch instead of growing with the mesh. Each batch ends in a barrier
-// (all tiles drawn before the next batch is binned), so batches must be large for two threads
-// to stay busy: measured on the 1M-triangle sphere at 1920x1080, 2 threads over 1 gave 1.63x
-// with 2^16, 1.75x with 2^18, 1.86x with 2^19 (50 MB of bins) and 1.91x with 2^20.
-inline constexpr size_t kMemoryBatchTriangles = size_t(1) << 19;
 
 // Eight int64 lanes: GCC/Clang vector extensions, one zmm register with AVX-512, split by the
 // compiler into narrower registers (or scalars) without it.
