@@ -74,12 +74,13 @@ inline constexpr int kRowLanes = 8;
 constexpr I64x8 kLaneIndex = {0, 1, 2, 3, 4, 5, 6, 7};
 static_assert(kSubpixelScale == 256, "lane offsets assume 8 sub-pixel bits");
 
-inline unsigned lane_mask(const I64x8& m) {
+// Bit l set where lane l is negative (its sign bit).
+inline unsigned negative_lanes(const I64x8& v) {
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
-  return _mm512_movepi64_mask(__m512i(m));
+  return _mm512_movepi64_mask(__m512i(v));
 #else
   unsigned bits = 0;
-  for (int l = 0; l < 8; ++l) bits |= unsigned(m[l] != 0) << l;
+  for (int l = 0; l < 8; ++l) bits |= unsigned(v[l] < 0) << l;
   return bits;
 #endif
 }
@@ -311,13 +312,15 @@ class TileRasterizer {
   // The edge values e of 8 samples, at (px, py) plus each lane's offset, and which lanes
   // they cover: bit l for lane l.
   unsigned test_lanes(const I64x8 (&offset)[3], int64_t px, int64_t py, I64x8 (&e)[3]) {
-    I64x8 inside = I64x8{} - 1;
+    // the top-left rule, per lane: covered where no e_i + bias_i is negative, so where the
+    // sign bit of their OR is clear
+    I64x8 any_negative = I64x8{};
     for (int i = 0; i < 3; ++i) {
       e[i] = offset[i] + evaluate(e_, i, px, py);
-      inside &= (e[i] + bias_[i]) >= 0;  // the top-left rule, per lane
+      any_negative |= e[i] + bias_[i];
     }
     writer_.counters().edge_evaluations += 24;
-    return lane_mask(inside);
+    return ~negative_lanes(any_negative) & 0xFFu;
   }
 
   // The fragments of the lanes in mask; sample_of(l) is lane l's sample index. Step 1 of the
