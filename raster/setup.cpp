@@ -4,6 +4,10 @@
 #include <cassert>
 #include <utility>
 
+#if defined(__AVX__)
+#include <immintrin.h>
+#endif
+
 namespace rvr::raster {
 
 FrontEnd make_front_end(const Camera& camera, bool cull_backfaces) {
@@ -69,6 +73,64 @@ ProjectedVertex project_vertex(const FrontEnd& f, glm::vec3 world) {
   v.x = snap(raster.x);
   v.y = snap(raster.y);
   return v;
+}
+
+void project_vertices(const FrontEnd& f, const glm::vec3* world, size_t count,
+                      ProjectedVertex* out) {
+  // 8 lanes of float and int32 (GCC/Clang vector extensions: AVX registers where the build
+  // has them, split into narrower ones or scalars where it has not).
+  typedef float F32x8 __attribute__((vector_size(32)));
+  typedef int32_t I32x8 __attribute__((vector_size(32)));
+  constexpr size_t kLanes = 8;
+  const glm::mat4& m = f.clip_from_world;
+  const ClipPlanes& planes = f.planes;
+  const float width = float(f.camera->width()), height = float(f.camera->height());
+  const float limit = kMaxCoordinatePixels;
+  // snap, lane by lane: clamp, scale, round to nearest (lrint's rounding); a NaN gives 0,
+  // as the scalar path's 64-bit lrint truncated to 32 bits does
+  auto snap_lanes = [limit](F32x8 raster) {
+    const F32x8 clamped = raster < -limit  ? F32x8{} - limit
+                          : raster > limit ? F32x8{} + limit
+                                           : raster;
+    const F32x8 scaled = clamped * float(kSubpixelScale);
+#if defined(__AVX__)
+    // rounds by MXCSR, to nearest as lrint does; NaN lanes come out as INT32_MIN: zero them
+    const I32x8 fixed = I32x8(_mm256_cvtps_epi32(__m256(scaled)));
+    return scaled == scaled ? fixed : I32x8{};
+#else
+    I32x8 fixed;
+    for (size_t l = 0; l < kLanes; ++l) fixed[l] = int32_t(std::lrint(scaled[l]));
+    return fixed;
+#endif
+  };
+  size_t v = 0;
+  for (; v + kLanes <= count; v += kLanes) {
+    F32x8 x, y, z;
+    for (size_t l = 0; l < kLanes; ++l) {
+      x[l] = world[v + l].x;
+      y[l] = world[v + l].y;
+      z[l] = world[v + l].z;
+    }
+    // glm's mat4 * vec4(world, 1): (m0 x + m1 y) + (m2 z + m3 * 1), column by column
+    F32x8 clip[4];
+    for (int r = 0; r < 4; ++r) clip[r] = (m[0][r] * x + m[1][r] * y) + (m[2][r] * z + m[3][r]);
+    const F32x8 &cx = clip[0], &cy = clip[1], &cw = clip[3];
+    // clip.h's outcode, lane by lane
+    const F32x8 gx = planes.guard_x * cw, gy = planes.guard_y * cw;
+    const I32x8 code = ((cw - planes.near < 0.0f) & 1) | ((planes.far - cw < 0.0f) & 2) |
+                       ((gx + cx < 0.0f) & 4) | ((gx - cx < 0.0f) & 8) |
+                       ((gy + cy < 0.0f) & 16) | ((gy - cy < 0.0f) & 32) |
+                       ((cw + cx < 0.0f) & 256) | ((cw - cx < 0.0f) & 512) |
+                       ((cw + cy < 0.0f) & 1024) | ((cw - cy < 0.0f) & 2048);
+    const F32x8 inv_w = 1.0f / cw;
+    // Camera::raster_from_ndc
+    const F32x8 rx = (cx * inv_w + 1.0f) * 0.5f * width;
+    const F32x8 ry = (1.0f - cy * inv_w) * 0.5f * height;
+    const I32x8 sx = snap_lanes(rx), sy = snap_lanes(ry);
+    for (size_t l = 0; l < kLanes; ++l)
+      out[v + l] = ProjectedVertex{sx[l], sy[l], inv_w[l], uint32_t(code[l])};
+  }
+  for (; v < count; ++v) out[v] = project_vertex(f, world[v]);
 }
 
 bool projected_path_applies(const FrontEnd& f, const ProjectedVertex v[3]) {

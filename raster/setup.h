@@ -108,6 +108,10 @@ struct ProjectedVertex {
   uint32_t outcode;  // clip.h's outcode bits
 };
 ProjectedVertex project_vertex(const FrontEnd& front_end, glm::vec3 world);
+// project_vertex for count vertices, 8 at a time in SIMD lanes: the same float operations in
+// the same order, so the same bits.
+void project_vertices(const FrontEnd& front_end, const glm::vec3* world, size_t count,
+                      ProjectedVertex* out);
 
 // Whether a triangle whose vertices were projected with project_vertex can skip the general
 // path: no culling asked, and inside near, far and the guard band (not wholly outside one

@@ -8,7 +8,7 @@
 //
 // Frame -> tile -> block (Embree's tutorials' structure), all in one TBB arena per frame:
 //   Vertex: an in-memory mesh's vertices go through the vertex stage once each, in parallel
-//           (project_vertex: clip space, outcode, divide, viewport, snap).
+//           (project_vertices: clip space, outcode, divide, viewport, snap; 8 in SIMD lanes).
 //   Build:  triangles, in batches, are cut into chunks of kChunkTriangles; each chunk, in
 //           parallel, runs the front end (raster/setup.h) and bins its setup triangles into
 //           64x64 tiles by bounding box (counting sort, so each bin keeps triangle order).
@@ -420,8 +420,8 @@ class TiledRenderer final : public Renderer {
         stats.memory.add(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
         tbb::parallel_for(tbb::blocked_range<size_t>(0, projected.size(), 1 << 14),
                           [&](const tbb::blocked_range<size_t>& range) {
-          for (size_t v = range.begin(); v != range.end(); ++v)
-            projected[v] = project_vertex(context.front_end, mesh->positions[v]);
+          project_vertices(context.front_end, mesh->positions.data() + range.begin(),
+                           range.size(), projected.data() + range.begin());
         });
       }
 

@@ -2,8 +2,11 @@
 // triangles, and clipping (near plane, behind the eye, straddling w = 0, beyond the guard
 // band) checked against a double-precision ray cast of the same triangle.
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <optional>
+#include <random>
+#include <vector>
 
 #include <gtest/gtest.h>
 
@@ -102,6 +105,51 @@ TEST(Setup, ZeroAreaIsDropped) {
   const float w[3] = {1, 1, 1}, b[3] = {0, 0, 0};
   SetupTriangle t;
   EXPECT_FALSE(setup_triangle(x, y, w, b, b, 8, 8, 0, 0, t));
+}
+
+// ---- the vertex stage ------------------------------------------------------------------
+
+// project_vertices (8 lanes at a time) gives project_vertex's bits for every vertex: in view,
+// behind the eye, near w = 0, beyond the guard band and the clamp, on the camera's planes,
+// non-finite; and for counts that leave a remainder of scalar vertices.
+TEST(VertexStage, SimdLanesGiveTheScalarBits) {
+  Scene scene;
+  scene.camera.eye = {0.3f, -0.2f, 3.0f};
+  scene.camera.target = {0.0f, 0.1f, 0.0f};
+  scene.camera.near = 0.1f;
+  scene.camera.far = 10.0f;
+  RenderSettings settings;
+  settings.width = 1920;
+  settings.height = 1080;
+  const Camera camera = make_camera(scene, settings);
+  const FrontEnd front_end = make_front_end(camera, false);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> near_view(-2.0f, 2.0f), wide(-1e6f, 1e6f);
+  std::vector<glm::vec3> world;
+  for (int i = 0; i < 3000; ++i) world.push_back({near_view(rng), near_view(rng), near_view(rng)});
+  for (int i = 0; i < 500; ++i) world.push_back({wide(rng), wide(rng), wide(rng)});
+  const glm::vec3 eye = scene.camera.eye;
+  const glm::vec3 forward = glm::normalize(scene.camera.target - eye);
+  for (float depth : {0.0f, 1e-7f, -1e-7f, 0.1f, 10.0f, -3.0f})  // w = 0, the planes, behind
+    for (float side : {0.0f, 0.5f, -40.0f, 1e5f})
+      world.push_back(eye + depth * forward + glm::vec3(side, -side, 0.0f));
+  const float inf = std::numeric_limits<float>::infinity();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (glm::vec3 odd : {glm::vec3(inf, 0, 0), glm::vec3(0, -inf, 1), glm::vec3(nan, 0, 0),
+                        glm::vec3(0, 0, nan), glm::vec3(3e38f, 3e38f, 0), eye})
+    world.push_back(odd);
+  for (size_t count : {world.size(), size_t(7), size_t(8), size_t(9), size_t(0)}) {
+    std::vector<ProjectedVertex> lanes(count);
+    project_vertices(front_end, world.data(), count, lanes.data());
+    for (size_t v = 0; v < count; ++v) {
+      const ProjectedVertex scalar = project_vertex(front_end, world[v]);
+      ASSERT_EQ(lanes[v].outcode, scalar.outcode) << "vertex " << v << " of " << count;
+      ASSERT_EQ(lanes[v].x, scalar.x) << "vertex " << v << " of " << count;
+      ASSERT_EQ(lanes[v].y, scalar.y) << "vertex " << v << " of " << count;
+      ASSERT_EQ(std::memcmp(&lanes[v].inv_w, &scalar.inv_w, sizeof(float)), 0)
+          << "vertex " << v << " of " << count << ": " << lanes[v].inv_w << " vs " << scalar.inv_w;
+    }
+  }
 }
 
 // ---- clipping, against a ray cast in double precision -------------------------------------
