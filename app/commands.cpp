@@ -15,6 +15,7 @@
 #include "common/compare.h"
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/keep_heap.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 
@@ -119,6 +120,7 @@ template <class RenderOnce>
 RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes, RenderOnce&& render_once) {
   RenderResult result;
   std::array<std::vector<double>, kPhaseCount> seconds;
+  if (repeat > 1) keep_freed_memory_in_heap();  // time the frames, not page faults (the header says why)
   for (int r = 0; r < repeat; ++r) {
     Stats stats;
     stats.memory.add(MemoryCategory::SceneGeometry, resident_bytes);

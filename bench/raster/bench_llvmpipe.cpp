@@ -45,7 +45,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench/keep_heap.h"
+#include "common/keep_heap.h"
 #include "common/image_io.h"
 #include "common/renderer.h"
 #include "common/scene_loader.h"
@@ -368,7 +368,7 @@ int write_png(const std::string& path, const std::string& scene_name) {
 
 int main(int argc, char** argv) {
   using namespace rvr::bench_llvmpipe;
-  rvr::bench::keep_freed_memory_in_heap();
+  rvr::keep_freed_memory_in_heap();
   // Our own options first; what is left goes to Google Benchmark.
   std::string png_path, png_scene;
   std::vector<char*> rest = {argv[0]};

@@ -27,7 +27,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench/keep_heap.h"
+#include "common/keep_heap.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "raster/renderers.h"
@@ -207,7 +207,7 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
 
 int main(int argc, char** argv) {
   using namespace rvr::raster;
-  rvr::bench::keep_freed_memory_in_heap();
+  rvr::keep_freed_memory_in_heap();
   benchmark::Initialize(&argc, argv);
   struct Case {
     const char* scene_name;

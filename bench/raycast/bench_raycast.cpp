@@ -33,7 +33,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "bench/keep_heap.h"
+#include "common/keep_heap.h"
 #include "common/renderer.h"
 #include "common/scene_loader.h"
 #include "common/shade_batch.h"
@@ -326,7 +326,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     register_all();
-    rvr::bench::keep_freed_memory_in_heap();
+    rvr::keep_freed_memory_in_heap();
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
