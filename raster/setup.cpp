@@ -88,19 +88,18 @@ void project_vertices(const FrontEnd& f, const glm::vec3* world, size_t count,
   const float limit = kMaxCoordinatePixels;
   // snap, lane by lane: clamp, scale, round to nearest (lrint's rounding); a NaN gives 0,
   // as the scalar path's 64-bit lrint truncated to 32 bits does
-  auto snap_lanes = [limit](F32x8 raster) {
+  // (by reference: a 32-byte vector passed or returned by value changes the ABI without AVX)
+  auto snap_lanes = [limit](const F32x8& raster, I32x8& fixed) {
     const F32x8 clamped = raster < -limit  ? F32x8{} - limit
                           : raster > limit ? F32x8{} + limit
                                            : raster;
     const F32x8 scaled = clamped * float(kSubpixelScale);
 #if defined(__AVX__)
     // rounds by MXCSR, to nearest as lrint does; NaN lanes come out as INT32_MIN: zero them
-    const I32x8 fixed = I32x8(_mm256_cvtps_epi32(__m256(scaled)));
-    return scaled == scaled ? fixed : I32x8{};
+    const I32x8 rounded = I32x8(_mm256_cvtps_epi32(__m256(scaled)));
+    fixed = scaled == scaled ? rounded : I32x8{};
 #else
-    I32x8 fixed;
     for (size_t l = 0; l < kLanes; ++l) fixed[l] = int32_t(std::lrint(scaled[l]));
-    return fixed;
 #endif
   };
   size_t v = 0;
@@ -126,7 +125,9 @@ void project_vertices(const FrontEnd& f, const glm::vec3* world, size_t count,
     // Camera::raster_from_ndc
     const F32x8 rx = (cx * inv_w + 1.0f) * 0.5f * width;
     const F32x8 ry = (1.0f - cy * inv_w) * 0.5f * height;
-    const I32x8 sx = snap_lanes(rx), sy = snap_lanes(ry);
+    I32x8 sx, sy;
+    snap_lanes(rx, sx);
+    snap_lanes(ry, sy);
     for (size_t l = 0; l < kLanes; ++l)
       out[v + l] = ProjectedVertex{sx[l], sy[l], inv_w[l], uint32_t(code[l])};
   }
