@@ -189,16 +189,19 @@ class TileRasterizer {
     const Rect box = intersect(tile, {t.x_lo, t.y_lo, t.x_hi + 1, t.y_hi + 1});
     if (box.empty()) return;
     make_edges(t, e_);
-    for (int i = 0; i < 3; ++i) {
+    const int width = box.x1 - box.x0, height = box.y1 - box.y0;
+    // Small: row by row, each row's span found exactly (raster:scanline's loop, cut to the
+    // tile). For the triangles of a dense mesh that is cheaper than any block test; at most
+    // kRowLanes wide, a row in one vector (narrow) is cheaper still.
+    const bool one_vector_rows = width <= kRowLanes && height <= span_limit_;
+    if (!one_vector_rows && width <= span_limit_ && height <= span_limit_)
+      return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
+    for (int i = 0; i < 3; ++i) {  // what the vector paths broadcast
       bias_[i] = I64x8{} + e_.bias[i];
       inv_w_[i] = F32x8{} + t.inv_w[i];
     }
     area_ = F32x8{} + float(t.area);
-    if (box.x1 - box.x0 <= kRowLanes && box.y1 - box.y0 <= span_limit_) return narrow(box);
-    // Small: row by row, each row's span found exactly (raster:scanline's loop, cut to the
-    // tile). For the triangles of a dense mesh that is cheaper than any block test.
-    if (box.x1 - box.x0 <= span_limit_ && box.y1 - box.y0 <= span_limit_)
-      return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
+    if (one_vector_rows) return narrow(box);
     for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
     // Start the descent at the smallest aligned block holding the whole box: most triangles

@@ -75,8 +75,9 @@ TEST(RasterVariants, BitIdenticalOnSeededRandomViews) {
   EXPECT_GT(clipped, 0u) << "the random views never exercised the clipper";
 }
 
-// raster:tiled fills a triangle's part of a tile by spans up to the option's size and by the
-// block descent above it: every limit gives raster:bbox's bits, on the built-in scenes and on
+// raster:tiled fills a triangle's part of a tile by spans up to the option's size (a row in
+// one vector where it is at most 8 pixels wide) and by the block descent above it: every
+// limit gives raster:bbox's bits, on the built-in scenes and on
 // views close enough that triangles cover whole tiles (the descent's accepted blocks).
 TEST(RasterTiled, EverySpanLimitGivesTheSameBits) {
   std::mt19937 rng(7);
