@@ -1,12 +1,18 @@
 #include "raster/render_targets.h"
 
+#include <algorithm>
+
 namespace rvr::raster {
 
 RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats,
-                             Frame&& storage)
-    : frame_(std::move(storage)), zbuffer_(nullptr) {
-  frame_.reset(settings.width, settings.height, settings.spp, context.shading.background,
-               settings.collect_cost, &stats.memory);
+                             Frame&& storage, FrameClear clear)
+    : frame_(std::move(storage)), background_(context.shading.background), zbuffer_(nullptr) {
+  if (clear == FrameClear::InConstructor)
+    frame_.reset(settings.width, settings.height, settings.spp, background_, settings.collect_cost,
+                 &stats.memory);
+  else
+    frame_.resize_for_overwrite(settings.width, settings.height, settings.spp,
+                                settings.collect_cost, &stats.memory);
   zbuffer_ = ZBuffer(frame_.depth.data());
   if (settings.deferred) {
     barycentrics_.resize(frame_.sample_count());
@@ -16,6 +22,19 @@ RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& 
     lines_ = std::make_unique<LineMask>(settings.width, settings.height, stats.memory);
   targets_ = FrameTargets{&frame_, &zbuffer_, barycentrics_.data(), &context.shading,
                           context.options.depth_test, settings.deferred};
+}
+
+namespace {
+constexpr size_t kClearSliceSamples = size_t(1) << 16;  // Frame::clear_all's grain
+}
+
+size_t RenderTargets::clear_slices() const {
+  return (frame_.sample_count() + kClearSliceSamples - 1) / kClearSliceSamples;
+}
+
+void RenderTargets::clear_slice(size_t slice) {
+  const size_t first = slice * kClearSliceSamples;
+  frame_.clear(first, std::min(frame_.sample_count(), first + kClearSliceSamples), background_);
 }
 
 Frame RenderTargets::finish(const FrameContext& context, const RenderSettings& settings,

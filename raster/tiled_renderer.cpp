@@ -7,6 +7,8 @@
 //   meshoptimizer src/rasterizer.cpp (zeux): fixed point with sub-pixel bits, top-left rule.
 //
 // Frame -> tile -> block (Embree's tutorials' structure), all in one TBB arena per frame:
+//   Clear:  the frame's background, in slices, as tasks beside the vertex stage and the first
+//           build (which do not touch the frame); the first render waits for it.
 //   Vertex: an in-memory mesh's vertices go through the vertex stage once each, in parallel
 //           (project_vertices: clip space, outcode, divide, viewport, snap; 8 in SIMD lanes).
 //   Build:  triangles, in batches, are cut into chunks of kChunkTriangles; each chunk, in
@@ -38,6 +40,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #if defined(__AVX512F__) && defined(__AVX512DQ__)
 #include <immintrin.h>
@@ -395,7 +398,7 @@ class TiledRenderer final : public Renderer {
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
              const TriangleMesh* mesh, Frame&& storage, ForEachBatch&& for_each_batch) const {
-    RenderTargets buffers(context, settings, stats, std::move(storage));
+    RenderTargets buffers(context, settings, stats, std::move(storage), FrameClear::InSlices);
     LineMask* lines = buffers.lines();
     const int threads = context.threads;
     const TileGrid tiles{(settings.width + kBinTileSize - 1) / kBinTileSize,
@@ -415,6 +418,17 @@ class TiledRenderer final : public Renderer {
     // One arena of exactly `threads` threads for the whole frame: its workers stay awake
     // from phase to phase instead of joining a new arena per batch.
     run_with_threads(threads, [&] {
+      // The frame's clear runs beside the vertex stage and the first batch's build, which do
+      // not touch the frame: one bound by memory bandwidth, the other by arithmetic. Drawing
+      // waits for it.
+      tbb::task_group clearing;
+      clearing.run([&] {
+        tbb::parallel_for(tbb::blocked_range<size_t>(0, buffers.clear_slices(), 1),
+                          [&](const tbb::blocked_range<size_t>& range) {
+          for (size_t slice = range.begin(); slice != range.end(); ++slice) buffers.clear_slice(slice);
+        }, tbb::simple_partitioner());
+      });
+
       // Vertex stage once per vertex for an in-memory mesh (each is shared by about six
       // triangles); the result is the same as per triangle, so the image is too.
       if (mesh) {
@@ -461,6 +475,7 @@ class TiledRenderer final : public Renderer {
         {
           // Render: frame -> tile -> block; a tile is one task, and writes only its pixels.
           PhaseTimer timer(stats, Phase::Render);
+          clearing.wait();
           tbb::parallel_for(tbb::blocked_range<int>(0, tiles.count(), 1),
                             [&](const tbb::blocked_range<int>& range) {
             FragmentWriter writer(buffers.targets(), raster_counters[worker_index()]);
@@ -488,6 +503,7 @@ class TiledRenderer final : public Renderer {
         for (size_t c = 0; c < chunk_count; ++c) front_counters.merge(chunks[c].counters);
         if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
       });
+      clearing.wait();  // a stream of no triangles draws nothing, and still clears
     });
     stats.memory.release(MemoryCategory::Bins, booked_bins);
     stats.memory.release(MemoryCategory::Scratch, int64_t(projected.size() * sizeof(ProjectedVertex)));
