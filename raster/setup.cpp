@@ -1,8 +1,6 @@
 #include "raster/setup.h"
 
-#include <algorithm>
-#include <cassert>
-#include <utility>
+#include <cmath>
 
 #if defined(__AVX__)
 #include <immintrin.h>
@@ -24,42 +22,6 @@ FrontEnd make_front_end(const Camera& camera, bool cull_backfaces) {
   f.planes.guard_x = 1.0f + 2.0f * kGuardBandPixels / float(f.width);
   f.planes.guard_y = 1.0f + 2.0f * kGuardBandPixels / float(f.height);
   return f;
-}
-
-bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float inv_w[3],
-                    const float b1[3], const float b2[3], int width, int height, uint32_t id,
-                    uint32_t local, SetupTriangle& t) {
-  // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
-  const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
-                       (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
-  if (area == 0) return false;  // zero area after snapping: no sample can be inside
-  // Step 2: orient so that area > 0 (swap vertices 1 and 2 with all their data); both
-  // windings are drawn, culling is decided before, in world space.
-  int order[3] = {0, 1, 2};
-  if (area < 0) std::swap(order[1], order[2]);
-  for (int k = 0; k < 3; ++k) {
-    t.x[k] = x_in[order[k]];
-    t.y[k] = y_in[order[k]];
-    t.inv_w[k] = inv_w[order[k]];
-    t.b1[k] = b1[order[k]];
-    t.b2[k] = b2[order[k]];
-  }
-  t.area = area < 0 ? -area : area;
-  // Step 3: the pixels whose samples can be covered. Pixel x holds samples at
-  // x * 256 + [0, 240] (offsets are multiples of 16 fixed units, at most 15/16 pixel).
-  const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
-  const int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
-  const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
-  const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
-  const int64_t last_offset = 15 * (kSubpixelScale / 16);
-  // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a))
-  t.x_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_x) >> kSubpixelBits)));
-  t.y_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_y) >> kSubpixelBits)));
-  t.x_hi = int32_t(std::min<int64_t>(width - 1, max_x >> kSubpixelBits));
-  t.y_hi = int32_t(std::min<int64_t>(height - 1, max_y >> kSubpixelBits));
-  t.id = id;
-  t.local = local;
-  return true;
 }
 
 ProjectedVertex project_vertex(const FrontEnd& f, glm::vec3 world) {
@@ -132,26 +94,6 @@ void project_vertices(const FrontEnd& f, const glm::vec3* world, size_t count,
       out[v + l] = ProjectedVertex{sx[l], sy[l], inv_w[l], uint32_t(code[l])};
   }
   for (; v < count; ++v) out[v] = project_vertex(f, world[v]);
-}
-
-bool projected_path_applies(const FrontEnd& f, const ProjectedVertex v[3]) {
-  return !f.cull_backfaces && !(v[0].outcode & v[1].outcode & v[2].outcode) &&
-         !((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits);
-}
-
-bool process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3], uint32_t id,
-                                uint32_t local, SetupTriangle& out, FrontEndCounters& counters) {
-  assert(projected_path_applies(f, v));
-  // Inside near, far and the guard band: the fast path of process_triangle, with the
-  // vertices projected once for all the triangles that share them (same arithmetic).
-  ++counters.in;
-  ++counters.after_clipping;
-  const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
-  const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
-  static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
-  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out)) return true;
-  ++counters.degenerate;
-  return false;
 }
 
 int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,

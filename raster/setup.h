@@ -5,7 +5,10 @@
 // top-left fill rule, bounding box clipped to the screen). Variants differ only in how they
 // visit the samples of a SetupTriangle; everything here is common to them, which is why
 // their images are bit-identical.
+#include <algorithm>
+#include <cassert>
 #include <cstdint>
+#include <utility>
 
 #include <glm/glm.hpp>
 
@@ -101,6 +104,47 @@ int process_triangle(const FrontEnd& front_end, const glm::vec3 world[3], uint32
                      uint32_t local, SetupTriangle out[kMaxClipTriangles],
                      FrontEndCounters& counters);
 
+// Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
+// data; false when its area is zero. Exposed for tests that build raster-space cases.
+// Inline, as are the projected path's two steps below: the binning loops call them per
+// triangle, and inlined into those loops they take less of the frame (bunny 2 threads 8.2 ->
+// 7.6 ms when they moved here from setup.cpp).
+inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float inv_w[3],
+                           const float b1[3], const float b2[3], int width, int height,
+                           uint32_t id, uint32_t local, SetupTriangle& t) {
+  // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
+  const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
+                       (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
+  if (area == 0) return false;  // zero area after snapping: no sample can be inside
+  // Step 2: orient so that area > 0 (swap vertices 1 and 2 with all their data); both
+  // windings are drawn, culling is decided before, in world space.
+  int order[3] = {0, 1, 2};
+  if (area < 0) std::swap(order[1], order[2]);
+  for (int k = 0; k < 3; ++k) {
+    t.x[k] = x_in[order[k]];
+    t.y[k] = y_in[order[k]];
+    t.inv_w[k] = inv_w[order[k]];
+    t.b1[k] = b1[order[k]];
+    t.b2[k] = b2[order[k]];
+  }
+  t.area = area < 0 ? -area : area;
+  // Step 3: the pixels whose samples can be covered. Pixel x holds samples at
+  // x * 256 + [0, 240] (offsets are multiples of 16 fixed units, at most 15/16 pixel).
+  const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
+  const int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
+  const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
+  const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
+  const int64_t last_offset = 15 * (kSubpixelScale / 16);
+  // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a))
+  t.x_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_x) >> kSubpixelBits)));
+  t.y_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_y) >> kSubpixelBits)));
+  t.x_hi = int32_t(std::min<int64_t>(width - 1, max_x >> kSubpixelBits));
+  t.y_hi = int32_t(std::min<int64_t>(height - 1, max_y >> kSubpixelBits));
+  t.id = id;
+  t.local = local;
+  return true;
+}
+
 // A vertex run through the vertex stage once, for all the triangles that share it.
 struct ProjectedVertex {
   int32_t x, y;      // snapped raster position, 1/256 pixel (valid when outcode has no clip bits)
@@ -118,15 +162,25 @@ void project_vertices(const FrontEnd& front_end, const glm::vec3* world, size_t 
 // plane either). Then process_projected_triangle gives process_triangle's result, bit for bit,
 // without the world positions (one piece, or none when degenerate: false); otherwise
 // process_triangle must run.
-bool projected_path_applies(const FrontEnd& front_end, const ProjectedVertex vertices[3]);
-bool process_projected_triangle(const FrontEnd& front_end, const ProjectedVertex vertices[3],
-                                uint32_t id, uint32_t local, SetupTriangle& out,
-                                FrontEndCounters& counters);
+inline bool projected_path_applies(const FrontEnd& f, const ProjectedVertex v[3]) {
+  return !f.cull_backfaces && !(v[0].outcode & v[1].outcode & v[2].outcode) &&
+         !((v[0].outcode | v[1].outcode | v[2].outcode) & kClipPlaneBits);
+}
 
-// Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
-// data; false when its area is zero. Exposed for tests that build raster-space cases.
-bool setup_triangle(const int32_t x[3], const int32_t y[3], const float inv_w[3],
-                    const float b1[3], const float b2[3], int width, int height, uint32_t id,
-                    uint32_t local, SetupTriangle& out);
+inline bool process_projected_triangle(const FrontEnd& f, const ProjectedVertex v[3],
+                                       uint32_t id, uint32_t local, SetupTriangle& out,
+                                       FrontEndCounters& counters) {
+  assert(projected_path_applies(f, v));
+  // Inside near, far and the guard band: the fast path of process_triangle, with the
+  // vertices projected once for all the triangles that share them (same arithmetic).
+  ++counters.in;
+  ++counters.after_clipping;
+  const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
+  const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
+  static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
+  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out)) return true;
+  ++counters.degenerate;
+  return false;
+}
 
 }  // namespace rvr::raster
