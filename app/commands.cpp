@@ -16,6 +16,7 @@
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/keep_heap.h"
+#include "common/process_memory.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 
@@ -209,6 +210,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     j["triangles"] = c.stream ? nlohmann::json(result.stats.count(counter::kTrianglesIn)) : nlohmann::json(scene.mesh.triangle_count());
     j["streamed"] = c.stream;
     j["settings"] = settings_json(settings);
+    // the whole process's peak, beside the ledger's categories: libraries and allocator included
+    j["process_peak_rss_bytes"] = process_peak_rss_bytes();
     ensure_parent_folder(c.stats_out);
     std::ofstream out(c.stats_out);
     if (!out) throw_input_error(c.stats_out, 0, "cannot write");

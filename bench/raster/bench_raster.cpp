@@ -7,17 +7,18 @@
 //                                                 Occlusion Culling's FillrateTest: random
 //                                                 right triangles with legs of <size> pixels
 //   StreamRss/<mode>/tris:<n>                     peak RSS of a child `rvr render [--stream]`
-//                                                 at 1920x1080 spp 1 (fork/exec + wait4)
+//                                                 at 1920x1080 spp 1 (fork/exec; the child's own
+//                                                 VmHWM, from its --stats)
 //
 // CPU time is the process's (all threads): on a machine shared with other work, wall-clock
 // speed-ups understate what the threads do; CPU per frame shows the parallel overhead.
 // Run: build/bench/raster/bench_raster --benchmark_format=json > raster.json
 #include <malloc.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
+#include <fstream>
 #include <filesystem>
 #include <map>
 #include <memory>
@@ -26,6 +27,7 @@
 #include <vector>
 
 #include <benchmark/benchmark.h>
+#include <nlohmann/json.hpp>
 
 #include "common/keep_heap.h"
 #include "common/scene_loader.h"
@@ -160,13 +162,18 @@ void bench_fillrate(benchmark::State& state, int size, int threads, std::string 
   state.counters["triangles"] = double(count);
 }
 
-// Peak RSS (MiB) of `rvr render SOURCE --renderer raster:tiled [--stream] ...` run as a child.
+// Peak RSS (MiB) of `rvr render SOURCE --renderer raster:tiled [--stream] ...` run as a child,
+// as the child reports it (--stats: process_peak_rss_bytes, its VmHWM). Not wait4's
+// ru_maxrss: Linux carries the pre-exec high-water mark into it, so a child forked from this
+// process, which by then holds the Render cases' scenes, would read this process's size.
 double child_peak_rss_mib(const std::string& source, bool stream, const char* size = "1920x1080") {
   const std::string rvr = std::string(RVR_BINARY_DIR) + "/rvr";
-  const std::string out = std::filesystem::temp_directory_path() / "rvr_bench_stream.png";
+  const std::filesystem::path temp = std::filesystem::temp_directory_path();
+  const std::string out = temp / "rvr_bench_stream.png";
+  const std::string stats = temp / ("rvr_bench_stream_" + std::to_string(getpid()) + ".json");
   std::vector<std::string> args = {rvr, "render", source, "--renderer", "raster:tiled",
                                    "--size", size, "--spp", "1", "--threads", "2",
-                                   "--shading", "flat", "--out", out};
+                                   "--shading", "flat", "--out", out, "--stats", stats};
   if (stream) args.push_back("--stream");
   const pid_t pid = fork();
   if (pid == 0) {
@@ -178,11 +185,14 @@ double child_peak_rss_mib(const std::string& source, bool stream, const char* si
     _exit(127);
   }
   int status = 0;
-  rusage usage{};
-  if (pid < 0 || wait4(pid, &status, 0, &usage) != pid || !WIFEXITED(status) ||
-      WEXITSTATUS(status) != 0)
+  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
     return -1.0;
-  return double(usage.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+  std::ifstream in(stats);
+  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
+  std::filesystem::remove(stats);
+  if (report.is_discarded() || !report.contains("process_peak_rss_bytes")) return -1.0;
+  const double bytes = report["process_peak_rss_bytes"].get<double>();
+  return bytes < 0.0 ? -1.0 : bytes / (1024.0 * 1024.0);
 }
 
 void bench_stream_rss(benchmark::State& state, bool stream) {
@@ -191,7 +201,7 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
   double rss = 0.0;
   for (auto _ : state) rss = child_peak_rss_mib(source, stream);
   if (rss < 0.0) {
-    state.SkipWithError("rvr render failed (is build/rvr built?)");
+    state.SkipWithError("rvr render failed, or wrote no process_peak_rss_bytes (is build/rvr built?)");
     return;
   }
   // The process without a frame or a mesh: shared libraries, TBB, the runtime.

@@ -107,6 +107,9 @@ TEST(Cli, RenderWritesImageDepthIdAndStats) {
   EXPECT_EQ(stats["counters"]["rays"], 48 * 32);
   EXPECT_GT(stats["seconds"]["render"].get<double>(), 0.0);
   EXPECT_GT(stats["memory"]["framebuffers"]["peak_bytes"].get<int64_t>(), 0);
+  // the process held at least the frame the ledger booked
+  EXPECT_GE(stats["process_peak_rss_bytes"].get<int64_t>(),
+            stats["memory"]["framebuffers"]["peak_bytes"].get<int64_t>());
 }
 
 TEST(Cli, InfoPrintsCountsAndExpectedMemory) {

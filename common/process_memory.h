@@ -1,0 +1,16 @@
+#pragma once
+// What the operating system says this process holds, beside the memory ledger's own
+// bookkeeping (common/stats.h): the ledger counts what the renderers allocate, this counts
+// everything resident (libraries, allocator slack, the runtime).
+#include <cstdint>
+
+namespace rvr {
+
+// The peak resident set of this process's address space since it was executed: Linux's
+// VmHWM in /proc/self/status, in bytes; -1 where that cannot be read. Unlike getrusage's
+// ru_maxrss it does not include the parent's resident set at fork (Linux carries the
+// pre-exec high-water mark into ru_maxrss), so a small child of a large process reads its
+// own size.
+int64_t process_peak_rss_bytes();
+
+}  // namespace rvr

@@ -1,0 +1,32 @@
+// process_peak_rss_bytes: the high-water mark the streaming benchmark reads from `rvr render
+// --stats` (a child's own, without its parent's resident set).
+#include <sys/mman.h>
+
+#include <cstring>
+
+#include <gtest/gtest.h>
+
+#include "common/process_memory.h"
+
+namespace rvr {
+namespace {
+
+TEST(ProcessMemory, PeakResidentSetCountsPagesThisProcessTouches) {
+  const int64_t before = process_peak_rss_bytes();
+  ASSERT_GT(before, 0) << "VmHWM unreadable";
+  // More than the peak so far, so that the peak must rise whatever was resident before.
+  constexpr int64_t kMargin = int64_t(64) << 20;
+  const size_t bytes = size_t(before + kMargin);
+  void* pages = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  ASSERT_NE(pages, MAP_FAILED);
+  std::memset(pages, 1, bytes);  // every page resident at once
+  const int64_t after = process_peak_rss_bytes();
+  munmap(pages, bytes);
+  EXPECT_GE(after, int64_t(bytes)) << "the touched pages were resident together";
+  EXPECT_GE(after, before + kMargin);
+  EXPECT_GE(process_peak_rss_bytes(), int64_t(bytes))
+      << "a high-water mark (not the resident set now) does not fall when the pages go";
+}
+
+}  // namespace
+}  // namespace rvr
