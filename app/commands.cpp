@@ -184,7 +184,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
 
   const int64_t write_start = monotonic_ns();
   ensure_parent_folder(c.out);
-  write_image(c.out, resolve_color(result.frame));
+  write_frame_color(c.out, result.frame);
   if (!c.depth_out.empty()) {
     ensure_parent_folder(c.depth_out);
     if (c.depth_out.ends_with(".exr")) write_depth_exr(c.depth_out, result.frame);
@@ -314,7 +314,7 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     const RenderResult& r = results.back();
     print_summary(log, names[i], r);
     const std::string base = file_name_for(names[i]);
-    write_image((dir / (base + ".png")).string(), resolve_color(r.frame));
+    write_frame_color((dir / (base + ".png")).string(), r.frame);
     write_image((dir / (base + "_id.png")).string(), id_image(r.frame));
     nlohmann::json j = r.stats.to_json();
     nlohmann::json phases = nlohmann::json::object();

@@ -71,14 +71,20 @@ size_t Frame::bytes() const {
          triangle.size() * sizeof(uint32_t) + cost.size() * sizeof(uint32_t);
 }
 
-std::vector<glm::vec3> Frame::resolve() const {
-  std::vector<glm::vec3> pixels(size_t(width) * height);
+void Frame::resolve_row(int y, glm::vec3* out) const {
   const float weight = 1.0f / float(spp);
-  for (size_t p = 0; p < pixels.size(); ++p) {
+  const size_t first = size_t(y) * width;
+  for (int x = 0; x < width; ++x) {
+    const size_t p = first + size_t(x);
     glm::vec3 sum(0.0f);
     for (int s = 0; s < spp; ++s) sum += color[p * spp + s];
-    pixels[p] = sum * weight;
+    out[x] = sum * weight;
   }
+}
+
+std::vector<glm::vec3> Frame::resolve() const {
+  std::vector<glm::vec3> pixels(size_t(width) * height);
+  for (int y = 0; y < height; ++y) resolve_row(y, pixels.data() + size_t(y) * width);
   return pixels;
 }
 

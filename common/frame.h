@@ -96,6 +96,8 @@ struct Frame {
 
   // Box filter: the mean of each pixel's samples, width * height values, row 0 at the top.
   std::vector<glm::vec3> resolve() const;
+  // The same for row y alone: width values into out.
+  void resolve_row(int y, glm::vec3* out) const;
 };
 
 }  // namespace rvr

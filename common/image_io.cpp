@@ -68,24 +68,43 @@ bool is_float_format(const std::string& path) {
 }
 }  // namespace
 
-void write_image(const std::string& path, const Image& image) {
+namespace {
+// Writes a width x height image whose rows come from row(y, pixels) one at a time, in order
+// (linear RGB; PNG and the other 8-bit formats get sRGB).
+template <class Row>
+void write_rows(const std::string& path, int width, int height, Row&& row) {
   auto out = OIIO::ImageOutput::create(path);
   if (!out)
     throw_input_error(path, 0, "cannot write this image format: " + OIIO::geterror());
   const bool linear = is_float_format(path);
-  OIIO::ImageSpec spec(image.width, image.height, 3,
-                       linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  OIIO::ImageSpec spec(width, height, 3, linear ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
   spec.attribute("oiio:ColorSpace", linear ? "Linear" : "sRGB");
   bool ok = out->open(path, spec);
-  if (ok && linear) {
-    ok = out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data());
-  } else if (ok) {
-    std::vector<uint8_t> bytes(image.pixels.size() * 3);
-    for (size_t i = 0; i < image.pixels.size(); ++i)
-      for (int c = 0; c < 3; ++c) bytes[i * 3 + c] = linear_to_srgb8(image.pixels[i][c]);
-    ok = out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  std::vector<glm::vec3> pixels(static_cast<size_t>(width));
+  std::vector<uint8_t> bytes(linear ? 0 : size_t(width) * 3);
+  for (int y = 0; ok && y < height; ++y) {
+    row(y, pixels.data());
+    if (linear) {
+      ok = out->write_scanline(y, 0, OIIO::TypeDesc::FLOAT, pixels.data());
+      continue;
+    }
+    for (size_t x = 0; x < pixels.size(); ++x)
+      for (int c = 0; c < 3; ++c) bytes[x * 3 + c] = linear_to_srgb8(pixels[x][c]);
+    ok = out->write_scanline(y, 0, OIIO::TypeDesc::UINT8, bytes.data());
   }
   if (!ok || !out->close()) throw_input_error(path, 0, "cannot write image: " + out->geterror());
+}
+}  // namespace
+
+void write_image(const std::string& path, const Image& image) {
+  write_rows(path, image.width, image.height, [&](int y, glm::vec3* pixels) {
+    std::copy_n(image.pixels.begin() + std::ptrdiff_t(y) * image.width, image.width, pixels);
+  });
+}
+
+void write_frame_color(const std::string& path, const Frame& frame) {
+  write_rows(path, frame.width, frame.height,
+             [&](int y, glm::vec3* pixels) { frame.resolve_row(y, pixels); });
 }
 
 Image read_image(const std::string& path) {

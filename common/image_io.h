@@ -22,6 +22,9 @@ Image depth_image(const Frame& frame);
 Image id_image(const Frame& frame);
 
 void write_image(const std::string& path, const Image& image);  // throws InputError on failure
+// write_image(path, resolve_color(frame)), the same file, resolved and written a row at a
+// time: no image-sized copy beside the frame (for the largest frames, and streaming's bound).
+void write_frame_color(const std::string& path, const Frame& frame);
 // Sample 0's raw view depth as a one-channel float EXR (+inf where nothing was hit).
 void write_depth_exr(const std::string& path, const Frame& frame);
 Image read_image(const std::string& path);                       // linear RGB

@@ -51,6 +51,30 @@ TEST(ImageIo, ExrKeepsLinearFloatsExactly) {
   for (size_t i = 0; i < image.pixels.size(); ++i) EXPECT_EQ(back.pixels[i], image.pixels[i]);
 }
 
+TEST(ImageIo, FrameWrittenRowByRowIsTheResolvedImagesFile) {
+  TempFolder dir;
+  // 4 spp with different samples per pixel, so that the box resolve matters
+  Frame frame = Frame::allocate(7, 5, 4, glm::vec3(0.0f), false, nullptr);
+  for (size_t i = 0; i < frame.color.size(); ++i)
+    frame.color[i] = glm::vec3(float(i % 11) / 10.0f, float(i % 4) / 3.0f, float(i) / float(frame.color.size()));
+  for (const char* name : {"f.png", "f.exr"}) {
+    SCOPED_TRACE(name);
+    write_frame_color(dir.path(std::string("rows_") + name), frame);
+    write_image(dir.path(std::string("whole_") + name), resolve_color(frame));
+    const Image rows = read_image(dir.path(std::string("rows_") + name));
+    const Image whole = read_image(dir.path(std::string("whole_") + name));
+    ASSERT_EQ(rows.width, 7);
+    ASSERT_EQ(rows.height, 5);
+    ASSERT_EQ(rows.pixels.size(), whole.pixels.size());
+    for (size_t i = 0; i < rows.pixels.size(); ++i) EXPECT_EQ(rows.pixels[i], whole.pixels[i]) << i;
+  }
+  // and the resolve itself: pixel (3, 2) is the mean of its four samples
+  const Image exr = read_image(dir.path("rows_f.exr"));
+  glm::vec3 sum(0.0f);
+  for (int s = 0; s < 4; ++s) sum += frame.color[frame.index(3, 2, s)];
+  EXPECT_EQ(exr.pixels[2 * 7 + 3], sum * 0.25f);
+}
+
 TEST(ImageIo, DepthAndIdBuffersAreWritable) {
   TempFolder dir;
   Frame frame = Frame::allocate(4, 2, 1, glm::vec3(0.0f), false, nullptr);
