@@ -71,10 +71,18 @@ inline Fragment interpolate_depth(const SetupTriangle& t, int64_t e0, int64_t e1
   f.depth = float(t.area) * f.inv_sum;
   return f;
 }
-// Step 2, only for fragments that pass: the original triangle's barycentrics.
-inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment& f) {
-  return {(f.q0 * t.b1[0] + f.q1 * t.b1[1] + f.q2 * t.b1[2]) * f.inv_sum,
-          (f.q0 * t.b2[0] + f.q1 * t.b2[1] + f.q2 * t.b2[2]) * f.inv_sum};
+// Step 2, only for fragments that pass: the source triangle's barycentrics b1, b2, as
+// sum(q_i b_i) / sum(q_i) with b_i the source's barycentrics at the setup's vertex i. For the
+// source itself they are 0 or 1, so the sum is one q: the same bits, as every q is a finite
+// value >= +0 (e_i >= 0 on a covered sample, 1/w > 0). `clipped`: the table a clipped
+// piece's source indexes (SetupTriangle::source).
+inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment& f,
+                                          const ClipBarycentrics* clipped) {
+  if (t.source == kSourceInOrder) return {f.q1 * f.inv_sum, f.q2 * f.inv_sum};
+  if (t.source == kSourceSwapped) return {f.q2 * f.inv_sum, f.q1 * f.inv_sum};
+  const ClipBarycentrics& p = clipped[t.source - kSourceClipped];
+  return {(f.q0 * p.b1[0] + f.q1 * p.b1[1] + f.q2 * p.b1[2]) * f.inv_sum,
+          (f.q0 * p.b2[0] + f.q1 * p.b2[1] + f.q2 * p.b2[2]) * f.inv_sum};
 }
 
 // Everything fragments write into, shared by all threads (each sample belongs to one tile,
@@ -104,9 +112,11 @@ class FragmentWriter {
   FragmentWriter(const FragmentWriter&) = delete;
   FragmentWriter& operator=(const FragmentWriter&) = delete;
 
-  void begin(const SetupTriangle& t, const BatchView& batch) {
+  // `clipped`: the table that t.source indexes where t is a clipped piece.
+  void begin(const SetupTriangle& t, const BatchView& batch, const ClipBarycentrics* clipped) {
     triangle_ = &t;
     batch_ = &batch;
+    clipped_ = clipped;
     have_attributes_ = false;
   }
 
@@ -124,7 +134,7 @@ class FragmentWriter {
       return;
     }
     ++counters_.passed;
-    const glm::vec2 b = interpolate_barycentrics(*triangle_, f);
+    const glm::vec2 b = interpolate_barycentrics(*triangle_, f, clipped_);
     const Hit hit{triangle_->id, b.x, b.y, f.depth};
     if (targets_.deferred) {
       // Visibility buffer: remember the hit, shade once per sample after all triangles.
@@ -166,6 +176,7 @@ class FragmentWriter {
   uint32_t* cost_;
   const SetupTriangle* triangle_ = nullptr;
   const BatchView* batch_ = nullptr;
+  const ClipBarycentrics* clipped_ = nullptr;
   Triangle attributes_;
   bool have_attributes_ = false;
   ShadeBatch batch_shader_;

@@ -68,14 +68,15 @@ class SerialRenderer final : public Renderer {
     {
       PhaseTimer timer(stats, Phase::Render);
       SetupTriangle pieces[kMaxClipTriangles];
+      ClipBarycentrics clipped[kMaxClipTriangles];
       for_each_batch([&](const BatchView& batch) {
         for (size_t i = 0; i < batch.count; ++i) {
           glm::vec3 p[3];
           batch.positions(i, p);
           const int n = process_triangle(context.front_end, p, batch.id(i), uint32_t(i), pieces,
-                                         front_counters);
+                                         clipped, front_counters);
           for (int k = 0; k < n; ++k) {
-            writer.begin(pieces[k], batch);
+            writer.begin(pieces[k], batch, clipped);
             traverse(traversal_, pieces[k], context.grid, writer);
           }
         }

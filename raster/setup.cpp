@@ -97,7 +97,8 @@ void project_vertices(const FrontEnd& f, const glm::vec3* world, size_t count,
 }
 
 int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,
-                     SetupTriangle out[kMaxClipTriangles], FrontEndCounters& counters) {
+                     SetupTriangle out[kMaxClipTriangles], ClipBarycentrics pieces[kMaxClipTriangles],
+                     FrontEndCounters& counters) {
   ++counters.in;
   // Step 1: culling, in world space, before any transform (the shared definition).
   if (f.cull_backfaces && is_back_facing(world, f.eye)) {
@@ -126,8 +127,7 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
       x[k] = snap(raster.x);
       y[k] = snap(raster.y);
     }
-    static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
-    if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out[0])) return 1;
+    if (setup_triangle(x, y, inv_w, nullptr, f.width, f.height, id, local, out[0])) return 1;
     ++counters.degenerate;
     return 0;
   }
@@ -157,11 +157,13 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
     ++counters.after_clipping;
     const int32_t tx[3] = {x[0], x[k], x[k + 1]}, ty[3] = {y[0], y[k], y[k + 1]};
     const float tw[3] = {inv_w[0], inv_w[k], inv_w[k + 1]};
-    const float tb1[3] = {b1[0], b1[k], b1[k + 1]}, tb2[3] = {b2[0], b2[k], b2[k + 1]};
-    if (!setup_triangle(tx, ty, tw, tb1, tb2, f.width, f.height, id, local, out[produced])) {
+    ClipBarycentrics& piece = pieces[produced];
+    piece = {{b1[0], b1[k], b1[k + 1]}, {b2[0], b2[k], b2[k + 1]}};
+    if (!setup_triangle(tx, ty, tw, &piece, f.width, f.height, id, local, out[produced])) {
       ++counters.degenerate;
       continue;
     }
+    out[produced].source += uint32_t(produced);  // its entry in pieces
     ++produced;
   }
   return produced;

@@ -9,28 +9,45 @@
 #include <cassert>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include <glm/glm.hpp>
 
 #include "common/camera.h"
 #include "common/culling.h"
+#include "common/frame.h"
 #include "raster/clip.h"
 #include "raster/fixed_point.h"
 
 namespace rvr::raster {
 
-// A triangle ready for traversal: snapped, oriented, bounded. 96 bytes.
+// Where a setup triangle's vertices sit in its source triangle (SetupTriangle::source), which
+// is what its hits' barycentrics b1, b2 (of the source's vertices 1 and 2) come from:
+inline constexpr uint32_t kSourceInOrder = 0;  // the source itself, vertices 0, 1, 2
+inline constexpr uint32_t kSourceSwapped = 1;  // the source with vertices 1 and 2 exchanged
+inline constexpr uint32_t kSourceClipped = 2;  // + i: a clipped piece, entry i of its table
+// A clipped piece's entry: the source's b1, b2 at each of the piece's three vertices. Pieces
+// are rare (near and far plane, beyond the guard band), so they live in a table beside the
+// setups instead of in every setup.
+struct ClipBarycentrics {
+  float b1[3], b2[3];
+};
+
+// A triangle ready for traversal: snapped, oriented, bounded. 64 bytes, one cache line where
+// the bins are aligned: the tiled renderer writes one per triangle and reads it back per tile.
 struct SetupTriangle {
   int32_t x[3], y[3];  // vertices in raster space, 1/256 pixel; ordered so that area > 0
   float inv_w[3];      // 1 / view depth per vertex, for perspective-correct interpolation
-  float b1[3], b2[3];  // per vertex: barycentrics of vertex 1 and 2 of the ORIGINAL triangle
-  int64_t area;        // twice the area in (1/256 px)^2, > 0; = e0 + e1 + e2 at any point
-  int32_t x_lo, y_lo;  // pixel bounding box, clipped to the screen, inclusive; pixels whose
-  int32_t x_hi, y_hi;  //   samples may be covered (empty when x_lo > x_hi or y_lo > y_hi)
   uint32_t id;         // global triangle id
+  int64_t area;        // twice the area in (1/256 px)^2, > 0; = e0 + e1 + e2 at any point
+  int16_t x_lo, y_lo;  // pixel bounding box, clipped to the screen, inclusive; pixels whose
+  int16_t x_hi, y_hi;  //   samples may be covered (empty when x_lo > x_hi or y_lo > y_hi;
+                       //   then within [-1, width] x [-1, height], kMaxImageSide < 2^15)
   uint32_t local;      // index of the source triangle in its batch (for its attributes)
+  uint32_t source;     // kSourceInOrder, kSourceSwapped, or kSourceClipped + table index
 };
-static_assert(sizeof(SetupTriangle) == 96, "bins hold one SetupTriangle per triangle");
+static_assert(sizeof(SetupTriangle) == 64, "bins hold one SetupTriangle per triangle");
+static_assert(kMaxImageSide < 32767, "the box fits int16");
 
 // The three edge functions of a SetupTriangle. e_i is the weight of vertex i: the edge
 // opposite it, from vertex i+1 to vertex i+2, evaluated at a sample p in fixed point:
@@ -99,35 +116,55 @@ FrontEnd make_front_end(const Camera& camera, bool cull_backfaces);
 inline bool is_back_facing(const glm::vec3 p[3], glm::vec3 eye) { return rvr::is_back_facing(p[0], p[1], p[2], eye); }
 
 // Runs one world-space triangle through the front end. Writes 0..kMaxClipTriangles setup
-// triangles (non-degenerate, possibly with an empty bounding box) and returns how many.
+// triangles (non-degenerate, possibly with an empty bounding box) and returns how many; a
+// clipped piece out[k] has source kSourceClipped + k, its barycentrics in pieces[k]
+// (keep_setup moves both into a renderer's storage).
 int process_triangle(const FrontEnd& front_end, const glm::vec3 world[3], uint32_t id,
                      uint32_t local, SetupTriangle out[kMaxClipTriangles],
-                     FrontEndCounters& counters);
+                     ClipBarycentrics pieces[kMaxClipTriangles], FrontEndCounters& counters);
+
+// Appends a process_triangle result to a renderer's setups and its clipped pieces' table,
+// pointing a piece's source at its entry there.
+inline void keep_setup(const SetupTriangle& t, const ClipBarycentrics pieces[kMaxClipTriangles],
+                SetupTriangle& slot, std::vector<ClipBarycentrics>& table) {
+  slot = t;
+  if (t.source < kSourceClipped) return;
+  slot.source = kSourceClipped + uint32_t(table.size());
+  table.push_back(pieces[t.source - kSourceClipped]);
+}
 
 // Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
-// data; false when its area is zero. Exposed for tests that build raster-space cases.
+// data; false when its area is zero. `piece`: null for a source triangle itself (source then
+// says whether vertices 1 and 2 were exchanged), or a clipped piece's barycentrics, reordered
+// here with its vertices (source is then kSourceClipped; the caller adds the piece's index).
+// Exposed for tests that build raster-space cases.
 // Inline, as are the projected path's two steps below: the binning loops call them per
 // triangle, and inlined into those loops they take less of the frame (bunny 2 threads 8.2 ->
 // 7.6 ms when they moved here from setup.cpp).
 inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float inv_w[3],
-                           const float b1[3], const float b2[3], int width, int height,
-                           uint32_t id, uint32_t local, SetupTriangle& t) {
+                           ClipBarycentrics* piece, int width, int height, uint32_t id,
+                           uint32_t local, SetupTriangle& t) {
   // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
   const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
                        (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
   if (area == 0) return false;  // zero area after snapping: no sample can be inside
   // Step 2: orient so that area > 0 (swap vertices 1 and 2 with all their data); both
   // windings are drawn, culling is decided before, in world space.
-  int order[3] = {0, 1, 2};
-  if (area < 0) std::swap(order[1], order[2]);
-  for (int k = 0; k < 3; ++k) {
-    t.x[k] = x_in[order[k]];
-    t.y[k] = y_in[order[k]];
-    t.inv_w[k] = inv_w[order[k]];
-    t.b1[k] = b1[order[k]];
-    t.b2[k] = b2[order[k]];
+  const bool swap = area < 0;
+  const int v1 = swap ? 2 : 1, v2 = swap ? 1 : 2;
+  t.x[0] = x_in[0], t.x[1] = x_in[v1], t.x[2] = x_in[v2];
+  t.y[0] = y_in[0], t.y[1] = y_in[v1], t.y[2] = y_in[v2];
+  t.inv_w[0] = inv_w[0], t.inv_w[1] = inv_w[v1], t.inv_w[2] = inv_w[v2];
+  if (piece) {
+    if (swap) {
+      std::swap(piece->b1[1], piece->b1[2]);
+      std::swap(piece->b2[1], piece->b2[2]);
+    }
+    t.source = kSourceClipped;
+  } else {
+    t.source = swap ? kSourceSwapped : kSourceInOrder;
   }
-  t.area = area < 0 ? -area : area;
+  t.area = swap ? -area : area;
   // Step 3: the pixels whose samples can be covered. Pixel x holds samples at
   // x * 256 + [0, 240] (offsets are multiples of 16 fixed units, at most 15/16 pixel).
   const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});
@@ -135,11 +172,12 @@ inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const f
   const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
   const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
   const int64_t last_offset = 15 * (kSubpixelScale / 16);
-  // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a))
-  t.x_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_x) >> kSubpixelBits)));
-  t.y_lo = int32_t(std::max<int64_t>(0, -((last_offset - min_y) >> kSubpixelBits)));
-  t.x_hi = int32_t(std::min<int64_t>(width - 1, max_x >> kSubpixelBits));
-  t.y_hi = int32_t(std::min<int64_t>(height - 1, max_y >> kSubpixelBits));
+  // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a));
+  // an empty box stays empty within [-1, width] x [-1, height]
+  t.x_lo = int16_t(std::clamp<int64_t>(-((last_offset - min_x) >> kSubpixelBits), 0, width));
+  t.y_lo = int16_t(std::clamp<int64_t>(-((last_offset - min_y) >> kSubpixelBits), 0, height));
+  t.x_hi = int16_t(std::clamp<int64_t>(max_x >> kSubpixelBits, -1, width - 1));
+  t.y_hi = int16_t(std::clamp<int64_t>(max_y >> kSubpixelBits, -1, height - 1));
   t.id = id;
   t.local = local;
   return true;
@@ -177,8 +215,7 @@ inline bool process_projected_triangle(const FrontEnd& f, const ProjectedVertex 
   ++counters.after_clipping;
   const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
   const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
-  static constexpr float kB1[3] = {0.0f, 1.0f, 0.0f}, kB2[3] = {0.0f, 0.0f, 1.0f};
-  if (setup_triangle(x, y, inv_w, kB1, kB2, f.width, f.height, id, local, out)) return true;
+  if (setup_triangle(x, y, inv_w, nullptr, f.width, f.height, id, local, out)) return true;
   ++counters.degenerate;
   return false;
 }

@@ -96,10 +96,12 @@ struct alignas(64) Chunk {
   std::vector<SetupTriangle, UninitializedAllocator<SetupTriangle>> setups;
   std::vector<uint32_t> tile_start;    // per tile: first entry; tile_count + 1 values
   std::vector<uint32_t> entries;       // indices into setups, grouped by tile, order kept
+  std::vector<ClipBarycentrics> clipped;  // what its clipped pieces' sources index
   FrontEndCounters counters;
   size_t bytes() const {
     return setups.capacity() * sizeof(SetupTriangle) +
-           (tile_start.capacity() + entries.capacity()) * sizeof(uint32_t);
+           (tile_start.capacity() + entries.capacity()) * sizeof(uint32_t) +
+           clipped.capacity() * sizeof(ClipBarycentrics);
   }
 };
 
@@ -121,7 +123,9 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
   auto keeps = [](const SetupTriangle& t) {  // empty boxes (between samples, off screen) go
     return t.x_lo <= t.x_hi && t.y_lo <= t.y_hi;
   };
+  chunk.clipped.clear();
   SetupTriangle pieces[kMaxClipTriangles];
+  ClipBarycentrics clipped[kMaxClipTriangles];
   for (size_t i = begin; i < end; ++i) {
     if (setups.size() - kept < kMaxClipTriangles)
       setups.resize(setups.size() + setups.size() / 8 + kMaxClipTriangles);
@@ -140,9 +144,10 @@ void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchVi
     } else {  // streamed, or to be culled or clipped: from the world positions
       glm::vec3 p[3];
       batch.positions(i, p);
-      const int n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, chunk.counters);
+      const int n = process_triangle(front_end, p, batch.id(i), uint32_t(i), pieces, clipped,
+                                     chunk.counters);
       for (int k = 0; k < n; ++k)
-        if (keeps(pieces[k])) setups[kept++] = pieces[k];
+        if (keeps(pieces[k])) keep_setup(pieces[k], clipped, setups[kept++], chunk.clipped);
     }
   }
   setups.resize(kept);
@@ -492,7 +497,7 @@ class TiledRenderer final : public Renderer {
                   // the bin is a list of indices: fetch the next triangle while this one draws
                   if (e + 1 < end) __builtin_prefetch(&chunk.setups[chunk.entries[e + 1]]);
                   const SetupTriangle& triangle = chunk.setups[chunk.entries[e]];
-                  writer.begin(triangle, batch);
+                  writer.begin(triangle, batch, chunk.clipped.data());
                   rasterizer.draw(triangle, rect);
                 }
               }

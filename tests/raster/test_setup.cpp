@@ -40,14 +40,14 @@ std::vector<uint32_t> coverage(Traversal traversal, int w, int h,
   BatchView batch;
   for (size_t i = 0; i < triangles.size(); ++i) {
     int32_t x[3], y[3];
-    const float inv_w[3] = {1, 1, 1}, b1[3] = {0, 1, 0}, b2[3] = {0, 0, 1};
+    const float inv_w[3] = {1, 1, 1};
     for (int k = 0; k < 3; ++k) {
       x[k] = fx(triangles[i][k].x);
       y[k] = fx(triangles[i][k].y);
     }
     SetupTriangle t;
-    if (!setup_triangle(x, y, inv_w, b1, b2, w, h, uint32_t(i), uint32_t(i), t)) continue;
-    writer.begin(t, batch);
+    if (!setup_triangle(x, y, inv_w, nullptr, w, h, uint32_t(i), uint32_t(i), t)) continue;
+    writer.begin(t, batch, nullptr);
     traverse(traversal, t, grid, writer);
   }
   return {frame.cost.begin(), frame.cost.end()};
@@ -102,9 +102,64 @@ TEST(FillRule, TopAndLeftEdgesAreIn) {
 
 TEST(Setup, ZeroAreaIsDropped) {
   const int32_t x[3] = {fx(1), fx(2), fx(3)}, y[3] = {fx(1), fx(2), fx(3)};
-  const float w[3] = {1, 1, 1}, b[3] = {0, 0, 0};
+  const float w[3] = {1, 1, 1};
   SetupTriangle t;
-  EXPECT_FALSE(setup_triangle(x, y, w, b, b, 8, 8, 0, 0, t));
+  EXPECT_FALSE(setup_triangle(x, y, w, nullptr, 8, 8, 0, 0, t));
+}
+
+// Orienting a triangle (area > 0) exchanges vertices 1 and 2 with all their data; a hit's
+// barycentrics still name the source triangle's vertices, whole or clipped.
+TEST(Setup, OrientationKeepsTheSourceBarycentrics) {
+  const int32_t x[3] = {fx(1), fx(5), fx(1)}, y[3] = {fx(1), fx(1), fx(5)};  // area > 0
+  const int32_t x_cw[3] = {x[0], x[2], x[1]}, y_cw[3] = {y[0], y[2], y[1]};  // area < 0
+  const float w[3] = {1.0f, 0.5f, 0.25f}, w_cw[3] = {w[0], w[2], w[1]};
+  SetupTriangle in_order, swapped;
+  ASSERT_TRUE(setup_triangle(x, y, w, nullptr, 8, 8, 0, 0, in_order));
+  ASSERT_TRUE(setup_triangle(x_cw, y_cw, w_cw, nullptr, 8, 8, 0, 0, swapped));
+  EXPECT_EQ(in_order.source, kSourceInOrder);
+  EXPECT_EQ(swapped.source, kSourceSwapped);
+  // the same triangle on screen either way ...
+  for (int k = 0; k < 3; ++k) {
+    EXPECT_EQ(swapped.x[k], in_order.x[k]);
+    EXPECT_EQ(swapped.inv_w[k], in_order.inv_w[k]);
+  }
+  // ... whose hits name the source's vertices: b1 is the weight of the source's vertex 1,
+  // which the swapped setup holds as its vertex 2
+  const Fragment f = interpolate_depth(in_order, 100, 300, 600);
+  const glm::vec2 b = interpolate_barycentrics(in_order, f, nullptr);
+  const glm::vec2 b_cw = interpolate_barycentrics(swapped, f, nullptr);
+  EXPECT_EQ(b.x, f.q1 * f.inv_sum);
+  EXPECT_EQ(b.y, f.q2 * f.inv_sum);
+  EXPECT_EQ(b_cw.x, b.y);
+  EXPECT_EQ(b_cw.y, b.x);
+  // A clipped piece given clockwise: its barycentrics are reordered with its vertices, and
+  // the fragment's come from the table its source indexes.
+  ClipBarycentrics piece = {{0.1f, 0.2f, 0.3f}, {0.6f, 0.5f, 0.4f}};
+  SetupTriangle clipped;
+  ASSERT_TRUE(setup_triangle(x_cw, y_cw, w_cw, &piece, 8, 8, 0, 0, clipped));
+  EXPECT_EQ(clipped.source, kSourceClipped);
+  EXPECT_EQ(piece.b1[1], 0.3f);
+  EXPECT_EQ(piece.b1[2], 0.2f);
+  EXPECT_EQ(piece.b2[1], 0.4f);
+  const ClipBarycentrics table[2] = {{}, piece};
+  clipped.source = kSourceClipped + 1;
+  const glm::vec2 bc = interpolate_barycentrics(clipped, f, table);
+  EXPECT_EQ(bc.x, (f.q0 * 0.1f + f.q1 * 0.3f + f.q2 * 0.2f) * f.inv_sum);
+  EXPECT_EQ(bc.y, (f.q0 * 0.6f + f.q1 * 0.4f + f.q2 * 0.5f) * f.inv_sum);
+}
+
+// A box beyond the screen stays empty, and within int16, however far the triangle lies.
+TEST(Setup, OffScreenBoxesStayEmptyAndSmall) {
+  const float w[3] = {1, 1, 1};
+  SetupTriangle t;
+  const int32_t left[3] = {fx(-20000), fx(-19990), fx(-20000)}, ys[3] = {fx(1), fx(1), fx(6)};
+  ASSERT_TRUE(setup_triangle(left, ys, w, nullptr, 16, 8, 0, 0, t));
+  EXPECT_GT(t.x_lo, t.x_hi);
+  EXPECT_EQ(t.x_hi, -1);
+  const int32_t right[3] = {fx(30000), fx(30010), fx(30000)};
+  ASSERT_TRUE(setup_triangle(right, ys, w, nullptr, 16, 8, 0, 0, t));
+  EXPECT_GT(t.x_lo, t.x_hi);
+  EXPECT_EQ(t.x_lo, 16);
 }
 
 // ---- the vertex stage ------------------------------------------------------------------
