@@ -3,6 +3,7 @@
 // interpolation from the exact integer edge values, the depth test, then forward shading
 // (default) or a write to the visibility buffer (deferred). Traversal variants only decide
 // WHICH samples are covered; they all end here, which keeps their output bit-identical.
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 
@@ -80,6 +81,7 @@ inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment
                                           const ClipBarycentrics* clipped) {
   if (t.source == kSourceInOrder) return {f.q1 * f.inv_sum, f.q2 * f.inv_sum};
   if (t.source == kSourceSwapped) return {f.q2 * f.inv_sum, f.q1 * f.inv_sum};
+  assert(clipped && "a clipped piece comes with its table");
   const ClipBarycentrics& p = clipped[t.source - kSourceClipped];
   return {(f.q0 * p.b1[0] + f.q1 * p.b1[1] + f.q2 * p.b1[2]) * f.inv_sum,
           (f.q0 * p.b2[0] + f.q1 * p.b2[1] + f.q2 * p.b2[2]) * f.inv_sum};

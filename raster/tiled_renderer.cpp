@@ -8,7 +8,8 @@
 //
 // Frame -> tile -> block (Embree's tutorials' structure), all in one TBB arena per frame:
 //   Clear:  the frame's background, in slices, as tasks beside the vertex stage and the first
-//           build (which do not touch the frame); the first render waits for it.
+//           build (which do not touch the frame); the first render waits for it. Its time
+//           shows in the Build phase (and in Render, for what is left when drawing starts).
 //   Vertex: an in-memory mesh's vertices go through the vertex stage once each, in parallel
 //           (project_vertices: clip space, outcode, divide, viewport, snap; 8 in SIMD lanes).
 //   Build:  triangles, in batches, are cut into chunks of kChunkTriangles; each chunk, in
@@ -96,7 +97,10 @@ struct alignas(64) Chunk {
   std::vector<SetupTriangle, UninitializedAllocator<SetupTriangle>> setups;
   std::vector<uint32_t> tile_start;    // per tile: first entry; tile_count + 1 values
   std::vector<uint32_t> entries;       // indices into setups, grouped by tile, order kept
-  std::vector<ClipBarycentrics> clipped;  // what its clipped pieces' sources index
+  // What its clipped pieces' sources index. Grown by the worker that builds the chunk (the
+  // setups are reserved on the calling thread, see draw): clipped pieces are few, so a
+  // worker heap's trimming costs little here.
+  std::vector<ClipBarycentrics> clipped;
   FrontEndCounters counters;
   size_t bytes() const {
     return setups.capacity() * sizeof(SetupTriangle) +

@@ -23,7 +23,7 @@ class ZBuffer {
   }
 
  private:
-  float* depth_;  // Frame::depth, cleared to +inf by Frame::reset
+  float* depth_;  // Frame::depth, +inf before the first triangle (RenderTargets clears it)
 };
 
 }  // namespace rvr::raster

@@ -185,12 +185,16 @@ double child_peak_rss_mib(const std::string& source, bool stream, const char* si
     _exit(127);
   }
   int status = 0;
-  if (pid < 0 || waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return -1.0;
-  std::ifstream in(stats);
-  const nlohmann::json report = nlohmann::json::parse(in, nullptr, false);
-  std::filesystem::remove(stats);
-  if (report.is_discarded() || !report.contains("process_peak_rss_bytes")) return -1.0;
+  const bool ran = pid >= 0 && waitpid(pid, &status, 0) == pid && WIFEXITED(status) &&
+                   WEXITSTATUS(status) == 0;
+  nlohmann::json report;
+  if (ran) {
+    std::ifstream in(stats);
+    report = nlohmann::json::parse(in, nullptr, false);
+  }
+  std::error_code ignored;
+  std::filesystem::remove(stats, ignored);
+  if (!ran || report.is_discarded() || !report.contains("process_peak_rss_bytes")) return -1.0;
   const double bytes = report["process_peak_rss_bytes"].get<double>();
   return bytes < 0.0 ? -1.0 : bytes / (1024.0 * 1024.0);
 }
@@ -206,6 +210,10 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
   }
   // The process without a frame or a mesh: shared libraries, TBB, the runtime.
   static const double baseline = child_peak_rss_mib("gen:stack?layers=1", false, "16x16");
+  if (baseline < 0.0) {
+    state.SkipWithError("the baseline rvr render (16x16) failed");
+    return;
+  }
   state.counters["peak_rss_MiB"] = rss;
   state.counters["above_baseline_MiB"] = rss - baseline;
   // colour, depth (= the z-buffer), id: 20 bytes per sample

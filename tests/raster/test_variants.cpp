@@ -5,11 +5,13 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 
 #include "common/error.h"
 #include "common/scene_loader.h"
+#include "common/triangle_stream.h"
 #include "raster/pipeline.h"
 #include "raster_test_util.h"
 
@@ -243,6 +245,82 @@ TEST(RasterStreaming, ObjStreamGivesTheSameTriangles) {
   // ids and depths: the stream keeps positions only, so shading normals may differ
   EXPECT_EQ(in_memory.triangle, from_stream.triangle);
   EXPECT_EQ(in_memory.depth, from_stream.depth);
+}
+
+// A stream that gives `chunks` chunks of a mesh's triangles and then fails, as a file cut
+// short would; with chunks = 0 and an empty mesh, a stream of no triangles.
+class StreamThatFails final : public TriangleStream {
+ public:
+  StreamThatFails(const TriangleMesh& mesh, int chunks, bool fail) : mesh_(mesh), chunks_(chunks), fail_(fail) {}
+  void for_each_chunk(size_t max_chunk, const ChunkConsumer& consume) override {
+    std::vector<Triangle> triangles;
+    std::vector<uint32_t> ids;
+    size_t next = 0;
+    for (int c = 0; c < chunks_ && next < mesh_.triangle_count(); ++c) {
+      triangles.clear();
+      ids.clear();
+      for (; triangles.size() < max_chunk && next < mesh_.triangle_count(); ++next) {
+        triangles.push_back(mesh_.triangle(next));
+        ids.push_back(uint32_t(next));
+      }
+      consume(triangles, ids);
+    }
+    if (fail_) throw_input_error("stream.obj", 7, "cut short");
+  }
+
+ private:
+  const TriangleMesh& mesh_;
+  int chunks_;
+  bool fail_;
+};
+
+// raster:tiled clears the frame in tasks beside the front end: a stream that fails before,
+// between or after batches passes its error on, at every thread count (and the clear's
+// tasks are waited for, or the task group's destructor would end the process).
+TEST(RasterStreaming, AStreamThatFailsMidFramePassesItsErrorOn) {
+  const Scene scene = load_scene("gen:sphere?tris=150000");  // more than two stream batches
+  Scene environment = scene;  // what a stream comes with: all but the mesh
+  environment.streamed_bounds = scene.bounds();
+  environment.mesh = TriangleMesh{};
+  for (int threads : {1, 2})
+    for (int chunks : {0, 1, 2, 3}) {
+      RenderSettings s = small();
+      s.threads = threads;
+      StreamThatFails stream(scene.mesh, chunks, true);
+      Stats stats;
+      try {
+        test::make("tiled")->render_stream(environment, stream, s, stats);
+        ADD_FAILURE() << "no error after " << chunks << " chunks, " << threads << " threads";
+      } catch (const InputError& e) {
+        EXPECT_NE(std::string(e.what()).find("cut short"), std::string::npos) << e.what();
+      }
+    }
+}
+
+// A stream of no triangles still gives a whole frame of background, also with the wireframe
+// overlay and the cost channel on, over a frame that held an image before.
+TEST(RasterStreaming, NoTrianglesGiveTheBackgroundEverywhere) {
+  Scene scene = load_scene("gen:sphere?tris=2000");
+  scene.streamed_bounds = scene.bounds();
+  scene.mesh = TriangleMesh{};
+  scene.background = glm::vec3(0.25f, 0.5f, 0.75f);
+  const TriangleMesh empty;
+  for (int threads : {1, 2}) {
+    RenderSettings s = small(4);
+    s.threads = threads;
+    s.collect_cost = true;
+    s.wireframe = LineAlgorithm::Bresenham;
+    StreamThatFails stream(empty, 0, false);
+    Stats stats;
+    const Frame frame = test::make("tiled")->render_stream(scene, stream, s, stats);
+    ASSERT_EQ(frame.sample_count(), size_t(s.width) * s.height * 4);
+    for (size_t i = 0; i < frame.sample_count(); ++i) {
+      ASSERT_EQ(frame.color[i], scene.background) << i;
+      ASSERT_TRUE(std::isinf(frame.depth[i])) << i;
+      ASSERT_EQ(frame.triangle[i], kNoTriangle) << i;
+      ASSERT_EQ(frame.cost[i], 0u) << i;
+    }
+  }
 }
 
 TEST(RasterStreaming, DeferredIsRefused) {
