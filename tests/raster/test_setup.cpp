@@ -125,7 +125,7 @@ TEST(Setup, OrientationKeepsTheSourceBarycentrics) {
   }
   // ... whose hits name the source's vertices: b1 is the weight of the source's vertex 1,
   // which the swapped setup holds as its vertex 2
-  const Fragment f = interpolate_depth(in_order, 100, 300, 600);
+  const Fragment f = interpolate_depth(in_order, 100, 300, 500);  // q1 != q2
   const glm::vec2 b = interpolate_barycentrics(in_order, f, nullptr);
   const glm::vec2 b_cw = interpolate_barycentrics(swapped, f, nullptr);
   EXPECT_EQ(b.x, f.q1 * f.inv_sum);
