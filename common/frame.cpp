@@ -54,8 +54,15 @@ void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool 
 }
 
 void Frame::clear_all(glm::vec3 background) {
-  tbb::parallel_for(tbb::blocked_range<size_t>(0, sample_count(), size_t(1) << 16),
-                    [&](const tbb::blocked_range<size_t>& r) { clear(r.begin(), r.end(), background); });
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, clear_slice_count()),
+                    [&](const tbb::blocked_range<size_t>& r) {
+    for (size_t slice = r.begin(); slice != r.end(); ++slice) clear_slice(slice, background);
+  });
+}
+
+void Frame::clear_slice(size_t slice, glm::vec3 background) {
+  const size_t first = slice * kClearSliceSamples;
+  clear(first, std::min(sample_count(), first + kClearSliceSamples), background);
 }
 
 void Frame::clear(size_t first, size_t last, glm::vec3 background) {

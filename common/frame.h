@@ -83,6 +83,11 @@ struct Frame {
   void clear(size_t first, size_t last, glm::vec3 background);
   // Every sample so, in parallel (for a new frame, the first touch of its pages, on every core).
   void clear_all(glm::vec3 background);
+  // The same in slices of kClearSliceSamples, for a renderer that clears beside other work:
+  // slices 0 .. clear_slice_count() - 1, in any order, on any threads.
+  static constexpr size_t kClearSliceSamples = size_t(1) << 16;
+  size_t clear_slice_count() const { return (sample_count() + kClearSliceSamples - 1) / kClearSliceSamples; }
+  void clear_slice(size_t slice, glm::vec3 background);
 
   size_t sample_count() const { return color.size(); }
   size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }

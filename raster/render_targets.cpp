@@ -1,7 +1,5 @@
 #include "raster/render_targets.h"
 
-#include <algorithm>
-
 namespace rvr::raster {
 
 RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats,
@@ -24,18 +22,9 @@ RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& 
                           context.options.depth_test, settings.deferred};
 }
 
-namespace {
-constexpr size_t kClearSliceSamples = size_t(1) << 16;  // Frame::clear_all's grain
-}
+size_t RenderTargets::clear_slices() const { return frame_.clear_slice_count(); }
 
-size_t RenderTargets::clear_slices() const {
-  return (frame_.sample_count() + kClearSliceSamples - 1) / kClearSliceSamples;
-}
-
-void RenderTargets::clear_slice(size_t slice) {
-  const size_t first = slice * kClearSliceSamples;
-  frame_.clear(first, std::min(frame_.sample_count(), first + kClearSliceSamples), background_);
-}
+void RenderTargets::clear_slice(size_t slice) { frame_.clear_slice(slice, background_); }
 
 Frame RenderTargets::finish(const FrameContext& context, const RenderSettings& settings,
                             const TriangleMesh* mesh, int shade_threads,

@@ -126,7 +126,7 @@ int process_triangle(const FrontEnd& front_end, const glm::vec3 world[3], uint32
 // Appends a process_triangle result to a renderer's setups and its clipped pieces' table,
 // pointing a piece's source at its entry there.
 inline void keep_setup(const SetupTriangle& t, const ClipBarycentrics pieces[kMaxClipTriangles],
-                SetupTriangle& slot, std::vector<ClipBarycentrics>& table) {
+                       SetupTriangle& slot, std::vector<ClipBarycentrics>& table) {
   slot = t;
   if (t.source < kSourceClipped) return;
   slot.source = kSourceClipped + uint32_t(table.size());
