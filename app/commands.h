@@ -4,6 +4,7 @@
 // structs (app/arguments.h). Bad input throws InputError. Exit codes (DESIGN.md): 0 success,
 // 1 bad input, 2 a misused command line, 3 a comparison that failed its thresholds.
 #include <iosfwd>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -18,8 +19,8 @@ struct RenderCommand {
   RenderSettings settings;
   bool shading_given = false;  // else the scene file's shading mode
   std::string out = "out/render.png";
-  std::string depth_out;  // optional: raw depth as EXR, or grey if not .exr
-  std::string id_out;     // optional: triangle ids as colours
+  std::string depth_out;  // optional: raw depth per sample as EXR, or grey if not .exr
+  std::string id_out;     // optional: raw ids per sample as EXR, or colours if not .exr
   std::string stats_out;  // optional: Stats as JSON
   int repeat = 1;
   bool stream = false;
@@ -29,8 +30,13 @@ int run_render(const RenderCommand& command, std::ostream& log);
 struct InfoCommand {
   std::string scene;
   RenderSettings settings;
+  bool json = false;  // the view contract as JSON instead of the text summary
 };
 int run_info(const InfoCommand& command, std::ostream& log);
+// What another renderer needs to draw the scene's view at the settings' size and spp: the
+// camera, its matrices (row-major), the viewport, the sample patterns, the shading
+// contract's constants and the image encodings `rvr compare --image` reads.
+nlohmann::json view_contract_json(const Scene& scene, const RenderSettings& settings);
 
 struct CompareCommand {
   std::string scene;
@@ -39,7 +45,12 @@ struct CompareCommand {
   bool shading_given = false;
   std::string out_dir = "out";
   Thresholds thresholds;  // each renderer against the first
+  // An image rendered elsewhere, checked against one reference renderer instead of rendering
+  // several; its ids and depths when given (encodings: common/image_io.h write_id_exr).
+  std::string image, id_image, depth_image;
 };
+// The reference `rvr compare --image` checks against when --renderers names none.
+inline constexpr const char* kDefaultReference = "raycast:embree";
 inline constexpr int kExitComparisonFailed = 3;
 // Returns 0 when every comparison passes or warns, kExitComparisonFailed when one fails.
 int run_compare(const CompareCommand& command, std::ostream& log);

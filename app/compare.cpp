@@ -1,6 +1,7 @@
 // rvr compare: one scene through several renderers, their images, the pictures of where and
 // why each disagrees with the first, a verdict on each (common/verdict.h), and the report
-// (app/report.h).
+// (app/report.h). With --image, the second "renderer" is an image made elsewhere (with its
+// ids and depths when given), checked against one reference in the same way.
 #include "common/compare.h"
 
 #include <algorithm>
@@ -41,16 +42,84 @@ std::vector<std::string> default_pair(const RendererRegistry& registry, std::ost
   return chosen;
 }
 
+// An image rendered elsewhere, read and checked before anything is rendered.
+struct ExternalImages {
+  Image color;
+  std::vector<uint32_t> ids;  // per sample, empty when not given
+  std::vector<float> depth;   // per sample, empty when not given
+};
+
+ExternalImages read_external_images(const CompareCommand& c) {
+  const RenderSettings& s = c.settings;
+  ExternalImages images{read_image(c.image), {}, {}};
+  if (images.color.width != s.width || images.color.height != s.height)
+    throw_input_error(c.image, 0,
+                      "image is " + std::to_string(images.color.width) + "x" +
+                          std::to_string(images.color.height) + ", the comparison renders " +
+                          std::to_string(s.width) + "x" + std::to_string(s.height) + " (--size)");
+  if (!c.id_image.empty()) images.ids = read_id_exr(c.id_image, s.width, s.height, s.spp);
+  if (!c.depth_image.empty())
+    images.depth = read_depth_exr(c.depth_image, s.width, s.height, s.spp);
+  return images;
+}
+
+// The external images as a frame beside the reference's. What was not given is taken from
+// the reference, so it agrees by construction: without ids every pixel is judged on colour,
+// without depths no depth is judged.
+RenderResult external_result(const ExternalImages& images, const Frame& reference,
+                             const Scene& scene, const std::string& id_path) {
+  RenderResult result;
+  Frame& f = result.frame;
+  f = Frame::allocate(reference.width, reference.height, reference.spp, glm::vec3(0.0f), false,
+                      nullptr);
+  // The pixel's colour times spp in sample 0 and nothing in the others: the box filter's mean
+  // gives it back exactly (spp is a power of two), where spp copies would round.
+  for (size_t p = 0; p < images.color.pixels.size(); ++p)
+    f.color[p * f.spp] = images.color.pixels[p] * float(f.spp);
+  if (images.ids.empty()) {
+    std::copy(reference.triangle.begin(), reference.triangle.end(), f.triangle.begin());
+  } else {
+    for (size_t i = 0; i < images.ids.size(); ++i)
+      if (images.ids[i] != kNoTriangle && images.ids[i] >= scene.mesh.triangle_count())
+        throw_input_error(
+            id_path, 0,
+            "pixel (" + std::to_string(i / f.spp % f.width) + ", " +
+                std::to_string(i / f.spp / f.width) + ") sample " + std::to_string(i % f.spp) +
+                " holds triangle id " + std::to_string(images.ids[i]) + ", but the scene has " +
+                std::to_string(scene.mesh.triangle_count()) + " triangles (4294967295 is none)");
+    std::copy(images.ids.begin(), images.ids.end(), f.triangle.begin());
+  }
+  if (images.depth.empty())
+    std::copy(reference.depth.begin(), reference.depth.end(), f.depth.begin());
+  else
+    std::copy(images.depth.begin(), images.depth.end(), f.depth.begin());
+  return result;
+}
+
+// The one reference renderer for --image: --renderers' one name, else kDefaultReference.
+std::string reference_for_image(const CompareCommand& c, const RendererRegistry& registry,
+                                std::ostream& log) {
+  if (c.renderers.size() > 1)
+    throw_input_error("--image is checked against one reference renderer; --renderers names " +
+                      std::to_string(c.renderers.size()));
+  if (!c.renderers.empty()) return c.renderers.front();
+  return registry.contains(kDefaultReference) ? kDefaultReference
+                                              : default_pair(registry, log).front();
+}
+
 }  // namespace
 
 int run_compare(const CompareCommand& c, std::ostream& log) {
   check_render_settings(c.settings);
   const RendererRegistry registry = all_renderers();
-  const std::vector<std::string> names =
-      c.renderers.empty() ? default_pair(registry, log) : c.renderers;
+  const bool external = !c.image.empty();
+  std::vector<std::string> names = external ? std::vector{reference_for_image(c, registry, log)}
+                                   : c.renderers.empty() ? default_pair(registry, log)
+                                                         : c.renderers;
   std::vector<std::unique_ptr<Renderer>> renderers;
   for (const std::string& n : names)
     renderers.push_back(registry.create(n));  // unknown names fail early
+  const ExternalImages images = external ? read_external_images(c) : ExternalImages{};
 
   const int64_t load_start = monotonic_ns();
   const Scene scene = load_scene(c.scene);
@@ -75,6 +144,17 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     const std::string base = file_name_for(names[i]);
     write_frame_color(outputs.add((dir / (base + ".png")).string()), r.frame);
     write_image(outputs.add((dir / (base + "_id.png")).string()), id_image(r.frame));
+  }
+
+  if (external) {
+    names.push_back("image");
+    results.push_back(external_result(images, results[0].frame, scene, c.id_image));
+    write_image(outputs.add((dir / "image.png").string()), images.color);
+    log << "image: " << c.image << (c.id_image.empty() ? "" : ", ids " + c.id_image)
+        << (c.depth_image.empty() ? "" : ", depths " + c.depth_image) << "\n";
+    if (c.id_image.empty())
+      log << "note: no --id-image: visibility is not checked, and every pixel is judged on "
+             "colour (edge ties included)\n";
   }
 
   // Step 2: each against the first: where and why they disagree, and the verdict.

@@ -113,10 +113,15 @@ void add_threshold_options(CLI::App& app, rvr::Thresholds& t) {
             "the comparison fails when more than this many samples see another triangle "
             "with no edge or depth tie to explain it",
             whole_number());
+  threshold("--depth-tolerance", t.depth_tolerance,
+            "the comparison fails when a sample that sees the same triangle in both has depths "
+            "differing by more than this fraction of the larger",
+            number_up_to(inf));
   app.footer(
       "Verdict, of each renderer against the first:\n"
       "  FAIL  more unexplained mismatches than --max-unexplained, or more than\n"
-      "        --max-mismatch-percent of the covered samples see another triangle, or (on the\n"
+      "        --max-mismatch-percent of the covered samples see another triangle, or a\n"
+      "        sample's depth differs by more than --depth-tolerance, or (on the\n"
       "        pixels where visibility agrees, as OpenImageIO's idiff judges colour) more than\n"
       "        --allowfailures pixels and more than --failpercent percent of them differ by\n"
       "        more than --fail, or one pixel differs by more than --hardfail;\n"
@@ -147,9 +152,12 @@ int main(int argc, char** argv) {
   render_cmd
       ->add_option("--out,-o", render.out, "colour image: .png (sRGB 8-bit) or .exr (linear float)")
       ->capture_default_str();
-  render_cmd->add_option("--depth-out", render.depth_out,
-                         "depth buffer: .exr raw view depth, or .png grey");
-  render_cmd->add_option("--id-out", render.id_out, "triangle-id buffer as colours (.png)");
+  render_cmd->add_option(
+      "--depth-out", render.depth_out,
+      "depth buffer: .exr raw view depth (float, one channel per sample), or .png grey");
+  render_cmd->add_option(
+      "--id-out", render.id_out,
+      "triangle-id buffer: .exr raw ids (uint32, one channel per sample), or .png colours");
   render_cmd->add_option("--stats", render.stats_out,
                          "write the run's Stats (times, counters, memory) as JSON");
   render_cmd
@@ -170,6 +178,20 @@ int main(int argc, char** argv) {
                    "(default: the fastest ray caster and rasterizer)")
       ->delimiter(',');
   compare_settings.add_to(*compare_cmd, compare.settings, true);
+  compare_cmd->add_option("--image", compare.image,
+                          "check an image rendered elsewhere (.png sRGB or .exr linear, --size "
+                          "pixels) against one reference renderer (--renderers NAME, default "
+                          "raycast:embree); rvr info --json gives the view to render");
+  compare_cmd
+      ->add_option("--id-image", compare.id_image,
+                   "with --image: its triangle ids, an EXR of one 32-bit unsigned channel per "
+                   "sample (rvr render --id-out x.exr writes one)")
+      ->needs("--image");
+  compare_cmd
+      ->add_option("--depth-image", compare.depth_image,
+                   "with --id-image: its view depths, an EXR of one float channel per sample "
+                   "(rvr render --depth-out x.exr writes one)")
+      ->needs("--id-image");
   compare_cmd->add_option("--out,-o", compare.out_dir, "output folder")->capture_default_str();
   add_threshold_options(*compare_cmd, compare.thresholds);
 
@@ -179,6 +201,9 @@ int main(int argc, char** argv) {
       app.add_subcommand("info", "triangle count, bounds, materials, expected memory");
   info_cmd->add_option("scene", info.scene, "the scene: .obj, .json or gen:...")->required();
   info_settings.add_to(*info_cmd, info.settings, false);
+  info_cmd->add_flag("--json", info.json,
+                     "print the view contract as JSON: camera, clip_from_world (row-major), "
+                     "viewport, sample positions, shading constants, image encodings");
 
   try {
     app.parse(argc, argv);

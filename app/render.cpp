@@ -55,14 +55,21 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const int64_t write_start = monotonic_ns();
   OutputBatch outputs;
   write_frame_color(outputs.add(c.out), result.frame);
-  if (!c.depth_out.empty()) {
-    OutputFile& depth = outputs.add(c.depth_out);
-    if (c.depth_out.ends_with(".exr"))
-      write_depth_exr(depth, result.frame);
+  // A buffer as its raw per-sample EXR (the encodings rvr compare --image reads), or as a
+  // picture in any other format.
+  auto write_buffer = [&](const std::string& path, auto write_raw, Image (*picture)(const Frame&)) {
+    if (path.empty()) return;
+    OutputFile& file = outputs.add(path);
+    if (path.ends_with(".exr"))
+      write_raw(file, result.frame);
     else
-      write_image(depth, depth_image(result.frame));
-  }
-  if (!c.id_out.empty()) write_image(outputs.add(c.id_out), id_image(result.frame));
+      write_image(file, picture(result.frame));
+  };
+  write_buffer(
+      c.depth_out, [](OutputFile& f, const Frame& frame) { write_depth_exr(f, frame); },
+      depth_image);
+  write_buffer(
+      c.id_out, [](OutputFile& f, const Frame& frame) { write_id_exr(f, frame); }, id_image);
   result.median_seconds[int(Phase::Write)] = double(monotonic_ns() - write_start) * 1e-9;
 
   if (!c.stats_out.empty()) {

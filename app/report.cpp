@@ -87,7 +87,9 @@ std::string report_markdown(const CompareReport& r) {
          << fraction << "%); " << cmp.id_mismatches_off_edge
          << " of them lie farther than 1/128 pixel from an edge, of which " << cmp.depth_ties
          << " are depth ties (surfaces at one depth) and " << cmp.unexplained
-         << " are unexplained. " << cmp.pixels_differing
+         << " are unexplained. Where both see the same triangle (" << cmp.depth_compared
+         << " samples), depths differ by at most " << number_text(cmp.max_depth_difference)
+         << " of themselves. " << cmp.pixels_differing
          << " pixels differ in 8-bit colour, by at most " << cmp.max_channel_difference
          << " steps; PSNR "
          << (std::isfinite(cmp.psnr_db) ? std::to_string(cmp.psnr_db) + " dB"
@@ -111,7 +113,9 @@ std::string report_markdown(const CompareReport& r) {
     const Thresholds& t = r.verdicts.front().thresholds;
     md << "Thresholds: at most " << number_text(t.max_mismatch_percent)
        << "% of covered samples may see another triangle (--max-mismatch-percent), at most "
-       << t.max_unexplained << " of them unexplained (--max-unexplained). Colour, on the pixels "
+       << t.max_unexplained << " of them unexplained (--max-unexplained); depths may differ by "
+       << number_text(t.depth_tolerance)
+       << " of themselves (--depth-tolerance). Colour, on the pixels "
        << "where visibility agrees, as OpenImageIO's idiff judges it: --fail "
        << number_text(t.fail) << " --failpercent " << number_text(t.fail_percent) << " --hardfail "
        << number_text(t.hard_fail) << " --allowfailures " << t.allow_failures << " --warn "

@@ -115,13 +115,28 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
       return PixelAgreement::DepthTie;
     return PixelAgreement::Unexplained;
   };
+  // Where both see one triangle, its depth in both, relative to the larger (a depth that is
+  // not finite on either side is as far off as can be).
+  auto compare_depth = [&](int x, int y, int s, float da, float db) {
+    ++c.depth_compared;
+    const double larger = std::max(std::abs(double(da)), std::abs(double(db)));
+    double d = larger > 0.0 ? std::abs(double(da) - double(db)) / larger : 0.0;
+    if (!std::isfinite(da) || !std::isfinite(db)) d = std::numeric_limits<double>::infinity();
+    if (!(d > c.max_depth_difference)) return;
+    c.max_depth_difference = d;
+    c.worst_depth = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + ") sample " +
+                    std::to_string(s) + ": depth " + number_text(da) + " vs " + number_text(db);
+  };
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
       for (int s = 0; s < a.spp; ++s) {
         const size_t i = a.index(x, y, s);
         const uint32_t ia = a.triangle[i], ib = b.triangle[i];
         if (ia != kNoTriangle || ib != kNoTriangle) ++c.covered;
-        if (ia == ib) continue;
+        if (ia == ib) {
+          if (ia != kNoTriangle) compare_depth(x, y, s, a.depth[i], b.depth[i]);
+          continue;
+        }
         ++c.id_mismatches;
         const PixelAgreement kind = classify(x, y, s, ia, ib);
         PixelAgreement& pixel = c.pixel_agreement[size_t(y) * a.width + x];
@@ -204,6 +219,10 @@ nlohmann::json FrameComparison::to_json() const {
           {"id_mismatches_off_edge", id_mismatches_off_edge},
           {"depth_ties", depth_ties},
           {"unexplained_mismatches", unexplained},
+          {"depth_compared_samples", depth_compared},
+          {"max_depth_difference_relative", std::isfinite(max_depth_difference)
+                                                ? nlohmann::json(max_depth_difference)
+                                                : nlohmann::json("inf")},
           {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / covered : 0.0},
           {"pixels_differing", pixels_differing},
           {"max_channel_difference_8bit", max_channel_difference},

@@ -31,13 +31,16 @@ struct FrameComparison {
   uint64_t covered = 0;                 // samples where either frame hit something
   uint64_t id_mismatches = 0;           // samples whose triangle ids differ
   uint64_t id_mismatches_off_edge = 0;  // of those, farther than the tie distance from an edge
-  uint64_t depth_ties = 0;         // of the off-edge ones: both at one depth, or on a clip plane
-  uint64_t unexplained = 0;        // off-edge and no depth tie: a bug in one of the loops
-  std::string first_unexplained;   // where the first one is, for the failure message
-  uint64_t pixels_differing = 0;   // resolved pixels whose 8-bit sRGB values differ
-  int max_channel_difference = 0;  // in 8-bit sRGB steps
-  double rmse = 0.0;               // over resolved linear RGB
-  double psnr_db = 0.0;            // from 8-bit sRGB; +inf when identical
+  uint64_t depth_ties = 0;            // of the off-edge ones: both at one depth, or on a clip plane
+  uint64_t unexplained = 0;           // off-edge and no depth tie: a bug in one of the loops
+  std::string first_unexplained;      // where the first one is, for the failure message
+  uint64_t depth_compared = 0;        // samples that see the same triangle in both frames
+  double max_depth_difference = 0.0;  // of those, the largest |da - db| / max(da, db)
+  std::string worst_depth;            // where it is, for the failure message
+  uint64_t pixels_differing = 0;      // resolved pixels whose 8-bit sRGB values differ
+  int max_channel_difference = 0;     // in 8-bit sRGB steps
+  double rmse = 0.0;                  // over resolved linear RGB
+  double psnr_db = 0.0;               // from 8-bit sRGB; +inf when identical
   std::vector<PixelAgreement> pixel_agreement;  // per pixel, row 0 at the top
   std::vector<uint8_t> pixel_difference;  // per pixel: largest channel difference, 8-bit steps
   nlohmann::json to_json() const;

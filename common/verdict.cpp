@@ -49,7 +49,8 @@ nlohmann::json Thresholds::to_json() const {
           {"warn", warn},
           {"warnpercent", warn_percent},
           {"max_mismatch_percent", max_mismatch_percent},
-          {"max_unexplained", max_unexplained}};
+          {"max_unexplained", max_unexplained},
+          {"depth_tolerance", depth_tolerance}};
 }
 
 double VerdictFigures::mismatch_percent() const {
@@ -57,10 +58,16 @@ double VerdictFigures::mismatch_percent() const {
 }
 
 nlohmann::json VerdictFigures::to_json() const {
-  return {{"covered_samples", covered_samples},     {"id_mismatches", id_mismatches},
-          {"mismatch_percent", mismatch_percent()}, {"unexplained", unexplained},
-          {"pixels_judged", pixels_judged},         {"pixels_failing", pixels_failing},
-          {"pixels_warning", pixels_warning},       {"max_difference", max_difference}};
+  return {{"covered_samples", covered_samples},
+          {"id_mismatches", id_mismatches},
+          {"mismatch_percent", mismatch_percent()},
+          {"unexplained", unexplained},
+          {"pixels_judged", pixels_judged},
+          {"pixels_failing", pixels_failing},
+          {"pixels_warning", pixels_warning},
+          {"max_difference", max_difference},
+          {"depth_compared", depth_compared},
+          {"max_depth_difference", maybe_infinite(max_depth_difference)}};
 }
 
 VerdictFigures verdict_figures(const FrameComparison& c, const Thresholds& t) {
@@ -70,6 +77,9 @@ VerdictFigures verdict_figures(const FrameComparison& c, const Thresholds& t) {
   f.id_mismatches = c.id_mismatches;
   f.unexplained = c.unexplained;
   f.first_unexplained = c.first_unexplained;
+  f.depth_compared = c.depth_compared;
+  f.max_depth_difference = c.max_depth_difference;
+  f.worst_depth = c.worst_depth;
   for (size_t p = 0; p < c.pixel_agreement.size(); ++p) {
     if (c.pixel_agreement[p] != PixelAgreement::Agree) continue;
     const double d = double(c.pixel_difference[p]) / 255.0;
@@ -125,7 +135,16 @@ Verdict judge(const VerdictFigures& f, const Thresholds& t) {
     return v;
   }
 
-  // Step 2: colour, idiff's rule.
+  // Step 2: depth, where both see the same triangle.
+  if (f.max_depth_difference > t.depth_tolerance) {
+    v.level = VerdictLevel::Fail;
+    v.reason = "a sample's depth differs by " + number_text(f.max_depth_difference) +
+               " of itself (limit " + number_text(t.depth_tolerance) + ")";
+    if (!f.worst_depth.empty()) v.reason += " at " + f.worst_depth;
+    return v;
+  }
+
+  // Step 3: colour, idiff's rule.
   if (f.max_difference > t.hard_fail) {
     v.level = VerdictLevel::Fail;
     v.reason = "a pixel differs by " + difference_text(f.max_difference) + " (hardfail " +

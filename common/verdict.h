@@ -15,6 +15,9 @@
 //         or the largest difference > hard_fail;
 //   WARN  else, when warning pixels > 0 and their percent > warn_percent;
 //   PASS  else.
+// Depth is judged on the samples that see the same triangle in both frames: FAIL when one's
+// depths differ by more than depth_tolerance of the larger (checked after visibility, before
+// colour).
 // Percents are of the pixels judged. Every comparison is "more than": a figure exactly at its
 // limit passes.
 #include <cstddef>
@@ -43,6 +46,12 @@ struct Thresholds {
   // Visibility.
   double max_mismatch_percent = 0.5;  // of covered samples that may see another triangle
   uint64_t max_unexplained = 0;       // mismatches that no edge or depth tie explains
+  // Depth, relative. A rasterizer's depth is that of its triangle with the vertices snapped
+  // to the sub-pixel grid: where a surface is seen at a grazing angle, depth changes fast
+  // across the image, and a shift of 1/512 pixel moves it by a few parts in a thousand. A
+  // wrong depth convention is off by far more: NDC z everywhere, the ray's length by
+  // 1 / cos of the angle off the axis (about 8% at the corners of a 45 degree view).
+  double depth_tolerance = 1e-2;
 
   nlohmann::json to_json() const;  // keyed by the command line's names: "failpercent", ...
 };
@@ -53,6 +62,9 @@ struct VerdictFigures {
   uint64_t id_mismatches = 0;    // of those, samples whose triangle ids differ
   uint64_t unexplained = 0;      // of those, mismatches no tie explains
   std::string first_unexplained;
+  uint64_t depth_compared = 0;        // samples that see the same triangle in both
+  double max_depth_difference = 0.0;  // of those, the largest relative depth difference
+  std::string worst_depth;
   uint64_t pixels_judged = 0;   // pixels where visibility agrees (background included)
   uint64_t pixels_failing = 0;  // of those, differing by more than `fail`
   uint64_t pixels_warning = 0;  // of those, differing by more than `warn`

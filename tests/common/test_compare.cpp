@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 
 #include "common/compare.h"
 #include "common/image_io.h"
@@ -52,6 +53,23 @@ TEST(CompareFrames, IdenticalFramesAgreeEverywhere) {
   EXPECT_EQ(c.id_mismatches, 0u);
   EXPECT_EQ(c.pixels_differing, 0u);
   EXPECT_TRUE(std::isinf(c.psnr_db));
+}
+
+TEST(CompareFrames, DepthIsComparedWhereBothSeeTheSameTriangle) {
+  Fixture f;
+  const Camera camera(f.scene.camera);
+  Frame a = Frame::allocate(4, 4, 1, glm::vec3(0.0f), false, nullptr);
+  a.triangle[a.index(0, 3)] = a.triangle[a.index(1, 3)] = 0;
+  a.depth[a.index(0, 3)] = a.depth[a.index(1, 3)] = 1.0f;
+  Frame b = a;
+  b.depth[b.index(1, 3)] = 1.02f;  // 2% of the larger: 0.02 / 1.02
+  b.depth[b.index(2, 2)] = 5.0f;   // no triangle in either: not compared
+  const FrameComparison c = compare_frames(a, b, f.scene, camera);
+  EXPECT_EQ(c.depth_compared, 2u);
+  EXPECT_NEAR(c.max_depth_difference, 0.02 / 1.02, 1e-7);
+  EXPECT_NE(c.worst_depth.find("pixel (1, 3) sample 0"), std::string::npos) << c.worst_depth;
+  b.depth[b.index(0, 3)] = std::numeric_limits<float>::infinity();  // a hit without a depth
+  EXPECT_TRUE(std::isinf(compare_frames(a, b, f.scene, camera).max_depth_difference));
 }
 
 TEST(CompareFrames, EdgeTiesAreToldApartFromRealDisagreements) {

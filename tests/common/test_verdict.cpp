@@ -67,6 +67,25 @@ TEST(Verdict, MaxMismatchPercentDecides) {
   EXPECT_EQ(v.line(), "FAIL: 0.503% of covered samples see another triangle (limit 0.5%)");
 }
 
+TEST(Verdict, DepthToleranceDecides) {
+  Thresholds t = lenient();
+  t.depth_tolerance = 0.01;
+  VerdictFigures f = agreeing();
+  f.depth_compared = 200;
+  f.max_depth_difference = 0.01;  // exactly at the limit
+  EXPECT_EQ(level(f, t), VerdictLevel::Pass);
+  f.max_depth_difference = 0.0125;
+  f.worst_depth = "pixel (3, 4) sample 0: depth 2 vs 2.025";
+  const Verdict v = judge(f, t);
+  EXPECT_EQ(v.level, VerdictLevel::Fail);
+  EXPECT_EQ(v.line(),
+            "FAIL: a sample's depth differs by 0.0125 of itself (limit 0.01) at pixel (3, 4) "
+            "sample 0: depth 2 vs 2.025");
+  EXPECT_EQ(judge(f, Thresholds{}).level, VerdictLevel::Fail) << "the default is 1%";
+  f.max_depth_difference = 0.009;
+  EXPECT_EQ(judge(f, Thresholds{}).level, VerdictLevel::Pass);
+}
+
 TEST(Verdict, ZeroMismatchPercentFailsOnAnyMismatch) {
   Thresholds t = lenient();
   t.max_mismatch_percent = 0.0;
