@@ -1,4 +1,5 @@
 # Across the loop orders: raster:tiled against the ray casters, through the full registry.
 rvr_add_test(rvr_equivalence_tests
-  SOURCES test_loop_orders.cpp test_frame_reuse.cpp test_phases.cpp
+  SOURCES test_loop_orders.cpp test_frame_reuse.cpp test_phases.cpp test_views.cpp
+    equivalence_cases.cpp
   LIBS rvr_app rvr_common)

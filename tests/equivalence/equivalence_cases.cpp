@@ -1,0 +1,159 @@
+#include "tests/equivalence/equivalence_cases.h"
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <glm/glm.hpp>
+#include <map>
+#include <random>
+
+#include "common/generators.h"
+
+namespace rvr::equivalence {
+
+std::vector<std::string> scene_sources() {
+  std::vector<std::string> sources;
+  // Generators with as many triangles as suit a frame of about 128x96: at their defaults
+  // most triangles are smaller than a pixel, and nearly every sample lies near an edge.
+  const std::map<std::string, std::string> parameters = {
+      {"sphere", "?tris=2000"}, {"terrain", "?tris=2000"}, {"plane", "?tris=2000"}};
+  for (const GeneratorKind& kind : generator_kinds()) {
+    const auto it = parameters.find(kind.name);
+    sources.push_back("gen:" + kind.name + (it == parameters.end() ? "" : it->second));
+  }
+  // scripts/setup.sh installs the bunny (glmark2-data), the Cornell box is in scenes/: a
+  // missing one fails when loaded, never a skip
+  sources.push_back("/usr/share/glmark2/models/bunny.obj");
+  sources.push_back(RVR_SOURCE_DIR "/scenes/cornell_box.json");
+  return sources;
+}
+
+namespace {
+
+constexpr std::array<ShadingMode, 7> kModes{
+    ShadingMode::Flat,  ShadingMode::Gouraud,    ShadingMode::Phong,      ShadingMode::Normal,
+    ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric};
+
+bool near_plane_cuts(const Scene& scene, const CameraParams& params) {
+  const Camera camera(params);
+  for (size_t t = 0; t < scene.mesh.triangle_count(); ++t) {
+    const Triangle tri = scene.mesh.triangle(t);
+    int in_front = 0;
+    for (const glm::vec3& p : tri.p) in_front += camera.depth_of(p) >= params.near;
+    if (in_front == 1 || in_front == 2) return true;
+  }
+  return false;
+}
+
+CameraParams looking(glm::vec3 eye, glm::vec3 target, float fov, float near, float far) {
+  CameraParams p;
+  p.eye = eye;
+  p.target = target;
+  p.fov_y_degrees = fov;
+  p.near = near;
+  p.far = far;
+  return p;
+}
+
+}  // namespace
+
+std::vector<View> views_of(const Scene& scene, int width, int height, int random_views,
+                           uint64_t seed) {
+  const Bounds b = scene.bounds();
+  const glm::vec3 c = b.center();
+  const float r = 0.5f * glm::length(b.extent());
+  std::vector<View> views;
+  auto add = [&](std::string name, CameraParams p) {
+    p.width = width;
+    p.height = height;
+    views.push_back({std::move(name), p});
+  };
+
+  // Step 1: the fixed views. Offsets off the axes keep symmetric scenes from lining edges
+  // up with the sample grid by construction.
+  add("scene camera", scene.camera);
+  add("outside", looking(c + 3.0f * r * glm::normalize(glm::vec3(0.6f, 0.4f, 1.0f)), c, 45.0f,
+                         0.5f * r, 10.0f * r));
+  add("inside", looking(c + r * glm::vec3(0.05f, 0.03f, 0.02f),
+                        c + r * glm::vec3(1.0f, 0.2f, -0.3f), 90.0f, 0.01f * r, 10.0f * r));
+  // Grazing: the eye a few hundredths of the radius off each principal plane through the
+  // centre, so that surfaces lying in it are seen edge-on.
+  add("grazing xz", looking(c + r * glm::vec3(2.5f, 0.03f, 0.4f), c, 40.0f, 0.2f * r, 10.0f * r));
+  add("grazing xy",
+      looking(c + r * glm::vec3(0.4f, 0.5f, 0.03f) * 5.0f, c, 40.0f, 0.2f * r, 10.0f * r));
+  add("grazing yz", looking(c + r * glm::vec3(0.03f, 0.4f, 2.5f), c, 40.0f, 0.2f * r, 10.0f * r));
+  // The near plane through the scene, in front of its centre.
+  add("near plane cuts", looking(c + 3.0f * r * glm::normalize(glm::vec3(-0.5f, 0.3f, 1.0f)), c,
+                                 50.0f, 2.8f * r, 10.0f * r));
+
+  // Step 2: random views, seeded: mostly from outside, some from inside; a random up; a
+  // third with the near plane somewhere through the scene.
+  std::mt19937_64 random(seed);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  auto direction = [&] {
+    glm::vec3 d;
+    do d = {normal(random), normal(random), normal(random)};
+    while (glm::length(d) < 1e-3f);
+    return glm::normalize(d);
+  };
+  for (int i = 0; i < random_views; ++i) {
+    const bool inside = unit(random) < 0.2f;
+    const float distance =
+        inside ? r * (0.05f + 0.6f * unit(random)) : r * (1.3f + 2.7f * unit(random));
+    const glm::vec3 eye = c + distance * direction();
+    const glm::vec3 target = inside ? eye + direction() : c + 0.3f * r * direction();
+    CameraParams p = looking(eye, target, 20.0f + 80.0f * unit(random), 0.01f * r, 0.0f);
+    const glm::vec3 forward = glm::normalize(target - eye);
+    do p.up = direction();
+    while (std::abs(glm::dot(p.up, forward)) > 0.9f);
+    const float cut_depth = glm::dot(c - eye, forward) + r * (1.6f * unit(random) - 0.8f);
+    if (unit(random) < 0.33f && cut_depth > 0.01f * r) p.near = cut_depth;
+    p.far = p.near + distance + 4.0f * r;
+    add("random " + std::to_string(i), p);
+  }
+
+  // Step 3: modes and sample counts in turn; which views the near plane cuts.
+  for (size_t i = 0; i < views.size(); ++i) {
+    views[i].mode = kModes[i % kModes.size()];
+    views[i].spp = (i / kModes.size()) % 2 ? 4 : 1;
+    views[i].near_plane_cuts = near_plane_cuts(scene, views[i].camera);
+  }
+  return views;
+}
+
+std::vector<PairContract> renderer_pairs() {
+  std::vector<PairContract> pairs;
+  // The barycentric view of a rasterizer against a ray caster: pixels near black step
+  // further than 2/255 (equivalence_cases.h says why), the more the smaller the triangles:
+  // 1.9% of the bunny's at 128x96. At most 3% of them.
+  auto barycentric = [](Thresholds t) {
+    t.fail_percent = 3.0;
+    return t;
+  };
+  // The two loop orders: every mismatch an edge or depth tie; colour within 2/255 and depth
+  // within 1% where they see the same triangle (the defaults of rvr compare). Ties are the
+  // samples within 1/128 pixel of an edge, so their share of the covered samples grows as
+  // triangles shrink in pixels: rvr compare's 0.5% holds at its 800x600 (and at
+  // tests/equivalence/test_loop_orders.cpp's 320x240), but these 128x96 frames see the
+  // bunny's triangles at about a pixel each, and up to 1.6% of samples tie. The limit here is
+  // 2%, as for the ray casters; the share is printed for every pair.
+  Thresholds loop_orders;
+  loop_orders.max_mismatch_percent = 2.0;
+  pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, barycentric(loop_orders), false,
+                   "ids differ on at most 2% of covered samples at 128x96, none unexplained; "
+                   "colour within 2/255 (barycentric view: on all but 3% of pixels) and "
+                   "depth within 1% where the ids agree"});
+  // Two ray casters with different watertight tests: ties on edges only (gen:stack lines its
+  // quads' diagonals up with a row of samples: about 1%), at most 2%; both intersect in
+  // float, so even the barycentric view agrees within 2/255.
+  Thresholds ray_casters;
+  ray_casters.max_mismatch_percent = 2.0;
+  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, ray_casters, false,
+                   "ids differ on at most 2% of covered samples, none unexplained; colour "
+                   "within 2/255 and depth within 1% where the ids agree"});
+  // (The row for raster:tiled against gl:llvmpipe goes here, with uncut_views_only.)
+  return pairs;
+}
+
+}  // namespace rvr::equivalence
