@@ -107,7 +107,8 @@ std::string report_markdown(const CompareReport& r) {
        << "- " << mismatch_colour_name(PixelAgreement::EdgeTie)
        << ": edge tie, within 1/128 pixel of an edge of either triangle\n"
        << "- " << mismatch_colour_name(PixelAgreement::DepthTie)
-       << ": depth tie, both triangles at one depth, or one on the near or far plane\n"
+       << ": depth tie, both triangles at one depth or crossing within 1/128 pixel, or one on "
+          "the near or far plane\n"
        << "- " << mismatch_colour_name(PixelAgreement::Unexplained)
        << ": unexplained, a bug in one of the loops\n\n";
     const Thresholds& t = r.verdicts.front().thresholds;

@@ -60,8 +60,14 @@ double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm:
   return best;
 }
 
-std::optional<double> depth_along_sample(const Camera& camera, const Triangle& t,
-                                         glm::dvec2 sample) {
+namespace {
+
+// Where the ray through raster point `sample` meets the triangle's plane, in double: the
+// depth and the barycentrics (u, v) of that point; nullopt when the ray runs parallel.
+struct PlaneHit {
+  double depth, u, v;
+};
+std::optional<PlaneHit> ray_plane(const Camera& camera, const Triangle& t, glm::dvec2 sample) {
   // The ray in double: the same construction as Camera::ray_through, without its rounding.
   const CameraParams& p = camera.params();
   const double tan_half = std::tan(double(p.fov_y_degrees) * M_PI / 360.0);
@@ -75,12 +81,41 @@ std::optional<double> depth_along_sample(const Camera& camera, const Triangle& t
   const double det = glm::dot(e1, pv);
   if (det == 0.0) return std::nullopt;
   const glm::dvec3 s = glm::dvec3(camera.eye()) - p0;
-  const double u = glm::dot(s, pv) / det;
   const glm::dvec3 q = glm::cross(s, e1);
-  const double v = glm::dot(d, q) / det;
+  // dot(d, forward) = 1, so the ray parameter is the depth
+  return PlaneHit{glm::dot(e2, q) / det, glm::dot(s, pv) / det, glm::dot(d, q) / det};
+}
+
+}  // namespace
+
+std::optional<double> depth_along_sample(const Camera& camera, const Triangle& t,
+                                         glm::dvec2 sample) {
+  const std::optional<PlaneHit> hit = ray_plane(camera, t, sample);
   constexpr double kSlack = 1e-9;
-  if (u < -kSlack || v < -kSlack || u + v > 1.0 + kSlack) return std::nullopt;
-  return glm::dot(e2, q) / det;  // dot(d, forward) = 1, so the ray parameter is the depth
+  if (!hit || hit->u < -kSlack || hit->v < -kSlack || hit->u + hit->v > 1.0 + kSlack)
+    return std::nullopt;
+  return hit->depth;
+}
+
+bool surfaces_cross_near(const Camera& camera, const Triangle& a, const Triangle& b,
+                         glm::dvec2 sample, double distance_pixels) {
+  // Which plane is nearer along the ray through p: +1, -1, or 0 (a tie, or a ray that misses
+  // a plane or meets one behind the eye).
+  auto order = [&](glm::dvec2 p) {
+    const auto ha = ray_plane(camera, a, p), hb = ray_plane(camera, b, p);
+    if (!ha || !hb || !(ha->depth > 0.0) || !(hb->depth > 0.0)) return 0;
+    return ha->depth < hb->depth ? 1 : ha->depth > hb->depth ? -1 : 0;
+  };
+  // Each plane's inverse depth is affine in raster space, so the two planes change order
+  // along a straight line. A line within `distance` of the sample separates it from one of
+  // these four points (each sqrt(2) * distance away along an axis).
+  const int here = order(sample);
+  if (here == 0) return true;
+  const double step = distance_pixels * std::sqrt(2.0);
+  for (const glm::dvec2 offset : {glm::dvec2(step, 0.0), glm::dvec2(-step, 0.0),
+                                  glm::dvec2(0.0, step), glm::dvec2(0.0, -step)})
+    if (order(sample + offset) != here) return true;
+  return false;
 }
 
 FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
@@ -112,6 +147,12 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
     const auto da = depth(ia), db = depth(ib);
     if ((da && db && std::abs(*da - *db) <= 1e-5 * std::max(*da, *db)) || on_clip_plane(da) ||
         on_clip_plane(db))
+      return PixelAgreement::DepthTie;
+    // Two surfaces that cross within the tie distance: their line of intersection is an edge
+    // of the image, which a rasterizer's snapped depths move as they move triangle edges.
+    if (da && db &&
+        surfaces_cross_near(camera, scene.mesh.triangle(ia), scene.mesh.triangle(ib), sample,
+                            tie_distance_pixels))
       return PixelAgreement::DepthTie;
     return PixelAgreement::Unexplained;
   };

@@ -48,8 +48,9 @@ struct FrameComparison {
 
 // Samples whose ids differ are re-examined against the scene, in double precision: a
 // mismatch within `tie_distance_pixels` of an edge of either candidate triangle is an edge
-// tie; one where both candidates lie at the same depth within 1e-5 (surfaces that cross),
-// or one lies on the near or far plane, is a depth tie. Anything else is unexplained.
+// tie; one where both candidates lie at the same depth within 1e-5, or cross within
+// `tie_distance_pixels` of the sample (surfaces_cross_near), or one lies on the near or far
+// plane, is a depth tie. Anything else is unexplained.
 FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
                                const Camera& camera, double tie_distance_pixels = 1.0 / 128.0);
 
@@ -69,5 +70,10 @@ double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm:
 // it misses.
 std::optional<double> depth_along_sample(const Camera& camera, const Triangle& triangle,
                                          glm::dvec2 sample);
+
+// Whether the planes of two triangles change which is nearer within `distance_pixels` of
+// raster point `sample` (their line of intersection passes that close), in double precision.
+bool surfaces_cross_near(const Camera& camera, const Triangle& a, const Triangle& b,
+                         glm::dvec2 sample, double distance_pixels);
 
 }  // namespace rvr

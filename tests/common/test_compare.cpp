@@ -123,6 +123,52 @@ TEST(CompareFrames, APixelShowsItsWorstSample) {
   EXPECT_EQ(c.pixel_agreement[3 * 4 + 1], PixelAgreement::Agree);
 }
 
+TEST(SurfacesCrossNear, FindsTheLineWhereTwoPlanesChangeOrder) {
+  // The fixture's triangle lies in z = 0; the second is tilted about the raster line x = 2
+  // (world x = 0): nearer than the first left of it, farther right of it.
+  //        x = 2
+  //   near | far      seen head-on, 4x4 pixels
+  Fixture f;
+  const Camera camera(f.scene.camera);
+  const Triangle flat = f.scene.mesh.triangle(0);
+  Triangle tilted = flat;
+  tilted.p[0] = {0, -2, 0};
+  tilted.p[1] = {0, 2, 0};
+  tilted.p[2] = {-1, 0, 0.2f};
+  const double tie = 1.0 / 128.0;
+  EXPECT_TRUE(surfaces_cross_near(camera, flat, tilted, {2.0 - 0.5 * tie, 1.5}, tie));
+  EXPECT_TRUE(surfaces_cross_near(camera, flat, tilted, {2.0 + 0.9 * tie, 1.5}, tie));
+  EXPECT_FALSE(surfaces_cross_near(camera, flat, tilted, {2.0 - 2.0 * tie, 1.5}, tie));
+  EXPECT_FALSE(surfaces_cross_near(camera, flat, tilted, {0.5, 2.5}, tie));
+}
+
+TEST(CompareFrames, SurfacesCrossingNearASampleAreADepthTie) {
+  // A second triangle through the fixture's plane z = 0 along world x = 0.251, raster
+  // x = 2.502: pixel (2, 3)'s centre lies 0.002 pixel from the crossing, far from every
+  // edge, and the two depths there differ by about 1.6e-4, more than 1e-5. Pixel (1, 2) lies
+  // a pixel from it, with depths 8% apart.
+  Fixture f;
+  f.scene.mesh.positions.insert(
+      f.scene.mesh.positions.end(),
+      {{1.5f, -3.0f, -0.19984f}, {1.5f, 3.0f, -0.19984f}, {-1.0f, 0.0f, 0.20016f}});
+  f.scene.mesh.normals.assign(6, {0, 0, 1});
+  f.scene.mesh.uvs.assign(6, {0, 0});
+  f.scene.mesh.indices.push_back({3, 4, 5});
+  f.scene.mesh.materials.push_back(0);
+  const Camera camera(f.scene.camera);
+  Frame a = Frame::allocate(4, 4, 1, glm::vec3(0.0f), false, nullptr);
+  Frame b = a;
+  for (const glm::ivec2 pixel : {glm::ivec2(2, 3), glm::ivec2(1, 2)}) {
+    a.triangle[a.index(pixel.x, pixel.y)] = 0;
+    b.triangle[b.index(pixel.x, pixel.y)] = 1;
+  }
+  const FrameComparison c = compare_frames(a, b, f.scene, camera);
+  EXPECT_EQ(c.id_mismatches_off_edge, 2u);
+  EXPECT_EQ(c.depth_ties, 1u);
+  EXPECT_EQ(c.pixel_agreement[3 * 4 + 2], PixelAgreement::DepthTie);
+  EXPECT_EQ(c.pixel_agreement[2 * 4 + 1], PixelAgreement::Unexplained);
+}
+
 TEST(CompareFrames, CrossingSurfacesAreDepthTies) {
   // A second triangle in the same plane: wherever both cover a sample, they lie at one
   // depth and either may win.
