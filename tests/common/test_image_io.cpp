@@ -1,9 +1,11 @@
 #include <OpenImageIO/imageio.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <random>
 
 #include "common/image_io.h"
@@ -99,6 +101,35 @@ TEST(ImageIo, DepthAndIdBuffersAreWritable) {
   const Image grey = depth_image(frame);
   EXPECT_GT(grey.pixels[1].x, 0.5f);
   EXPECT_EQ(grey.pixels[0].x, 0.0f);
+}
+
+TEST(ImageIo, RawIdsAndDepthsKeepOneChannelPerSample) {
+  // What rvr render --id-out/--depth-out x.exr write and rvr compare --image reads back.
+  TempFolder dir;
+  Frame frame = Frame::allocate(3, 2, 4, glm::vec3(0.0f), false, nullptr);
+  for (size_t i = 0; i < frame.sample_count(); ++i) {
+    frame.triangle[i] = i % 5 == 0 ? kNoTriangle : uint32_t(i * 1000003u);  // all 32 bits
+    frame.depth[i] = i % 5 == 0 ? std::numeric_limits<float>::infinity() : 0.5f + float(i);
+  }
+  write_id_exr(dir.path("i.exr"), frame);
+  write_depth_exr(dir.path("d.exr"), frame);
+  auto in = OIIO::ImageInput::open(dir.path("i.exr"));
+  ASSERT_TRUE(in);
+  EXPECT_EQ(in->spec().nchannels, 4);
+  EXPECT_EQ(in->spec().channel_name(1), "id1");
+  EXPECT_EQ(in->spec().channelformat(0), OIIO::TypeDesc::UINT32);
+  in->close();
+  const std::vector<uint32_t> ids = read_id_exr(dir.path("i.exr"), 3, 2, 4);
+  const std::vector<float> depth = read_depth_exr(dir.path("d.exr"), 3, 2, 4);
+  EXPECT_TRUE(std::equal(ids.begin(), ids.end(), frame.triangle.begin()));
+  EXPECT_TRUE(std::equal(depth.begin(), depth.end(), frame.depth.begin()));
+  // the wrong size or sample count, and floats where ids belong, name the file and why
+  testing::expect_input_error([&] { read_id_exr(dir.path("i.exr"), 4, 2, 4); },
+                              {"i.exr", "is 3x2, the comparison renders 4x2"});
+  testing::expect_input_error([&] { read_depth_exr(dir.path("d.exr"), 3, 2, 1); },
+                              {"d.exr", "has 4 channels; at 1 spp it needs one per sample"});
+  testing::expect_input_error([&] { read_id_exr(dir.path("d.exr"), 3, 2, 4); },
+                              {"d.exr", "not a 32-bit unsigned integer"});
 }
 
 TEST(ImageIo, UnwritableAndUnreadablePathsAreErrors) {
