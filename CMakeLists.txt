@@ -2,7 +2,7 @@ cmake_minimum_required(VERSION 3.25)
 project(rvr VERSION 0.1 LANGUAGES CXX)
 
 # rvr: the same triangle scene rendered by ray casting and by rasterization.
-# One library per folder (common, raycast, raster), the `rvr` command (app/),
+# One library per folder (common, raycast, raster, gl where OSMesa is found), the `rvr` command (app/),
 # GoogleTest suites (tests/) and Google Benchmark suites (bench/).
 
 set(CMAKE_CXX_STANDARD 20)
@@ -57,12 +57,28 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: OSMesa (libosmesa6-dev) for gl/, the gl:llvmpipe renderer. Without it gl/ is left
+# out, and with it its tests and bench_llvmpipe; everything else builds the same.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(OSMESA IMPORTED_TARGET osmesa)
+endif()
+if(OSMESA_FOUND AND EXISTS "${OSMESA_INCLUDEDIR}/GL/glext.h")
+  set(RVR_WITH_GL ON)
+else()
+  set(RVR_WITH_GL OFF)
+  message(STATUS "gl/ left out: OSMesa (libosmesa6-dev, with GL/glext.h) not found; "
+                 "no gl:llvmpipe renderer, its tests or bench_llvmpipe")
+endif()
 
 enable_testing()
 
 add_subdirectory(common)
 add_subdirectory(raycast)
 add_subdirectory(raster)
+if(RVR_WITH_GL)
+  add_subdirectory(gl)
+endif()
 add_subdirectory(app)
 add_subdirectory(tests)
 add_subdirectory(bench)

@@ -9,6 +9,10 @@ add_library(rvr_app
   shared.cpp
 )
 target_link_libraries(rvr_app PUBLIC rvr_common rvr_raycast rvr_raster PRIVATE nlohmann_json::nlohmann_json)
+if(RVR_WITH_GL)
+  target_link_libraries(rvr_app PUBLIC rvr_gl)
+  target_compile_definitions(rvr_app PRIVATE RVR_WITH_GL=1)
+endif()
 
 add_executable(rvr main.cpp)
 target_link_libraries(rvr PRIVATE rvr_app CLI11::CLI11)

@@ -2,6 +2,9 @@
 
 #include "raster/register.h"
 #include "raycast/register.h"
+#ifdef RVR_WITH_GL
+#include "gl/register.h"
+#endif
 
 namespace rvr {
 
@@ -9,6 +12,9 @@ RendererRegistry all_renderers() {
   RendererRegistry registry;
   raycast::register_renderers(registry);
   raster::register_renderers(registry);
+#ifdef RVR_WITH_GL
+  gl::register_renderers(registry);  // where the build found OSMesa (CMakeLists.txt)
+#endif
   return registry;
 }
 

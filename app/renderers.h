@@ -2,6 +2,6 @@
 #include "common/registry.h"
 
 namespace rvr {
-// Every renderer the toolkit has: raycast:*, raster:* (and later gl).
+// Every renderer the toolkit has: raycast:*, raster:*, and gl:llvmpipe where OSMesa is built.
 RendererRegistry all_renderers();
 }  // namespace rvr

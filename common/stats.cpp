@@ -86,7 +86,9 @@ nlohmann::json Stats::to_json() const {
   for (int p = 0; p < kPhaseCount; ++p) phases[std::string(to_string(Phase(p)))] = seconds[p];
   nlohmann::json counts = nlohmann::json::object();
   for (const auto& [name, value] : counters) counts[name] = value;
-  return {{"seconds", phases}, {"counters", counts}, {"memory", memory.to_json()}};
+  nlohmann::json j = {{"seconds", phases}, {"counters", counts}, {"memory", memory.to_json()}};
+  if (!text.empty()) j["text"] = text;
+  return j;
 }
 
 int64_t monotonic_ns() {

@@ -78,6 +78,10 @@ class MemoryLedger {
 struct Stats {
   std::array<double, kPhaseCount> seconds{};  // wall-clock seconds per phase
   std::map<std::string, uint64_t, std::less<>> counters;
+  // Facts a renderer reports in words rather than counts, by name: gl:llvmpipe's
+  // "gl_renderer", "gl_version" (GL_RENDERER, GL_VERSION) and "lp_num_threads"; in to_json()
+  // as "text" when there are any.
+  std::map<std::string, std::string, std::less<>> text;
   MemoryLedger memory;
 
   void add(std::string_view name, uint64_t n);

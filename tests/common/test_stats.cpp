@@ -57,6 +57,14 @@ TEST(Stats, CountersAddUpAndPhasesAccumulate) {
   EXPECT_EQ(j["counters"]["rays"], 12);
   EXPECT_TRUE(j["seconds"].contains("build"));
   EXPECT_TRUE(j["memory"].contains("framebuffers"));
+  EXPECT_FALSE(j.contains("text")) << "no text unless a renderer reports some";
+}
+
+TEST(Stats, TextFactsGoToJson) {
+  Stats stats;
+  stats.text["gl_renderer"] = "llvmpipe";
+  const nlohmann::json j = stats.to_json();
+  EXPECT_EQ(j["text"]["gl_renderer"], "llvmpipe");
 }
 
 }  // namespace

@@ -1,0 +1,71 @@
+#pragma once
+// One render's GL side: the scene in texture buffers, the draw program, the framebuffers.
+// Made from a scene and settings (the build phase: upload, compile, allocate, and one warm-up
+// draw, since llvmpipe compiles its shader variants at the first draw), then drawn (clear +
+// draw + glFinish: the render phase) as often as wanted, and read back into a Frame: resolve
+// pass and glReadPixels, in no phase (the other renderers write their samples in place).
+//
+// gl:llvmpipe (gl_renderer.cpp) is make, draw, read; bench_llvmpipe makes one and times draw.
+#include <cstdint>
+#include <vector>
+
+#include "common/frame.h"
+#include "common/renderer.h"
+#include "common/shading.h"
+#include "common/stats.h"
+#include "gl/context.h"
+#include "gl/gl_api.h"
+
+namespace rvr::gl {
+
+// Throws InputError for settings gl:llvmpipe cannot honour (shadows, per-sample cost,
+// wireframes, a sample count whose positions GL does not share, sizes beyond GL's limits);
+// the first words of each message name the renderer and the setting. Needs `lock` held.
+void check_gl_settings(const ContextLock& lock, const RenderSettings& settings);
+
+class GlFrame {
+ public:
+  // Checks the settings, then builds; the GL bytes go to stats.memory (scene buffers and
+  // textures under SceneGeometry, attachments under Framebuffers, the resolve pass's targets
+  // under Scratch) and are released by the destructor.
+  GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettings& settings,
+          Stats& stats);
+  ~GlFrame();
+  GlFrame(const GlFrame&) = delete;
+  GlFrame& operator=(const GlFrame&) = delete;
+
+  // Clear (background, kNoTriangle, +inf) + draw + glFinish; counts samples passing the depth
+  // test (GL_SAMPLES_PASSED) into samples_passed().
+  void draw();
+  // The last draw into `frame` (resized; its bytes booked): colour, depth and triangle per
+  // sample, Frame's layout (row 0 at the top, sample s of pixel (x, y) at (y*w + x)*spp + s).
+  void read(Frame& frame);
+
+  uint64_t samples_passed() const { return samples_passed_; }
+  size_t triangles_drawn() const { return triangles_drawn_; }
+
+ private:
+  struct Buffer {
+    GLuint buffer = 0, texture = 0;
+  };
+  void upload(const Scene& scene, const std::vector<uint32_t>* kept);
+  void add_texture_buffer(int unit, GLenum format, const void* data, size_t bytes);
+  void make_targets();
+  void set_uniforms_from(const Camera& camera, const ShadingContext& shading);
+  void bind_draw_state();
+  void release();  // every GL object and ledger entry; safe on a half-built frame
+
+  Stats& stats_;
+  int width_, height_, spp_;
+  glm::vec3 background_;
+  size_t triangles_drawn_ = 0;
+  uint64_t samples_passed_ = 0;
+  std::vector<Buffer> buffers_;
+  GLuint draw_program_ = 0, resolve_program_ = 0, vertex_array_ = 0, query_ = 0;
+  GLuint draw_framebuffer_ = 0, resolve_framebuffer_ = 0;
+  std::vector<GLuint> textures_;  // attachments of both framebuffers
+  GLuint depth_buffer_ = 0;
+  int64_t scene_bytes_ = 0, framebuffer_bytes_ = 0, scratch_bytes_ = 0;
+};
+
+}  // namespace rvr::gl

@@ -1,0 +1,60 @@
+#pragma once
+// The GLSL of gl:llvmpipe, written from common/shading.h's contract, and its compilation.
+//
+//  draw:    glDrawArrays(GL_TRIANGLES, 0, 3 * n) with no vertex arrays: the vertex shader
+//           fetches corner gl_VertexID % 3 of triangle gl_VertexID / 3 from texture buffers,
+//           so gl_PrimitiveID is the triangle's index (through the kept list when culling) and
+//           a one-hot attribute per corner, interpolated perspective-correctly, gives the
+//           hit's barycentrics (b1, b2). The fragment shader then is shade() in GLSL: it reads
+//           the triangle's attributes by id, as shade() reads a Triangle for a Hit.
+//  resolve: for spp > 1, one full-screen pass copying sample s of pixel (x, y) of the
+//           multisample attachments to texel (x * spp + s, y), Frame's sample order.
+//
+// Viewport: our raster y points down (row 0 at the top); GL's window y points up. The vertex
+// shader negates clip y after Camera::clip_from_world(), which makes GL's viewport transform
+// ours, y = (1 - ndc_y) / 2 * height: GL's window row 0 is then our top row, so nothing is
+// flipped on readback, and GL's fill rule and sample positions, which GL states in window
+// coordinates, land where ours are (tests/gl/test_gl_renderer.cpp checks both).
+#include <string>
+
+#include "common/scene.h"
+#include "gl/gl_api.h"
+
+namespace rvr::gl {
+
+// Texture units (and texture-buffer bindings) the draw program reads.
+namespace unit {
+inline constexpr int kIndices = 0;            // R32UI, 3 per triangle
+inline constexpr int kPositions = 1;          // RGB32F per vertex
+inline constexpr int kNormals = 2;            // RGB32F per vertex
+inline constexpr int kUvs = 3;                // RG32F per vertex (one zero texel when none)
+inline constexpr int kTriangleMaterials = 4;  // R32UI per triangle
+inline constexpr int kMaterials = 5;          // RGBA32F, 2 per material: (kd, ns), (ks, texture)
+inline constexpr int kTextureTable = 6;       // RGBA32I per texture: (first texel, width, height)
+inline constexpr int kKept = 7;               // R32UI: the ids drawn when culling
+inline constexpr int kTexels = 8;             // RGB32F: every texture's texels, one after another
+inline constexpr int kCount = 9;
+}  // namespace unit
+
+// Colour attachments of the draw framebuffer (and of the resolve pass's output).
+inline constexpr int kColorAttachment = 0;     // RGBA32F: linear RGB
+inline constexpr int kTriangleAttachment = 1;  // R32UI: triangle id, kNoTriangle on a miss
+inline constexpr int kDepthAttachment = 2;     // R32F: view depth, +inf on a miss
+
+// The largest light count the draw program takes in uniforms.
+inline constexpr size_t kMaxLights = 64;
+
+struct ProgramSources {
+  std::string vertex, fragment;
+};
+// `light_count` lights (make_shading_context gives at least the headlight); `has_uvs`: the
+// mesh has texture coordinates (otherwise the uv buffer holds one zero texel, the (0, 0) a
+// Triangle has then).
+ProgramSources draw_program_sources(ShadingMode mode, size_t light_count, bool culling,
+                                    bool has_uvs);
+ProgramSources resolve_program_sources();
+
+// Compiles and links; throws InputError with GL's log when either fails.
+GLuint link_program(const ProgramSources& sources);
+
+}  // namespace rvr::gl

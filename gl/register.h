@@ -1,0 +1,7 @@
+#pragma once
+#include "common/registry.h"
+
+namespace rvr::gl {
+// Adds this folder's renderer ("gl:llvmpipe") to the registry.
+void register_renderers(RendererRegistry& registry);
+}  // namespace rvr::gl

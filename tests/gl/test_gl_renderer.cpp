@@ -1,0 +1,203 @@
+// gl:llvmpipe's own contracts: every shading mode drawn, llvmpipe's 4 sample positions are
+// ours, what it cannot do is refused by name, and GL's fill rule is raster's top-left rule.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+#include "common/camera.h"
+#include "common/scene_loader.h"
+#include "common/samples.h"
+#include "gl/context.h"
+#include "gl/gl_renderer.h"
+#include "gl/sample_positions.h"
+#include "raster/renderers.h"
+#include "tests/common/expect_error.h"
+
+namespace rvr {
+namespace {
+
+RenderSettings small(ShadingMode mode, int spp = 1) {
+  RenderSettings s;
+  s.width = 64;
+  s.height = 48;
+  s.spp = spp;
+  s.shading = mode;
+  s.threads = 2;
+  return s;
+}
+
+TEST(GlRenderer, DrawsEveryShadingModeLikeRasterTiled) {
+  const Scene scene = load_scene("gen:sphere?tris=2000");
+  const auto gl = gl::make_gl_renderer();
+  const auto tiled = raster::make_tiled_renderer();
+  for (ShadingMode mode :
+       {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Normal,
+        ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric}) {
+    SCOPED_TRACE(std::string(to_string(mode)));
+    Stats gl_stats, tiled_stats;
+    const Frame a = gl->render(scene, small(mode), gl_stats);
+    const Frame b = tiled->render(scene, small(mode), tiled_stats);
+    ASSERT_EQ(a.sample_count(), b.sample_count());
+    size_t covered = 0, same_id = 0;
+    float worst = 0.0f;
+    for (size_t i = 0; i < a.sample_count(); ++i) {
+      if (a.triangle[i] == kNoTriangle) {
+        EXPECT_EQ(a.depth[i], std::numeric_limits<float>::infinity());
+        EXPECT_EQ(a.color[i], scene.background);
+        continue;
+      }
+      ++covered;
+      if (a.triangle[i] != b.triangle[i]) continue;
+      ++same_id;
+      EXPECT_NEAR(a.depth[i], b.depth[i], 1e-4f * b.depth[i]);
+      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(a.color[i][k] - b.color[i][k]));
+    }
+    EXPECT_GT(covered, a.sample_count() / 4) << "the sphere fills the middle of the view";
+    EXPECT_GE(double(same_id), 0.999 * double(covered));
+    EXPECT_LE(worst, 1.0f / 255.0f) << "largest linear channel difference on id-equal samples";
+    EXPECT_FALSE(gl_stats.text["gl_renderer"].empty());
+    EXPECT_NE(gl_stats.text["gl_version"].find("4.5"), std::string::npos);
+    EXPECT_GT(gl_stats.count(counter::kDepthTestsPassed), 0u);
+    EXPECT_GT(gl_stats.memory.peak(MemoryCategory::SceneGeometry), 0);
+    EXPECT_GT(gl_stats.memory.peak(MemoryCategory::Framebuffers), 0);
+    EXPECT_GT(gl_stats.time(Phase::Build), 0.0);
+    EXPECT_GT(gl_stats.time(Phase::Render), 0.0);
+  }
+}
+
+TEST(GlRenderer, CullsTheBackFacesRasterCulls) {
+  const Scene scene = load_scene("gen:soup?tris=300&seed=4");
+  RenderSettings s = small(ShadingMode::TriangleId);
+  s.cull_backfaces = true;
+  Stats gl_stats, tiled_stats;
+  const Frame a = gl::make_gl_renderer()->render(scene, s, gl_stats);
+  const Frame b = raster::make_tiled_renderer()->render(scene, s, tiled_stats);
+  EXPECT_EQ(gl_stats.count(counter::kTrianglesCulled), tiled_stats.count(counter::kTrianglesCulled));
+  EXPECT_GT(gl_stats.count(counter::kTrianglesCulled), 0u);
+  size_t differ = 0;
+  for (size_t i = 0; i < a.sample_count(); ++i) differ += a.triangle[i] != b.triangle[i];
+  EXPECT_LE(differ, a.sample_count() / 1000);
+}
+
+TEST(GlSamples, FourSamplePositionsAreOurs) {
+  const gl::ContextLock lock(2);
+  const std::vector<glm::vec2> positions = gl::query_sample_positions(4);
+  ASSERT_EQ(positions.size(), 4u);
+  const auto ours = sample_pattern_sixteenths(4);
+  std::printf("[ figures  ] llvmpipe's 4x positions (GL window coordinates, row 0 = our top):");
+  for (size_t s = 0; s < 4; ++s) {
+    std::printf(" (%g, %g)", positions[s].x, positions[s].y);
+    EXPECT_EQ(positions[s], glm::vec2(ours[s]) / 16.0f) << "sample " << s;
+  }
+  std::printf("\n");
+  EXPECT_EQ(gl::sample_pattern_mismatch(4), "");
+  EXPECT_EQ(gl::sample_pattern_mismatch(1), "");
+  EXPECT_NE(gl::sample_pattern_mismatch(16), "") << "llvmpipe has no 16-sample mode";
+}
+
+TEST(GlSamples, FourSamplesFallWhereRasterPutsThem) {
+  // Per sample, not per pixel: each of a pixel's 4 samples has its own id and depth.
+  const Scene scene = load_scene("gen:soup?tris=200&seed=2");
+  Stats stats;
+  const Frame a = gl::make_gl_renderer()->render(scene, small(ShadingMode::TriangleId, 4), stats);
+  const Frame b =
+      raster::make_tiled_renderer()->render(scene, small(ShadingMode::TriangleId, 4), stats);
+  ASSERT_EQ(a.spp, 4);
+  size_t covered = 0, differ = 0, mixed_pixels = 0;
+  for (size_t p = 0; p < a.sample_count() / 4; ++p) {
+    bool mixed = false;
+    for (size_t s = 0; s < 4; ++s) {
+      const size_t i = 4 * p + s;
+      covered += a.triangle[i] != kNoTriangle || b.triangle[i] != kNoTriangle;
+      differ += a.triangle[i] != b.triangle[i];
+      mixed |= a.triangle[i] != a.triangle[4 * p];
+    }
+    mixed_pixels += mixed;
+  }
+  EXPECT_GT(mixed_pixels, 100u) << "edges cross pixels: their samples must differ";
+  EXPECT_LE(double(differ), 1e-3 * double(covered));
+}
+
+TEST(GlRenderer, RefusesWhatItCannotDrawByName) {
+  using testing::expect_input_error;
+  const Scene scene = load_scene("gen:sphere?tris=200");
+  const auto gl = gl::make_gl_renderer();
+  Stats stats;
+  auto render = [&](RenderSettings s) { return [&, s] { gl->render(scene, s, stats); }; };
+  RenderSettings s = small(ShadingMode::Phong, 16);
+  expect_input_error(render(s), {"gl:llvmpipe", "16 samples per pixel", "at most 4"});
+  s = small(ShadingMode::Phong, 2);
+  expect_input_error(render(s), {"samples per pixel"});
+  s = small(ShadingMode::Phong);
+  s.shadows = true;
+  expect_input_error(render(s), {"gl:llvmpipe", "shadows"});
+  s = small(ShadingMode::Phong);
+  s.deferred = true;
+  expect_input_error(render(s), {"gl:llvmpipe", "deferred"});
+  s = small(ShadingMode::Phong);
+  s.collect_cost = true;
+  expect_input_error(render(s), {"gl:llvmpipe", "cost"});
+  s = small(ShadingMode::Phong);
+  s.wireframe = LineAlgorithm::Bresenham;
+  expect_input_error(render(s), {"gl:llvmpipe", "wireframe"});
+  s = small(ShadingMode::Phong);
+  s.options = {{"quality", "high"}};
+  expect_input_error(render(s), {"quality"});
+  s = small(ShadingMode::Phong, 4);
+  s.width = 8000;
+  expect_input_error(render(s), {"gl:llvmpipe", "GL_MAX_TEXTURE_SIZE"});
+}
+
+// A world point that projects to raster position `raster` at view depth `depth`.
+glm::vec3 at_raster(const Camera& camera, glm::vec2 raster, float depth) {
+  const Ray ray = camera.ray_through(raster);
+  return ray.origin + depth * ray.direction;  // dot(direction, forward) == 1
+}
+
+// Two triangles sharing a horizontal edge on the sample row y = 20.5 and two sharing a
+// vertical edge on the sample column x = 40.5:
+//
+//        0                   x = 40.5
+//       / \                    |
+//   ---+---+--- y = 20.5    2  |  3     samples ON the shared edges go, by the top-left
+//       \ /                    |       rule, to the triangle below the horizontal edge (1)
+//        1                     |       and to the one right of the vertical edge (3).
+TEST(GlFillRule, SamplesOnSharedEdgesGoWhereRasterPutsThem) {
+  Scene scene;
+  scene.camera.width = 64;
+  scene.camera.height = 48;
+  const Camera camera(scene.camera);
+  auto add = [&](glm::vec2 a, glm::vec2 b, glm::vec2 c) {
+    const uint32_t base = uint32_t(scene.mesh.positions.size());
+    for (glm::vec2 p : {a, b, c}) {
+      scene.mesh.positions.push_back(at_raster(camera, p, 2.0f));
+      scene.mesh.normals.push_back({0.0f, 0.0f, 1.0f});
+    }
+    scene.mesh.indices.push_back({base, base + 1, base + 2});
+    scene.mesh.materials.push_back(0);
+  };
+  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 6.1f});    // 0: above the row
+  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 37.9f});   // 1: below it
+  add({40.5f, 3.3f}, {40.5f, 44.6f}, {34.1f, 22.2f});   // 2: left of the column
+  add({40.5f, 3.3f}, {40.5f, 44.6f}, {58.9f, 23.4f});   // 3: right of it
+  RenderSettings s = small(ShadingMode::TriangleId);
+  Stats stats;
+  const Frame a = gl::make_gl_renderer()->render(scene, s, stats);
+  const Frame b = raster::make_tiled_renderer()->render(scene, s, stats);
+  for (int x = 6; x <= 28; ++x) {
+    EXPECT_EQ(b.triangle[b.index(x, 20)], 1u) << "raster, x " << x;
+    EXPECT_EQ(a.triangle[a.index(x, 20)], 1u) << "gl, x " << x;
+  }
+  for (int y = 6; y <= 40; ++y) {
+    EXPECT_EQ(b.triangle[b.index(40, y)], 3u) << "raster, y " << y;
+    EXPECT_EQ(a.triangle[a.index(40, y)], 3u) << "gl, y " << y;
+  }
+  size_t differ = 0;
+  for (size_t i = 0; i < a.sample_count(); ++i) differ += a.triangle[i] != b.triangle[i];
+  EXPECT_EQ(differ, 0u);
+}
+
+}  // namespace
+}  // namespace rvr
