@@ -1,6 +1,7 @@
 #include "gl/gl_frame.h"
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <string>
 
@@ -66,7 +67,18 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
       background_(scene.background) {
   check_gl_settings(lock, settings);
   const Camera camera = make_camera(scene, settings);
-  const ShadingContext shading = make_shading_context(scene, camera, settings.shading);
+  clip_from_world_ = camera.clip_from_world();
+  // Camera::column_term and row_term at ndc 1: the ray through ndc (sx, sy) is
+  // forward + sx * right + sy * up with these (the sample rays of spp > 1).
+  {
+    const CameraParams& c = camera.params();
+    const double tan_half = std::tan(0.5 * double(c.fov_y_degrees) * 3.14159265358979323846 / 180.0);
+    ray_forward_ = camera.forward();
+    ray_right_ = glm::vec3(glm::dvec3(camera.right()) * (tan_half * double(c.width) / double(c.height)));
+    ray_up_ = glm::vec3(glm::dvec3(camera.up()) * tan_half);
+  }
+  shading_ = make_shading_context(scene, camera, settings.shading);
+  const ShadingContext& shading = shading_;
   if (shading.lights.size() > kMaxLights)
     throw_input_error("gl:llvmpipe: " + std::to_string(shading.lights.size()) +
                       " lights; the draw program takes at most " + std::to_string(kMaxLights));
@@ -86,13 +98,13 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   triangles_drawn_ = settings.cull_backfaces ? kept.size() : mesh.triangle_count();
   try {
     upload(scene, settings.cull_backfaces ? &kept : nullptr);
-    draw_program_ = link_program(draw_program_sources(settings.shading, shading.lights.size(),
-                                                      settings.cull_backfaces, !mesh.uvs.empty()));
-    if (spp_ > 1) resolve_program_ = link_program(resolve_program_sources());
+    draw_program_ = cached_program(draw_program_sources(settings.shading, shading.lights.size(),
+                                                      settings.cull_backfaces, !mesh.uvs.empty(),
+                                                      spp_ > 1));
+    if (spp_ > 1) resolve_program_ = cached_program(resolve_program_sources());
     glGenVertexArrays(1, &vertex_array_);  // empty: the vertex shader fetches what it needs
     glGenQueries(1, &query_);
     make_targets();
-    set_uniforms_from(camera, shading);
     check_gl("setting up the scene and framebuffers");
     // Warm-up: llvmpipe compiles its shader variants at the first draw that needs them.
     glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);
@@ -121,8 +133,7 @@ void GlFrame::release() {
   glDeleteFramebuffers(1, &resolve_framebuffer_);
   glDeleteQueries(1, &query_);
   glDeleteVertexArrays(1, &vertex_array_);
-  glDeleteProgram(draw_program_);
-  glDeleteProgram(resolve_program_);
+  // The programs stay in cached_program's cache.
   depth_buffer_ = draw_framebuffer_ = resolve_framebuffer_ = query_ = vertex_array_ = 0;
   draw_program_ = resolve_program_ = 0;
   stats_.memory.release(MemoryCategory::SceneGeometry, scene_bytes_);
@@ -234,16 +245,21 @@ void GlFrame::make_targets() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
 
-void GlFrame::set_uniforms_from(const Camera& camera, const ShadingContext& shading) {
+void GlFrame::set_uniforms() {
+  const ShadingContext& shading = shading_;
   const GLuint p = draw_program_;
   auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
   // glm is column-major, as GL.
   glProgramUniformMatrix4fv(p, at("clip_from_world"), 1, GL_FALSE,
-                            &camera.clip_from_world()[0][0]);
+                            &clip_from_world_[0][0]);
   glProgramUniform3fv(p, at("eye"), 1, &shading.eye[0]);
   glProgramUniform3fv(p, at("ambient"), 1, &shading.ambient[0]);
   glProgramUniform1f(p, at("depth_lo"), shading.depth_lo);
   glProgramUniform1f(p, at("depth_hi"), shading.depth_hi);
+  glProgramUniform2f(p, at("viewport_size"), float(width_), float(height_));
+  glProgramUniform3fv(p, at("ray_forward"), 1, &ray_forward_[0]);
+  glProgramUniform3fv(p, at("ray_right"), 1, &ray_right_[0]);
+  glProgramUniform3fv(p, at("ray_up"), 1, &ray_up_[0]);
   std::vector<GLint> is_point;
   std::vector<glm::vec3> position, direction, color;
   std::vector<float> intensity;
@@ -269,6 +285,7 @@ void GlFrame::bind_draw_state() {
   }
   glViewport(0, 0, width_, height_);
   glUseProgram(draw_program_);
+  set_uniforms();
   glBindVertexArray(vertex_array_);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);  // the nearest wins; the first drawn of equal depths, as in raster

@@ -51,13 +51,16 @@ class GlFrame {
   void upload(const Scene& scene, const std::vector<uint32_t>* kept);
   void add_texture_buffer(int unit, GLenum format, const void* data, size_t bytes);
   void make_targets();
-  void set_uniforms_from(const Camera& camera, const ShadingContext& shading);
+  void set_uniforms();  // the program is shared (cached_program): set before every draw
   void bind_draw_state();
   void release();  // every GL object and ledger entry; safe on a half-built frame
 
   Stats& stats_;
   int width_, height_, spp_;
   glm::vec3 background_;
+  glm::mat4 clip_from_world_;
+  glm::vec3 ray_forward_, ray_right_, ray_up_;
+  ShadingContext shading_;
   size_t triangles_drawn_ = 0;
   uint64_t samples_passed_ = 0;
   std::vector<Buffer> buffers_;

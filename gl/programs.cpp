@@ -1,5 +1,7 @@
 #include "gl/programs.h"
 
+#include <map>
+#include <utility>
 #include <vector>
 
 #include "common/error.h"
@@ -19,8 +21,8 @@ layout(binding = 7) uniform usamplerBuffer kept;
 
 const char* const kVertexMain = R"(
 uniform mat4 clip_from_world;
-sample out vec3 barycentric;  // one-hot per corner: interpolated, the hit's (b0, b1, b2)
-sample out float view_depth;  // w_clip, the view depth (common/camera.h), interpolated
+out vec3 barycentric;  // one-hot per corner: interpolated, the hit's (b0, b1, b2)
+out float view_depth;  // w_clip, the view depth (common/camera.h), interpolated
 void main() {
   int corner = gl_VertexID % 3;
   int triangle = gl_VertexID / 3;
@@ -54,9 +56,12 @@ uniform vec3 light_direction[kLights];
 uniform vec3 light_color[kLights];
 uniform float light_intensity[kLights];
 
-// Per sample: with a multisample framebuffer every sample is shaded at its own position.
-sample in vec3 barycentric;
-sample in float view_depth;
+in vec3 barycentric;
+in float view_depth;
+#if SAMPLE_RAYS
+uniform vec2 viewport_size;  // width, height
+uniform vec3 ray_forward, ray_right, ray_up;  // Camera: direction = forward + sx right + sy up
+#endif
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out uint out_triangle;
 layout(location = 2) out float out_depth;
@@ -174,20 +179,48 @@ vec3 shade(uint triangle, float b0, float b1, float b2, float depth) {
 #endif
 }
 
+#if SAMPLE_RAYS
+// The hit at this sample: the ray through it (Camera::ray_through) meets the triangle's plane
+// (Moeller-Trumbore), giving b1, b2 and the view depth (dot(direction, forward) = 1).
+void sample_hit(uint triangle, out float b1, out float b2, out float depth) {
+  vec3 p[3];
+  for (int k = 0; k < 3; ++k)
+    p[k] = texelFetch(positions, int(texelFetch(indices, 3 * int(triangle) + k).r)).xyz;
+  vec2 raster = floor(gl_FragCoord.xy) + gl_SamplePosition;  // window row 0 is our top row
+  float sx = 2.0 * raster.x / viewport_size.x - 1.0;
+  float sy = 1.0 - 2.0 * raster.y / viewport_size.y;
+  vec3 d = ray_forward + sx * ray_right + sy * ray_up;
+  vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+  vec3 pv = cross(d, e2), tv = eye - p[0], qv = cross(tv, e1);
+  float inv_det = 1.0 / dot(e1, pv);
+  b1 = dot(tv, pv) * inv_det;
+  b2 = dot(d, qv) * inv_det;
+  depth = dot(e2, qv) * inv_det;
+}
+#endif
+
 void main() {
   uint triangle = uint(gl_PrimitiveID);
 #if CULLING
   triangle = texelFetch(kept, gl_PrimitiveID).r;
 #endif
+  float b1, b2, depth;
+#if SAMPLE_RAYS
+  sample_hit(triangle, b1, b2, depth);
+#else
+  b1 = barycentric.y;
+  b2 = barycentric.z;
+  depth = view_depth;
+#endif
   // b0 as shade() computes it, from b1 and b2.
-  float b1 = barycentric.y, b2 = barycentric.z;
-  out_color = vec4(shade(triangle, 1.0 - b1 - b2, b1, b2, view_depth), 1.0);
+  out_color = vec4(shade(triangle, 1.0 - b1 - b2, b1, b2, depth), 1.0);
   out_triangle = triangle;
-  out_depth = view_depth;
+  out_depth = depth;
 }
 )";
 
-std::string header(ShadingMode mode, size_t light_count, bool culling, bool has_uvs) {
+std::string header(ShadingMode mode, size_t light_count, bool culling, bool has_uvs,
+                   bool sample_rays) {
   std::string h = "#version 450 core\n";
   h += "#define MODE_FLAT " + std::to_string(int(ShadingMode::Flat)) + "\n";
   h += "#define MODE_GOURAUD " + std::to_string(int(ShadingMode::Gouraud)) + "\n";
@@ -199,6 +232,7 @@ std::string header(ShadingMode mode, size_t light_count, bool culling, bool has_
   h += "#define MODE " + std::to_string(int(mode)) + "\n";
   h += std::string("#define CULLING ") + (culling ? "1" : "0") + "\n";
   h += std::string("#define HAS_UVS ") + (has_uvs ? "true" : "false") + "\n";
+  h += std::string("#define SAMPLE_RAYS ") + (sample_rays ? "1" : "0") + "\n";
   h += "const int kLights = " + std::to_string(light_count) + ";\n";
   return h;
 }
@@ -222,8 +256,8 @@ GLuint compile(GLenum type, const std::string& source) {
 }  // namespace
 
 ProgramSources draw_program_sources(ShadingMode mode, size_t light_count, bool culling,
-                                    bool has_uvs) {
-  const std::string h = header(mode, light_count, culling, has_uvs);
+                                    bool has_uvs, bool sample_rays) {
+  const std::string h = header(mode, light_count, culling, has_uvs, sample_rays);
   return {h + kDrawDeclarations + kVertexMain, h + kDrawDeclarations + kFragmentMain};
 }
 
@@ -271,6 +305,14 @@ GLuint link_program(const ProgramSources& sources) {
     throw_input_error(std::string("gl:llvmpipe: the program does not link: ") + log.data());
   }
   return program;
+}
+
+GLuint cached_program(const ProgramSources& sources) {
+  static std::map<std::pair<std::string, std::string>, GLuint> programs;  // under ContextLock
+  const auto key = std::make_pair(sources.vertex, sources.fragment);
+  auto it = programs.find(key);
+  if (it == programs.end()) it = programs.emplace(key, link_program(sources)).first;
+  return it->second;
 }
 
 }  // namespace rvr::gl

@@ -5,8 +5,10 @@
 //           fetches corner gl_VertexID % 3 of triangle gl_VertexID / 3 from texture buffers,
 //           so gl_PrimitiveID is the triangle's index (through the kept list when culling) and
 //           a one-hot attribute per corner, interpolated perspective-correctly, gives the
-//           hit's barycentrics (b1, b2). The fragment shader then is shade() in GLSL: it reads
-//           the triangle's attributes by id, as shade() reads a Triangle for a Hit.
+//           hit's barycentrics (b1, b2) at the pixel centre; with several samples per pixel,
+//           the ray through each sample does (see draw_program_sources). The fragment shader
+//           then is shade() in GLSL: it reads the triangle's attributes by id, as shade()
+//           reads a Triangle for a Hit.
 //  resolve: for spp > 1, one full-screen pass copying sample s of pixel (x, y) of the
 //           multisample attachments to texel (x * spp + s, y), Frame's sample order.
 //
@@ -49,12 +51,22 @@ struct ProgramSources {
 };
 // `light_count` lights (make_shading_context gives at least the headlight); `has_uvs`: the
 // mesh has texture coordinates (otherwise the uv buffer holds one zero texel, the (0, 0) a
-// Triangle has then).
+// Triangle has then). `sample_rays` (spp > 1): the fragment shader finds each sample's hit
+// from the ray through the sample (floor(gl_FragCoord) + gl_SamplePosition) instead of GL's
+// interpolation, since llvmpipe (Mesa 22.3) interpolates inputs at the pixel centre even
+// when shading per sample (measured: tests/gl/test_gl_renderer.cpp's
+// GlSamples.EachSampleIsShadedAtItsOwnPosition fails without this).
 ProgramSources draw_program_sources(ShadingMode mode, size_t light_count, bool culling,
-                                    bool has_uvs);
+                                    bool has_uvs, bool sample_rays);
 ProgramSources resolve_program_sources();
 
 // Compiles and links; throws InputError with GL's log when either fails.
 GLuint link_program(const ProgramSources& sources);
+
+// The program for these sources, linked on first use and kept for the process: llvmpipe
+// compiles each program's machine code at its first draw (tens of milliseconds), and keeps it
+// with the program, so a render that reuses the program skips that. Under the ContextLock
+// only; the caller must not delete it.
+GLuint cached_program(const ProgramSources& sources);
 
 }  // namespace rvr::gl

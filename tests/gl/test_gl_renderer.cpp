@@ -2,7 +2,9 @@
 // ours, what it cannot do is refused by name, and GL's fill rule is raster's top-left rule.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 #include <string>
 
@@ -13,7 +15,9 @@
 #include "gl/gl_renderer.h"
 #include "gl/sample_positions.h"
 #include "raster/renderers.h"
+#include "common/shading.h"
 #include "tests/common/expect_error.h"
+#include "tests/gl/exact_hit.h"
 
 namespace rvr {
 namespace {
@@ -28,43 +32,67 @@ RenderSettings small(ShadingMode mode, int spp = 1) {
   return s;
 }
 
-TEST(GlRenderer, DrawsEveryShadingModeLikeRasterTiled) {
-  const Scene scene = load_scene("gen:sphere?tris=2000");
+// Every covered sample against shade() of the exact hit at that sample on the triangle GL
+// names: the GLSL is common/shading.h's contract, and GL's barycentrics and depth are the
+// sample's (at its own position when there are 4).
+void expect_modes_follow_the_contract(const std::string& source, int spp) {
+  const Scene scene = load_scene(source);
   const auto gl = gl::make_gl_renderer();
-  const auto tiled = raster::make_tiled_renderer();
   for (ShadingMode mode :
        {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Normal,
         ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric}) {
-    SCOPED_TRACE(std::string(to_string(mode)));
-    Stats gl_stats, tiled_stats;
-    const Frame a = gl->render(scene, small(mode), gl_stats);
-    const Frame b = tiled->render(scene, small(mode), tiled_stats);
-    ASSERT_EQ(a.sample_count(), b.sample_count());
-    size_t covered = 0, same_id = 0;
-    float worst = 0.0f;
-    for (size_t i = 0; i < a.sample_count(); ++i) {
-      if (a.triangle[i] == kNoTriangle) {
-        EXPECT_EQ(a.depth[i], std::numeric_limits<float>::infinity());
-        EXPECT_EQ(a.color[i], scene.background);
-        continue;
-      }
-      ++covered;
-      if (a.triangle[i] != b.triangle[i]) continue;
-      ++same_id;
-      EXPECT_NEAR(a.depth[i], b.depth[i], 1e-4f * b.depth[i]);
-      for (int k = 0; k < 3; ++k) worst = std::max(worst, std::abs(a.color[i][k] - b.color[i][k]));
-    }
-    EXPECT_GT(covered, a.sample_count() / 4) << "the sphere fills the middle of the view";
-    EXPECT_GE(double(same_id), 0.999 * double(covered));
-    EXPECT_LE(worst, 1.0f / 255.0f) << "largest linear channel difference on id-equal samples";
-    EXPECT_FALSE(gl_stats.text["gl_renderer"].empty());
-    EXPECT_NE(gl_stats.text["gl_version"].find("4.5"), std::string::npos);
-    EXPECT_GT(gl_stats.count(counter::kDepthTestsPassed), 0u);
-    EXPECT_GT(gl_stats.memory.peak(MemoryCategory::SceneGeometry), 0);
-    EXPECT_GT(gl_stats.memory.peak(MemoryCategory::Framebuffers), 0);
-    EXPECT_GT(gl_stats.time(Phase::Build), 0.0);
-    EXPECT_GT(gl_stats.time(Phase::Render), 0.0);
+    SCOPED_TRACE(source + " " + std::string(to_string(mode)) + " spp " + std::to_string(spp));
+    Stats stats;
+    const RenderSettings settings = small(mode, spp);
+    const Frame a = gl->render(scene, settings, stats);
+    const Camera camera = make_camera(scene, settings);
+    const ShadingContext context = make_shading_context(scene, camera, mode);
+    const auto pattern = sample_pattern_sixteenths(spp);
+    size_t covered = 0;
+    float worst_colour = 0.0f, worst_depth = 0.0f;
+    for (int y = 0; y < a.height; ++y)
+      for (int x = 0; x < a.width; ++x)
+        for (int s = 0; s < spp; ++s) {
+          const size_t i = a.index(x, y, s);
+          if (a.triangle[i] == kNoTriangle) {
+            EXPECT_EQ(a.depth[i], std::numeric_limits<float>::infinity());
+            EXPECT_EQ(a.color[i], scene.background);
+            continue;
+          }
+          ++covered;
+          const glm::vec2 at = sample_position(x, y, pattern[size_t(s)]);
+          const Triangle t = scene.mesh.triangle(a.triangle[i]);
+          const auto hit = testing::exact_hit(camera, t, a.triangle[i], glm::dvec2(at));
+          ASSERT_TRUE(hit.has_value());
+          worst_depth = std::max(worst_depth, std::abs(a.depth[i] - hit->depth) / hit->depth);
+          const glm::vec3 expected = shade(context, t, *hit);
+          for (int k = 0; k < 3; ++k)
+            worst_colour = std::max(worst_colour, std::abs(a.color[i][k] - expected[k]));
+        }
+    EXPECT_GT(covered, a.sample_count() / 8) << "the scene fills the view";
+    EXPECT_LE(worst_depth, 1e-4f) << "largest relative depth error";
+    EXPECT_LE(worst_colour, 1.0f / 255.0f) << "largest linear channel difference from shade()";
+    EXPECT_NE(stats.text["gl_renderer"].find("llvmpipe"), std::string::npos);
+    EXPECT_NE(stats.text["gl_version"].find("4.5"), std::string::npos);
+    EXPECT_GT(stats.count(counter::kDepthTestsPassed), 0u);
+    EXPECT_EQ(stats.count(counter::kSamples), a.sample_count());
+    EXPECT_GT(stats.memory.peak(MemoryCategory::SceneGeometry), 0);
+    EXPECT_GT(stats.memory.peak(MemoryCategory::Framebuffers), 0);
+    EXPECT_EQ(stats.memory.peak(MemoryCategory::Scratch) > 0, spp > 1) << "resolve targets";
+    EXPECT_GT(stats.time(Phase::Build), 0.0);
+    EXPECT_GT(stats.time(Phase::Render), 0.0);
   }
+}
+
+TEST(GlRenderer, DrawsEveryShadingModeByTheContract) {
+  expect_modes_follow_the_contract("gen:sphere?tris=2000", 1);
+  expect_modes_follow_the_contract(RVR_SOURCE_DIR "/scenes/cornell_box.json", 1);
+}
+
+// llvmpipe interpolates at the pixel centre even when it shades per sample: without the
+// sample rays of gl/programs.h this fails by several percent of the depth.
+TEST(GlSamples, EachSampleIsShadedAtItsOwnPosition) {
+  expect_modes_follow_the_contract("gen:sphere?tris=2000", 4);
 }
 
 TEST(GlRenderer, CullsTheBackFacesRasterCulls) {
