@@ -1,13 +1,12 @@
 #include "gl/context.h"
 
-#include "gl/gl_api.h"
-
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
 #include <string>
 
 #include "common/error.h"
+#include "gl/gl_api.h"
 
 namespace rvr::gl {
 

@@ -11,11 +11,11 @@
 namespace rvr::gl {
 
 struct ContextInfo {
-  std::string renderer;  // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
-  std::string version;   // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
-  int lp_num_threads = -1;  // LP_NUM_THREADS as llvmpipe read it; -1 when unset (one per core)
-  int max_samples = 0;      // GL_MAX_SAMPLES
-  int max_texture_size = 0;         // GL_MAX_TEXTURE_SIZE (and of a renderbuffer)
+  std::string renderer;      // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+  std::string version;       // GL_VERSION, e.g. "4.5 (Core Profile) Mesa 22.3.6"
+  int lp_num_threads = -1;   // LP_NUM_THREADS as llvmpipe read it; -1 when unset (one per core)
+  int max_samples = 0;       // GL_MAX_SAMPLES
+  int max_texture_size = 0;  // GL_MAX_TEXTURE_SIZE (and of a renderbuffer)
   int max_texture_buffer_size = 0;  // GL_MAX_TEXTURE_BUFFER_SIZE, in texels
 };
 

@@ -72,9 +72,11 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   // forward + sx * right + sy * up with these (the sample rays of spp > 1).
   {
     const CameraParams& c = camera.params();
-    const double tan_half = std::tan(0.5 * double(c.fov_y_degrees) * 3.14159265358979323846 / 180.0);
+    const double tan_half =
+        std::tan(0.5 * double(c.fov_y_degrees) * 3.14159265358979323846 / 180.0);
     ray_forward_ = camera.forward();
-    ray_right_ = glm::vec3(glm::dvec3(camera.right()) * (tan_half * double(c.width) / double(c.height)));
+    ray_right_ =
+        glm::vec3(glm::dvec3(camera.right()) * (tan_half * double(c.width) / double(c.height)));
     ray_up_ = glm::vec3(glm::dvec3(camera.up()) * tan_half);
   }
   shading_ = make_shading_context(scene, camera, settings.shading);
@@ -88,8 +90,8 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   for (const Texture& t : scene.textures) texels += t.texels.size();
   if (3 * uint64_t(mesh.triangle_count()) > tbo_limit || mesh.vertex_count() > tbo_limit ||
       texels > tbo_limit)
-    throw_input_error("gl:llvmpipe: " + std::to_string(mesh.triangle_count()) +
-                      " triangles, " + std::to_string(mesh.vertex_count()) + " vertices and " +
+    throw_input_error("gl:llvmpipe: " + std::to_string(mesh.triangle_count()) + " triangles, " +
+                      std::to_string(mesh.vertex_count()) + " vertices and " +
                       std::to_string(texels) + " texels: more than a GL texture buffer holds (" +
                       std::to_string(tbo_limit) + " texels)");
 
@@ -98,9 +100,9 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   triangles_drawn_ = settings.cull_backfaces ? kept.size() : mesh.triangle_count();
   try {
     upload(scene, settings.cull_backfaces ? &kept : nullptr);
-    draw_program_ = cached_program(draw_program_sources(settings.shading, shading.lights.size(),
-                                                      settings.cull_backfaces, !mesh.uvs.empty(),
-                                                      spp_ > 1));
+    draw_program_ =
+        cached_program(draw_program_sources(settings.shading, shading.lights.size(),
+                                            settings.cull_backfaces, !mesh.uvs.empty(), spp_ > 1));
     if (spp_ > 1) resolve_program_ = cached_program(resolve_program_sources());
     glGenVertexArrays(1, &vertex_array_);  // empty: the vertex shader fetches what it needs
     glGenQueries(1, &query_);
@@ -221,8 +223,7 @@ void GlFrame::make_targets() {
   glGenRenderbuffers(1, &depth_buffer_);
   glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_);
   if (spp_ > 1)
-    glRenderbufferStorageMultisample(GL_RENDERBUFFER, spp_, GL_DEPTH_COMPONENT32F, width_,
-                                     height_);
+    glRenderbufferStorageMultisample(GL_RENDERBUFFER, spp_, GL_DEPTH_COMPONENT32F, width_, height_);
   else
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer_);
@@ -250,8 +251,7 @@ void GlFrame::set_uniforms() {
   const GLuint p = draw_program_;
   auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
   // glm is column-major, as GL.
-  glProgramUniformMatrix4fv(p, at("clip_from_world"), 1, GL_FALSE,
-                            &clip_from_world_[0][0]);
+  glProgramUniformMatrix4fv(p, at("clip_from_world"), 1, GL_FALSE, &clip_from_world_[0][0]);
   glProgramUniform3fv(p, at("eye"), 1, &shading.eye[0]);
   glProgramUniform3fv(p, at("ambient"), 1, &shading.ambient[0]);
   glProgramUniform1f(p, at("depth_lo"), shading.depth_lo);

@@ -50,8 +50,8 @@ class GlRenderer final : public Renderer {
     e.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
     const uint64_t samples = uint64_t(settings.width) * settings.height * settings.spp;
     // GL's attachments (and resolve targets at spp > 1), then the Frame they are read into.
-    e.framebuffer_bytes = samples * ((16 + 4 + 4 + 4) + (settings.spp > 1 ? 16 + 4 + 4 : 0) +
-                                     (12 + 4 + 4));
+    e.framebuffer_bytes =
+        samples * ((16 + 4 + 4 + 4) + (settings.spp > 1 ? 16 + 4 + 4 : 0) + (12 + 4 + 4));
     return e;
   }
 };

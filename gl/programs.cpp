@@ -237,19 +237,29 @@ std::string header(ShadingMode mode, size_t light_count, bool culling, bool has_
   return h;
 }
 
+// Unless GL says `status` for the shader or program, throws with GL's log after deleting it.
+// The GL functions for shaders and for programs, passed in: one check serves both.
+using GetStatus = void (*)(GLuint, GLenum, GLint*);
+using GetLog = void (*)(GLuint, GLsizei, GLsizei*, GLchar*);
+using Delete = void (*)(GLuint);
+void expect_status(GLuint object, GLenum status, GetStatus get_status, GetLog get_log,
+                   Delete destroy, const char* failure) {
+  GLint ok = 0;
+  get_status(object, status, &ok);
+  if (ok) return;
+  std::vector<char> log(8192);
+  get_log(object, GLsizei(log.size()), nullptr, log.data());
+  destroy(object);
+  throw_input_error(std::string("gl:llvmpipe: ") + failure + ": " + log.data());
+}
+
 GLuint compile(GLenum type, const std::string& source) {
   const GLuint shader = glCreateShader(type);
   const char* text = source.c_str();
   glShaderSource(shader, 1, &text, nullptr);
   glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    std::vector<char> log(8192);
-    glGetShaderInfoLog(shader, GLsizei(log.size()), nullptr, log.data());
-    glDeleteShader(shader);
-    throw_input_error(std::string("gl:llvmpipe: a shader does not compile: ") + log.data());
-  }
+  expect_status(shader, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader,
+                "a shader does not compile");
   return shader;
 }
 
@@ -296,14 +306,8 @@ GLuint link_program(const ProgramSources& sources) {
   glLinkProgram(program);
   glDeleteShader(vertex);  // flagged; freed with the program
   glDeleteShader(fragment);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    std::vector<char> log(8192);
-    glGetProgramInfoLog(program, GLsizei(log.size()), nullptr, log.data());
-    glDeleteProgram(program);
-    throw_input_error(std::string("gl:llvmpipe: the program does not link: ") + log.data());
-  }
+  expect_status(program, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram,
+                "the program does not link");
   return program;
 }
 

@@ -107,9 +107,8 @@ void bench_frame(benchmark::State& state, Session* session, std::string source) 
     const uint64_t covered = covered_pixels(frame);
     for (auto _ : state) g.draw();
     const double iterations = double(state.iterations());
-    state.counters["Mtris/s"] =
-        benchmark::Counter(double(g.triangles_drawn()) * iterations / 1e6,
-                           benchmark::Counter::kIsRate);
+    state.counters["Mtris/s"] = benchmark::Counter(double(g.triangles_drawn()) * iterations / 1e6,
+                                                   benchmark::Counter::kIsRate);
     state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
                                                      benchmark::Counter::kIsRate);
     state.counters["covered"] = double(covered);

@@ -18,8 +18,8 @@
 
 #include "common/compare.h"
 #include "common/image_io.h"
-#include "common/scene_loader.h"
 #include "common/samples.h"
+#include "common/scene_loader.h"
 #include "common/shading.h"
 #include "gl/gl_renderer.h"
 #include "raster/renderers.h"
@@ -104,13 +104,14 @@ Figures compare(const Scene& scene, const Camera& camera, const Frame& tiled, co
     }
     // Which of the two is off: shade() of the exact hit at this sample decides.
     const size_t pixel = i / size_t(tiled.spp);
-    const glm::vec2 at = sample_position(int(pixel % size_t(tiled.width)),
-                                         int(pixel / size_t(tiled.width)),
-                                         pattern[i % size_t(tiled.spp)]);
+    const glm::vec2 at =
+        sample_position(int(pixel % size_t(tiled.width)), int(pixel / size_t(tiled.width)),
+                        pattern[i % size_t(tiled.spp)]);
     const Triangle t = scene.mesh.triangle(tiled.triangle[i]);
     const auto hit = testing::exact_hit(camera, t, tiled.triangle[i], glm::dvec2(at));
     const glm::vec3 exact = hit ? shade(context, t, *hit) : glm::vec3(-1.0f);
-    if (largest_difference(gl.color[i], exact) <= 2 && largest_difference(tiled.color[i], exact) > 2)
+    if (largest_difference(gl.color[i], exact) <= 2 &&
+        largest_difference(tiled.color[i], exact) > 2)
       ++f.raster_snapped_colour;
     else
       f.colour_besides_those = std::max(f.colour_besides_those, d);
@@ -161,21 +162,21 @@ TEST(GlEquivalence, RasterTiledAndLlvmpipeAgreeOnEveryScene) {
       const Camera camera = make_camera(scene, settings);
       ASSERT_TRUE(planes_cut_nothing(scene, camera)) << source << " " << view.name;
       for (int spp : {1, 4}) {
-        const std::string where =
-            source + ", " + view.name + ", spp " + std::to_string(spp);
+        const std::string where = source + ", " + view.name + ", spp " + std::to_string(spp);
         SCOPED_TRACE(where);
         settings.spp = spp;
         Stats tiled_stats, gl_stats;
         const Frame a = tiled->render(scene, settings, tiled_stats);
         const Frame b = gl->render(scene, settings, gl_stats);
         const Figures f = compare(scene, camera, a, b, settings.shading);
-        std::printf("[ figures  ] %-44s %-10s spp %d: ids differ on %llu of %llu covered "
-                    "(%.4f%%), off-edge %llu (depth ties %llu), colour %d/255 (%d/255 "
-                    "besides %llu raster-snapped samples)\n",
-                    source.c_str(), view.name, spp, (unsigned long long)f.mismatches,
-                    (unsigned long long)f.covered, 100.0 * f.id_mismatch(),
-                    (unsigned long long)f.off_edge, (unsigned long long)f.depth_ties, f.colour,
-                    f.colour_besides_those, (unsigned long long)f.raster_snapped_colour);
+        std::printf(
+            "[ figures  ] %-44s %-10s spp %d: ids differ on %llu of %llu covered "
+            "(%.4f%%), off-edge %llu (depth ties %llu), colour %d/255 (%d/255 "
+            "besides %llu raster-snapped samples)\n",
+            source.c_str(), view.name, spp, (unsigned long long)f.mismatches,
+            (unsigned long long)f.covered, 100.0 * f.id_mismatch(), (unsigned long long)f.off_edge,
+            (unsigned long long)f.depth_ties, f.colour, f.colour_besides_those,
+            (unsigned long long)f.raster_snapped_colour);
         ids.offer(f.id_mismatch(), where);
         colour_besides.offer(f.colour_besides_those, where);
         total.covered += f.covered;
@@ -188,16 +189,16 @@ TEST(GlEquivalence, RasterTiledAndLlvmpipeAgreeOnEveryScene) {
       }
     }
   }
-  std::printf("[ figures  ] %d cases: ids differ on %llu of %llu covered samples (%.5f%%)\n",
-              cases, (unsigned long long)total.mismatches, (unsigned long long)total.covered,
+  std::printf("[ figures  ] %d cases: ids differ on %llu of %llu covered samples (%.5f%%)\n", cases,
+              (unsigned long long)total.mismatches, (unsigned long long)total.covered,
               100.0 * total.id_mismatch());
   std::printf("[ figures  ] %d cases; worst id mismatch %.4f%% of covered samples (%s)\n", cases,
               100.0 * ids.value, ids.where.c_str());
-  std::printf("[ figures  ] worst colour difference on id-equal samples %d/255 (%s); %llu "
-              "samples from raster:tiled's snapped barycentrics; besides those %d/255 (%s)\n",
-              int(colour.value), colour.where.c_str(),
-              (unsigned long long)total.raster_snapped_colour, int(colour_besides.value),
-              colour_besides.where.c_str());
+  std::printf(
+      "[ figures  ] worst colour difference on id-equal samples %d/255 (%s); %llu "
+      "samples from raster:tiled's snapped barycentrics; besides those %d/255 (%s)\n",
+      int(colour.value), colour.where.c_str(), (unsigned long long)total.raster_snapped_colour,
+      int(colour_besides.value), colour_besides.where.c_str());
   std::printf("[ figures  ] off-edge mismatches %llu, all depth ties: %llu\n",
               (unsigned long long)total.off_edge, (unsigned long long)total.depth_ties);
   // The figure, over every view where the planes cut nothing: at 160x120 one tie is

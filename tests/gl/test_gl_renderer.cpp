@@ -4,18 +4,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <string>
 
 #include "common/camera.h"
-#include "common/scene_loader.h"
 #include "common/samples.h"
+#include "common/scene_loader.h"
+#include "common/shading.h"
 #include "gl/context.h"
 #include "gl/gl_renderer.h"
 #include "gl/sample_positions.h"
 #include "raster/renderers.h"
-#include "common/shading.h"
 #include "tests/common/expect_error.h"
 #include "tests/gl/exact_hit.h"
 
@@ -102,7 +102,8 @@ TEST(GlRenderer, CullsTheBackFacesRasterCulls) {
   Stats gl_stats, tiled_stats;
   const Frame a = gl::make_gl_renderer()->render(scene, s, gl_stats);
   const Frame b = raster::make_tiled_renderer()->render(scene, s, tiled_stats);
-  EXPECT_EQ(gl_stats.count(counter::kTrianglesCulled), tiled_stats.count(counter::kTrianglesCulled));
+  EXPECT_EQ(gl_stats.count(counter::kTrianglesCulled),
+            tiled_stats.count(counter::kTrianglesCulled));
   EXPECT_GT(gl_stats.count(counter::kTrianglesCulled), 0u);
   size_t differ = 0;
   for (size_t i = 0; i < a.sample_count(); ++i) differ += a.triangle[i] != b.triangle[i];
@@ -206,10 +207,10 @@ TEST(GlFillRule, SamplesOnSharedEdgesGoWhereRasterPutsThem) {
     scene.mesh.indices.push_back({base, base + 1, base + 2});
     scene.mesh.materials.push_back(0);
   };
-  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 6.1f});    // 0: above the row
-  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 37.9f});   // 1: below it
-  add({40.5f, 3.3f}, {40.5f, 44.6f}, {34.1f, 22.2f});   // 2: left of the column
-  add({40.5f, 3.3f}, {40.5f, 44.6f}, {58.9f, 23.4f});   // 3: right of it
+  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 6.1f});   // 0: above the row
+  add({4.2f, 20.5f}, {30.7f, 20.5f}, {17.3f, 37.9f});  // 1: below it
+  add({40.5f, 3.3f}, {40.5f, 44.6f}, {34.1f, 22.2f});  // 2: left of the column
+  add({40.5f, 3.3f}, {40.5f, 44.6f}, {58.9f, 23.4f});  // 3: right of it
   RenderSettings s = small(ShadingMode::TriangleId);
   Stats stats;
   const Frame a = gl::make_gl_renderer()->render(scene, s, stats);
