@@ -51,6 +51,7 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
     for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
     if (r + 1 == repeat) {
       result.stats.counters = stats.counters;
+      result.stats.text = stats.text;
       result.stats.seconds = stats.seconds;
       result.stats.memory.merge_peaks_from(stats.memory);
     }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <string>
 
@@ -177,6 +178,19 @@ TEST(GlRenderer, RefusesWhatItCannotDrawByName) {
   s = small(ShadingMode::Phong, 4);
   s.width = 8000;
   expect_input_error(render(s), {"gl:llvmpipe", "GL_MAX_TEXTURE_SIZE"});
+}
+
+// llvmpipe reads LP_NUM_THREADS once; RenderSettings::threads maps onto it (0 every core:
+// llvmpipe's default; 1 the calling thread: LP_NUM_THREADS=0), and stats say what it read.
+TEST(GlThreads, SettingsThreadsMapToLpNumThreads) {
+  EXPECT_EQ(gl::lp_num_threads_for(1), 0);
+  EXPECT_EQ(gl::lp_num_threads_for(3), 3);
+  Stats stats;
+  gl::make_gl_renderer()->render(load_scene("gen:sphere?tris=200"), small(ShadingMode::Phong),
+                                 stats);
+  const char* value = std::getenv("LP_NUM_THREADS");
+  ASSERT_NE(value, nullptr) << "the first render (threads 2) sets it unless the environment did";
+  EXPECT_EQ(stats.text["lp_num_threads"], value);
 }
 
 // A world point that projects to raster position `raster` at view depth `depth`.
