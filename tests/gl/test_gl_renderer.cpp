@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "common/camera.h"
 #include "common/samples.h"
@@ -36,12 +37,14 @@ RenderSettings small(ShadingMode mode, int spp = 1) {
 // Every covered sample against shade() of the exact hit at that sample on the triangle GL
 // names: the GLSL is common/shading.h's contract, and GL's barycentrics and depth are the
 // sample's (at its own position when there are 4).
-void expect_modes_follow_the_contract(const std::string& source, int spp) {
-  const Scene scene = load_scene(source);
+const std::vector<ShadingMode> kEveryMode = {
+    ShadingMode::Flat,  ShadingMode::Gouraud,    ShadingMode::Phong,      ShadingMode::Normal,
+    ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric};
+
+void expect_modes_follow_the_contract(const Scene& scene, const std::string& source, int spp,
+                                      const std::vector<ShadingMode>& modes = kEveryMode) {
   const auto gl = gl::make_gl_renderer();
-  for (ShadingMode mode :
-       {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong, ShadingMode::Normal,
-        ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric}) {
+  for (ShadingMode mode : modes) {
     SCOPED_TRACE(source + " " + std::string(to_string(mode)) + " spp " + std::to_string(spp));
     Stats stats;
     const RenderSettings settings = small(mode, spp);
@@ -85,9 +88,55 @@ void expect_modes_follow_the_contract(const std::string& source, int spp) {
   }
 }
 
+void expect_modes_follow_the_contract(const std::string& source, int spp) {
+  expect_modes_follow_the_contract(load_scene(source), source, spp);
+}
+
 TEST(GlRenderer, DrawsEveryShadingModeByTheContract) {
   expect_modes_follow_the_contract("gen:sphere?tris=2000", 1);
   expect_modes_follow_the_contract(RVR_SOURCE_DIR "/scenes/cornell_box.json", 1);
+}
+
+// map_Kd, specular and a point light, which the built-in scenes do not have: a tilted quad
+// with a 5x3 texture wrapped twice over it.
+TEST(GlRenderer, DrawsTexturesSpecularAndPointLightsByTheContract) {
+  Scene scene;
+  const glm::vec3 corners[4] = {
+      {-1.2f, -0.9f, 0.3f}, {1.1f, -1.0f, -0.4f}, {1.0f, 1.0f, -0.2f}, {-1.0f, 1.1f, 0.5f}};
+  const glm::vec2 uvs[4] = {{-0.3f, 0.1f}, {1.7f, 0.0f}, {1.8f, 2.1f}, {0.2f, 1.9f}};
+  for (int k = 0; k < 4; ++k) {
+    scene.mesh.positions.push_back(corners[k]);
+    scene.mesh.normals.push_back(glm::normalize(glm::vec3(0.1f * float(k), 0.2f, 1.0f)));
+    scene.mesh.uvs.push_back(uvs[k]);
+  }
+  scene.mesh.indices = {{0, 1, 2}, {0, 2, 3}};
+  Material m;
+  m.kd = {0.9f, 0.7f, 0.5f};
+  m.ks = {0.4f, 0.4f, 0.4f};
+  m.ns = 20.0f;
+  m.kd_texture = 0;
+  scene.materials.push_back(m);
+  scene.mesh.materials = {1, 1};
+  Texture t;
+  t.width = 5;
+  t.height = 3;
+  for (int i = 0; i < 15; ++i)
+    t.texels.push_back({0.1f + 0.06f * float(i), 1.0f - 0.05f * float(i), float(i % 3) / 2.0f});
+  scene.textures.push_back(t);
+  Light point;
+  point.type = Light::Type::Point;
+  point.position = {0.5f, 0.8f, 2.0f};
+  point.intensity = 4.0f;
+  point.color = {1.0f, 0.9f, 0.8f};
+  Light sun;
+  sun.direction = glm::normalize(glm::vec3(0.3f, -0.2f, -1.0f));
+  sun.intensity = 0.5f;
+  scene.lights = {point, sun};
+  // The lit modes only (the others ignore materials and lights): each mode is a program for
+  // llvmpipe to compile.
+  expect_modes_follow_the_contract(scene, "textured quad", 1,
+                                   {ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Phong});
+  expect_modes_follow_the_contract(scene, "textured quad", 4, {ShadingMode::Phong});
 }
 
 // llvmpipe interpolates at the pixel centre even when it shades per sample: without the
