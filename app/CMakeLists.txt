@@ -10,6 +10,8 @@ add_library(rvr_app
 )
 target_link_libraries(rvr_app PUBLIC rvr_common rvr_raycast rvr_raster PRIVATE nlohmann_json::nlohmann_json)
 
-add_executable(rvr main.cpp)
-target_link_libraries(rvr PRIVATE rvr_app CLI11::CLI11)
+add_subdirectory(viz)
+
+add_executable(rvr main.cpp viz/viz_cli.cpp)
+target_link_libraries(rvr PRIVATE rvr_app rvr_viz CLI11::CLI11)
 set_target_properties(rvr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

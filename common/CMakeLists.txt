@@ -2,6 +2,7 @@
 add_library(rvr_common
   camera.cpp
   compare.cpp
+  cost_measure.cpp
   error.cpp
   frame.cpp
   generators.cpp

@@ -5,6 +5,7 @@
 #include <string>
 #include <string_view>
 
+#include "common/cost_measure.h"
 #include "common/frame.h"
 #include "common/options.h"
 #include "common/scene.h"
@@ -21,12 +22,13 @@ struct RenderSettings {
   int height = 600;
   int spp = 1;  // 1, 4 or 16 (common/samples.h)
   ShadingMode shading = ShadingMode::Phong;
-  int threads = 0;                                // 0: every core; 1: the calling thread only
-  bool shadows = false;                           // one shadow ray per light (ray casters only)
-  bool cull_backfaces = false;                    // in every renderer alike, when asked
-  bool deferred = false;                          // raster: shade once per sample after visibility
-  bool collect_cost = false;                      // fill Frame::cost
-  LineAlgorithm wireframe = LineAlgorithm::None;  // raster: draw edges over the image
+  int threads = 0;              // 0: every core; 1: the calling thread only
+  bool shadows = false;         // one shadow ray per light (ray casters only)
+  bool cull_backfaces = false;  // in every renderer alike, when asked
+  bool deferred = false;        // raster: shade once per sample after visibility
+  bool collect_cost = false;    // fill Frame::cost
+  CostMeasure cost_measure = CostMeasure::Default;  // what it counts (common/cost_measure.h)
+  LineAlgorithm wireframe = LineAlgorithm::None;    // raster: draw edges over the image
   // Renderer-specific knobs, e.g. {"quality", "high"} for Embree, checked against the
   // renderer's options() table: unknown keys and bad values are errors.
   OptionText options;

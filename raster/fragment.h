@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
+#include "common/cost_measure.h"
 #include "common/frame.h"
 #include "common/scene.h"
 #include "common/shading.h"
@@ -97,6 +98,7 @@ struct FrameTargets {
   const ShadingContext* shading = nullptr;
   bool depth_test = true;  // false only for tests: every fragment is written, last wins
   bool deferred = false;
+  CostMeasure cost_measure = CostMeasure::DepthTests;  // what frame->cost counts, if kept
 };
 
 // What a writer does with a fragment that passed the depth test, under forward shading: a
@@ -151,7 +153,9 @@ class FragmentWriter {
   FragmentWriter(const FrameTargets& targets, RasterCounters& counters)
       : targets_(targets),
         counters_(counters),
-        cost_(targets.frame->cost.empty() ? nullptr : targets.frame->cost.data()),
+        depth_cost_(cost_of(targets, CostMeasure::DepthTests)),
+        shaded_cost_(cost_of(targets, CostMeasure::Shaded)),
+        edge_cost_(cost_of(targets, CostMeasure::Edges)),
         shading_(targets) {}
   FragmentWriter(const FragmentWriter&) = delete;
   FragmentWriter& operator=(const FragmentWriter&) = delete;
@@ -173,7 +177,7 @@ class FragmentWriter {
   // 8 samples at once with the same float operations, hence the same bits).
   [[gnu::always_inline]] void fragment(size_t sample, const Fragment& f) {
     ++counters_.covered;
-    if (cost_) ++cost_[sample];  // coverage count: overdraw and watertightness tests read it
+    if (depth_cost_) ++depth_cost_[sample];  // fragments: overdraw and watertightness tests
     // the depth test: nearer than what the z-buffer holds, or hidden
     if (targets_.depth_test && !targets_.zbuffer->test_and_set(sample, f.depth)) {
       ++counters_.failed;  // something nearer (or as near and earlier) is there
@@ -191,7 +195,15 @@ class FragmentWriter {
     }
     // Forward shading: every passing fragment is shaded, so overdraw costs shading.
     ++counters_.shaded;
+    if (shaded_cost_) ++shaded_cost_[sample];
     shading_.shade(sample, hit);
+  }
+
+  // Books n edge-function values computed for `sample` (in edge_evaluations' units) to its
+  // cost, when the cost counts them; the traversals call it beside their counter.
+  bool counts_edges() const { return edge_cost_ != nullptr; }
+  void count_edges(size_t sample, uint32_t n) {
+    if (edge_cost_) edge_cost_[sample] += n;
   }
 
   // Stores what the shading policy still holds; the owner calls it after its last triangle.
@@ -200,9 +212,17 @@ class FragmentWriter {
   RasterCounters& counters() { return counters_; }
 
  private:
+  static uint32_t* cost_of(const FrameTargets& targets, CostMeasure measure) {
+    return targets.frame->cost.empty() || targets.cost_measure != measure
+               ? nullptr
+               : targets.frame->cost.data();
+  }
+
   const FrameTargets& targets_;
   RasterCounters& counters_;
-  uint32_t* cost_;
+  uint32_t* depth_cost_;   // Frame::cost when it counts depth tests, else null
+  uint32_t* shaded_cost_;  // ... shaded samples (forward; the deferred pass books its own)
+  uint32_t* edge_cost_;    // ... edge-function evaluations
   const SetupTriangle* triangle_ = nullptr;
   const ClipBarycentrics* clipped_ = nullptr;
   Shading shading_;

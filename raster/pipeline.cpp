@@ -83,6 +83,9 @@ FrameContext::FrameContext(const Scene& scene, const RenderSettings& settings,
       grid(make_sample_grid(settings.width, settings.height, settings.spp)),
       front_end(make_front_end(camera, settings.cull_backfaces)),
       options(parse_options(settings, renderer)),
+      cost_measure(
+          resolve_cost_measure(renderer.name(), settings.cost_measure,
+                               {CostMeasure::DepthTests, CostMeasure::Shaded, CostMeasure::Edges})),
       threads(resolve_thread_count(settings.threads)) {}
 
 void publish(Stats& stats, const FrameContext& context, const FrontEndCounters& f,

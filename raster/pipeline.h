@@ -51,6 +51,7 @@ struct FrameContext {
   SampleGrid grid;
   FrontEnd front_end;  // points at `camera`
   RasterOptions options;
+  CostMeasure cost_measure;  // what Frame::cost counts when collected (resolved from settings)
   int threads;
 };
 

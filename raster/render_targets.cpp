@@ -24,7 +24,8 @@ RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& 
                           barycentrics_.data(),
                           &context.shading,
                           context.options.depth_test,
-                          settings.deferred};
+                          settings.deferred,
+                          context.cost_measure};
 }
 
 size_t RenderTargets::clear_slices() const { return frame_.clear_slice_count(); }
@@ -39,6 +40,10 @@ Frame RenderTargets::finish(const FrameContext& context, const RenderSettings& s
     PhaseTimer timer(stats, Phase::Shade);
     shade_visibility_buffer(frame_, barycentrics_.data(), *mesh, context.shading, shade_threads,
                             raster);
+    // Deferred shading shades each covered sample once.
+    if (!frame_.cost.empty() && context.cost_measure == CostMeasure::Shaded)
+      for (size_t i = 0; i < frame_.sample_count(); ++i)
+        frame_.cost[i] = frame_.triangle[i] == kNoTriangle ? 0 : 1;
     stats.memory.release(MemoryCategory::Framebuffers,
                          int64_t(barycentrics_.size() * sizeof(glm::vec2)));
   }

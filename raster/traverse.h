@@ -31,6 +31,7 @@ inline void test_every_sample(const SetupTriangle& t, const SampleGrid& grid, in
         const int64_t e1 = evaluate(e, 1, px, py);
         const int64_t e2 = evaluate(e, 2, px, py);
         ++evaluated;
+        writer.count_edges(grid_index(grid, x, y, s), 3);
         // a negative weight (after the top-left bias) => the sample is outside the triangle
         if (e0 + e.bias[0] < 0 || e1 + e.bias[1] < 0 || e2 + e.bias[2] < 0) continue;
         // inside: interpolate, depth test, shade (raster/fragment.h)

@@ -15,6 +15,7 @@ class BruteRenderer final : public Renderer {
   void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
                    Frame& frame) const override {
     check_settings(settings, *this);
+    resolve_cost_measure(name(), settings.cost_measure, {CostMeasure::RayTriangleTests});
     const Camera camera = make_camera(scene, settings);
 
     // The "acceleration structure" of brute force is the list of triangles to test.

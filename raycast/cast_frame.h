@@ -66,6 +66,7 @@ struct CastJob {
   std::span<const glm::ivec2> pattern;  // the spp sample offsets
   bool shadows;
   float shadow_offset;
+  bool cost_counts_cells;  // Frame::cost: grid cells visited, else ray-triangle tests
   Frame& frame;
 };
 
@@ -76,7 +77,8 @@ void cast_pixel(const CastJob<Tracer>& job, int x, int y, RayCounters& counters,
   Frame& frame = job.frame;
   for (int s = 0; s < frame.spp; ++s) {
     const size_t sample = frame.index(x, y, s);
-    const uint64_t tests_before = counters.tests;
+    const uint64_t& counted = job.cost_counts_cells ? counters.cells : counters.tests;
+    const uint64_t counted_before = counted;
 
     // Step 1: the camera ray through the sample, valid between the near and far planes.
     const Ray ray = job.camera.ray_through(sample_position(x, y, job.pattern[s]));
@@ -102,7 +104,7 @@ void cast_pixel(const CastJob<Tracer>& job, int x, int y, RayCounters& counters,
       frame.store(sample, hit, shade(job.shading, triangle, hit, lit));
       ++counters.shaded;
     }
-    if (!frame.cost.empty()) frame.cost[sample] = uint32_t(counters.tests - tests_before);
+    if (!frame.cost.empty()) frame.cost[sample] = uint32_t(counted - counted_before);
   }
 }
 
@@ -128,6 +130,7 @@ void cast_frame(const Scene& scene, const Camera& camera, const RenderSettings& 
                             sample_pattern_sixteenths(settings.spp),
                             settings.shadows,
                             shadow_offset(scene.bounds()),
+                            settings.cost_measure == CostMeasure::GridCells,
                             frame};
 
   const int threads = resolve_thread_count(settings.threads);

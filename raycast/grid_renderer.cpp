@@ -22,6 +22,8 @@ class GridRenderer final : public Renderer {
   void render_into(const Scene& scene, const RenderSettings& settings, Stats& stats,
                    Frame& frame) const override {
     const float density = check_settings(settings, *this).real("density");
+    resolve_cost_measure(name(), settings.cost_measure,
+                         {CostMeasure::RayTriangleTests, CostMeasure::GridCells});
     const Camera camera = make_camera(scene, settings);
 
     std::unique_ptr<UniformGrid> grid;

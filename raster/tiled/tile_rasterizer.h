@@ -119,6 +119,7 @@ class TileRasterizer {
       all_inside &= lo + e_.bias[i] >= 0;
     }
     writer_.counters().edge_evaluations += 6;
+    writer_.count_edges(grid_index(grid_, r.x0, r.y0, 0), 6);  // cost view only
     return all_inside ? Coverage::Full : Coverage::Partial;
   }
 
@@ -164,6 +165,9 @@ class TileRasterizer {
         const int64_t row = py + int64_t(2 * half) * kSubpixelScale;
         I64x8 e[3];
         const unsigned mask = test_lanes(lane_offset_, px, row, e) & valid[half];
+        if (writer_.counts_edges())  // cost view only: 3 values per lane
+          count_lane_edges(
+              [&](int l) { return clamped_index(bx + (l & 3), by + 2 * half + (l >> 2), s); });
         write_lanes(e, mask, [&](int l) {
           return grid_index(grid_, bx + (l & 3), by + 2 * half + (l >> 2), s);
         });
@@ -184,6 +188,8 @@ class TileRasterizer {
       for (int y = box.y0; y < box.y1; ++y) {
         I64x8 e[3];
         const unsigned mask = test_lanes(column, px, sample_y(grid_, y, s), e) & valid;
+        if (writer_.counts_edges())  // cost view only: 3 values per lane
+          count_lane_edges([&](int l) { return clamped_index(box.x0 + l, y, s); });
         write_lanes(e, mask, [&](int l) { return grid_index(grid_, box.x0 + l, y, s); });
       }
     }
@@ -201,6 +207,16 @@ class TileRasterizer {
     }
     writer_.counters().edge_evaluations += 24;
     return ~negative_lanes(any_negative) & 0xFFu;
+  }
+
+  // What test_lanes counted (3 values per lane), booked to each lane's sample; a lane off
+  // the screen is booked to the nearest pixel on it, so the costs sum to the counter.
+  template <class SampleOfLane>
+  void count_lane_edges(SampleOfLane sample_of) {
+    for (int l = 0; l < kLanes; ++l) writer_.count_edges(sample_of(l), 3);
+  }
+  size_t clamped_index(int x, int y, int s) const {
+    return grid_index(grid_, std::min(x, grid_.width - 1), std::min(y, grid_.height - 1), s);
   }
 
   // The fragments of the lanes in mask; sample_of(l) is lane l's sample index. Step 1 of the

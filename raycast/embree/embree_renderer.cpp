@@ -427,6 +427,15 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   return hits;
 }
 
+// A tile's time, shared out over its samples (rounded down), into Frame::cost.
+void book_tile_time(const Tile& tile, int64_t nanoseconds, Frame& frame) {
+  const uint64_t samples = uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * frame.spp;
+  const uint32_t share = uint32_t(std::min<uint64_t>(uint64_t(nanoseconds) / samples, UINT32_MAX));
+  for (int y = tile.y0; y < tile.y1; ++y)
+    std::fill_n(frame.cost.begin() + std::ptrdiff_t(frame.index(tile.x0, y)),
+                size_t(tile.x1 - tile.x0) * size_t(frame.spp), share);
+}
+
 template <TileWork Work>
 uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScratch>& scratch) {
   const int spp = int(job.pattern.size());
@@ -447,7 +456,10 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
   for_each_tile(
       job.camera.width(), job.camera.height(), job.threads,
       [&](const Tile& tile, int worker) {
+        const bool timed = frame && !frame->cost.empty();  // collect_cost: time per tile
+        const int64_t start = timed ? monotonic_ns() : 0;
         hits[size_t(worker)] += render_tile<Work>(job, tile, frame, scratch[size_t(worker)]);
+        if (timed) book_tile_time(tile, monotonic_ns() - start, *frame);
       },
       kEmbreeTileSize);
   job.accel.throw_if_error(Work == TileWork::Shade ? "rendering" : "tracing");
@@ -577,12 +589,9 @@ class EmbreeRenderer final : public Renderer {
                    Frame& frame) const override {
     // Step 1: settings and options.
     const OptionValues option_values = check_settings(settings, *this);
-    // Embree does not report how many triangles a ray was tested against; an all-zero cost
-    // buffer would be a silently wrong heat map.
-    if (settings.collect_cost)
-      throw_input_error(
-          "raycast:embree cannot count per-sample work (Embree does not report it); "
-          "use raycast:grid or raycast:brute for cost views");
+    // Embree does not report how many triangles a ray was tested against: its cost is time,
+    // per tile (common/cost_measure.h).
+    resolve_cost_measure(name(), settings.cost_measure, {CostMeasure::TileTime});
     const RTCBuildQuality quality = parse_build_quality(option_values.choice("quality"));
     const EmbreeMode mode = parse_embree_mode(option_values.choice("mode"));
     const Camera camera = make_camera(scene, settings);
@@ -599,7 +608,8 @@ class EmbreeRenderer final : public Renderer {
 
     // Step 3: trace and shade every tile.
     const EmbreeFrameJob job(*accel, scene, settings, mode);
-    frame.resize_for_overwrite(settings.width, settings.height, settings.spp, false, &stats.memory);
+    frame.resize_for_overwrite(settings.width, settings.height, settings.spp, settings.collect_cost,
+                               &stats.memory);
     {
       PhaseTimer timer(stats, Phase::Render);
       render_embree_frame(job, frame, stats);

@@ -10,28 +10,15 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "tests/common/run_rvr.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {
 namespace {
 
-struct CommandResult {
-  int exit_code;
-  std::string output;  // stdout and stderr together
-};
-
-CommandResult run(const std::string& arguments) {
-  const std::string command = std::string(RVR_BINARY) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  if (!pipe) return {-1, "popen failed"};
-  std::string output;
-  char buffer[4096];
-  size_t n;
-  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) output.append(buffer, n);
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
-}
+using testing::CommandResult;
+CommandResult run(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
 
 // One line on stderr that names the culprit, exit code 1.
 void expect_bad_input(const std::string& arguments, const std::string& named) {

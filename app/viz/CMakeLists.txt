@@ -1,0 +1,11 @@
+# app/viz/: `rvr viz`, the teaching views, and the small drawing layer they share (canvas,
+# font, colour map, charts). The CLI (viz_cli.cpp) is compiled into the rvr command.
+add_library(rvr_viz
+  canvas.cpp
+  chart.cpp
+  colormap.cpp
+  cost_view.cpp
+  font.cpp
+  lines_view.cpp
+)
+target_link_libraries(rvr_viz PUBLIC rvr_app rvr_common rvr_raster rvr_raycast)

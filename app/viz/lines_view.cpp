@@ -1,0 +1,156 @@
+// rvr viz lines: the lecture's three line algorithms (raster/lines.h) side by side on a star
+// of 16 lines, two through each of the eight octants, each pixel enlarged, the ideal line
+// drawn over it, and below each panel what the algorithm cost: pixels, gaps, its worst
+// distance from the ideal line, and its arithmetic, floating-point against integer.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <ostream>
+
+#include "app/viz/chart.h"
+#include "app/viz/font.h"
+#include "app/viz/views.h"
+#include "common/error.h"
+#include "common/output_file.h"
+#include "raster/lines.h"
+
+namespace rvr::viz {
+
+namespace {
+
+constexpr int kMargin = 12;
+constexpr int kLinesInStar = 16;
+constexpr int kStatsHeight = 5 * kCellHeight + 8;
+
+// The star's end points: 16 directions, at 22.5 degrees apart starting half a step above the
+// x axis, so that no line lies on an octant boundary and each octant holds two.
+std::vector<glm::ivec2> star_ends(glm::ivec2 centre, int radius) {
+  std::vector<glm::ivec2> ends;
+  for (int k = 0; k < kLinesInStar; ++k) {
+    const double angle = (k + 0.5) * 2.0 * std::numbers::pi / kLinesInStar;
+    ends.push_back(centre + glm::ivec2(int(std::lround(radius * std::cos(angle))),
+                                       int(std::lround(-radius * std::sin(angle)))));
+  }
+  return ends;
+}
+
+// The arithmetic in each algorithm's loop (raster/lines.h), per line of major length `major`
+// and minor length `minor` (pixels along and across): setup plus per step. Integer counts
+// leave out the loop counter, which all three have.
+struct Operations {
+  uint64_t floating = 0;  // +, *, / and rounding of doubles
+  uint64_t integer = 0;   // +, -, compares of ints (beyond the loop counter)
+};
+Operations count_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b) {
+  const int dx = std::abs(b.x - a.x), dy = std::abs(b.y - a.y);
+  const uint64_t major = uint64_t(std::max(dx, dy)), minor = uint64_t(std::min(dx, dy));
+  switch (algorithm) {
+    case LineAlgorithm::Naive:
+      // slope = dy / dx once; per column y0 + slope * (x - x0), rounded: add, mul, sub, round.
+      // A vertical line walks y: no floating point. Steps: one per column, dx + 1.
+      if (dx == 0) return {0, 0};
+      return {1 + 4 * (uint64_t(dx) + 1), 0};
+    case LineAlgorithm::Dda:
+      // two divisions once; per step x0 + step_x * i and y0 + step_y * i, each rounded.
+      return {2 + 6 * (major + 1), 0};
+    case LineAlgorithm::Bresenham:
+      // setup: dx, dy, 2 dy - dx; per step: compare error, add 2 dy; on a minor step: add
+      // step_y, subtract 2 dx.
+      return {0, 4 + 2 * (major + 1) + 2 * minor};
+    case LineAlgorithm::None: break;
+  }
+  return {};
+}
+
+// Distance of pixel centre p from the infinite line through a and b, in pixels.
+double distance_to_line(glm::ivec2 p, glm::ivec2 a, glm::ivec2 b) {
+  const glm::dvec2 d(b - a), v(p - a);
+  const double length = std::hypot(d.x, d.y);
+  return length == 0.0 ? std::hypot(v.x, v.y) : std::fabs(d.x * v.y - d.y * v.x) / length;
+}
+
+struct Panel {
+  LineAlgorithm algorithm;
+  const char* name;
+  Rgb color;
+};
+constexpr std::array<Panel, 3> kPanels = {{
+    {LineAlgorithm::Naive, "naive: y = y0 + m (x - x0)", {90, 160, 250}},
+    {LineAlgorithm::Dda, "DDA: float steps", {90, 220, 140}},
+    {LineAlgorithm::Bresenham, "Bresenham: integer error", {250, 170, 60}},
+}};
+
+}  // namespace
+
+int run_lines(const LinesCommand& c, std::ostream& log) {
+  if (c.radius < 2 || c.radius > 64)
+    throw_input_error("--radius must be 2 to 64, got " + std::to_string(c.radius));
+  if (c.zoom < 2 || c.zoom > 32)
+    throw_input_error("--zoom must be 2 to 32, got " + std::to_string(c.zoom));
+  check_output_path(c.out);
+  check_image_format(c.out);
+
+  const int side = 2 * c.radius + 1;  // pixels of one panel
+  const int panel = side * c.zoom;
+  const int width = std::max(3 * panel + 4 * kMargin, 3 * (kMargin + 26 * kCellWidth));
+  const int panel_step = (width - kMargin) / 3;
+  const int top = kTitleHeight + kMargin + kCellHeight + 4;
+  Canvas canvas(width, top + panel + kMargin + kStatsHeight);
+  const glm::ivec2 centre(c.radius, c.radius);
+  const std::vector<glm::ivec2> ends = star_ends(centre, c.radius);
+  draw_title(canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
+             "pixels enlarged " + std::to_string(c.zoom) +
+                 "x; red: the ideal line between pixel centres");
+
+  for (size_t k = 0; k < kPanels.size(); ++k) {
+    const Panel& p = kPanels[k];
+    const int x0 = kMargin + int(k) * panel_step, y0 = top;
+    draw_text(canvas, x0, top - kCellHeight - 2, p.name, kWhite);
+    // Step 1: the pixel lattice.
+    canvas.fill_rect(x0, y0, panel, panel, kBlack);
+    for (int i = 0; i <= side; ++i) {
+      canvas.fill_rect(x0 + i * c.zoom, y0, 1, panel, kDarkGrey);
+      canvas.fill_rect(x0, y0 + i * c.zoom, panel, 1, kDarkGrey);
+    }
+    // Step 2: every line's pixels, and what they cost.
+    uint64_t pixels = 0, gaps = 0;
+    double worst = 0.0;
+    Operations total;
+    for (const glm::ivec2 end : ends) {
+      const std::vector<glm::ivec2> drawn = raster::line_pixels(p.algorithm, centre, end);
+      pixels += drawn.size();
+      // a connected line has one pixel per step of its major axis
+      const uint64_t needed = uint64_t(std::max(std::abs(end.x - centre.x), std::abs(end.y - centre.y))) + 1;
+      gaps += needed > drawn.size() ? needed - drawn.size() : 0;
+      for (const glm::ivec2 q : drawn) {
+        worst = std::max(worst, distance_to_line(q, centre, end));
+        canvas.fill_rect(x0 + q.x * c.zoom + 1, y0 + q.y * c.zoom + 1, c.zoom - 1, c.zoom - 1,
+                         p.color);
+      }
+      const Operations o = count_operations(p.algorithm, centre, end);
+      total.floating += o.floating;
+      total.integer += o.integer;
+    }
+    // Step 3: the ideal lines, centre to centre.
+    const int half = c.zoom / 2;
+    for (const glm::ivec2 end : ends)
+      canvas.line(glm::ivec2(x0, y0) + centre * c.zoom + half,
+                  glm::ivec2(x0, y0) + end * c.zoom + half, kRed);
+    // Step 4: the counts.
+    char worst_text[32];
+    std::snprintf(worst_text, sizeof worst_text, "%.2f", worst);
+    const std::string stats = "pixels " + std::to_string(pixels) + ", gaps " +
+                              std::to_string(gaps) + "\nworst distance " + worst_text +
+                              " px\nfloat ops " + std::to_string(total.floating) +
+                              "\nint ops   " + std::to_string(total.integer);
+    draw_text(canvas, x0, y0 + panel + kMargin, stats, kWhite);
+    log << p.name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
+        << " px, " << total.floating << " float ops, " << total.integer << " int ops\n";
+  }
+  canvas.write(c.out);
+  log << "wrote " << c.out << "\n";
+  return 0;
+}
+
+}  // namespace rvr::viz

@@ -1,0 +1,82 @@
+// `rvr viz` as a user runs it: each view writes its picture at the size it promises, the
+// picture depends on the input (no constant image), and bad input is one line and exit 1.
+#include <gtest/gtest.h>
+#include "app/viz/views.h"
+#include "common/image_io.h"
+#include "tests/common/run_rvr.h"
+#include "tests/common/temp_files.h"
+
+namespace rvr {
+namespace {
+
+using testing::CommandResult;
+CommandResult run_rvr(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
+
+// Runs the command, which must succeed, and reads the picture back.
+Image picture(const std::string& arguments, const std::string& path) {
+  const CommandResult r = run_rvr(arguments + " --out " + path);
+  EXPECT_EQ(r.exit_code, 0) << arguments << "\n" << r.output;
+  return read_image(path);
+}
+
+size_t pixels_differing(const Image& a, const Image& b) {
+  if (a.width != b.width || a.height != b.height) return size_t(-1);
+  size_t n = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) n += a.pixels[i] != b.pixels[i];
+  return n;
+}
+
+void expect_bad_input(const std::string& arguments, const std::string& named) {
+  const CommandResult r = run_rvr(arguments);
+  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(named), std::string::npos) << "expected '" << named << "' in " << r.output;
+}
+
+TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
+  testing::TempFolder dir;
+  const Image bbox = picture("viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90",
+                             dir.path("bbox.png"));
+  EXPECT_EQ(bbox.width, viz::cost_view_width(120));
+  EXPECT_EQ(bbox.height, viz::cost_view_height(90));
+  const Image full = picture("viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90",
+                             dir.path("full.png"));
+  const Image other_scene = picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90",
+                                    dir.path("stack.png"));
+  EXPECT_GT(pixels_differing(bbox, full), 1000u) << "full evaluates edges everywhere";
+  EXPECT_GT(pixels_differing(bbox, other_scene), 1000u);
+  for (const char* renderer : {"raycast:brute", "raycast:grid", "raycast:embree", "raster:tiled"}) {
+    const Image i = picture(std::string("viz cost gen:sphere?tris=500 --size 64x48 -r ") + renderer,
+                            dir.path("r.png"));
+    EXPECT_EQ(i.width, viz::cost_view_width(64)) << renderer;
+    EXPECT_EQ(i.height, viz::cost_view_height(48)) << renderer;
+  }
+}
+
+TEST(VizCli, CostRefusesWhatARendererCannotCount) {
+  testing::TempFolder dir;
+  expect_bad_input("viz cost gen:sphere -r raycast:embree --measure edges --out " + dir.path("x.png"),
+                   "raycast:embree cannot count");
+  expect_bad_input("viz cost gen:sphere --measure joules --out " + dir.path("x.png"), "joules");
+  expect_bad_input("viz cost /nonexistent.obj --out " + dir.path("x.png"), "/nonexistent.obj");
+  EXPECT_TRUE(dir.files().empty());
+  EXPECT_EQ(run_rvr("viz").exit_code, 2);
+  EXPECT_EQ(run_rvr("viz frobnicate").exit_code, 2);
+}
+
+TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
+  testing::TempFolder dir;
+  const Image small = picture("viz lines --radius 6 --zoom 8", dir.path("a.png"));
+  const Image large = picture("viz lines --radius 12 --zoom 8", dir.path("b.png"));
+  EXPECT_GT(large.width, small.width);
+  EXPECT_GT(large.height, small.height);
+  const Image zoomed = picture("viz lines --radius 12 --zoom 9", dir.path("c.png"));
+  EXPECT_GT(zoomed.height, large.height);
+  const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
+  EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("0 float ops"), std::string::npos) << "Bresenham is integer only";
+  expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
+}
+
+}  // namespace
+}  // namespace rvr
