@@ -18,10 +18,18 @@
 
 namespace rvr {
 
-enum class CostMeasure { Default, RayTriangleTests, GridCells, TileTime, DepthTests, Shaded, Edges };
+enum class CostMeasure {
+  Default,
+  RayTriangleTests,
+  GridCells,
+  TileTime,
+  DepthTests,
+  Shaded,
+  Edges
+};
 
-std::string_view to_string(CostMeasure measure);   // "tests", "cells", ... ("default")
-std::string_view describe(CostMeasure measure);    // "ray-triangle tests", ...
+std::string_view to_string(CostMeasure measure);        // "tests", "cells", ... ("default")
+std::string_view describe(CostMeasure measure);         // "ray-triangle tests", ...
 CostMeasure parse_cost_measure(std::string_view name);  // throws InputError listing the names
 // The stats.h counter whose total a frame's cost sums to ("" for time, which is no counter;
 // depth tests: samples_covered, as every fragment is tested).

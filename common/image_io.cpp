@@ -164,6 +164,42 @@ void write_image(OutputFile& file, const Image& image) {
   });
 }
 
+void write_animation(OutputFile& file, const std::vector<Image>& frames, int frames_per_second) {
+  if (frames.empty()) file.fail("an animation needs at least one frame");
+  CheckedProxy proxy(file);  // outlives `out`, as in write_through_oiio
+  auto out = OIIO::ImageOutput::create(file.target());
+  if (!out) file.fail("cannot write this image format: " + OIIO::geterror());
+  if (frames.size() > 1 && !out->supports("multiimage"))
+    file.fail("this image format holds one image, not an animation (use .gif)");
+  if (out->supports("ioproxy")) out->set_ioproxy(&proxy);
+  std::vector<OIIO::ImageSpec> specs;
+  for (const Image& frame : frames) {
+    OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
+    spec.attribute("oiio:ColorSpace", "sRGB");
+    spec.attribute("oiio:Movie", 1);
+    spec.attribute("oiio:LoopCount", 0);  // forever
+    const int rate[2] = {frames_per_second, 1};
+    spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
+    specs.push_back(spec);
+  }
+  bool ok = out->open(file.temporary(), int(specs.size()), specs.data());
+  std::vector<uint8_t> bytes;
+  for (size_t i = 0; ok && i < frames.size(); ++i) {
+    if (i > 0) ok = out->open(file.temporary(), specs[i], OIIO::ImageOutput::AppendSubimage);
+    bytes.resize(frames[i].pixels.size() * 3);
+    for (size_t p = 0; p < frames[i].pixels.size(); ++p)
+      for (int c = 0; c < 3; ++c) bytes[p * 3 + c] = linear_to_srgb8(frames[i].pixels[p][c]);
+    ok = ok && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
+  }
+  ok = out->close() && ok;
+  if (!ok || out->has_error()) {
+    const std::string reason = out->geterror();
+    file.close();
+    file.fail("cannot write animation: " + reason);
+  }
+  file.close();
+}
+
 void write_frame_color(OutputFile& file, const Frame& frame) {
   write_rows(file, frame.width, frame.height,
              [&](int y, glm::vec3* pixels) { frame.resolve_row(y, pixels); });
@@ -189,6 +225,15 @@ void write_frame_color(const std::string& path, const Frame& frame) {
 
 void write_depth_exr(const std::string& path, const Frame& frame) {
   write_committed(path, [&](OutputFile& file) { write_depth_exr(file, frame); });
+}
+
+int subimage_count(const std::string& path) {
+  auto in = OIIO::ImageInput::open(path);
+  if (!in) throw_input_error(path, 0, "cannot read image: " + OIIO::geterror());
+  int n = 1;
+  OIIO::ImageSpec spec;
+  while (in->seek_subimage(n, 0, spec)) ++n;
+  return n;
 }
 
 Image read_image(const std::string& path) {

@@ -34,11 +34,16 @@ void write_depth_exr(const std::string& path, const Frame& frame);
 void write_image(OutputFile& file, const Image& image);
 void write_frame_color(OutputFile& file, const Frame& frame);
 void write_depth_exr(OutputFile& file, const Frame& frame);
+// Frames of one size as an animation (a GIF: one subimage per frame, looping forever, at
+// `frames_per_second`), through OpenImageIO's multi-subimage output; throws InputError when
+// the format cannot hold several images.
+void write_animation(OutputFile& file, const std::vector<Image>& frames, int frames_per_second);
 // Refuses, before rendering, a path whose extension no OpenImageIO writer takes; throws
 // InputError naming it.
 void check_image_format(const std::string& path);
 
-Image read_image(const std::string& path);  // linear RGB
+Image read_image(const std::string& path);    // linear RGB
+int subimage_count(const std::string& path);  // images the file holds: an animation's frames
 
 uint8_t linear_to_srgb8(float linear);
 float srgb8_to_linear(uint8_t srgb);

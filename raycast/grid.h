@@ -43,13 +43,23 @@ class UniformGrid {
   glm::ivec3 resolution() const { return resolution_; }
   uint64_t cell_count() const { return uint64_t(resolution_.x) * resolution_.y * resolution_.z; }
   uint64_t reference_count() const { return cell_triangles_.size(); }
+  uint32_t triangles_in_cell(int x, int y, int z) const {
+    const size_t cell = (size_t(z) * resolution_.y + y) * resolution_.x + x;
+    return cell_start_[cell + 1] - cell_start_[cell];
+  }
   size_t bytes() const {
     return cell_start_.capacity() * sizeof(uint32_t) +
            cell_triangles_.capacity() * sizeof(uint32_t);
   }
 
-  // The Tracer interface of raycast/cast_frame.h.
-  void closest_hit(const Ray& ray, Hit& hit, RayCounters& counters) const;
+  // The Tracer interface of raycast/cast_frame.h. on_cell(x, y, z) is told each cell the
+  // march visits, in order (teaching views; a no-op otherwise).
+  struct NoCellObserver {
+    void operator()(int, int, int) const {}
+  };
+  template <class OnCell = NoCellObserver>
+  void closest_hit(const Ray& ray, Hit& hit, RayCounters& counters,
+                   OnCell&& on_cell = NoCellObserver{}) const;
   bool occluded(const ShadowRay& ray, RayCounters& counters) const;
 
  private:
@@ -119,10 +129,15 @@ void UniformGrid::march(glm::vec3 origin, glm::vec3 direction, float t_near, flo
   }
 }
 
-inline void UniformGrid::closest_hit(const Ray& ray, Hit& hit, RayCounters& counters) const {
+template <class OnCell>
+void UniformGrid::closest_hit(const Ray& ray, Hit& hit, RayCounters& counters,
+                              OnCell&& on_cell) const {
   const WatertightRay wray = prepare_watertight_ray(ray.origin, ray.direction);
   march(ray.origin, ray.direction, ray.t_near, ray.t_far, [&](uint32_t cell, float t_exit) {
     ++counters.cells;
+    on_cell(int(cell % uint32_t(resolution_.x)),
+            int(cell / uint32_t(resolution_.x) % uint32_t(resolution_.y)),
+            int(cell / (uint32_t(resolution_.x) * uint32_t(resolution_.y))));
     for (uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) {
       const uint32_t id = cell_triangles_[k];
       const glm::uvec3 v = mesh_.indices[id];

@@ -3,9 +3,14 @@
 add_library(rvr_viz
   canvas.cpp
   chart.cpp
+  clip_view.cpp
   colormap.cpp
   cost_view.cpp
   font.cpp
+  grid_view.cpp
   lines_view.cpp
+  memory_view.cpp
+  order_view.cpp
 )
-target_link_libraries(rvr_viz PUBLIC rvr_app rvr_common rvr_raster rvr_raycast)
+target_link_libraries(rvr_viz PUBLIC rvr_app rvr_common rvr_raster rvr_raycast
+  PRIVATE nlohmann_json::nlohmann_json)

@@ -13,7 +13,9 @@ namespace rvr::viz {
 uint64_t ValueGrid::max() const {
   return values.empty() ? 0 : *std::max_element(values.begin(), values.end());
 }
-uint64_t ValueGrid::sum() const { return std::accumulate(values.begin(), values.end(), uint64_t(0)); }
+uint64_t ValueGrid::sum() const {
+  return std::accumulate(values.begin(), values.end(), uint64_t(0));
+}
 
 void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t max, int scale) {
   for (int py = 0; py < grid.height; ++py)
@@ -27,7 +29,8 @@ void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t 
 void draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::string_view unit) {
   constexpr int kBarWidth = 16;
   for (int row = 0; row < h; ++row)
-    canvas.fill_rect(x, y + row, kBarWidth, 1, viridis(float(h - 1 - row) / float(std::max(h - 1, 1))));
+    canvas.fill_rect(x, y + row, kBarWidth, 1,
+                     viridis(float(h - 1 - row) / float(std::max(h - 1, 1))));
   canvas.frame_rect(x - 1, y - 1, kBarWidth + 2, h + 2, kGrey);
   const int label_x = x + kBarWidth + 4;
   const double ticks[3] = {double(max), double(max) / 2.0, 0.0};

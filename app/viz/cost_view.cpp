@@ -26,7 +26,9 @@ CostMeasure default_measure(std::string_view renderer) {
 }
 }  // namespace
 
-int cost_view_width(int width) { return std::max(width + 2 * kMargin + kColorBarWidth, kMinimumWidth); }
+int cost_view_width(int width) {
+  return std::max(width + 2 * kMargin + kColorBarWidth, kMinimumWidth);
+}
 int cost_view_height(int height) { return kTitleHeight + height + 2 * kMargin; }
 
 int run_cost(const CostCommand& c, std::ostream& log) {
@@ -47,17 +49,19 @@ int run_cost(const CostCommand& c, std::ostream& log) {
   const Frame frame = renderer->render(scene, settings, stats);
 
   // Step 2: per pixel, the sum of its samples.
-  ValueGrid grid{frame.width, frame.height, std::vector<uint64_t>(size_t(frame.width) * frame.height)};
+  ValueGrid grid{frame.width, frame.height,
+                 std::vector<uint64_t>(size_t(frame.width) * frame.height)};
   for (size_t p = 0; p < grid.values.size(); ++p)
     for (int s = 0; s < frame.spp; ++s) grid.values[p] += frame.cost[p * size_t(frame.spp) + s];
   const uint64_t total = grid.sum(), most = grid.max();
-  const size_t working = size_t(std::count_if(grid.values.begin(), grid.values.end(),
-                                              [](uint64_t v) { return v > 0; }));
+  const size_t working = size_t(
+      std::count_if(grid.values.begin(), grid.values.end(), [](uint64_t v) { return v > 0; }));
 
   // Step 3: the picture.
   Canvas canvas(cost_view_width(frame.width), cost_view_height(frame.height));
   const std::string what(describe(measure));
-  draw_title(canvas, c.renderer + ": " + what + " per pixel" + (settings.deferred ? " (deferred)" : ""),
+  draw_title(canvas,
+             c.renderer + ": " + what + " per pixel" + (settings.deferred ? " (deferred)" : ""),
              "total " + short_count(double(total)) + "   max " + short_count(double(most)) +
                  "/px   mean " + short_count(working ? double(total) / double(working) : 0.0) +
                  "/px over " + short_count(double(working)) + " px   " +
@@ -66,8 +70,8 @@ int run_cost(const CostCommand& c, std::ostream& log) {
   draw_color_bar(canvas, kMargin * 2 + frame.width, kTitleHeight + kMargin,
                  std::max(frame.height, 40), most, "/px");
   canvas.write(c.out);
-  log << "wrote " << c.out << ": " << c.renderer << " " << what << ", total " << total
-      << " over " << working << " pixels, max " << most << " per pixel";
+  log << "wrote " << c.out << ": " << c.renderer << " " << what << ", total " << total << " over "
+      << working << " pixels, max " << most << " per pixel";
   if (!counter_of(measure).empty())
     log << " (" << counter_of(measure) << " = " << stats.count(counter_of(measure)) << ")";
   log << "\n";

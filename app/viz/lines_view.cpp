@@ -99,9 +99,9 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
   Canvas canvas(width, top + panel + kMargin + kStatsHeight);
   const glm::ivec2 centre(c.radius, c.radius);
   const std::vector<glm::ivec2> ends = star_ends(centre, c.radius);
-  draw_title(canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
-             "pixels enlarged " + std::to_string(c.zoom) +
-                 "x; red: the ideal line between pixel centres");
+  draw_title(
+      canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
+      "pixels enlarged " + std::to_string(c.zoom) + "x; red: the ideal line between pixel centres");
 
   for (size_t k = 0; k < kPanels.size(); ++k) {
     const Panel& p = kPanels[k];
@@ -121,7 +121,8 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
       const std::vector<glm::ivec2> drawn = raster::line_pixels(p.algorithm, centre, end);
       pixels += drawn.size();
       // a connected line has one pixel per step of its major axis
-      const uint64_t needed = uint64_t(std::max(std::abs(end.x - centre.x), std::abs(end.y - centre.y))) + 1;
+      const uint64_t needed =
+          uint64_t(std::max(std::abs(end.x - centre.x), std::abs(end.y - centre.y))) + 1;
       gaps += needed > drawn.size() ? needed - drawn.size() : 0;
       for (const glm::ivec2 q : drawn) {
         worst = std::max(worst, distance_to_line(q, centre, end));
@@ -142,8 +143,8 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
     std::snprintf(worst_text, sizeof worst_text, "%.2f", worst);
     const std::string stats = "pixels " + std::to_string(pixels) + ", gaps " +
                               std::to_string(gaps) + "\nworst distance " + worst_text +
-                              " px\nfloat ops " + std::to_string(total.floating) +
-                              "\nint ops   " + std::to_string(total.integer);
+                              " px\nfloat ops " + std::to_string(total.floating) + "\nint ops   " +
+                              std::to_string(total.integer);
     draw_text(canvas, x0, y0 + panel + kMargin, stats, kWhite);
     log << p.name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
         << " px, " << total.floating << " float ops, " << total.integer << " int ops\n";

@@ -8,9 +8,13 @@
 //   clip    triangles cut by the near plane             (clip_view.cpp)
 //   grid    one ray's march through the uniform grid    (grid_view.cpp)
 #include <iosfwd>
+#include <memory>
 #include <string>
+#include <vector>
 
+#include "common/camera.h"
 #include "common/renderer.h"
+#include "raycast/grid.h"
 
 namespace rvr::viz {
 
@@ -31,5 +35,65 @@ struct LinesCommand {
   int zoom = 10;    // canvas pixels per line pixel
 };
 int run_lines(const LinesCommand& command, std::ostream& log);
+
+struct OrderCommand {
+  std::string scene;
+  std::string out = "out/order.gif";  // beside it: out/order_000.png, ... one per frame
+  int frames = 24;
+  int width = 160, height = 120;
+  std::string raycaster = "raycast:embree", rasterizer = "raster:tiled";
+};
+// The PNG of frame i beside the animation: "dir/order.gif" -> "dir/order_007.png".
+std::string order_frame_path(const std::string& animation, int frame);
+int order_view_width(int width);
+int order_view_height(int height);
+int run_order(const OrderCommand& command, std::ostream& log);
+
+struct MemoryCommand {
+  std::string scene;
+  int width = 1920, height = 1080, spp = 1;
+  bool stream = false;  // add raster:tiled streaming, and a sweep of growing spheres
+  std::string out = "out/memory.png";
+  std::string rvr = "/proc/self/exe";  // the rvr binary each measured render runs in
+};
+// The lecture's frame: 64-bit colour and 32-bit depth per sample.
+uint64_t lecture_frame_bytes(int width, int height, int spp);
+// rvr's Frame (common/frame.h) per sample: colour, depth, triangle id.
+uint64_t rvr_frame_bytes(int width, int height, int spp);
+int run_memory(const MemoryCommand& command, std::ostream& log);
+
+struct ClipCommand {
+  std::string scene;
+  int width = 320, height = 240;
+  float near = 0.0f;  // the near plane's distance; 0: through the middle of the scene's depth
+  std::string out = "out/clip.png";
+};
+// What near-plane clipping did to a scene's triangles.
+struct ClipCounts {
+  uint64_t triangles = 0;
+  uint64_t crossing = 0;      // cut by the near plane
+  uint64_t pieces = 0;        // what the crossing ones became (the fans of their polygons)
+  uint64_t in_front = 0;      // wholly between the eye and the near plane (or behind the eye)
+  uint64_t outside_view = 0;  // wholly beyond a side of the view: rejected without clipping
+};
+ClipCounts count_near_clipping(const Scene& scene, const Camera& camera);
+int run_clip(const ClipCommand& command, std::ostream& log);
+
+struct GridCommand {
+  std::string scene;
+  int width = 240, height = 180;
+  int pixel_x = -1, pixel_y = -1;  // the ray's pixel; -1: the one whose march is longest
+  std::string out = "out/grid.png";
+};
+// The cells the ray through pixel (x, y) visits, in order, with the grid's resolution.
+struct GridMarch {
+  glm::ivec3 resolution{1};
+  std::vector<glm::ivec3> cells;
+  bool hit = false;
+};
+std::unique_ptr<raycast::UniformGrid> grid_of(
+    const Scene& scene);  // raycast:grid's, every triangle
+GridMarch march_through_pixel(const raycast::UniformGrid& grid, const Camera& camera, int x, int y);
+int run_grid(const GridCommand& command, std::ostream& log);
 
 }  // namespace rvr::viz

@@ -1,7 +1,7 @@
 # app/viz/ tests: the drawing layer (font, colour map, canvas), the per-pixel cost counts
 # the cost view draws, and the `rvr viz` views end to end.
 rvr_add_test(rvr_viz_tests
-  SOURCES test_drawing.cpp test_cost_counts.cpp test_viz_cli.cpp
+  SOURCES test_drawing.cpp test_cost_counts.cpp test_view_figures.cpp test_viz_cli.cpp
           ../common/temp_files.cpp ../common/run_rvr.cpp
   LIBS rvr_viz)
 target_compile_definitions(rvr_viz_tests PRIVATE RVR_BINARY="$<TARGET_FILE:rvr>")

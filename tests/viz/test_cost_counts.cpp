@@ -53,12 +53,16 @@ struct OneTriangle {
     raster::traverse(traversal, t, make_sample_grid(), writer);
     return {frame.cost.begin(), frame.cost.end()};
   }
-  static raster::SampleGrid make_sample_grid() { return raster::make_sample_grid(kWidth, kHeight, 1); }
+  static raster::SampleGrid make_sample_grid() {
+    return raster::make_sample_grid(kWidth, kHeight, 1);
+  }
   static bool in_box(int x, int y) { return x >= 1 && x <= 5 && y >= 1 && y <= 5; }
   static bool inside(int x, int y) { return in_box(x, y) && x + y < 6; }
 };
 
-uint64_t sum(const std::vector<uint32_t>& v) { return std::accumulate(v.begin(), v.end(), uint64_t(0)); }
+uint64_t sum(const std::vector<uint32_t>& v) {
+  return std::accumulate(v.begin(), v.end(), uint64_t(0));
+}
 
 TEST(CostCounts, FullEvaluatesEdgesAtEveryPixelOfTheScreen) {
   OneTriangle one;
@@ -90,8 +94,8 @@ TEST(CostCounts, ScanlineEvaluatesSpansAndOneSetupPerRow) {
   for (int y = 0; y < OneTriangle::kHeight; ++y)
     for (int x = 0; x < OneTriangle::kWidth; ++x) {
       // the span's samples, 3 each; each box row's setup, 3 more, at the box's left column
-      const uint32_t expected = (OneTriangle::inside(x, y) ? 3u : 0u) +
-                                (x == 1 && y >= 1 && y <= 5 ? 3u : 0u);
+      const uint32_t expected =
+          (OneTriangle::inside(x, y) ? 3u : 0u) + (x == 1 && y >= 1 && y <= 5 ? 3u : 0u);
       EXPECT_EQ(cost[size_t(y) * OneTriangle::kWidth + x], expected) << x << "," << y;
     }
   EXPECT_EQ(sum(cost), 3u * (10 + 5));  // 10 samples inside, 5 rows

@@ -1,6 +1,7 @@
 // `rvr viz` as a user runs it: each view writes its picture at the size it promises, the
 // picture depends on the input (no constant image), and bad input is one line and exit 1.
 #include <gtest/gtest.h>
+
 #include "app/viz/views.h"
 #include "common/image_io.h"
 #include "tests/common/run_rvr.h"
@@ -10,7 +11,9 @@ namespace rvr {
 namespace {
 
 using testing::CommandResult;
-CommandResult run_rvr(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
+CommandResult run_rvr(const std::string& arguments) {
+  return testing::run_rvr(RVR_BINARY, arguments);
+}
 
 // Runs the command, which must succeed, and reads the picture back.
 Image picture(const std::string& arguments, const std::string& path) {
@@ -30,19 +33,23 @@ void expect_bad_input(const std::string& arguments, const std::string& named) {
   const CommandResult r = run_rvr(arguments);
   EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find(named), std::string::npos) << "expected '" << named << "' in " << r.output;
+  EXPECT_NE(r.output.find(named), std::string::npos)
+      << "expected '" << named << "' in " << r.output;
 }
 
 TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
   testing::TempFolder dir;
-  const Image bbox = picture("viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90",
-                             dir.path("bbox.png"));
+  const Image bbox =
+      picture("viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90",
+              dir.path("bbox.png"));
   EXPECT_EQ(bbox.width, viz::cost_view_width(120));
   EXPECT_EQ(bbox.height, viz::cost_view_height(90));
-  const Image full = picture("viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90",
-                             dir.path("full.png"));
-  const Image other_scene = picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90",
-                                    dir.path("stack.png"));
+  const Image full =
+      picture("viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90",
+              dir.path("full.png"));
+  const Image other_scene =
+      picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90",
+              dir.path("stack.png"));
   EXPECT_GT(pixels_differing(bbox, full), 1000u) << "full evaluates edges everywhere";
   EXPECT_GT(pixels_differing(bbox, other_scene), 1000u);
   for (const char* renderer : {"raycast:brute", "raycast:grid", "raycast:embree", "raster:tiled"}) {
@@ -55,8 +62,9 @@ TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
 
 TEST(VizCli, CostRefusesWhatARendererCannotCount) {
   testing::TempFolder dir;
-  expect_bad_input("viz cost gen:sphere -r raycast:embree --measure edges --out " + dir.path("x.png"),
-                   "raycast:embree cannot count");
+  expect_bad_input(
+      "viz cost gen:sphere -r raycast:embree --measure edges --out " + dir.path("x.png"),
+      "raycast:embree cannot count");
   expect_bad_input("viz cost gen:sphere --measure joules --out " + dir.path("x.png"), "joules");
   expect_bad_input("viz cost /nonexistent.obj --out " + dir.path("x.png"), "/nonexistent.obj");
   EXPECT_TRUE(dir.files().empty());
@@ -76,6 +84,56 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0 float ops"), std::string::npos) << "Bresenham is integer only";
   expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
+}
+
+TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
+  testing::TempFolder dir;
+  const std::string gif = dir.path("order.gif");
+  const CommandResult r =
+      run_rvr("viz order gen:sphere?tris=600 --frames 3 --size 48x32 --out " + gif);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_EQ(subimage_count(gif), 3);
+  const Image first = read_image(viz::order_frame_path(gif, 0));
+  const Image last = read_image(viz::order_frame_path(gif, 2));
+  EXPECT_EQ(first.width, viz::order_view_width(48));
+  EXPECT_EQ(first.height, viz::order_view_height(32));
+  EXPECT_EQ(read_image(gif).width, first.width);
+  EXPECT_GT(pixels_differing(first, last), 200u) << "the image fills in from frame to frame";
+  const Image stack =
+      picture("viz order gen:stack?layers=3 --frames 3 --size 48x32", dir.path("stack.gif"));
+  EXPECT_GT(pixels_differing(stack, read_image(gif)), 200u);
+  expect_bad_input("viz order gen:sphere --frames 1 --out " + dir.path("x.gif"), "--frames");
+}
+
+TEST(VizCli, MemoryDrawsBothRenderersAndTheStreamStaysFlat) {
+  testing::TempFolder dir;
+  const CommandResult r =
+      run_rvr("viz memory gen:sphere?tris=2000 --size 64x48 --out " + dir.path("m.png"));
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  for (const char* s : {"raycast:embree: ledger peak", "raster:tiled: ledger peak", "RSS"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << " in " << r.output;
+  const Image plain = read_image(dir.path("m.png"));
+  const Image streamed =
+      picture("viz memory gen:sphere?tris=2000 --size 64x48 --stream", dir.path("s.png"));
+  EXPECT_EQ(streamed.width, plain.width);
+  EXPECT_GT(streamed.height, plain.height) << "--stream adds the sweep";
+  const Image larger = picture("viz memory gen:sphere?tris=2000 --size 640x480", dir.path("l.png"));
+  EXPECT_GT(pixels_differing(plain, larger), 100u) << "the frame's bars grow with the size";
+}
+
+TEST(VizCli, ClipAndGridDependOnTheirInput) {
+  testing::TempFolder dir;
+  const Image middle = picture("viz clip gen:sphere?tris=800 --size 64x48", dir.path("a.png"));
+  const Image near =
+      picture("viz clip gen:sphere?tris=800 --size 64x48 --near 2.2", dir.path("b.png"));
+  EXPECT_GT(pixels_differing(middle, near), 100u);
+  const Image centre = picture("viz grid gen:sphere?tris=800 --size 64x48", dir.path("c.png"));
+  const Image corner =
+      picture("viz grid gen:sphere?tris=800 --size 64x48 --pixel 3,3", dir.path("d.png"));
+  EXPECT_EQ(centre.width, corner.width);
+  EXPECT_GT(pixels_differing(centre, corner), 20u);
+  expect_bad_input("viz grid gen:sphere --size 64x48 --pixel 64,3 --out " + dir.path("e.png"),
+                   "outside");
 }
 
 }  // namespace

@@ -1,0 +1,184 @@
+// rvr viz order: the two loop orders filling one image, side by side, as an animation.
+//   ray casting    for each tile, for each pixel: the closest hit. A pixel is final once
+//                  cast; the tiles appear one by one (row by row, as one thread casts them).
+//   rasterization  for each triangle, for each pixel it covers: the depth test. The colour
+//                  and depth buffers are right only after the last triangle; samples that a
+//                  nearer triangle overwrites in a frame's step flash red.
+// Each side is the renderer's own output: ray casting's final frame revealed tile by tile,
+// rasterization rendered with the mesh's first m triangles for each frame's m (the state of
+// its buffers after m triangles, whatever order its tiles draw them in).
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <ostream>
+
+#include "app/renderers.h"
+#include "app/viz/chart.h"
+#include "app/viz/font.h"
+#include "app/viz/views.h"
+#include "common/error.h"
+#include "common/output_file.h"
+#include "common/scene_loader.h"
+
+namespace rvr::viz {
+
+namespace {
+
+constexpr int kMargin = 8;
+constexpr int kLabel = kCellHeight + 4;
+constexpr int kTile = 16;  // the ray caster's tile, as raycast:embree's
+constexpr int kMinimumWidth = 2 * 40 * kCellWidth;
+constexpr int kMaxFrames = 240;
+
+// The scene holding only its first `count` triangles (camera, lights and materials kept).
+Scene first_triangles(const Scene& scene, size_t count) {
+  Scene part = scene;
+  part.mesh.indices.resize(count);
+  part.mesh.materials.resize(count);
+  return part;
+}
+
+// View depth as grey: near light, far dark, nothing black.
+struct DepthShades {
+  float near = 0.0f, far = 1.0f;
+  explicit DepthShades(const Frame& final_frame) {
+    near = std::numeric_limits<float>::infinity();
+    far = 0.0f;
+    for (float d : final_frame.depth)
+      if (std::isfinite(d)) {
+        near = std::min(near, d);
+        far = std::max(far, d);
+      }
+    if (!(near < far)) far = near + 1.0f;
+  }
+  Rgb operator()(float d) const {
+    if (!std::isfinite(d)) return kBlack;
+    const float t = std::clamp((d - near) / (far - near), 0.0f, 1.0f);
+    const auto v = uint8_t(std::lround(230.0f - 170.0f * t));
+    return {v, v, v};
+  }
+};
+
+// One panel's pixels: colour or depth of a frame, where `shown` says so; `flash` in red.
+template <class Shown, class Flash>
+void draw_buffer(Canvas& canvas, int x0, int y0, const Frame& frame, bool depth,
+                 const DepthShades& shades, Shown&& shown, Flash&& flash) {
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x) {
+      const size_t i = frame.index(x, y);
+      Rgb c = kPanel;
+      if (flash(i))
+        c = kRed;
+      else if (shown(x, y))
+        c = depth ? shades(frame.depth[i]) : to_display(frame.color[i]);
+      canvas.set(x0 + x, y0 + y, c);
+    }
+}
+
+}  // namespace
+
+std::string order_frame_path(const std::string& animation, int frame) {
+  std::filesystem::path p(animation);
+  char suffix[16];
+  std::snprintf(suffix, sizeof suffix, "_%03d.png", frame);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+int order_view_width(int width) { return std::max(2 * width + 3 * kMargin, kMinimumWidth); }
+int order_view_height(int height) { return kTitleHeight + 2 * (kLabel + height) + 3 * kMargin; }
+
+int run_order(const OrderCommand& c, std::ostream& log) {
+  if (c.frames < 2 || c.frames > kMaxFrames)
+    throw_input_error("--frames must be 2 to " + std::to_string(kMaxFrames) + ", got " +
+                      std::to_string(c.frames));
+  if (c.width > 1024 || c.height > 1024)
+    throw_input_error("--size: at most 1024x1024 for an animation, got " +
+                      std::to_string(c.width) + "x" + std::to_string(c.height));
+  std::vector<std::string> outputs{c.out};
+  for (int i = 0; i < c.frames; ++i) outputs.push_back(order_frame_path(c.out, i));
+  check_output_paths(outputs);
+  const RendererRegistry registry = all_renderers();
+  const auto raycaster = registry.create(c.raycaster), rasterizer = registry.create(c.rasterizer);
+  const Scene scene = load_scene(c.scene);
+  RenderSettings settings;
+  settings.width = c.width;
+  settings.height = c.height;
+  settings.shading = scene.shading;
+  check_render_settings(settings);
+
+  // Step 1: ray casting's frame, final pixel by pixel; rasterization's, to find the depths.
+  Stats stats;
+  const Frame cast = raycaster->render(scene, settings, stats);
+  const DepthShades shades(cast);
+  const int tiles_x = (c.width + kTile - 1) / kTile, tiles_y = (c.height + kTile - 1) / kTile;
+  const int tiles = tiles_x * tiles_y;
+  const size_t triangles = scene.mesh.triangle_count();
+
+  // Step 2: frame by frame, both loops the same fraction of the way.
+  const int panel_x[2] = {kMargin, 2 * kMargin + c.width};
+  const int row_y[2] = {kTitleHeight + kMargin + kLabel,
+                        kTitleHeight + 2 * kMargin + 2 * kLabel + c.height};
+  std::vector<Image> animation;
+  Frame previous;  // rasterization's buffers at the last frame
+  uint64_t overwritten_total = 0;
+  for (int f = 0; f < c.frames; ++f) {
+    const double fraction = double(f + 1) / double(c.frames);
+    const int tiles_done = int(std::ceil(fraction * tiles));
+    const size_t drawn = size_t(std::ceil(fraction * double(triangles)));
+    Stats raster_stats;
+    const Frame raster = rasterizer->render(first_triangles(scene, drawn), settings, raster_stats);
+    // a sample whose triangle changed from one to another: a nearer one overwrote it
+    auto overwritten = [&](size_t i) {
+      return f > 0 && previous.triangle[i] != kNoTriangle &&
+             previous.triangle[i] != raster.triangle[i];
+    };
+    uint64_t overwritten_now = 0;
+    for (size_t i = 0; i < raster.sample_count(); ++i) overwritten_now += overwritten(i);
+    overwritten_total += overwritten_now;
+
+    Canvas canvas(order_view_width(c.width), order_view_height(c.height));
+    draw_title(canvas,
+               "Loop order, frame " + std::to_string(f + 1) + "/" + std::to_string(c.frames) +
+                   ": " + c.raycaster + " vs " + c.rasterizer,
+               "ray casting: tile " + std::to_string(tiles_done) + "/" + std::to_string(tiles) +
+                   "   rasterization: triangle " + std::to_string(drawn) + "/" +
+                   std::to_string(triangles) + ", overwritten " +
+                   short_count(double(overwritten_total)));
+    auto tile_done = [&](int x, int y) { return (y / kTile) * tiles_x + x / kTile < tiles_done; };
+    auto everywhere = [](int, int) { return true; };
+    auto never = [](size_t) { return false; };
+    for (int row = 0; row < 2; ++row) {
+      const bool depth = row == 1;
+      draw_text(canvas, panel_x[0], row_y[row] - kLabel,
+                depth ? "ray casting: depth" : "ray casting: colour", kWhite);
+      draw_text(canvas, panel_x[1], row_y[row] - kLabel,
+                depth ? "raster: z-buffer (red: overwritten)" : "raster: colour (red: overwritten)",
+                kWhite);
+      draw_buffer(canvas, panel_x[0], row_y[row], cast, depth, shades, tile_done, never);
+      draw_buffer(canvas, panel_x[1], row_y[row], raster, depth, shades, everywhere, overwritten);
+      // the tile being cast
+      if (tiles_done < tiles || f + 1 < c.frames) {
+        const int t = std::min(tiles_done, tiles) - 1;
+        canvas.frame_rect(panel_x[0] + (t % tiles_x) * kTile, row_y[row] + (t / tiles_x) * kTile,
+                          std::min(kTile, c.width - (t % tiles_x) * kTile),
+                          std::min(kTile, c.height - (t / tiles_x) * kTile), kYellow);
+      }
+    }
+    animation.push_back(canvas.to_image());
+    previous = raster;
+  }
+
+  // Step 3: the animation and its frames, all or none.
+  OutputBatch files;
+  write_animation(files.add(c.out), animation, 6);
+  for (int f = 0; f < c.frames; ++f)
+    write_image(files.add(order_frame_path(c.out, f)), animation[size_t(f)]);
+  files.commit();
+  log << "wrote " << c.out << " and " << c.frames << " frames ("
+      << order_frame_path(c.out, 0) << " ...): " << tiles << " tiles, " << triangles
+      << " triangles, " << overwritten_total << " samples overwritten by nearer triangles\n";
+  return 0;
+}
+
+}  // namespace rvr::viz
