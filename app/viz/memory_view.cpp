@@ -165,6 +165,11 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
   for (const auto& [renderer, stream] : std::vector<std::pair<std::string, bool>>{
            {"raycast:embree", false}, {"raster:tiled", false}, {"raster:tiled", true}}) {
     if (stream && !c.stream) continue;
+    // only an OBJ or a generator streams (common/scene_loader.h); the sweep still runs
+    if (stream && !c.scene.starts_with("gen:") && !c.scene.ends_with(".obj")) {
+      log << c.scene << " cannot be streamed (only .obj and gen: scenes): no stream row\n";
+      continue;
+    }
     runs.push_back({renderer + (stream ? " --stream" : ""),
                     measure(c, c.scene, renderer, stream, scratch.path)});
   }
