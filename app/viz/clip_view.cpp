@@ -108,15 +108,19 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
     scene.camera.near = std::max(0.5f * (std::max(lo, 0.0f) + hi), scene.camera.near);
   }
   if (!(scene.camera.near < scene.camera.far))
-    throw_input_error("--near " + std::to_string(scene.camera.near) + " is not before the far plane " +
-                      std::to_string(scene.camera.far));
+    throw_input_error("--near " + std::to_string(scene.camera.near) +
+                      " is not before the far plane " + std::to_string(scene.camera.far));
   const Camera camera = make_camera(scene, settings);
   const raster::ClipPlanes planes = near_only(camera);
   const ClipCounts counts = count_near_clipping(scene, camera);
 
   // Step 2: the diagrams' extent: the triangles in front of the eye, and the near plane.
-  Diagram before{kMargin, kTitleHeight + kMargin + kLabel, std::numeric_limits<float>::max(),
-                 -std::numeric_limits<float>::max(), 0.0f, 0.0f};
+  Diagram before{kMargin,
+                 kTitleHeight + kMargin + kLabel,
+                 std::numeric_limits<float>::max(),
+                 -std::numeric_limits<float>::max(),
+                 0.0f,
+                 0.0f};
   for (size_t i = 0; i < scene.mesh.triangle_count(); ++i) {
     glm::vec4 clip[3];
     clip_vertices(scene, camera, i, clip);
@@ -142,7 +146,8 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
                  std::to_string(counts.outside_view) + " outside the view");
   draw_text(canvas, before.x0, top - kLabel, "before (from above; eye at the bottom)", kWhite);
   draw_text(canvas, after.x0, top - kLabel, "after: pieces in colours", kWhite);
-  draw_text(canvas, 3 * kMargin + 2 * kDiagram, top - kLabel, "raster:tiled with this near", kWhite);
+  draw_text(canvas, 3 * kMargin + 2 * kDiagram, top - kLabel, "raster:tiled with this near",
+            kWhite);
   for (const Diagram& d : {before, after}) canvas.fill_rect(d.x0, d.y0, kDiagram, kDiagram, kBlack);
 
   // Step 3: every triangle, before and after.
@@ -160,8 +165,8 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
       continue;
     }
     if (result == raster::ClipResult::Culled) {  // in front of near (red) or off to a side
-      const bool in_front = clip[0].w < planes.near && clip[1].w < planes.near &&
-                            clip[2].w < planes.near;
+      const bool in_front =
+          clip[0].w < planes.near && clip[1].w < planes.near && clip[2].w < planes.near;
       outline(canvas, before, clip, 3, in_front ? kRed : kDarkGrey);
       continue;
     }
@@ -191,7 +196,8 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   const Frame frame = all_renderers().create("raster:tiled")->render(scene, settings, stats);
   const int ix = 3 * kMargin + 2 * kDiagram;
   for (int y = 0; y < frame.height; ++y)
-    for (int x = 0; x < frame.width; ++x) canvas.set(ix + x, top + y, to_display(frame.color[frame.index(x, y)]));
+    for (int x = 0; x < frame.width; ++x)
+      canvas.set(ix + x, top + y, to_display(frame.color[frame.index(x, y)]));
   draw_text(canvas, kMargin, top + std::max(kDiagram, c.height) + kMargin / 2,
             "raster:tiled counted: " + std::to_string(stats.count(counter::kTrianglesClipped)) +
                 " clipped, " + std::to_string(stats.count(counter::kTrianglesAfterClipping)) +

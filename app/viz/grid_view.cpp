@@ -6,6 +6,7 @@
 #include <memory>
 #include <ostream>
 
+#include "app/renderers.h"
 #include "app/viz/chart.h"
 #include "app/viz/colormap.h"
 #include "app/viz/font.h"
@@ -15,7 +16,6 @@
 #include "common/registry.h"
 #include "common/samples.h"
 #include "common/scene_loader.h"
-#include "app/renderers.h"
 #include "raycast/grid.h"
 
 namespace rvr::viz {
@@ -39,7 +39,9 @@ GridMarch march_through_pixel(const raycast::UniformGrid& grid, const Camera& ca
   const Ray ray = camera.ray_through(sample_position(x, y, sample_pattern_sixteenths(1)[0]));
   Hit hit;
   raycast::RayCounters counters;
-  grid.closest_hit(ray, hit, counters, [&](int cx, int cy, int cz) { m.cells.push_back({cx, cy, cz}); });
+  grid.closest_hit(ray, hit, counters, [&](int cx, int cy, int cz) {
+    m.cells.push_back({cx, cy, cz});
+  });
   m.hit = hit.valid();
   return m;
 }
@@ -63,13 +65,14 @@ int run_grid(const GridCommand& c, std::ostream& log) {
   settings.cost_measure = CostMeasure::GridCells;
   Stats stats;
   const Frame frame = all_renderers().create("raycast:grid")->render(scene, settings, stats);
-  ValueGrid visited{frame.width, frame.height, std::vector<uint64_t>(frame.cost.begin(), frame.cost.end())};
+  ValueGrid visited{frame.width, frame.height,
+                    std::vector<uint64_t>(frame.cost.begin(), frame.cost.end())};
 
   // The ray: the pixel asked for, else the one whose march is longest.
   int px = c.pixel_x, py = c.pixel_y;
   if (px < 0 || py < 0) {
-    const size_t longest = size_t(
-        std::max_element(visited.values.begin(), visited.values.end()) - visited.values.begin());
+    const size_t longest = size_t(std::max_element(visited.values.begin(), visited.values.end()) -
+                                  visited.values.begin());
     px = int(longest % size_t(c.width));
     py = int(longest / size_t(c.width));
   }
@@ -101,8 +104,9 @@ int run_grid(const GridCommand& c, std::ostream& log) {
   Canvas canvas(std::max(3 * kMargin + slice_w + c.width + kColorBarWidth, 70 * kCellWidth),
                 top + std::max(slice_h, c.height) + kMargin + 2 * kCellHeight);
   const char axis[3] = {'x', 'y', 'z'};
-  draw_title(canvas, "Grid marching (3D-DDA): the ray through pixel " + std::to_string(px) + "," +
-                         std::to_string(py),
+  draw_title(canvas,
+             "Grid marching (3D-DDA): the ray through pixel " + std::to_string(px) + "," +
+                 std::to_string(py),
              "grid " + std::to_string(r.x) + "x" + std::to_string(r.y) + "x" + std::to_string(r.z) +
                  ", " + std::to_string(m.cells.size()) + " cells visited, " +
                  (m.hit ? "hit" : "missed") + "; total " + short_count(double(visited.sum())) +
@@ -115,9 +119,10 @@ int run_grid(const GridCommand& c, std::ostream& log) {
   for (int j = 0; j < r[v]; ++j)
     for (int i = 0; i < r[u]; ++i) {
       const uint64_t n = column.at(i, j);
-      const Rgb shade = n == 0 ? kBlack : Rgb{uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
-                                              uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
-                                              uint8_t(60 + 100 * n / std::max<uint64_t>(most, 1))};
+      const Rgb shade = n == 0 ? kBlack
+                               : Rgb{uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
+                                     uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
+                                     uint8_t(60 + 100 * n / std::max<uint64_t>(most, 1))};
       canvas.fill_rect(kMargin + i * cell, top + j * cell, cell, cell, shade);
     }
   // the visited cells in order, dark to bright along the march
@@ -128,21 +133,24 @@ int run_grid(const GridCommand& c, std::ostream& log) {
     canvas.fill_rect(sx + 1, sy + 1, std::max(cell - 2, 1), std::max(cell - 2, 1), col);
   }
   if (cell >= 4)
-    for (int i = 0; i <= r[u]; ++i) canvas.fill_rect(kMargin + i * cell, top, 1, slice_h, kDarkGrey);
+    for (int i = 0; i <= r[u]; ++i)
+      canvas.fill_rect(kMargin + i * cell, top, 1, slice_h, kDarkGrey);
   if (cell >= 4)
-    for (int j = 0; j <= r[v]; ++j) canvas.fill_rect(kMargin, top + j * cell, slice_w, 1, kDarkGrey);
+    for (int j = 0; j <= r[v]; ++j)
+      canvas.fill_rect(kMargin, top + j * cell, slice_w, 1, kDarkGrey);
 
   const int hx = 2 * kMargin + slice_w;
   draw_text(canvas, hx, top - kLabel, "raycast:grid: cells visited per pixel", kWhite);
   draw_heatmap(canvas, hx, top, visited, visited.max());
   canvas.frame_rect(hx + px - 3, top + py - 3, 7, 7, kRed);
-  draw_color_bar(canvas, hx + c.width + kMargin, top, std::max(c.height, 40), visited.max(), "cells");
+  draw_color_bar(canvas, hx + c.width + kMargin, top, std::max(c.height, 40), visited.max(),
+                 "cells");
   draw_text(canvas, kMargin, top + std::max(slice_h, c.height) + kMargin / 2,
             "march order: dark (entry) to yellow (last cell); red square: the ray's pixel", kGrey);
   canvas.write(c.out);
   log << "wrote " << c.out << ": grid " << r.x << "x" << r.y << "x" << r.z << ", the ray through "
-      << px << "," << py << " visits " << m.cells.size() << " cells, the frame "
-      << visited.sum() << "\n";
+      << px << "," << py << " visits " << m.cells.size() << " cells, the frame " << visited.sum()
+      << "\n";
   return 0;
 }
 

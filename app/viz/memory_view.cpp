@@ -54,10 +54,19 @@ Measured measure(const MemoryCommand& c, const std::string& scene, const std::st
                  bool stream, const std::filesystem::path& folder) {
   const std::string stats = (folder / "stats.json").string();
   const std::string size = std::to_string(c.width) + "x" + std::to_string(c.height);
-  std::vector<std::string> args = {c.rvr,   "render", scene,    "--renderer",
-                                   renderer, "--size", size,     "--spp",
-                                   std::to_string(c.spp), "--out", (folder / "image.png").string(),
-                                   "--stats", stats};
+  std::vector<std::string> args = {c.rvr,
+                                   "render",
+                                   scene,
+                                   "--renderer",
+                                   renderer,
+                                   "--size",
+                                   size,
+                                   "--spp",
+                                   std::to_string(c.spp),
+                                   "--out",
+                                   (folder / "image.png").string(),
+                                   "--stats",
+                                   stats};
   if (stream) args.push_back("--stream");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
@@ -87,7 +96,8 @@ Measured measure(const MemoryCommand& c, const std::string& scene, const std::st
 struct ScratchFolder {
   std::filesystem::path path;
   ScratchFolder() {
-    path = std::filesystem::temp_directory_path() / ("rvr-viz-memory-" + std::to_string(::getpid()));
+    path =
+        std::filesystem::temp_directory_path() / ("rvr-viz-memory-" + std::to_string(::getpid()));
     std::filesystem::create_directories(path);
   }
   ~ScratchFolder() {
@@ -195,21 +205,25 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
   draw_title(canvas,
              "Memory: " + c.scene + " at " + std::to_string(c.width) + "x" +
                  std::to_string(c.height) + ", " + std::to_string(c.spp) + " spp",
-             "bars: each ledger category's peak; labels: the peak of the total; RSS: VmHWM of the render's process");
+             "bars: each ledger category's peak; labels: the peak of the total; RSS: VmHWM of the "
+             "render's process");
   BarChart chart(canvas, kTitleHeight + kMargin, most);
   chart.heading("The lecture's frame: 64-bit colour + 32-bit depth per sample");
   chart.row("lecture: 1920x1080, 1 sample", {{lecture, kLectureColor}});
   chart.row("lecture: 1920x1080, 4x supersampled", {{4.0 * lecture, kLectureColor}});
   chart.heading("rvr's Frame: colour 3 x float32, depth float32, id uint32 (20 B)");
-  chart.row("rvr: 1920x1080, 1 sample", {{double(rvr_frame_bytes(1920, 1080, 1)), kCategoryColors[2]}});
-  chart.row("rvr: 1920x1080, 4 samples", {{double(rvr_frame_bytes(1920, 1080, 4)), kCategoryColors[2]}});
-  chart.row("rvr: this size and spp", {{double(rvr_frame_bytes(c.width, c.height, c.spp)), kCategoryColors[2]}});
+  chart.row("rvr: 1920x1080, 1 sample",
+            {{double(rvr_frame_bytes(1920, 1080, 1)), kCategoryColors[2]}});
+  chart.row("rvr: 1920x1080, 4 samples",
+            {{double(rvr_frame_bytes(1920, 1080, 4)), kCategoryColors[2]}});
+  chart.row("rvr: this size and spp",
+            {{double(rvr_frame_bytes(c.width, c.height, c.spp)), kCategoryColors[2]}});
   chart.heading("Measured (ledger peaks by category, then the process's peak RSS)");
   for (const Run& r : runs) {
     chart.row(r.label + ": ledger", by_category(r.m), double(r.m.total_peak));
     chart.row(r.label + ": process RSS", {{double(r.m.rss), kRssColor}});
-    log << r.label << ": ledger peak " << r.m.total_peak << " bytes, process peak RSS "
-        << r.m.rss << " bytes\n";
+    log << r.label << ": ledger peak " << r.m.total_peak << " bytes, process peak RSS " << r.m.rss
+        << " bytes\n";
   }
   if (!grown.empty()) {
     chart.heading("--stream: the scene grows, raster's stream stays flat");

@@ -93,8 +93,8 @@ int run_order(const OrderCommand& c, std::ostream& log) {
     throw_input_error("--frames must be 2 to " + std::to_string(kMaxFrames) + ", got " +
                       std::to_string(c.frames));
   if (c.width > 1024 || c.height > 1024)
-    throw_input_error("--size: at most 1024x1024 for an animation, got " +
-                      std::to_string(c.width) + "x" + std::to_string(c.height));
+    throw_input_error("--size: at most 1024x1024 for an animation, got " + std::to_string(c.width) +
+                      "x" + std::to_string(c.height));
   std::vector<std::string> outputs{c.out};
   for (int i = 0; i < c.frames; ++i) outputs.push_back(order_frame_path(c.out, i));
   check_output_paths(outputs);
@@ -175,9 +175,9 @@ int run_order(const OrderCommand& c, std::ostream& log) {
   for (int f = 0; f < c.frames; ++f)
     write_image(files.add(order_frame_path(c.out, f)), animation[size_t(f)]);
   files.commit();
-  log << "wrote " << c.out << " and " << c.frames << " frames ("
-      << order_frame_path(c.out, 0) << " ...): " << tiles << " tiles, " << triangles
-      << " triangles, " << overwritten_total << " samples overwritten by nearer triangles\n";
+  log << "wrote " << c.out << " and " << c.frames << " frames (" << order_frame_path(c.out, 0)
+      << " ...): " << tiles << " tiles, " << triangles << " triangles, " << overwritten_total
+      << " samples overwritten by nearer triangles\n";
   return 0;
 }
 

@@ -32,7 +32,8 @@ Scene four_triangles() {
     for (int k = 0; k < 3; ++k) {
       const float d = depths[t][k];
       // small and central: every vertex within the view at its depth
-      scene.mesh.positions.push_back({0.1f * d * (k == 1 ? 1.0f : -1.0f), 0.1f * d * (k == 2 ? 1.0f : -0.5f), -d});
+      scene.mesh.positions.push_back(
+          {0.1f * d * (k == 1 ? 1.0f : -1.0f), 0.1f * d * (k == 2 ? 1.0f : -0.5f), -d});
       scene.mesh.normals.push_back({0, 0, 1});
     }
     scene.mesh.indices.push_back(glm::uvec3(3 * t, 3 * t + 1, 3 * t + 2));
