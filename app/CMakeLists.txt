@@ -14,6 +14,8 @@ if(RVR_WITH_GL)
   target_compile_definitions(rvr_app PRIVATE RVR_WITH_GL=1)
 endif()
 
-add_executable(rvr main.cpp)
-target_link_libraries(rvr PRIVATE rvr_app CLI11::CLI11)
+add_subdirectory(viz)
+
+add_executable(rvr main.cpp viz/viz_cli.cpp)
+target_link_libraries(rvr PRIVATE rvr_app rvr_viz CLI11::CLI11)
 set_target_properties(rvr PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

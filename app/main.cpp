@@ -11,6 +11,7 @@
 
 #include "app/arguments.h"
 #include "app/commands.h"
+#include "app/viz/viz_cli.h"
 #include "common/error.h"
 #include "common/generators.h"
 #include "common/shading.h"
@@ -205,6 +206,8 @@ int main(int argc, char** argv) {
                      "print the view contract as JSON: camera, clip_from_world (row-major), "
                      "viewport, sample positions, shading constants, image encodings");
 
+  rvr::viz::VizSubcommands viz(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -213,6 +216,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (viz.chosen()) return viz.run(std::cout);
     if (*render_cmd) {
       render.shading_given = render_settings.apply(render.settings);
       return rvr::run_render(render, std::cout);

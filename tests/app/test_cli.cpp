@@ -9,7 +9,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "tests/app/run_rvr.h"
+#include "tests/common/run_rvr.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"
 
@@ -17,7 +17,7 @@ namespace rvr {
 namespace {
 
 using testing::CommandResult;
-CommandResult run(const std::string& arguments) { return testing::run_rvr(arguments); }
+CommandResult run(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
 
 // One line on stderr that names the culprit, exit code 1.
 void expect_bad_input(const std::string& arguments, const std::string& named) {

@@ -12,14 +12,16 @@
 #include "common/samples.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
-#include "tests/app/run_rvr.h"
+#include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {
 namespace {
 
 using testing::CommandResult;
-using testing::run_rvr;
+CommandResult run_rvr(const std::string& arguments) {
+  return testing::run_rvr(RVR_BINARY, arguments);
+}
 
 constexpr const char* kScene = "gen:sphere?tris=2000";
 constexpr int kWidth = 96, kHeight = 72;

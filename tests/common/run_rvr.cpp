@@ -1,4 +1,4 @@
-#include "tests/app/run_rvr.h"
+#include "tests/common/run_rvr.h"
 
 #include <sys/wait.h>
 
@@ -6,8 +6,8 @@
 
 namespace rvr::testing {
 
-CommandResult run_rvr(const std::string& arguments) {
-  const std::string command = std::string(RVR_BINARY) + " " + arguments + " 2>&1";
+CommandResult run_rvr(const std::string& binary, const std::string& arguments) {
+  const std::string command = binary + " " + arguments + " 2>&1";
   FILE* pipe = ::popen(command.c_str(), "r");
   if (!pipe) return {-1, "popen failed"};
   std::string output;

@@ -1,0 +1,16 @@
+# app/viz/: `rvr viz`, the teaching views, and the small drawing layer they share (canvas,
+# font, colour map, charts). The CLI (viz_cli.cpp) is compiled into the rvr command.
+add_library(rvr_viz
+  canvas.cpp
+  chart.cpp
+  clip_view.cpp
+  colormap.cpp
+  cost_view.cpp
+  font.cpp
+  grid_view.cpp
+  lines_view.cpp
+  memory_view.cpp
+  order_view.cpp
+)
+target_link_libraries(rvr_viz PUBLIC rvr_app rvr_common rvr_raster rvr_raycast
+  PRIVATE nlohmann_json::nlohmann_json)
