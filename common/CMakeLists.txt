@@ -7,11 +7,15 @@ add_library(rvr_common
   generators.cpp
   image_io.cpp
   json_scene.cpp
+  json_text.cpp
+  model_paths.cpp
+  load_warnings.cpp
   obj_loader.cpp
   obj_text.cpp
   options.cpp
   output_file.cpp
   parallel.cpp
+  polygon_triangulation.cpp
   process_memory.cpp
   registry.cpp
   renderer.cpp
@@ -21,6 +25,7 @@ add_library(rvr_common
   shade_batch.cpp
   shading.cpp
   stats.cpp
+  stderr_capture.cpp
   texture.cpp
   verdict.cpp
 )

@@ -15,7 +15,15 @@ class InputError : public std::runtime_error {
   explicit InputError(const std::string& message) : std::runtime_error(message) {}
 };
 
+// Bad input that came from the command line itself (an option's value out of range, an
+// unknown renderer, an option that does not apply): a misused command line, exit 2.
+class UsageError : public InputError {
+ public:
+  explicit UsageError(const std::string& message) : InputError(message) {}
+};
+
 // "file:line: message" (line 0 leaves the line out, an empty file leaves the file out).
+std::string located_message(std::string_view file, int line, std::string_view message);
 [[noreturn]] void throw_input_error(std::string_view file, int line, std::string_view message);
 [[noreturn]] void throw_input_error(std::string_view message);
 

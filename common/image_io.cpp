@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/output_file.h"
 #include "common/shading.h"
+#include "common/stderr_capture.h"
 
 namespace rvr {
 
@@ -191,9 +192,15 @@ void write_depth_exr(const std::string& path, const Frame& frame) {
   write_committed(path, [&](OutputFile& file) { write_depth_exr(file, frame); });
 }
 
+namespace {
+// OpenImageIO's errors can run to several lines (libpng's, then its own); ours is one.
+std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
+}  // namespace
+
 Image read_image(const std::string& path) {
+  const StderrCapture quiet;  // libpng prints its own line on a corrupt file; the error says it
   auto in = OIIO::ImageInput::open(path);
-  if (!in) throw_input_error(path, 0, "cannot read image: " + OIIO::geterror());
+  if (!in) throw_input_error(path, 0, "cannot read image: " + first_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide ||
       spec.height > kMaxImageSide)
@@ -203,7 +210,7 @@ Image read_image(const std::string& path) {
   const int channels = spec.nchannels;
   std::vector<float> data(size_t(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
-    throw_input_error(path, 0, "cannot read image: " + in->geterror());
+    throw_input_error(path, 0, "cannot read image: " + first_line(in->geterror()));
   // 8- and 16-bit files are sRGB-encoded; float files are linear.
   const bool encoded = !spec.format.is_floating_point();
   Image image{spec.width, spec.height, {}};

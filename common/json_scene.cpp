@@ -9,6 +9,7 @@
 #include "common/camera.h"
 #include "common/error.h"
 #include "common/generators.h"
+#include "common/json_text.h"
 #include "common/obj_loader.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
@@ -38,7 +39,8 @@ class Fields {
     return it == object_.end() ? nullptr : &*it;
   }
   [[noreturn]] void fail(const std::string& message, const std::string& key = "") const {
-    throw_input_error(file_, 0, (key.empty() ? where_ : path(key)) + ": " + message);
+    const std::string where = key.empty() ? where_ : path(key);
+    throw_input_error(file_, 0, where.empty() ? message : where + ": " + message);
   }
   std::string path(const std::string& key) const {
     return where_.empty() ? key : where_ + "." + key;
@@ -92,34 +94,20 @@ class Fields {
   std::vector<std::string> known_;
 };
 
-json parse_with_line(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open file");
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  const std::string text = buffer.str();
-  try {
-    return json::parse(text);
-  } catch (const json::parse_error& e) {
-    // nlohmann reports a byte offset; a line number is what an editor shows.
-    const size_t at = std::min(e.byte, text.size());
-    const int line = 1 + int(std::count(text.begin(), text.begin() + long(at), '\n'));
-    std::string what = e.what();
-    const size_t colon = what.rfind(": ");
-    throw_input_error(
-        path, line,
-        "invalid JSON: " + (colon == std::string::npos ? what : what.substr(colon + 2)));
-  }
-}
-
+// Positions by the matrix, normals by its inverse transpose. A mirroring transform (negative
+// determinant) turns each triangle's winding around, so it is turned back: the front face
+// stays the one the normals point out of, for shading and for --cull alike.
 void apply_transform(TriangleMesh& mesh, const glm::mat4& world_from_object) {
-  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(glm::mat3(world_from_object)));
+  const glm::mat3 linear(world_from_object);
+  const glm::mat3 normal_matrix = glm::transpose(glm::inverse(linear));
   for (size_t v = 0; v < mesh.positions.size(); ++v) {
     mesh.positions[v] = glm::vec3(world_from_object * glm::vec4(mesh.positions[v], 1.0f));
     const glm::vec3 n = normal_matrix * mesh.normals[v];
     const float length = glm::length(n);
     mesh.normals[v] = length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f);
   }
+  if (glm::determinant(linear) < 0.0f)
+    for (glm::uvec3& t : mesh.indices) std::swap(t[1], t[2]);
 }
 
 void append_scene(Scene& into, Scene&& part, const std::string& name) {
@@ -148,18 +136,23 @@ void append_scene(Scene& into, Scene&& part, const std::string& name) {
 
 }  // namespace
 
-Scene load_json_scene(const std::string& path) {
-  const json root = parse_with_line(path);
+Scene load_json_scene(const std::string& path, LoadWarnings& warnings) {
+  const json root = parse_json_file(path);
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   Scene scene;
   scene.source = path;
   scene.materials.clear();
   bool have_camera = false;
+  bool allow_empty = false;
   {
     Fields top(path, "", root);
+    // An empty scene is an error unless the file says it means one.
+    const json* allow = top.get("allow_empty");
+    if (allow && !allow->is_boolean()) top.fail("expected true or false", "allow_empty");
+    allow_empty = allow && allow->get<bool>();
     const json* meshes = top.get("meshes");
-    if (!meshes || !meshes->is_array() || meshes->empty())
-      top.fail("expected a non-empty array", "meshes");
+    if (!meshes || !meshes->is_array() || (meshes->empty() && !allow_empty))
+      top.fail(allow_empty ? "expected an array" : "expected a non-empty array", "meshes");
     for (size_t i = 0; i < meshes->size(); ++i) {
       Fields m(path, "meshes[" + std::to_string(i) + "]", (*meshes)[i]);
       std::string source = m.string("source", "");
@@ -172,7 +165,7 @@ Scene load_json_scene(const std::string& path) {
         part = generate_scene(*make_generator(source), source);
       } else {
         part.materials.push_back(Material{});
-        load_obj(source, part);
+        load_obj(source, part, warnings);
       }
       // Transform: world_from_object = translate * rotate * scale, as the file lists them.
       glm::mat4 world_from_object(1.0f);
@@ -258,11 +251,12 @@ Scene load_json_scene(const std::string& path) {
       top.fail("unknown mode '" + shading + "'; known modes: " + shading_mode_names(), "shading");
     scene.shading = *mode;
   }
-  if (!have_camera) {
-    const CameraParams framed = frame_bounds(scene.bounds());
-    scene.camera = framed;
-  }
+  if (scene.mesh.triangle_count() == 0 && !allow_empty)
+    throw_input_error(path, 0,
+                      "the scene has no triangles (say \"allow_empty\": true if it should)");
   validate_mesh(scene.mesh, scene.materials.size(), path);
+  if (!have_camera && scene.mesh.triangle_count() > 0)
+    scene.camera = frame_scene(scene.bounds(), path);
   return scene;
 }
 

@@ -1,89 +1,248 @@
-// OBJ + MTL through tinyobjloader (https://github.com/tinyobjloader/tinyobjloader), in memory
-// (load_obj) and as a stream of triangles that never holds the mesh (open_obj_stream).
+// OBJ + MTL: the OBJ's statements through our own checked reader (obj_text.h), the MTL's
+// through tinyobjloader (https://github.com/tinyobjloader/tinyobjloader) after a check of its
+// numbers; in memory (load_obj) and as a stream of triangles that never holds the mesh
+// (open_obj_stream).
 //
-// Both paths triangulate a polygon the same way, as a fan from its first vertex (OBJ
-// exporters write convex polygons), and number triangles in file order, so a streamed OBJ
-// and a loaded one give the same triangle ids.
+// Both paths triangulate a polygon the same way, by ear clipping (polygon_triangulation.h),
+// and number triangles in file order, so a streamed OBJ and a loaded one give the same
+// triangle ids.
 #include "common/obj_loader.h"
 
 #include <tiny_obj_loader.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
-#include <fstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 #include "common/error.h"
 #include "common/hit.h"
+#include "common/model_paths.h"
 #include "common/obj_text.h"
+#include "common/polygon_triangulation.h"
 #include "common/texture.h"
 
 namespace rvr {
 
 namespace {
 
-std::string folder_of(const std::string& path) {
-  const std::filesystem::path parent = std::filesystem::path(path).parent_path();
-  return parent.empty() ? std::string(".") : parent.string();
+std::filesystem::path folder_of(const std::string& path) {
+  return std::filesystem::path(path).parent_path();
 }
 
-// Appends the MTL materials to the scene (textures resolved against `folder`) and returns
-// the scene index of the first one.
-uint32_t append_materials(const tinyobj::material_t* materials, size_t count,
-                          const std::string& folder, const std::string& obj_path, Scene& scene) {
-  const uint32_t first = uint32_t(scene.materials.size());
+// A material as tinyobjloader read it, and the MTL file it came from.
+struct MtlMaterial {
+  tinyobj::material_t material;
+  std::string mtl_path;
+};
+
+// Every material of every `mtllib`, in order. A library name may hold spaces ("mtllib my
+// materials.mtl"); only when no file has the whole name is it read as several names.
+std::vector<MtlMaterial> read_material_libraries(const std::string& obj_path,
+                                                 const ObjTextFacts& facts) {
+  std::vector<MtlMaterial> out;
+  std::vector<std::string> read;  // each library once
+  for (const ObjTextFacts::Statement& library : facts.material_libraries) {
+    std::vector<std::filesystem::path> files;
+    if (auto whole = find_model_file(folder_of(obj_path), library.argument)) {
+      files.push_back(*whole);
+    } else {
+      std::istringstream names(library.argument);
+      for (std::string name; names >> name;) {
+        auto file = find_model_file(folder_of(obj_path), name);
+        if (!file)
+          throw_input_error(
+              obj_path, library.line,
+              "material library '" + name + "' not found in " +
+                  (folder_of(obj_path).empty() ? std::string(".") : folder_of(obj_path).string()));
+        files.push_back(*file);
+      }
+    }
+    for (const std::filesystem::path& file : files) {
+      if (std::find(read.begin(), read.end(), file.string()) != read.end()) continue;
+      read.push_back(file.string());
+      validate_mtl_text(file.string());
+      const std::unique_ptr<std::istream> in = open_model_text(file.string());
+      std::vector<tinyobj::material_t> materials;
+      std::map<std::string, int> index;
+      std::string warn, err;
+      tinyobj::LoadMtl(&index, &materials, in.get(), &warn, &err);
+      if (!err.empty()) throw_input_error(file.string(), 0, err.substr(0, err.find('\n')));
+      for (tinyobj::material_t& m : materials) out.push_back({std::move(m), file.string()});
+    }
+  }
+  return out;
+}
+
+// Appends the materials to the scene, textures resolved against their MTL's folder (then the
+// OBJ's), and returns each name's scene index. A texture that is not there is a warning, and
+// the material keeps its Kd.
+std::map<std::string, uint32_t> append_materials(const std::vector<MtlMaterial>& materials,
+                                                 const std::string& obj_path, Scene& scene,
+                                                 LoadWarnings& warnings) {
+  std::map<std::string, uint32_t> index_of;
   std::map<std::string, int> texture_index;
   for (size_t i = 0; i < scene.textures.size(); ++i) texture_index[scene.textures[i].path] = int(i);
-  for (size_t i = 0; i < count; ++i) {
-    const tinyobj::material_t& src = materials[i];
+  for (const auto& [src, mtl_path] : materials) {
     Material m;
     m.name = src.name;
     m.kd = {src.diffuse[0], src.diffuse[1], src.diffuse[2]};
     m.ks = {src.specular[0], src.specular[1], src.specular[2]};
     m.ns = src.shininess > 0.0f ? src.shininess : 1.0f;
     if (!src.diffuse_texname.empty()) {
-      std::filesystem::path texture(src.diffuse_texname);
-      if (texture.is_relative()) texture = std::filesystem::path(folder) / texture;
-      const std::string key = texture.lexically_normal().string();
-      if (!std::filesystem::exists(key))
-        throw_input_error(obj_path, 0,
-                          "material '" + src.name + "': texture '" + src.diffuse_texname +
-                              "' not found (looked for " + key + ")");
-      auto it = texture_index.find(key);
-      if (it == texture_index.end()) {
-        scene.textures.push_back(load_texture(key));
-        it = texture_index.emplace(key, int(scene.textures.size()) - 1).first;
+      auto texture = find_model_file(folder_of(mtl_path), src.diffuse_texname);
+      if (!texture) texture = find_model_file(folder_of(obj_path), src.diffuse_texname);
+      if (!texture) {
+        warnings.add(mtl_path, 0,
+                     "material '" + src.name + "': texture '" + src.diffuse_texname +
+                         "' not found; its Kd is used");
+      } else {
+        auto it = texture_index.find(texture->string());
+        if (it == texture_index.end()) {
+          scene.textures.push_back(load_texture(texture->string()));
+          it = texture_index.emplace(texture->string(), int(scene.textures.size()) - 1).first;
+        }
+        m.kd_texture = it->second;
       }
-      m.kd_texture = it->second;
     }
+    index_of.emplace(m.name, uint32_t(scene.materials.size()));
     scene.materials.push_back(m);
   }
-  return first;
+  return index_of;
 }
 
-// tinyobjloader reports a missing MTL file only as a warning; we make it an error, since
-// rendering without the materials would be a silently wrong image.
-void check_warnings(const std::string& path, const std::string& warn) {
-  for (const char* fatal : {"not found", "Failed to load"}) {
-    const size_t at = warn.find(fatal);
-    if (at == std::string::npos) continue;
-    // quote the warning's own line, not just the first one
-    const size_t begin = warn.rfind('\n', at), end = warn.find('\n', at);
-    const size_t from = begin == std::string::npos ? 0 : begin + 1;
+// Materials, warnings and checks both paths share: reads the OBJ once (with `visitor`), then
+// its libraries; returns each material name's scene index.
+std::map<std::string, uint32_t> load_materials(const std::string& path, const ObjTextFacts& facts,
+                                               Scene& scene, LoadWarnings& warnings) {
+  if (facts.faces == 0)
     throw_input_error(
-        path, 0, "materials: " + warn.substr(from, end == std::string::npos ? end : end - from));
+        path, 0,
+        "has no faces (" + std::to_string(facts.positions) + " vertices): nothing to render");
+  if (facts.triangles >= kNoTriangle)
+    throw_input_error(path, 0, "too many triangles for 32-bit ids");
+  if (facts.lines_and_points > 0)
+    warnings.add(
+        path, 0,
+        std::to_string(facts.lines_and_points) + " line and point statements (l, p) are not drawn");
+  const std::map<std::string, uint32_t> index_of =
+      append_materials(read_material_libraries(path, facts), path, scene, warnings);
+  // A material the libraries lack would be a silently wrong image; with no library at all,
+  // the file was exported without one, and the default material is what it can have.
+  for (const ObjTextFacts::Statement& used : facts.materials_used) {
+    if (index_of.count(used.argument)) continue;
+    if (!facts.material_libraries.empty())
+      throw_input_error(path, used.line,
+                        "material '" + used.argument + "' not found in the material library");
+    warnings.add(path, used.line,
+                 "usemtl '" + used.argument + "' with no mtllib: the default material is used");
+    break;  // once is enough
   }
+  return index_of;
+}
+
+// The triangles of one face, as corner numbers, by ear clipping.
+void triangulate_face(std::span<const ObjCorner> corners, const std::vector<glm::vec3>& positions,
+                      std::vector<glm::vec3>& scratch,
+                      std::vector<std::array<uint32_t, 3>>& triangles) {
+  triangles.clear();
+  if (corners.size() == 3) {
+    triangles.push_back({0, 1, 2});
+    return;
+  }
+  scratch.clear();
+  for (const ObjCorner& c : corners) scratch.push_back(positions[size_t(c.position)]);
+  triangulate_polygon(scratch, triangles);
+}
+
+// The material a usemtl selects: the default (0) for a name no library has.
+uint32_t material_named(const std::map<std::string, uint32_t>& index_of, const std::string& name) {
+  const auto it = index_of.find(name);
+  return it == index_of.end() ? 0u : it->second;
 }
 
 struct VertexKey {
-  int position, normal, uv;
+  int64_t position, normal, uv;
   bool operator==(const VertexKey&) const = default;
 };
 struct VertexKeyHash {
   size_t operator()(const VertexKey& k) const {
-    return (size_t(uint32_t(k.position)) * 0x9E3779B97F4A7C15ull) ^
-           (size_t(uint32_t(k.normal)) * 0xC2B2AE3D27D4EB4Full) ^ size_t(uint32_t(k.uv));
+    return (size_t(k.position) * 0x9E3779B97F4A7C15ull) ^
+           (size_t(k.normal) * 0xC2B2AE3D27D4EB4Full) ^ size_t(k.uv);
   }
+};
+
+// Builds the mesh: one vertex per distinct (position, normal, uv) triple.
+class MeshBuilder final : public ObjVisitor {
+ public:
+  MeshBuilder(TriangleMesh& mesh, const std::map<std::string, uint32_t>& materials)
+      : mesh_(mesh), material_of_(materials), vertex_base_(mesh.positions.size()) {
+    mesh_.uvs.resize(mesh_.positions.size(), glm::vec2(0.0f));  // uvs are kept for every vertex
+  }
+  void position(glm::vec3 p) override { positions_.push_back(p); }
+  void normal(glm::vec3 n) override { normals_.push_back(n); }
+  void uv(glm::vec2 t) override { uvs_.push_back(t); }
+  void use_material(const std::string& name) override {
+    material_ = material_named(material_of_, name);
+  }
+  void face(std::span<const ObjCorner> corners) override {
+    triangulate_face(corners, positions_, scratch_, triangles_);
+    for (const auto& t : triangles_) {
+      mesh_.indices.emplace_back(vertex(corners[t[0]]), vertex(corners[t[1]]),
+                                 vertex(corners[t[2]]));
+      mesh_.materials.push_back(material_);
+    }
+  }
+
+  // Smooth normals where the file has none, computed over OBJ positions, so vertices split
+  // only by their uv still share one normal.
+  void finish(size_t first_triangle) {
+    if (std::find(needs_normal_.begin(), needs_normal_.end(), 1) == needs_normal_.end()) return;
+    std::vector<glm::uvec3> obj_triangles;
+    obj_triangles.reserve(mesh_.triangle_count() - first_triangle);
+    for (size_t t = first_triangle; t < mesh_.triangle_count(); ++t) {
+      const glm::uvec3 i = mesh_.indices[t];
+      obj_triangles.emplace_back(position_of_[i[0] - vertex_base_],
+                                 position_of_[i[1] - vertex_base_],
+                                 position_of_[i[2] - vertex_base_]);
+    }
+    const std::vector<glm::vec3> normals = smooth_normals(positions_, obj_triangles);
+    for (size_t v = 0; v < needs_normal_.size(); ++v)
+      if (needs_normal_[v]) mesh_.normals[vertex_base_ + v] = normals[position_of_[v]];
+  }
+
+ private:
+  uint32_t vertex(const ObjCorner& c) {
+    const VertexKey key{c.position, c.normal, c.uv};
+    auto [it, inserted] = vertex_of_.try_emplace(key, uint32_t(mesh_.positions.size()));
+    if (!inserted) return it->second;
+    mesh_.positions.push_back(positions_[size_t(c.position)]);
+    if (c.normal >= 0) {
+      const glm::vec3 n = normals_[size_t(c.normal)];
+      const float length = glm::length(n);
+      mesh_.normals.push_back(length > 0.0f ? n / length : glm::vec3(0.0f, 0.0f, 1.0f));
+    } else {
+      mesh_.normals.emplace_back(0.0f);
+    }
+    needs_normal_.push_back(c.normal < 0);
+    position_of_.push_back(uint32_t(c.position));
+    mesh_.uvs.push_back(c.uv >= 0 ? uvs_[size_t(c.uv)] : glm::vec2(0.0f));
+    return it->second;
+  }
+
+  TriangleMesh& mesh_;
+  const std::map<std::string, uint32_t>& material_of_;
+  const size_t vertex_base_;
+  std::vector<glm::vec3> positions_, normals_;
+  std::vector<glm::vec2> uvs_;
+  uint32_t material_ = 0;
+  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertex_of_;
+  std::vector<char> needs_normal_;     // per new vertex: the file gave it no normal
+  std::vector<uint32_t> position_of_;  // per new vertex: its OBJ position index
+  std::vector<glm::vec3> scratch_;
+  std::vector<std::array<uint32_t, 3>> triangles_;
 };
 
 }  // namespace
@@ -97,97 +256,31 @@ void check_obj_path(const std::string& path) {
   if (ext != ".obj") throw_input_error(path, 0, "expected an .obj mesh");
 }
 
-void load_obj(const std::string& path, Scene& scene) {
+void load_obj(const std::string& path, Scene& scene, LoadWarnings& warnings) {
   check_obj_path(path);
-  validate_obj_text(path);
-  tinyobj::ObjReaderConfig config;
-  config.triangulate = false;  // we fan-triangulate, like the stream does
-  config.mtl_search_path = folder_of(path);
-  tinyobj::ObjReader reader;
-  if (!reader.ParseFromFile(path, config))
-    throw_input_error(path, 0, "cannot parse OBJ: " + reader.Error());
-  check_warnings(path, reader.Warning());
-
-  const tinyobj::attrib_t& attrib = reader.GetAttrib();
-  const uint32_t material_base = append_materials(
-      reader.GetMaterials().data(), reader.GetMaterials().size(), folder_of(path), path, scene);
-  TriangleMesh& mesh = scene.mesh;
-  const size_t vertex_base = mesh.positions.size();
-  const size_t first_triangle = mesh.triangle_count();
-  mesh.uvs.resize(mesh.positions.size(), glm::vec2(0.0f));  // uvs are kept for every vertex
-  std::unordered_map<VertexKey, uint32_t, VertexKeyHash> vertex_of;
-  std::vector<char> needs_normal;     // per new vertex: the file gave it no normal
-  std::vector<uint32_t> position_of;  // per new vertex: its OBJ position index
-
-  auto vertex = [&](const tinyobj::index_t& idx) -> uint32_t {
-    const VertexKey key{idx.vertex_index, idx.normal_index, idx.texcoord_index};
-    auto [it, inserted] = vertex_of.try_emplace(key, uint32_t(mesh.positions.size()));
-    if (!inserted) return it->second;
-    const float* p = &attrib.vertices[3 * size_t(idx.vertex_index)];
-    mesh.positions.emplace_back(p[0], p[1], p[2]);
-    if (idx.normal_index >= 0) {
-      const float* n = &attrib.normals[3 * size_t(idx.normal_index)];
-      const glm::vec3 normal(n[0], n[1], n[2]);
-      const float length = glm::length(normal);
-      mesh.normals.push_back(length > 0.0f ? normal / length : glm::vec3(0.0f, 0.0f, 1.0f));
-    } else {
-      mesh.normals.emplace_back(0.0f);
-    }
-    needs_normal.push_back(idx.normal_index < 0);
-    position_of.push_back(uint32_t(idx.vertex_index));
-    if (idx.texcoord_index >= 0) {
-      mesh.uvs.emplace_back(attrib.texcoords[2 * size_t(idx.texcoord_index)],
-                            attrib.texcoords[2 * size_t(idx.texcoord_index) + 1]);
-    } else {
-      mesh.uvs.emplace_back(0.0f);
-    }
-    return it->second;
-  };
-
-  for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-    MeshPart part{shape.name, mesh.triangle_count(), 0};
-    size_t offset = 0;
-    for (size_t f = 0; f < shape.mesh.num_face_vertices.size(); ++f) {
-      const int n = shape.mesh.num_face_vertices[f];
-      const int material = shape.mesh.material_ids.empty() ? -1 : shape.mesh.material_ids[f];
-      const uint32_t first = vertex(shape.mesh.indices[offset]);
-      for (int k = 1; k + 1 < n; ++k) {
-        mesh.indices.emplace_back(first, vertex(shape.mesh.indices[offset + k]),
-                                  vertex(shape.mesh.indices[offset + k + 1]));
-        mesh.materials.push_back(material < 0 ? 0u : material_base + uint32_t(material));
-      }
-      offset += size_t(n);
-    }
-    part.triangle_count = mesh.triangle_count() - part.first_triangle;
-    scene.parts.push_back(part);
-  }
-
-  // Smooth normals where the file has none, computed over OBJ positions, so vertices split
-  // only by their uv still share one normal.
-  if (std::find(needs_normal.begin(), needs_normal.end(), 1) != needs_normal.end()) {
-    std::vector<glm::vec3> obj_positions(attrib.vertices.size() / 3);
-    for (size_t v = 0; v < obj_positions.size(); ++v)
-      obj_positions[v] = {attrib.vertices[3 * v], attrib.vertices[3 * v + 1],
-                          attrib.vertices[3 * v + 2]};
-    std::vector<glm::uvec3> obj_triangles;
-    obj_triangles.reserve(mesh.triangle_count());
-    for (size_t t = first_triangle; t < mesh.triangle_count(); ++t) {
-      const glm::uvec3 i = mesh.indices[t];
-      obj_triangles.emplace_back(position_of[i[0] - vertex_base], position_of[i[1] - vertex_base],
-                                 position_of[i[2] - vertex_base]);
-    }
-    const std::vector<glm::vec3> normals = smooth_normals(obj_positions, obj_triangles);
-    for (size_t v = 0; v < needs_normal.size(); ++v)
-      if (needs_normal[v]) mesh.normals[vertex_base + v] = normals[position_of[v]];
-  }
+  // The materials first (the faces refer to them by name), from a pass that also checks.
+  const ObjTextFacts facts = validate_obj_text(path);
+  const std::map<std::string, uint32_t> material_of = load_materials(path, facts, scene, warnings);
+  const size_t first_triangle = scene.mesh.triangle_count();
+  MeshBuilder builder(scene.mesh, material_of);
+  read_obj_text(path, builder);
+  builder.finish(first_triangle);
+  scene.parts.push_back(
+      MeshPart{path, first_triangle, scene.mesh.triangle_count() - first_triangle});
 }
 
 // ---- Streaming --------------------------------------------------------------------------
-// Pass 1 (when the stream opens) keeps the positions and materials; each for_each_chunk is a
-// pass over the faces through the callback API, emitting triangles with face normals (the
-// file's normals are not kept: that is the point of streaming).
+// Opening the stream keeps the positions and materials; each for_each_chunk is a pass over
+// the faces, emitting triangles with face normals (the file's normals are not kept: that is
+// the point of streaming).
 
 namespace {
+
+class PositionCollector final : public ObjVisitor {
+ public:
+  void position(glm::vec3 p) override { positions.push_back(p); }
+  std::vector<glm::vec3> positions;
+};
 
 class ObjStream final : public TriangleStream {
  public:
@@ -199,61 +292,51 @@ class ObjStream final : public TriangleStream {
         triangles_(triangles) {}
 
   void for_each_chunk(size_t max_chunk, const ChunkConsumer& consume) override {
-    struct Pass {
-      ObjStream* self;
-      const ChunkConsumer* consume;
-      std::vector<Triangle> triangles;
-      std::vector<uint32_t> ids;
-      size_t count = 0;
-      uint32_t next_id = 0;
-      int64_t vertices_seen = 0;
-      uint32_t material = 0;
-      void flush() {
-        if (count == 0) return;
-        (*consume)(std::span<const Triangle>(triangles.data(), count),
-                   std::span<const uint32_t>(ids.data(), count));
-        count = 0;
+    class Pass final : public ObjVisitor {
+     public:
+      Pass(const ObjStream& stream, const ChunkConsumer& consume, size_t max_chunk)
+          : stream_(stream), consume_(consume), triangles_(std::max<size_t>(1, max_chunk)) {
+        ids_.resize(triangles_.size());
       }
-    } pass{this, &consume, std::vector<Triangle>(std::max<size_t>(1, max_chunk)), {}, 0, 0, 0, 0};
-    pass.ids.resize(pass.triangles.size());
-
-    tinyobj::callback_t cb;
-    cb.vertex_cb = [](void* user, tinyobj::real_t, tinyobj::real_t, tinyobj::real_t,
-                      tinyobj::real_t) { ++static_cast<Pass*>(user)->vertices_seen; };
-    cb.usemtl_cb = [](void* user, const char* name, int) {
-      Pass& p = *static_cast<Pass*>(user);
-      auto it = p.self->material_of_.find(name);
-      p.material = it == p.self->material_of_.end() ? 0u : it->second;
-    };
-    cb.index_cb = [](void* user, tinyobj::index_t* indices, int n) {
-      Pass& p = *static_cast<Pass*>(user);
-      auto position = [&](int raw) {
-        const int64_t i = raw > 0 ? raw - 1 : p.vertices_seen + raw;  // OBJ: 1-based or relative
-        return p.self->positions_[size_t(i)];
-      };
-      for (int k = 1; k + 1 < n; ++k) {
-        Triangle& t = p.triangles[p.count];
-        t.p[0] = position(indices[0].vertex_index);
-        t.p[1] = position(indices[k].vertex_index);
-        t.p[2] = position(indices[k + 1].vertex_index);
-        glm::vec3 normal = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
-        const float length = glm::length(normal);
-        normal = length > 0.0f ? normal / length : glm::vec3(0.0f, 0.0f, 1.0f);
-        for (int c = 0; c < 3; ++c) {
-          t.n[c] = normal;
-          t.uv[c] = glm::vec2(0.0f);
+      void use_material(const std::string& name) override {
+        material_ = material_named(stream_.material_of_, name);
+      }
+      void face(std::span<const ObjCorner> corners) override {
+        triangulate_face(corners, stream_.positions_, scratch_, face_triangles_);
+        for (const auto& f : face_triangles_) {
+          Triangle& t = triangles_[count_];
+          for (int c = 0; c < 3; ++c) t.p[c] = stream_.positions_[size_t(corners[f[c]].position)];
+          glm::vec3 normal = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
+          const float length = glm::length(normal);
+          normal = length > 0.0f ? normal / length : glm::vec3(0.0f, 0.0f, 1.0f);
+          for (int c = 0; c < 3; ++c) {
+            t.n[c] = normal;
+            t.uv[c] = glm::vec2(0.0f);
+          }
+          t.material = material_;
+          ids_[count_] = next_id_++;
+          if (++count_ == triangles_.size()) flush();
         }
-        t.material = p.material;
-        p.ids[p.count] = p.next_id++;
-        if (++p.count == p.triangles.size()) p.flush();
       }
-    };
-    std::ifstream in(path_);
-    if (!in) throw_input_error(path_, 0, "cannot open file");
-    std::string warn, err;
-    // No material reader: the materials were read when the stream opened.
-    if (!tinyobj::LoadObjWithCallback(in, cb, &pass, nullptr, &warn, &err))
-      throw_input_error(path_, 0, "cannot parse OBJ: " + err);
+      void flush() {
+        if (count_ == 0) return;
+        consume_(std::span<const Triangle>(triangles_.data(), count_),
+                 std::span<const uint32_t>(ids_.data(), count_));
+        count_ = 0;
+      }
+
+     private:
+      const ObjStream& stream_;
+      const ChunkConsumer& consume_;
+      std::vector<Triangle> triangles_;
+      std::vector<uint32_t> ids_;
+      size_t count_ = 0;
+      uint32_t next_id_ = 0;
+      uint32_t material_ = 0;
+      std::vector<glm::vec3> scratch_;
+      std::vector<std::array<uint32_t, 3>> face_triangles_;
+    } pass(*this, consume, max_chunk);
+    read_obj_text(path_, pass);
     pass.flush();
   }
   uint64_t size_hint() const override { return triangles_; }
@@ -268,52 +351,14 @@ class ObjStream final : public TriangleStream {
 
 }  // namespace
 
-std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment) {
+std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment,
+                                                LoadWarnings& warnings) {
   check_obj_path(path);
-  validate_obj_text(path);
-  struct Collect {
-    std::vector<glm::vec3> positions;
-    std::vector<tinyobj::material_t> materials;
-    std::vector<std::string> used_materials;  // every usemtl name, in order
-    uint64_t triangles = 0;
-  } collect;
-  tinyobj::callback_t cb;
-  cb.vertex_cb = [](void* user, tinyobj::real_t x, tinyobj::real_t y, tinyobj::real_t z,
-                    tinyobj::real_t) {
-    static_cast<Collect*>(user)->positions.emplace_back(x, y, z);
-  };
-  cb.index_cb = [](void* user, tinyobj::index_t*, int n) {
-    static_cast<Collect*>(user)->triangles += uint64_t(std::max(0, n - 2));
-  };
-  cb.usemtl_cb = [](void* user, const char* name, int) {
-    static_cast<Collect*>(user)->used_materials.emplace_back(name);
-  };
-  cb.mtllib_cb = [](void* user, const tinyobj::material_t* materials, int n) {
-    auto& all = static_cast<Collect*>(user)->materials;
-    all.insert(all.end(), materials, materials + n);
-  };
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, 0, "cannot open file");
-  tinyobj::MaterialFileReader material_reader(folder_of(path) + "/");
-  std::string warn, err;
-  if (!tinyobj::LoadObjWithCallback(in, cb, &collect, &material_reader, &warn, &err))
-    throw_input_error(path, 0, "cannot parse OBJ: " + err);
-  check_warnings(path, warn);
-  if (collect.triangles >= kNoTriangle)
-    throw_input_error(path, 0, "too many triangles for 32-bit ids");
-
-  const uint32_t base = append_materials(collect.materials.data(), collect.materials.size(),
-                                         folder_of(path), path, environment);
-  std::map<std::string, uint32_t> material_of;
-  for (size_t i = 0; i < collect.materials.size(); ++i)
-    material_of.emplace(collect.materials[i].name, base + uint32_t(i));
-  // As load_obj does: a material the MTL lacks would be a silently wrong image.
-  for (const std::string& name : collect.used_materials)
-    if (!material_of.count(name))
-      throw_input_error(path, 0,
-                        "materials: material '" + name + "' not found in the material library");
+  PositionCollector collect;
+  const ObjTextFacts facts = read_obj_text(path, collect);
+  std::map<std::string, uint32_t> material_of = load_materials(path, facts, environment, warnings);
   return std::make_unique<ObjStream>(path, std::move(collect.positions), std::move(material_of),
-                                     collect.triangles);
+                                     facts.triangles);
 }
 
 }  // namespace rvr

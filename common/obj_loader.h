@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include "common/load_warnings.h"
 #include "common/scene.h"
 #include "common/triangle_stream.h"
 
@@ -11,11 +12,13 @@ namespace rvr {
 // Throws InputError unless `path` is an existing regular file named *.obj.
 void check_obj_path(const std::string& path);
 
-// Appends the OBJ's triangles, vertices and materials to `scene`.
-void load_obj(const std::string& path, Scene& scene);
+// Appends the OBJ's triangles, vertices and materials to `scene`; what it drops (a missing
+// texture, a `usemtl` with no material library, lines and points) goes to `warnings`.
+void load_obj(const std::string& path, Scene& scene, LoadWarnings& warnings);
 
-// Reads the OBJ's positions and materials (into `environment`) and returns a stream of its
+// Reads the OBJ's materials (into `environment`) and positions and returns a stream of its
 // triangles, which holds only the positions.
-std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment);
+std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment,
+                                                LoadWarnings& warnings);
 
 }  // namespace rvr

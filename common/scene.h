@@ -99,7 +99,8 @@ struct Scene {
   CameraParams camera;        // width and height are replaced by the render's size
   glm::vec3 background{0.05f, 0.05f, 0.08f};  // linear RGB of samples that hit nothing
   ShadingMode shading = ShadingMode::Phong;   // the scene file's choice; the command line wins
-  Bounds streamed_bounds;  // the bounds of a mesh that streams past instead (mesh empty)
+  Bounds streamed_bounds;             // the bounds of a mesh that streams past instead (mesh empty)
+  std::vector<std::string> warnings;  // what loading dropped or worked around (load_warnings.h)
 
   Bounds bounds() const;  // of the mesh, or streamed_bounds when the mesh is not held
 };

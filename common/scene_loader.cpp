@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "common/camera.h"
 #include "common/error.h"
 #include "common/generators.h"
 #include "common/obj_loader.h"
@@ -30,21 +31,49 @@ void check_exists(const std::string& path) {
 }
 }  // namespace
 
-Scene load_scene(const std::string& source) {
+CameraParams frame_scene(const Bounds& bounds, const std::string& source) {
+  if (!bounds.empty() && bounds.lo == bounds.hi) {
+    const glm::vec3 p = bounds.lo;
+    throw_input_error(source, 0,
+                      "every vertex lies at one point (" + number_text(p.x) + ", " +
+                          number_text(p.y) + ", " + number_text(p.z) +
+                          "): the scene has no extent to frame");
+  }
+  const CameraParams camera = frame_bounds(bounds);
+  try {
+    (void)Camera(camera);
+  } catch (const InputError& e) {
+    const glm::vec3 lo = bounds.lo, hi = bounds.hi;
+    throw_input_error(source, 0,
+                      "the automatic camera cannot frame the scene's bounds (" + number_text(lo.x) +
+                          ", " + number_text(lo.y) + ", " + number_text(lo.z) + ") to (" +
+                          number_text(hi.x) + ", " + number_text(hi.y) + ", " + number_text(hi.z) +
+                          "): " + e.what() +
+                          "; give a camera in a JSON scene, or move the scene nearer the origin");
+  }
+  return camera;
+}
+
+Scene load_scene(const std::string& source, const LoadOptions& options) {
   if (source.starts_with("gen:")) return generate_scene(*make_generator(source), source);
   check_exists(source);
   const std::string ext = extension_of(source);
-  if (ext == ".json") return load_json_scene(source);
-  if (ext != ".obj") unknown_kind(source);
+  LoadWarnings warnings(options);
   Scene scene;
-  scene.source = source;
-  load_obj(source, scene);
-  validate_mesh(scene.mesh, scene.materials.size(), source);
-  scene.camera = frame_bounds(scene.bounds());  // and, with no lights, the headlight
+  if (ext == ".json") {
+    scene = load_json_scene(source, warnings);
+  } else {
+    if (ext != ".obj") unknown_kind(source);
+    scene.source = source;
+    load_obj(source, scene, warnings);
+    validate_mesh(scene.mesh, scene.materials.size(), source);
+    scene.camera = frame_scene(scene.bounds(), source);  // and, with no lights, the headlight
+  }
+  scene.warnings = warnings.messages();
   return scene;
 }
 
-StreamedScene open_scene_stream(const std::string& source) {
+StreamedScene open_scene_stream(const std::string& source, const LoadOptions& options) {
   StreamedScene out;
   if (source.starts_with("gen:")) {
     auto generator = make_generator(source);
@@ -58,7 +87,9 @@ StreamedScene open_scene_stream(const std::string& source) {
   if (extension_of(source) != ".obj")
     throw_input_error(source, 0, "only .obj files and gen: scenes can be streamed");
   out.environment.source = source;
-  out.triangles = open_obj_stream(source, out.environment);
+  LoadWarnings warnings(options);
+  out.triangles = open_obj_stream(source, out.environment, warnings);
+  out.environment.warnings = warnings.messages();
   // Frame the bounds the way load_scene does, so both paths see the same camera.
   Bounds bounds;
   out.triangles->for_each_chunk(
@@ -66,7 +97,7 @@ StreamedScene open_scene_stream(const std::string& source) {
         for (const Triangle& t : triangles)
           for (const glm::vec3& p : t.p) bounds.grow(p);
       });
-  out.environment.camera = frame_bounds(bounds);
+  out.environment.camera = frame_scene(bounds, source);
   out.environment.streamed_bounds = bounds;
   return out;
 }

@@ -9,7 +9,9 @@ rvr_add_test(rvr_common_tests
     test_json_scene.cpp
     test_keep_heap.cpp
     test_obj_loader.cpp
+    test_obj_quirks.cpp
     test_options.cpp
+    test_polygon_triangulation.cpp
     test_output_file.cpp
     test_process_memory.cpp
     test_registry.cpp

@@ -168,3 +168,93 @@ TEST(SceneLoader, UnknownKindsAreErrors) {
 
 }  // namespace
 }  // namespace rvr
+
+namespace rvr {
+namespace {
+
+// A mirroring scale turns the triangles' winding around; the loader turns it back, so the
+// front face is still the one its normals point out of.
+TEST(JsonScene, MirroringTransformsKeepFrontFacesAndNormalsOutward) {
+  TempFolder dir;
+  dir.write("tri.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1\n");
+  for (const char* scale : {"[-1, 1, 1]", "[1, -2, 1]", "[1, 1, -1]", "-1", "[-1, -1, 1]"}) {
+    SCOPED_TRACE(scale);
+    const Scene scene = load_scene(dir.write(
+        "s.json", std::string(R"({"meshes": [{"source": "tri.obj", "scale": )") + scale + "}]}"));
+    const Triangle t = scene.mesh.triangle(0);
+    const glm::vec3 face = glm::cross(t.p[1] - t.p[0], t.p[2] - t.p[0]);
+    for (int c = 0; c < 3; ++c) EXPECT_GT(glm::dot(face, t.n[c]), 0.0f) << c;
+  }
+  // z mirrored: the normal (0, 0, 1) becomes (0, 0, -1), by the inverse transpose
+  const Scene flipped = load_scene(
+      dir.write("z.json", R"({"meshes": [{"source": "tri.obj", "scale": [1, 1, -1]}]})"));
+  EXPECT_EQ(flipped.mesh.triangle(0).n[0], glm::vec3(0, 0, -1));
+}
+
+TEST(JsonScene, DuplicateKeysAreErrorsNamingWhere) {
+  TempFolder dir;
+  dir.write("tri.obj", kTriangleObj);
+  expect_input_error(
+      [&] {
+        load_scene(dir.write("a.json", R"({"meshes": [{"source": "tri.obj"}], "shading": "flat",
+                                          "shading": "id"})"));
+      },
+      {"a.json", "the top-level object", "'shading' is given twice"});
+  expect_input_error(
+      [&] {
+        load_scene(dir.write("b.json", R"({"meshes": [{"source": "tri.obj"},
+            {"source": "tri.obj", "scale": 1, "scale": 2}]})"));
+      },
+      {"b.json", "meshes[1]", "'scale' is given twice"});
+  // the same key in two objects is fine
+  EXPECT_NO_THROW(load_scene(dir.write(
+      "c.json",
+      R"({"meshes": [{"source": "tri.obj", "scale": 1}, {"source": "tri.obj", "scale": 2}]})")));
+}
+
+TEST(JsonScene, NumberOverflowNamesFileAndLine) {
+  TempFolder dir;
+  expect_input_error(
+      [&] {
+        load_scene(dir.write("o.json",
+                             "{\"meshes\": [{\"source\": \"gen:sphere\"}],\n"
+                             "\"camera\": {\"fov\": 1e999}}"));
+      },
+      {"o.json:2", "number overflow", "1e999"});
+}
+
+TEST(JsonScene, AnEmptySceneMustBeAskedFor) {
+  TempFolder dir;
+  expect_input_error([&] { load_scene(dir.write("e.json", R"({"meshes": []})")); },
+                     {"e.json", "non-empty"});
+  const Scene empty = load_scene(dir.write("ok.json", R"({"meshes": [], "allow_empty": true})"));
+  EXPECT_EQ(empty.mesh.triangle_count(), 0u);
+  expect_input_error(
+      [&] { load_scene(dir.write("b.json", R"({"meshes": [], "allow_empty": "yes"})")); },
+      {"b.json", "allow_empty", "true or false"});
+  // an OBJ without faces is still an error: likely the wrong file
+  dir.write("v.obj", "v 0 0 0\n");
+  expect_input_error(
+      [&] {
+        load_scene(
+            dir.write("v.json", R"({"meshes": [{"source": "v.obj"}], "allow_empty": true})"));
+      },
+      {"v.obj", "no faces"});
+}
+
+TEST(JsonScene, TheAutomaticCameraBlamesTheSceneNotACamera) {
+  TempFolder dir;
+  dir.write("same.obj", "v 2 2 2\nv 2 2 2\nv 2 2 2\nf 1 2 3\n");
+  expect_input_error(
+      [&] { load_scene(dir.write("s.json", R"({"meshes": [{"source": "same.obj"}]})")); },
+      {"s.json", "every vertex lies at one point (2, 2, 2)"});
+  expect_input_error([&] { load_scene(dir.path("same.obj")); }, {"same.obj", "one point"});
+  dir.write("e9.obj", "v 0 0 0\nv 1e9 0 0\nv 0 1 0\nf 1 2 3\n");
+  expect_input_error([&] { load_scene(dir.path("e9.obj")); },
+                     {"e9.obj", "automatic camera cannot frame", "(0, 0, 0) to (1e+09, 1, 0)"});
+  expect_input_error([&] { open_scene_stream(dir.path("e9.obj")); },
+                     {"e9.obj", "automatic camera"});
+}
+
+}  // namespace
+}  // namespace rvr

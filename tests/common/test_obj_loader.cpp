@@ -6,6 +6,7 @@
 #include "common/error.h"
 #include "common/image_io.h"
 #include "common/obj_loader.h"
+#include "common/obj_text.h"
 #include "common/scene_loader.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
@@ -109,14 +110,6 @@ TEST(ObjLoader, TexturesResolveAgainstTheObjFolder) {
   EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd_texture, 0);
 }
 
-TEST(ObjLoader, MissingTextureIsAnErrorNamingIt) {
-  TempFolder dir;
-  dir.write("t.mtl", "newmtl textured\nmap_Kd nowhere.png\n");
-  const std::string obj =
-      dir.write("t.obj", "mtllib t.mtl\nusemtl textured\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  expect_input_error([&] { load_scene(obj); }, {"t.obj", "nowhere.png", "not found"});
-}
-
 TEST(ObjLoader, MissingMaterialLibraryIsAnError) {
   TempFolder dir;
   const std::string obj =
@@ -189,8 +182,10 @@ TEST(ObjLoader, HugeCoordinatesAreRefused) {
 TEST(ObjLoader, NonObjMeshSourcesAreRefused) {
   TempFolder dir;
   Scene scene;
-  expect_input_error([&] { load_obj(dir.write("a.ply", "ply\n"), scene); }, {"a.ply", ".obj"});
-  expect_input_error([&] { load_obj(dir.path(""), scene); }, {"not a file"});
+  LoadWarnings warnings;
+  expect_input_error([&] { load_obj(dir.write("a.ply", "ply\n"), scene, warnings); },
+                     {"a.ply", ".obj"});
+  expect_input_error([&] { load_obj(dir.path(""), scene, warnings); }, {"not a file"});
 }
 
 TEST(ObjLoader, BadFacesAreRefused) {
@@ -208,17 +203,18 @@ TEST(ObjLoader, BadFacesAreRefused) {
       {"d.obj:4", "texture coordinate"});
 }
 
-TEST(ObjLoader, FacesBeyondTinyobjloadersByteAreRefused) {
-  // tinyobjloader keeps a face's vertex count in one byte: 256 would silently become 0.
+TEST(ObjLoader, FacesBeyondTheLimitAreRefused) {
+  // Ear clipping's cost grows with the square of a concave face: kMaxFaceVertices bounds it.
   TempFolder dir;
   std::string text;
-  for (int i = 0; i < 256; ++i)
-    text += "v " + std::to_string(std::cos(i * 0.0245)) + " " +
-            std::to_string(std::sin(i * 0.0245)) + " 0\n";
+  for (int i = 0; i <= kMaxFaceVertices; ++i)
+    text += "v " + std::to_string(std::cos(i * 0.0015)) + " " +
+            std::to_string(std::sin(i * 0.0015)) + " 0\n";
   text += "f";
-  for (int i = 1; i <= 256; ++i) text += " " + std::to_string(i);
+  for (int i = 1; i <= kMaxFaceVertices + 1; ++i) text += " " + std::to_string(i);
   text += "\n";
-  expect_input_error([&] { load_scene(dir.write("big.obj", text)); }, {"big.obj:257", "255"});
+  expect_input_error([&] { load_scene(dir.write("big.obj", text)); },
+                     {"big.obj:4098", "4097 vertices", "at most 4096"});
 }
 
 TEST(ObjLoader, TrailingCommentsAreAllowed) {

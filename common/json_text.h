@@ -1,0 +1,12 @@
+#pragma once
+// A JSON file parsed strictly, for scene files: a syntax error, a number too large for a
+// double ("fov": 1e999) or a key given twice in one object is an InputError naming the file
+// and line (nlohmann::json would keep the last of two keys, silently).
+#include <nlohmann/json.hpp>
+#include <string>
+
+namespace rvr {
+
+nlohmann::json parse_json_file(const std::string& path);
+
+}  // namespace rvr
