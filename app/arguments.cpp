@@ -52,6 +52,31 @@ ShadingMode parse_shading(const std::string& text) {
   return *mode;
 }
 
+void check_repeat(int repeat) {
+  if (repeat < 1 || repeat > 1000)
+    throw_input_error("--repeat must be 1 to 1000, got " + std::to_string(repeat));
+}
+
+void check_render_command_line(const std::string& renderer, const RenderSettings& settings,
+                               bool stream) {
+  as_usage_error([&] {
+    check_render_settings(settings);
+    const std::unique_ptr<Renderer> chosen = all_renderers().create(renderer);
+    (void)chosen->options().parse(settings.options, renderer);
+    const bool ray_caster = renderer.starts_with("raycast:");
+    const bool rasterizer = renderer.starts_with("raster:");
+    if (ray_caster && settings.deferred)
+      throw_input_error("--deferred is a raster option: " + renderer +
+                        " shades each sample once already");
+    if (ray_caster && settings.wireframe != LineAlgorithm::None)
+      throw_input_error("--wireframe is a raster option: " + renderer + " does not draw lines");
+    if (rasterizer && settings.shadows)
+      throw_input_error("--shadows needs a ray caster (a shadow ray per sample and light): " +
+                        renderer + " only sees what the camera sees");
+    if (stream && !chosen->can_stream()) throw_input_error(cannot_stream_message(renderer));
+  });
+}
+
 std::string renderer_list() {
   constexpr int kNameWidth = 18;
   const RendererRegistry registry = all_renderers();

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "common/load_warnings.h"
 #include "common/renderer.h"
 #include "common/verdict.h"
 
@@ -23,12 +24,14 @@ struct RenderCommand {
   std::string stats_out;  // optional: Stats as JSON
   int repeat = 1;
   bool stream = false;
+  LoadOptions load;  // --strict
 };
 int run_render(const RenderCommand& command, std::ostream& log);
 
 struct InfoCommand {
   std::string scene;
   RenderSettings settings;
+  LoadOptions load;
 };
 int run_info(const InfoCommand& command, std::ostream& log);
 
@@ -39,6 +42,7 @@ struct CompareCommand {
   bool shading_given = false;
   std::string out_dir = "out";
   Thresholds thresholds;  // each renderer against the first
+  LoadOptions load;
 };
 inline constexpr int kExitComparisonFailed = 3;
 // Returns 0 when every comparison passes or warns, kExitComparisonFailed when one fails.

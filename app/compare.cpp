@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <ostream>
 
@@ -53,7 +54,8 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     renderers.push_back(registry.create(n));  // unknown names fail early
 
   const int64_t load_start = monotonic_ns();
-  const Scene scene = load_scene(c.scene);
+  const Scene scene = load_scene(c.scene, c.load);
+  print_load_warnings(scene, std::cerr);
   const double load = double(monotonic_ns() - load_start) * 1e-9;
   RenderSettings settings = c.settings;
   if (!c.shading_given) settings.shading = scene.shading;

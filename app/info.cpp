@@ -1,5 +1,6 @@
 // rvr info: what a scene holds, and what each renderer expects to need for it.
 #include <iomanip>
+#include <iostream>
 #include <ostream>
 
 #include "app/commands.h"
@@ -12,7 +13,8 @@ namespace rvr {
 
 int run_info(const InfoCommand& c, std::ostream& log) {
   check_render_settings(c.settings);
-  const Scene scene = load_scene(c.scene);
+  const Scene scene = load_scene(c.scene, c.load);
+  print_load_warnings(scene, std::cerr);
   const Bounds b = scene.bounds();
   log << "scene      " << c.scene << "\n";
   log << "triangles  " << scene.mesh.triangle_count() << "\n";

@@ -1,6 +1,7 @@
 // The `rvr` command: parses the command line into app/commands.h structs and runs them.
-// Exit codes: 0 success, 1 bad input or a failed render, 2 a usage error, 3 a comparison that
-// failed its thresholds.
+// Exit codes: 0 success, 1 bad input or a failed render, 2 a misused command line (CLI11's
+// errors and rvr::UsageError: a value out of range, an option that does not apply), 3 a
+// comparison that failed its thresholds.
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cctype>
@@ -11,6 +12,7 @@
 
 #include "app/arguments.h"
 #include "app/commands.h"
+#include "app/renderers.h"
 #include "common/error.h"
 #include "common/generators.h"
 #include "common/shading.h"
@@ -25,7 +27,10 @@ struct SettingsOptions {
   std::string wireframe;
   std::vector<std::string> options;
 
-  void add_to(CLI::App& app, rvr::RenderSettings& s, bool rendering) {
+  void add_to(CLI::App& app, rvr::RenderSettings& s, rvr::LoadOptions& load, bool rendering) {
+    app.add_flag("--strict", load.strict,
+                 "refuse a scene that loads only with warnings (a missing texture, a usemtl "
+                 "with no mtllib, ...)");
     app.add_option("--size", size, "image size in pixels, WIDTHxHEIGHT")->capture_default_str();
     app.add_option("--spp", s.spp, "samples per pixel: 1, 4 or 16")->capture_default_str();
     if (!rendering) return;
@@ -44,13 +49,17 @@ struct SettingsOptions {
                    "renderer-specific KEY=VALUE, repeatable, each key once "
                    "(e.g. quality=high; each renderer's are listed below)");
   }
-  // Fills the settings from the strings; returns whether --shading was given.
+  // Fills the settings from the strings and checks their ranges; returns whether --shading
+  // was given. A bad value is a misused command line (UsageError, exit 2).
   bool apply(rvr::RenderSettings& s) const {
-    std::tie(s.width, s.height) = rvr::parse_size(size);
-    for (const std::string& o : options) rvr::parse_option(o, s);
-    if (!wireframe.empty()) s.wireframe = rvr::parse_line_algorithm(wireframe);
-    if (!shading.empty()) s.shading = rvr::parse_shading(shading);
-    return !shading.empty();
+    return rvr::as_usage_error([&] {
+      std::tie(s.width, s.height) = rvr::parse_size(size);
+      for (const std::string& o : options) rvr::parse_option(o, s);
+      if (!wireframe.empty()) s.wireframe = rvr::parse_line_algorithm(wireframe);
+      if (!shading.empty()) s.shading = rvr::parse_shading(shading);
+      rvr::check_render_settings(s);
+      return !shading.empty();
+    });
   }
 };
 
@@ -143,7 +152,7 @@ int main(int argc, char** argv) {
   render_cmd->add_option("scene", render.scene, "the scene: .obj, .json or gen:...")->required();
   render_cmd->add_option("--renderer,-r", render.renderer, "renderer name (see the list below)")
       ->capture_default_str();
-  render_settings.add_to(*render_cmd, render.settings, true);
+  render_settings.add_to(*render_cmd, render.settings, render.load, true);
   render_cmd
       ->add_option("--out,-o", render.out, "colour image: .png (sRGB 8-bit) or .exr (linear float)")
       ->capture_default_str();
@@ -169,7 +178,7 @@ int main(int argc, char** argv) {
                    "renderers to compare, the first is the reference "
                    "(default: the fastest ray caster and rasterizer)")
       ->delimiter(',');
-  compare_settings.add_to(*compare_cmd, compare.settings, true);
+  compare_settings.add_to(*compare_cmd, compare.settings, compare.load, true);
   compare_cmd->add_option("--out,-o", compare.out_dir, "output folder")->capture_default_str();
   add_threshold_options(*compare_cmd, compare.thresholds);
 
@@ -178,7 +187,7 @@ int main(int argc, char** argv) {
   CLI::App* info_cmd =
       app.add_subcommand("info", "triangle count, bounds, materials, expected memory");
   info_cmd->add_option("scene", info.scene, "the scene: .obj, .json or gen:...")->required();
-  info_settings.add_to(*info_cmd, info.settings, false);
+  info_settings.add_to(*info_cmd, info.settings, info.load, false);
 
   try {
     app.parse(argc, argv);
@@ -190,14 +199,22 @@ int main(int argc, char** argv) {
   try {
     if (*render_cmd) {
       render.shading_given = render_settings.apply(render.settings);
+      rvr::as_usage_error([&] { rvr::check_repeat(render.repeat); });
+      rvr::check_render_command_line(render.renderer, render.settings, render.stream);
       return rvr::run_render(render, std::cout);
     }
     if (*compare_cmd) {
       compare.shading_given = compare_settings.apply(compare.settings);
+      rvr::as_usage_error([&] {
+        for (const std::string& name : compare.renderers) (void)rvr::all_renderers().create(name);
+      });
       return rvr::run_compare(compare, std::cout);
     }
     info_settings.apply(info.settings);
     return rvr::run_info(info, std::cout);
+  } catch (const rvr::UsageError& e) {
+    std::cerr << "rvr: error: " << e.what() << "\n";
+    return 2;
   } catch (const rvr::InputError& e) {
     std::cerr << "rvr: error: " << e.what() << "\n";
     return 1;

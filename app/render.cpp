@@ -1,8 +1,10 @@
 // rvr render: one renderer, one scene (in memory or streamed), images and Stats written.
+#include <iostream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/arguments.h"
 #include "app/commands.h"
 #include "app/renderers.h"
 #include "app/shared.h"
@@ -15,8 +17,7 @@
 namespace rvr {
 
 int run_render(const RenderCommand& c, std::ostream& log) {
-  if (c.repeat < 1 || c.repeat > 1000)
-    throw_input_error("--repeat must be 1 to 1000, got " + std::to_string(c.repeat));
+  check_repeat(c.repeat);
   check_render_settings(c.settings);
   // The outputs before the work: a path that cannot be written is refused now, not after it.
   std::vector<std::string> outputs_named;
@@ -34,7 +35,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const int64_t load_start = monotonic_ns();
   if (c.stream) {
     if (!renderer->can_stream()) throw_input_error(cannot_stream_message(c.renderer));
-    StreamedScene streamed = open_scene_stream(c.scene);
+    StreamedScene streamed = open_scene_stream(c.scene, c.load);
+    print_load_warnings(streamed.environment, std::cerr);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
@@ -45,7 +47,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
                              });
     scene = std::move(streamed.environment);
   } else {
-    scene = load_scene(c.scene);
+    scene = load_scene(c.scene, c.load);
+    print_load_warnings(scene, std::cerr);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = scene.shading;
     result = render_repeated(*renderer, scene, settings, c.repeat, load);

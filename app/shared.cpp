@@ -59,6 +59,10 @@ RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
       [&](Stats& stats, Frame& frame) { renderer.render_into(scene, settings, stats, frame); });
 }
 
+void print_load_warnings(const Scene& scene, std::ostream& err) {
+  for (const std::string& w : scene.warnings) err << "rvr: warning: " << w << "\n";
+}
+
 void print_summary(std::ostream& log, std::string_view renderer, const RenderResult& r) {
   log << renderer << ":";
   for (Phase p : {Phase::Build, Phase::Render, Phase::Shade})

@@ -64,6 +64,9 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
                              const RenderSettings& settings, int repeat, double load_seconds);
 
+// Each of the scene's load warnings as a line "rvr: warning: ..." on `err`.
+void print_load_warnings(const Scene& scene, std::ostream& err);
+
 // "raster:tiled: build 9.97 ms render 5.99 ms, memory peak 21.9 MiB"
 void print_summary(std::ostream& log, std::string_view renderer, const RenderResult& result);
 

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "common/image_io.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"
 
@@ -33,14 +34,19 @@ CommandResult run(const std::string& arguments) {
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
-// One line on stderr that names the culprit, exit code 1.
-void expect_bad_input(const std::string& arguments, const std::string& named) {
+// One line on stderr that names the culprit, and the exit code.
+void expect_error(const std::string& arguments, int exit_code, const std::string& named) {
   const CommandResult r = run(arguments);
-  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  EXPECT_EQ(r.exit_code, exit_code) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos)
       << "expected '" << named << "' in: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+}
+
+// Bad input: exit 1.
+void expect_bad_input(const std::string& arguments, const std::string& named) {
+  expect_error(arguments, 1, named);
 }
 
 TEST(Cli, HelpReadsWellAndListsRenderers) {
@@ -75,26 +81,60 @@ TEST(Cli, BadInputNamesTheCulprit) {
   expect_bad_input("render " + inf_vertex + out, "inf.obj:3");
   const std::string bad_json = dir.write("bad.json", "{\n\"meshes\": [\n}\n");
   expect_bad_input("render " + bad_json + out, "bad.json:3");
-  expect_bad_input("render gen:sphere --renderer raycast:magic" + out, "raycast:magic");
-  expect_bad_input("render gen:sphere --size 0x100" + out, "0x100");
-  expect_bad_input("render gen:sphere --size 100000x100000" + out, "100000x100000");
-  expect_bad_input("render gen:sphere --size wide" + out, "wide");
-  expect_bad_input("render gen:sphere --spp 3" + out, "3");
-  expect_bad_input("render gen:sphere --shading toon" + out, "toon");
   expect_bad_input("render gen:cube" + out, "gen:cube");
-  expect_bad_input("render gen:sphere --option nonsense=1 -r raycast:embree" + out, "nonsense");
-  expect_bad_input("render gen:sphere --stream -r raycast:embree" + out, "cannot render a stream");
-  expect_bad_input("render gen:sphere --threads -3" + out, "-3");
-  expect_bad_input("render gen:sphere --threads 2000000000 -r raster:tiled" + out, "2000000000");
-  expect_bad_input("info gen:sphere --spp 3", "3");
+}
+
+// A value out of range, an unknown name, an option that does not apply: a misused command
+// line, exit 2, in one line naming the value, before anything is loaded or written.
+void expect_usage_error(const std::string& arguments, const std::string& named) {
+  expect_error(arguments, 2, named);
+}
+
+TEST(Cli, OutOfRangeAndInapplicableOptionsAreUsageErrors) {
+  testing::TempFolder dir;
+  // the scene does not exist: each is refused before it is looked for
+  const std::string render = "render /nonexistent.obj --out " + dir.path("x.png");
+  expect_usage_error(render + " --renderer raycast:magic", "raycast:magic");
+  expect_usage_error(render + " --size 0x0", "0x0");
+  expect_usage_error(render + " --size 0x100", "0x100");
+  expect_usage_error(render + " --size 100000x100000", "100000x100000");
+  expect_usage_error(render + " --size wide", "wide");
+  expect_usage_error(render + " --spp 2", "2");
+  expect_usage_error(render + " --spp 3", "3");
+  expect_usage_error(render + " --shading toon", "toon");
+  expect_usage_error(render + " --option nonsense=1 -r raycast:embree", "nonsense");
+  expect_usage_error(render + " --option spans=x -r raster:tiled", "spans");
+  expect_usage_error(render + " --wireframe zigzag -r raster:bbox", "zigzag");
+  expect_usage_error(render + " --threads -1", "-1");
+  expect_usage_error(render + " --threads -3", "-3");
+  expect_usage_error(render + " --threads 2000000000 -r raster:tiled", "2000000000");
+  expect_usage_error(render + " --repeat 0", "--repeat must be 1 to 1000, got 0");
+  expect_usage_error(render + " --repeat 1001", "1001");
+  expect_usage_error(render + " --deferred -r raycast:embree", "--deferred is a raster option");
+  expect_usage_error(render + " --deferred -r raycast:brute", "raycast:brute");
+  expect_usage_error(render + " --wireframe dda -r raycast:grid", "--wireframe is a raster option");
+  expect_usage_error(render + " --shadows -r raster:tiled", "--shadows needs a ray caster");
+  expect_usage_error(render + " --stream -r raycast:embree", "cannot render a stream");
+  expect_usage_error("info /nonexistent.obj --spp 3", "3");
+  expect_usage_error("info /nonexistent.obj --size 0x0", "0x0");
+  expect_usage_error("compare /nonexistent.obj --renderers raycast:embree,raster:magic",
+                     "raster:magic");
+  expect_usage_error("compare /nonexistent.obj --threads -1", "-1");
+  EXPECT_EQ(dir.files(), std::vector<std::string>{});
+  // and what does apply still renders
+  EXPECT_EQ(run("render gen:sphere?tris=200 --size 16x16 -r raster:bbox --deferred --wireframe dda "
+                "--out " +
+                dir.path("x.png"))
+                .exit_code,
+            0);
 }
 
 TEST(Cli, ARepeatedOptionOrParameterIsBadInput) {
   // Once in the settings' map the second value would silently win; refused where it is read.
   testing::TempFolder dir;
   const std::string out = " --out " + dir.path("x.png");
-  expect_bad_input("render gen:sphere -r raster:tiled --option spans=4 --option spans=8" + out,
-                   "option spans is given twice (spans=4, then spans=8)");
+  expect_usage_error("render gen:sphere -r raster:tiled --option spans=4 --option spans=8" + out,
+                     "option spans is given twice (spans=4, then spans=8)");
   expect_bad_input("render 'gen:sphere?tris=10&tris=20'" + out, "parameter tris is given twice");
   expect_bad_input("info 'gen:plane?jitter=0.1&seed=2&jitter=0.2'", "jitter=0.2");
   EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
@@ -114,7 +154,7 @@ TEST(Cli, HelpListsEveryRendererOptionAndGeneratorParameter) {
 TEST(Cli, AbsurdSizeIsRefusedWithoutTouchingTheScene) {
   // Refused before loading or allocating anything: a missing scene is not even noticed.
   const CommandResult r = run("render /nonexistent.obj --size 100000x100000");
-  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.output.find("100000x100000"), std::string::npos) << r.output;
 }
 
@@ -270,6 +310,89 @@ TEST(Cli, OutputPathsAreCheckedBeforeAnythingIsLoaded) {
   expect_bad_input(render + dir.path("x.png") + " --stats /dev/full", "/dev/full");
   expect_bad_input("compare gen:sphere --out " + file, "file.txt is not a folder");
   EXPECT_EQ(dir.files(), std::vector<std::string>{"file.txt"});
+}
+
+// A mirrored mesh (issue 16): before, "scale": [-1, 1, 1] drew it unlit, and --cull culled
+// its front. Now it is lit as the unmirrored one, and --cull keeps it.
+TEST(Cli, AMirroredMeshIsLitAndCulledLikeTheOriginal) {
+  testing::TempFolder dir;
+  dir.write("tri.obj", "v 0.2 -0.5 0\nv 0.9 -0.5 0\nv 0.2 0.6 0\nf 1 2 3\n");
+  struct Look {
+    int covered = 0;
+    glm::vec3 mean{0.0f};
+  };
+  auto render = [&](const std::string& scale, const std::string& flags) {
+    const std::string scene =
+        dir.write("s.json", R"({"meshes": [{"source": "tri.obj", "scale": )" + scale +
+                                R"(}], "camera": {"eye": [0, 0, 3], "target": [0, 0, 0]}, )"
+                                R"("background": [0, 0, 0]})");
+    const CommandResult r = run("render " + scene + " --size 64x64 --shading flat " + flags +
+                                " --out " + dir.path("x.png"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    const Image image = read_image(dir.path("x.png"));
+    Look look;
+    for (const glm::vec3& p : image.pixels)
+      if (p != glm::vec3(0.0f)) {
+        ++look.covered;
+        look.mean += p;
+      }
+    if (look.covered) look.mean /= float(look.covered);
+    return look;
+  };
+  for (const char* flags : {"", "--cull", "--cull -r raster:tiled"}) {
+    SCOPED_TRACE(flags);
+    const Look original = render("1", flags), mirrored = render("[-1, 1, 1]", flags);
+    EXPECT_GT(original.covered, 200);
+    EXPECT_NEAR(mirrored.covered, original.covered, original.covered / 20);
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(mirrored.mean[c], original.mean[c], 2.0f / 255.0f);
+  }
+}
+
+TEST(Cli, LoadWarningsArePrintedAndStrictMakesThemErrors) {
+  testing::TempFolder dir;
+  const std::string obj = dir.write("u.obj", "usemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  for (const char* command : {"render", "info"}) {
+    const std::string out = std::string(command) == "render" ? " --out " + dir.path("x.png") : "";
+    const CommandResult warned = run(std::string(command) + " " + obj + " --size 16x16" + out);
+    EXPECT_EQ(warned.exit_code, 0) << warned.output;
+    EXPECT_NE(warned.output.find("rvr: warning: " + obj + ":1: usemtl 'red' with no mtllib"),
+              std::string::npos)
+        << warned.output;
+    expect_bad_input(std::string(command) + " " + obj + " --strict --size 16x16" + out,
+                     "(an error under --strict)");
+  }
+  const CommandResult streamed =
+      run("render " + obj + " --stream -r raster:tiled --size 16x16 --out " + dir.path("x.png"));
+  EXPECT_NE(streamed.output.find("rvr: warning: "), std::string::npos) << streamed.output;
+}
+
+TEST(Cli, AnEmptySceneRendersItsBackgroundOnlyWhenAskedFor) {
+  testing::TempFolder dir;
+  const std::string scene =
+      dir.write("e.json", R"({"meshes": [], "allow_empty": true, "background": [0, 1, 0]})");
+  for (const char* renderer : {"raycast:brute", "raycast:grid", "raycast:embree", "raster:full",
+                               "raster:bbox", "raster:scanline", "raster:tiled"}) {
+    const CommandResult r =
+        run("render " + scene + " -r " + renderer + " --size 8x8 --out " + dir.path("x.png"));
+    ASSERT_EQ(r.exit_code, 0) << renderer << "\n" << r.output;
+    for (const glm::vec3& p : read_image(dir.path("x.png")).pixels)
+      EXPECT_EQ(p, glm::vec3(0, 1, 0)) << renderer;
+  }
+  expect_bad_input(
+      "render " + dir.write("n.json", R"({"meshes": []})") + " --out " + dir.path("y.png"),
+      "non-empty");
+}
+
+TEST(Cli, ACorruptTextureIsOneLine) {
+  // libpng printed its own "libpng error: ..." line before ours
+  testing::TempFolder dir;
+  dir.write("t.png", std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x02\0\0\0"
+                                 "\x90\x91h6\0\0\0\x10IDATxxxx",
+                                 45));
+  dir.write("t.mtl", "newmtl t\nmap_Kd t.png\n");
+  const std::string obj = dir.write(
+      "t.obj", "mtllib t.mtl\nusemtl t\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
+  expect_bad_input("render " + obj + " --out " + dir.path("x.png"), "t.png: cannot read image");
 }
 
 }  // namespace
