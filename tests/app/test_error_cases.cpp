@@ -1,0 +1,250 @@
+// Every bad input we tried, run through the real `rvr` binary: its exit code, its one line
+// on stderr, and what it leaves on disk. docs/errors.md lists the same cases, one row each;
+// the test fails when the two differ, and prints the table to paste.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "tests/common/temp_files.h"
+
+namespace rvr {
+namespace {
+
+struct ErrorCase {
+  std::string what;  // the bad input, in words
+  std::vector<std::pair<std::string, std::string>> files;  // written into DIR first
+  std::string arguments;  // DIR stands for the case's folder
+  int exit_code;
+  std::string expected;  // a part of the first line rvr prints
+};
+
+const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+const std::string kTexturedTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n";
+
+std::string face_of(int n) {
+  std::string text;
+  for (int i = 0; i < n; ++i) text += "v " + std::to_string(i) + " " + std::to_string(i % 2) + " 0\n";
+  text += "f";
+  for (int i = 1; i <= n; ++i) text += " " + std::to_string(i);
+  return text + "\n";
+}
+
+std::string truncated_png() {
+  return std::string("\x89PNG\r\n\x1a\n\0\0\0\rIHDR\0\0\0\x10\0\0\0\x10\x08\x02\0\0\0\x90\x91h6",
+                     33) +
+         std::string("\0\0\0\x10IDATxxxx", 12);
+}
+
+std::string json_scene(const std::string& rest) {
+  return "{\"meshes\": [{\"source\": \"gen:sphere?tris=100\"}]" + rest + "}\n";
+}
+
+const std::vector<ErrorCase>& cases() {
+  const std::string out = " --size 16x16 --out DIR/x.png";
+  static const std::vector<ErrorCase> all = {
+      // scene files
+      {"a scene file that does not exist", {}, "render DIR/none.obj" + out, 1, "no such file"},
+      {"a scene of an unknown kind", {{"a.ply", "ply\n"}}, "render DIR/a.ply" + out, 1,
+       "unknown scene kind"},
+      {"an OBJ number that is not one", {{"bad.obj", "v 0 0 0\nv 1 0 0\nv 0 1 oops\nf 1 2 3\n"}},
+       "render DIR/bad.obj" + out, 1, "bad.obj:3: 'oops' is not a finite number"},
+      {"an OBJ coordinate nan", {{"nan.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"}},
+       "render DIR/nan.obj" + out, 1, "nan.obj:2"},
+      {"an OBJ coordinate beyond 1e9", {{"far.obj", "v 0 0 0\nv 2e9 0 0\nv 0 1 0\nf 1 2 3\n"}},
+       "render DIR/far.obj" + out, 1, "far.obj:2: coordinate 2e9 exceeds"},
+      {"an OBJ coordinate of exactly 1e9 (the automatic camera would stand beyond it)",
+       {{"e9.obj", "v 0 0 0\nv 1e9 0 0\nv 0 1 0\nf 1 2 3\n"}}, "render DIR/e9.obj" + out, 1,
+       "the automatic camera cannot frame"},
+      {"an OBJ whose vertices all coincide",
+       {{"same.obj", "v 1 1 1\nv 1 1 1\nv 1 1 1\nf 1 2 3\n"}}, "render DIR/same.obj" + out, 1,
+       "every vertex lies at one point"},
+      {"an OBJ face index out of range", {{"idx.obj", kTriangle + "f 1 2 4\n"}},
+       "render DIR/idx.obj" + out, 1, "idx.obj:4: vertex index 4 is out of range"},
+      {"an OBJ face of two vertices", {{"two.obj", kTriangle + "f 1 2\n"}},
+       "render DIR/two.obj" + out, 1, "two.obj:4: a face needs at least three vertices"},
+      {"an OBJ face of 4097 vertices", {{"big.obj", face_of(4097)}}, "render DIR/big.obj" + out,
+       1, "big.obj:4098: a face of 4097 vertices: at most 4096"},
+      {"an OBJ of random bytes", {{"random.obj", std::string("\x7f\x45\x4c\x46\x02\x01\x01", 7)}},
+       "render DIR/random.obj" + out, 1, "random.obj:1: byte 0x02 is not text"},
+      {"an OBJ of zero bytes", {{"empty.obj", ""}}, "render DIR/empty.obj" + out, 1,
+       "empty.obj: is empty"},
+      {"an OBJ with vertices but no faces", {{"nofaces.obj", kTriangle}},
+       "render DIR/nofaces.obj" + out, 1, "nofaces.obj: has no faces (3 vertices)"},
+      {"an MTL colour nan",
+       {{"m.mtl", "newmtl red\nKd nan 0 0\n"},
+        {"m.obj", "mtllib m.mtl\nusemtl red\n" + kTriangle + "f 1 2 3\n"}},
+       "render DIR/m.obj" + out, 1, "m.mtl:2: 'nan' is not a finite number"},
+      {"an MTL value below zero",
+       {{"m.mtl", "newmtl red\nKd 1 0 0\nKs -0.5 0 0\n"},
+        {"m.obj", "mtllib m.mtl\nusemtl red\n" + kTriangle + "f 1 2 3\n"}},
+       "render DIR/m.obj" + out, 1, "m.mtl:3: Ks -0.5 is negative"},
+      {"an MTL file that does not exist",
+       {{"m.obj", "mtllib absent.mtl\n" + kTriangle + "f 1 2 3\n"}}, "render DIR/m.obj" + out, 1,
+       "m.obj:1: material library 'absent.mtl' not found"},
+      {"a usemtl the MTL lacks",
+       {{"m.mtl", "newmtl red\nKd 1 0 0\n"},
+        {"m.obj", "mtllib m.mtl\nusemtl blue\n" + kTriangle + "f 1 2 3\n"}},
+       "render DIR/m.obj" + out, 1, "m.obj:2: material 'blue' not found"},
+      {"a corrupt texture (a truncated PNG)",
+       {{"t.png", truncated_png()},
+        {"t.mtl", "newmtl t\nmap_Kd t.png\n"},
+        {"t.obj", "mtllib t.mtl\nusemtl t\n" + kTexturedTriangle}},
+       "render DIR/t.obj" + out, 1, "t.png: cannot read image"},
+      {"a texture that does not exist (a warning; the material's Kd is used)",
+       {{"t.mtl", "newmtl t\nKd 1 0 0\nmap_Kd nowhere.png\n"},
+        {"t.obj", "mtllib t.mtl\nusemtl t\n" + kTexturedTriangle}},
+       "render DIR/t.obj" + out, 0, "t.mtl: material 't': texture 'nowhere.png' not found"},
+      {"the same, under --strict",
+       {{"t.mtl", "newmtl t\nKd 1 0 0\nmap_Kd nowhere.png\n"},
+        {"t.obj", "mtllib t.mtl\nusemtl t\n" + kTexturedTriangle}},
+       "render DIR/t.obj --strict" + out, 1, "(an error under --strict)"},
+      {"a usemtl with no mtllib (a warning; the default material is used)",
+       {{"u.obj", "usemtl red\n" + kTriangle + "f 1 2 3\n"}}, "render DIR/u.obj" + out, 0,
+       "u.obj:1: usemtl 'red' with no mtllib"},
+      // JSON scenes
+      {"a JSON syntax error", {{"s.json", "{\n\"meshes\": [\n}\n"}}, "render DIR/s.json" + out, 1,
+       "s.json:3: invalid JSON"},
+      {"a JSON number that overflows", {{"s.json", json_scene(",\n\"camera\": {\"fov\": 1e999}")}},
+       "render DIR/s.json" + out, 1, "s.json:2: invalid JSON: number overflow parsing '1e999'"},
+      {"a JSON key given twice", {{"s.json", json_scene(", \"shading\": \"flat\", \"shading\": \"id\"")}},
+       "render DIR/s.json" + out, 1, "key 'shading' is given twice"},
+      {"a JSON field nobody knows", {{"s.json", json_scene(", \"camra\": {}")}},
+       "render DIR/s.json" + out, 1, "unknown field 'camra'"},
+      {"a JSON scene with no meshes", {{"s.json", "{\"meshes\": []}"}}, "render DIR/s.json" + out,
+       1, "meshes: expected a non-empty array"},
+      {"a JSON scale of zero",
+       {{"s.json", "{\"meshes\": [{\"source\": \"gen:sphere\", \"scale\": 0}]}"}},
+       "render DIR/s.json" + out, 1, "scale: must be non-zero"},
+      {"a JSON camera whose fov is out of range", {{"s.json", json_scene(", \"camera\": {\"fov\": 200}")}},
+       "render DIR/s.json" + out, 1, "fov must lie in (0, 180)"},
+      // the command line
+      {"no subcommand", {}, "", 2, "A subcommand is required"},
+      {"an option nobody knows", {}, "render gen:sphere --frobnicate" + out, 2,
+       "The following argument was not expected: --frobnicate"},
+      {"--size 0x0", {}, "render gen:sphere --size 0x0 --out DIR/x.png", 2,
+       "--size 0x0: each side must be 1 to"},
+      {"--size too large", {}, "render gen:sphere --size 100000x100000 --out DIR/x.png", 2,
+       "each side must be 1 to"},
+      {"--spp 2", {}, "render gen:sphere --spp 2" + out, 2, "samples per pixel must be 1, 4 or 16, got 2"},
+      {"--threads -1", {}, "render gen:sphere --threads -1" + out, 2, "--threads must be 0"},
+      {"--repeat 0", {}, "render gen:sphere --repeat 0" + out, 2, "--repeat must be 1 to 1000"},
+      {"an unknown renderer", {}, "render gen:sphere -r raycast:magic" + out, 2, "raycast:magic"},
+      {"an unknown shading mode", {}, "render gen:sphere --shading toon" + out, 2,
+       "--shading: unknown mode 'toon'"},
+      {"an unknown renderer option", {}, "render gen:sphere -r raycast:embree --option nonsense=1" + out,
+       2, "nonsense"},
+      {"--deferred on a ray caster", {}, "render gen:sphere -r raycast:embree --deferred" + out, 2,
+       "--deferred is a raster option"},
+      {"--wireframe on a ray caster", {}, "render gen:sphere -r raycast:grid --wireframe dda" + out,
+       2, "--wireframe is a raster option"},
+      {"--shadows on a rasterizer", {}, "render gen:sphere -r raster:tiled --shadows" + out, 2,
+       "--shadows needs a ray caster"},
+      {"--stream on a ray caster", {}, "render gen:sphere -r raycast:embree --stream" + out, 2,
+       "cannot render a stream"},
+      {"an unknown generator", {}, "render gen:cube" + out, 1, "gen:cube"},
+      {"a generator parameter given twice", {}, "render 'gen:sphere?tris=10&tris=20'" + out, 1,
+       "parameter tris is given twice"},
+  };
+  return all;
+}
+
+struct Answer {
+  int exit_code;
+  std::string line;  // the first line that says rvr's error or warning, DIR for the folder
+  std::string left;  // files in DIR after the run, besides the case's own
+};
+
+std::string replace_all(std::string text, const std::string& from, const std::string& to) {
+  for (size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+  return text;
+}
+
+Answer run_case(const ErrorCase& c) {
+  testing::TempFolder dir;
+  for (const auto& [name, text] : c.files) dir.write(name, text);
+  const std::string root = dir.path("");
+  const std::string folder = root.substr(0, root.size() - 1);  // without the trailing '/'
+  const std::string command =
+      std::string(RVR_BINARY) + " " + replace_all(c.arguments, "DIR", folder) + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string output;
+  char buffer[4096];
+  for (size_t n; pipe && (n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0;)
+    output.append(buffer, n);
+  const int status = pipe ? ::pclose(pipe) : -1;
+  Answer a{WIFEXITED(status) ? WEXITSTATUS(status) : -1, "", ""};
+  std::istringstream lines(output);
+  std::string first;
+  for (std::string line; std::getline(lines, line);) {
+    if (first.empty()) first = line;
+    if (line.starts_with("rvr: error: ") || line.starts_with("rvr: warning: ")) {
+      a.line = line;
+      break;
+    }
+  }
+  if (a.line.empty()) a.line = first;
+  a.line = replace_all(a.line, folder, "DIR");
+  for (const std::string& f : dir.files()) {
+    bool own = false;
+    for (const auto& [name, text] : c.files) own = own || name == f;
+    if (!own) a.left += (a.left.empty() ? "" : ", ") + f;
+  }
+  if (a.left.empty()) a.left = "nothing";
+  return a;
+}
+
+std::vector<Answer> answers() {
+  std::vector<Answer> out;
+  for (const ErrorCase& c : cases()) out.push_back(run_case(c));
+  return out;
+}
+
+std::string table_row(const ErrorCase& c, const Answer& a) {
+  auto cell = [](std::string s) { return replace_all(replace_all(s, "|", "\\|"), "`", "'"); };
+  const std::string command = c.arguments.empty() ? "rvr" : "rvr " + c.arguments;
+  return "| " + cell(c.what) + " | `" + cell(command) + "` | " +
+         std::to_string(a.exit_code) + " | `" + cell(a.line) + "` | " + a.left + " |";
+}
+
+// One test, so that the cases run once (each one starts rvr, some load a scene).
+TEST(ErrorCases, EachAnswersAsDocsErrorsMdSays) {
+  // Step 1: each case's exit code, line and files.
+  const std::vector<Answer> answered = answers();
+  for (size_t i = 0; i < cases().size(); ++i) {
+    const ErrorCase& c = cases()[i];
+    const Answer& a = answered[i];
+    SCOPED_TRACE(c.what + ": rvr " + c.arguments);
+    EXPECT_EQ(a.exit_code, c.exit_code) << a.line;
+    EXPECT_NE(a.line.find(c.expected), std::string::npos)
+        << "expected '" << c.expected << "' in: " << a.line;
+    // a failure leaves nothing; a success its image
+    EXPECT_EQ(a.left, c.exit_code == 0 ? "x.png" : "nothing");
+  }
+  // Step 2: docs/errors.md's table is these answers.
+  std::ifstream in(std::string(RVR_SOURCE_DIR) + "/docs/errors.md");
+  ASSERT_TRUE(in) << "docs/errors.md is missing";
+  std::vector<std::string> documented;
+  bool in_table = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line == "<!-- cases: begin -->") in_table = true;
+    else if (line == "<!-- cases: end -->") in_table = false;
+    else if (in_table && line.starts_with("| ") && !line.starts_with("| bad input") &&
+             !line.starts_with("|---"))
+      documented.push_back(line);
+  }
+  std::vector<std::string> expected;
+  std::string table;
+  for (size_t i = 0; i < cases().size(); ++i) {
+    expected.push_back(table_row(cases()[i], answered[i]));
+    table += expected.back() + "\n";
+  }
+  EXPECT_EQ(documented, expected) << "docs/errors.md's table should read:\n" << table;
+}
+
+}  // namespace
+}  // namespace rvr
