@@ -30,6 +30,17 @@ std::string utf16(const std::string& ascii, bool big_endian, bool bom) {
   return out;
 }
 
+// Every triangle the file streams.
+std::vector<Triangle> streamed_triangles(const std::string& path) {
+  StreamedScene streamed = open_scene_stream(path);
+  std::vector<Triangle> out;
+  streamed.triangles->for_each_chunk(8,
+                                     [&](std::span<const Triangle> t, std::span<const uint32_t>) {
+                                       out.insert(out.end(), t.begin(), t.end());
+                                     });
+  return out;
+}
+
 void expect_one_triangle(const Scene& scene) {
   ASSERT_EQ(scene.mesh.triangle_count(), 1u);
   EXPECT_EQ(scene.mesh.triangle(0).p[1], glm::vec3(1, 0, 0));
@@ -43,22 +54,30 @@ TEST(ObjQuirks, ByteOrderMarksAndUtf16AreDecoded) {
     for (bool bom : {false, true}) {
       SCOPED_TRACE(std::string(big_endian ? "UTF-16BE" : "UTF-16LE") + (bom ? " with BOM" : ""));
       expect_one_triangle(load_scene(dir.write("u16.obj", utf16(kTriangle, big_endian, bom))));
-      StreamedScene streamed = open_scene_stream(dir.path("u16.obj"));
-      EXPECT_EQ(streamed.triangles->size_hint(), 1u);
+      const std::vector<Triangle> streamed = streamed_triangles(dir.path("u16.obj"));
+      ASSERT_EQ(streamed.size(), 1u);
+      EXPECT_EQ(streamed[0].p[1], glm::vec3(1, 0, 0));
     }
   // an MTL in UTF-16 too
   dir.write("m.mtl", utf16("newmtl red\nKd 1 0 0\n", false, true));
-  const Scene scene = load_scene(dir.write("m.obj", std::string("mtllib m.mtl\nusemtl red\n") + kTriangle));
+  const Scene scene =
+      load_scene(dir.write("m.obj", std::string("mtllib m.mtl\nusemtl red\n") + kTriangle));
   EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd, glm::vec3(1, 0, 0));
 }
 
 TEST(ObjQuirks, PlusSignsTrailingCommentsAndNoLastNewlineLoad) {
   TempFolder dir;
-  expect_one_triangle(load_scene(dir.write("plus.obj", "v +0 0 0\nv +1.0 +0 0\nv 0 +1e0 0\nf +1 2 3\n")));
+  expect_one_triangle(
+      load_scene(dir.write("plus.obj", "v +0 0 0\nv +1.0 +0 0\nv 0 +1e0 0\nf +1 2 3\n")));
   // tinyobjloader read the comment as a fourth corner, index 0
   expect_one_triangle(load_scene(dir.write("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3 # one\n")));
+  // streamed, that corner read the positions out of bounds
+  const std::vector<Triangle> streamed = streamed_triangles(dir.path("c.obj"));
+  ASSERT_EQ(streamed.size(), 1u);
+  EXPECT_EQ(streamed[0].p[1], glm::vec3(1, 0, 0));
   expect_one_triangle(load_scene(dir.write("nonl.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3")));
-  expect_one_triangle(load_scene(dir.write("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n")));
+  expect_one_triangle(
+      load_scene(dir.write("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 0\r\nf 1 2 3\r\n")));
   expect_input_error([&] { load_scene(dir.write("pp.obj", "v ++1 0 0\n")); }, {"pp.obj:1", "++1"});
 }
 
@@ -70,14 +89,16 @@ TEST(ObjQuirks, FilesThatAreNotObjTextAreErrorsNamingThem) {
   expect_input_error([&] { load_scene(dir.write("random.obj", random)); },
                      {"random.obj:", "is not text"});
   expect_input_error([&] { load_scene(dir.write("zero.obj", "")); }, {"zero.obj", "empty"});
-  expect_input_error([&] { load_scene(dir.write("nul.obj", std::string("v 0 0 0\n\0\0\0\n", 12))); },
-                     {"nul.obj:2", "0x00"});
+  expect_input_error(
+      [&] { load_scene(dir.write("nul.obj", std::string("v 0 0 0\n\0\0\0\n", 12))); },
+      {"nul.obj:2", "0x00"});
   expect_input_error([&] { load_scene(dir.write("faceless.obj", "v 0 0 0\nv 1 0 0\n")); },
                      {"faceless.obj", "no faces", "2 vertices"});
   expect_input_error([&] { open_scene_stream(dir.write("faceless.obj", "# nothing\n")); },
                      {"faceless.obj", "no faces"});
-  expect_input_error([&] { load_scene(dir.write("bad16.obj", std::string("\xFF\xFEv\0 \0\x00\xD8", 8))); },
-                     {"bad16.obj", "UTF-16"});
+  expect_input_error(
+      [&] { load_scene(dir.write("bad16.obj", std::string("\xFF\xFEv\0 \0\x00\xD8", 8))); },
+      {"bad16.obj", "UTF-16"});
 }
 
 TEST(ObjQuirks, ConcaveFacesAreEarClippedLoadedOrStreamed) {
@@ -90,14 +111,16 @@ TEST(ObjQuirks, ConcaveFacesAreEarClippedLoadedOrStreamed) {
     const Triangle tri = scene.mesh.triangle(t);
     EXPECT_GT(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]).z, 0.0f) << t;
     const glm::vec3 centroid = (tri.p[0] + tri.p[1] + tri.p[2]) / 3.0f;
-    EXPECT_GT(centroid.y, 1.0f - std::abs(centroid.x - 1.0f)) << "triangle " << t << " in the notch";
+    EXPECT_GT(centroid.y, 1.0f - std::abs(centroid.x - 1.0f))
+        << "triangle " << t << " in the notch";
   }
   StreamedScene streamed = open_scene_stream(obj);
   size_t seen = 0;
-  streamed.triangles->for_each_chunk(16, [&](std::span<const Triangle> tris, std::span<const uint32_t> ids) {
-    for (size_t k = 0; k < tris.size(); ++k, ++seen)
-      for (int c = 0; c < 3; ++c) EXPECT_EQ(tris[k].p[c], scene.mesh.triangle(ids[k]).p[c]);
-  });
+  streamed.triangles->for_each_chunk(
+      16, [&](std::span<const Triangle> tris, std::span<const uint32_t> ids) {
+        for (size_t k = 0; k < tris.size(); ++k, ++seen)
+          for (int c = 0; c < 3; ++c) EXPECT_EQ(tris[k].p[c], scene.mesh.triangle(ids[k]).p[c]);
+      });
   EXPECT_EQ(seen, 2u);
 }
 
@@ -120,8 +143,8 @@ TEST(ObjQuirks, WindowsSeparatorsAndOtherCaseFindTheTexture) {
   std::filesystem::create_directories(dir.path("Textures"));
   write_image(dir.path("Textures/wood.png"), Image{1, 1, {glm::vec3(1, 0, 0)}});
   dir.write("Model.MTL", "newmtl wood\nmap_Kd .\\textures\\WOOD.png\n");
-  const Scene scene =
-      load_scene(dir.write("m.obj", std::string("mtllib model.mtl\nusemtl wood\n") + kTexturedTriangle));
+  const Scene scene = load_scene(
+      dir.write("m.obj", std::string("mtllib model.mtl\nusemtl wood\n") + kTexturedTriangle));
   ASSERT_EQ(scene.textures.size(), 1u);
   EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd_texture, 0);
   EXPECT_TRUE(scene.warnings.empty());
@@ -131,8 +154,8 @@ TEST(ObjQuirks, NamesWithSpacesLoad) {
   TempFolder dir;
   write_image(dir.path("my wood.png"), Image{1, 1, {glm::vec3(0, 1, 0)}});
   dir.write("my materials.mtl", "newmtl light wood\nKd 0 1 0\nmap_Kd my wood.png\n");
-  const Scene scene = load_scene(
-      dir.write("m.obj", std::string("mtllib my materials.mtl\nusemtl light wood\n") + kTexturedTriangle));
+  const Scene scene = load_scene(dir.write(
+      "m.obj", std::string("mtllib my materials.mtl\nusemtl light wood\n") + kTexturedTriangle));
   const Material& m = scene.materials[scene.mesh.materials[0]];
   EXPECT_EQ(m.name, "light wood");
   EXPECT_EQ(m.kd_texture, 0);
@@ -147,7 +170,8 @@ TEST(ObjQuirks, NamesWithSpacesLoad) {
 TEST(ObjQuirks, AMissingTextureIsAWarningAndKdIsUsed) {
   TempFolder dir;
   dir.write("t.mtl", "newmtl t\nKd 0.25 0.5 0.75\nmap_Kd nowhere.png\n");
-  const std::string obj = dir.write("t.obj", std::string("mtllib t.mtl\nusemtl t\n") + kTexturedTriangle);
+  const std::string obj =
+      dir.write("t.obj", std::string("mtllib t.mtl\nusemtl t\n") + kTexturedTriangle);
   const Scene scene = load_scene(obj);
   const Material& m = scene.materials[scene.mesh.materials[0]];
   EXPECT_EQ(m.kd_texture, -1);
@@ -158,12 +182,14 @@ TEST(ObjQuirks, AMissingTextureIsAWarningAndKdIsUsed) {
       << scene.warnings[0];
   EXPECT_EQ(open_scene_stream(obj).environment.warnings, scene.warnings);
   expect_input_error([&] { load_scene(obj, LoadOptions{true}); }, {"nowhere.png", "--strict"});
-  expect_input_error([&] { open_scene_stream(obj, LoadOptions{true}); }, {"nowhere.png", "--strict"});
+  expect_input_error([&] { open_scene_stream(obj, LoadOptions{true}); },
+                     {"nowhere.png", "--strict"});
 }
 
 TEST(ObjQuirks, UsemtlWithoutMtllibIsTheDefaultMaterialWithAWarning) {
   TempFolder dir;
-  const std::string obj = dir.write("u.obj", std::string("usemtl red\n") + kTriangle + "usemtl red\n");
+  const std::string obj =
+      dir.write("u.obj", std::string("usemtl red\n") + kTriangle + "usemtl red\n");
   const Scene scene = load_scene(obj);
   EXPECT_EQ(scene.mesh.materials[0], 0u);
   ASSERT_EQ(scene.warnings.size(), 1u);  // once, not per usemtl
