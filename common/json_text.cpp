@@ -25,8 +25,7 @@ int line_of(const std::string& text, size_t offset) {
 // (SAX events carry no position); syntax errors and overflowing numbers by their line.
 class StrictSax final : public json::json_sax_t {
  public:
-  explicit StrictSax(const std::string& path, const std::string& text)
-      : path_(path), text_(text) {}
+  explicit StrictSax(const std::string& path, const std::string& text) : path_(path), text_(text) {}
 
   bool null() override { return value(); }
   bool boolean(bool) override { return value(); }
@@ -56,8 +55,10 @@ class StrictSax final : public json::json_sax_t {
                    const nlohmann::detail::exception& e) override {
     std::string what = e.what();
     const size_t colon = what.rfind(": ");
-    if (e.id == 406) what = what.substr(what.find("] ") + 2);  // number overflow
-    else if (colon != std::string::npos) what = what.substr(colon + 2);
+    if (e.id == 406)
+      what = what.substr(what.find("] ") + 2);  // number overflow
+    else if (colon != std::string::npos)
+      what = what.substr(colon + 2);
     throw_input_error(path_, line_of(text_, position), "invalid JSON: " + what);
   }
 

@@ -29,8 +29,8 @@ std::vector<Point2> project(std::span<const glm::vec3> corners) {
   glm::dvec3 normal(0.0);
   for (size_t i = 0; i < corners.size(); ++i) {
     const glm::dvec3 a(corners[i]), b(corners[(i + 1) % corners.size()]);
-    normal += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x),
-                         (a.x - b.x) * (a.y + b.y));
+    normal +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   const glm::dvec3 m = glm::abs(normal);
   const int drop = m.x >= m.y && m.x >= m.z ? 0 : m.y >= m.z ? 1 : 2;

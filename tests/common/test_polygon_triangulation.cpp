@@ -115,14 +115,8 @@ TEST(PolygonTriangulation, CollinearPointsGiveNoTriangleOutside) {
   //  7     3
   //  |     |
   //  0--1--2
-  expect_exact_cover({{0, 0, 0},
-                      {1, 0, 0},
-                      {2, 0, 0},
-                      {2, 1, 0},
-                      {2, 2, 0},
-                      {1, 2, 0},
-                      {0, 2, 0},
-                      {0, 1, 0}});
+  expect_exact_cover(
+      {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {1, 2, 0}, {0, 2, 0}, {0, 1, 0}});
   expect_exact_cover({{0, 0, 0},
                       {1, 0, 0},
                       {2, 0, 0},
@@ -155,8 +149,7 @@ TEST(PolygonTriangulation, KeepsTheWindingInAnyPlane) {
   for (size_t i = 0; i < l_shape.size(); ++i)
     polygon_normal += glm::cross(l_shape[i], l_shape[(i + 1) % l_shape.size()]);
   for (const auto& t : triangulate(l_shape)) {
-    const glm::vec3 n =
-        glm::cross(l_shape[t[1]] - l_shape[t[0]], l_shape[t[2]] - l_shape[t[0]]);
+    const glm::vec3 n = glm::cross(l_shape[t[1]] - l_shape[t[0]], l_shape[t[2]] - l_shape[t[0]]);
     EXPECT_GT(glm::dot(n, polygon_normal), 0.0f);
   }
 }
