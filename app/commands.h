@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/load_warnings.h"
 #include "common/renderer.h"
 #include "common/verdict.h"
 
@@ -24,6 +25,7 @@ struct RenderCommand {
   std::string stats_out;  // optional: Stats as JSON
   int repeat = 1;
   bool stream = false;
+  LoadOptions load;  // --strict
 };
 int run_render(const RenderCommand& command, std::ostream& log);
 
@@ -31,6 +33,7 @@ struct InfoCommand {
   std::string scene;
   RenderSettings settings;
   bool json = false;  // the view contract as JSON instead of the text summary
+  LoadOptions load;
 };
 int run_info(const InfoCommand& command, std::ostream& log);
 // What another renderer needs to draw the scene's view at the settings' size and spp: the
@@ -48,6 +51,7 @@ struct CompareCommand {
   // An image rendered elsewhere, checked against one reference renderer instead of rendering
   // several; its ids and depths when given (encodings: common/image_io.h write_id_exr).
   std::string image, id_image, depth_image;
+  LoadOptions load;
 };
 // The reference `rvr compare --image` checks against when --renderers names none.
 inline constexpr const char* kDefaultReference = "raycast:embree";

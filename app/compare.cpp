@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <iostream>
 #include <memory>
 #include <ostream>
 
@@ -122,7 +123,8 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   const ExternalImages images = external ? read_external_images(c) : ExternalImages{};
 
   const int64_t load_start = monotonic_ns();
-  const Scene scene = load_scene(c.scene);
+  const Scene scene = load_scene(c.scene, c.load);
+  print_load_warnings(scene, std::cerr);
   const double load = double(monotonic_ns() - load_start) * 1e-9;
   RenderSettings settings = c.settings;
   if (!c.shading_given) settings.shading = scene.shading;

@@ -1,6 +1,7 @@
 // rvr info: what a scene holds, and what each renderer expects to need for it; with --json,
 // the view contract another renderer needs to draw the same samples (docs/equivalence.md).
 #include <iomanip>
+#include <iostream>
 #include <nlohmann/json.hpp>
 #include <ostream>
 
@@ -143,7 +144,8 @@ nlohmann::json view_contract_json(const Scene& scene, const RenderSettings& sett
 
 int run_info(const InfoCommand& c, std::ostream& log) {
   check_render_settings(c.settings);
-  const Scene scene = load_scene(c.scene);
+  const Scene scene = load_scene(c.scene, c.load);
+  print_load_warnings(scene, std::cerr);
   if (c.json) {
     RenderSettings settings = c.settings;
     settings.shading = scene.shading;
