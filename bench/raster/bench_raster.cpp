@@ -2,7 +2,14 @@
 // loaded once outside the timed loop, one warm-up render, then `for (auto _ : state)`;
 // rates are benchmark::Counter(..., kIsRate).
 //
-//   Render/<variant>/<scene>/<size>/threads:<n>   Mtris/s (triangles in) and Mpixels/s
+//   Render/<variant>/<scene>/<size>/threads:<n>   Mtris/s (triangles in) and Mpixels/s;
+//                                                 tiled-store and tiled-depth are raster:tiled's
+//                                                 frame with the fragments stored white, or
+//                                                 only depth-tested (raster/tiled/frame_work.h)
+//   Plane/<variant>/<mode>/threads:<n>            the full-screen plane of issue 18 (every
+//                                                 sample shaded once) in each shading mode
+//   memset/threads:<n>, frame_clear/threads:<n>   a frame's bytes written by memset and by its
+//                                                 clear (bench/common/frame_benches.h)
 //   Fillrate/<size>px/threads:<n>                 the fill-rate sweep, shaped like Intel Masked
 //                                                 Occlusion Culling's FillrateTest: random
 //                                                 right triangles with legs of <size> pixels
@@ -28,22 +35,27 @@
 #include <string>
 #include <vector>
 
+#include "bench/common/frame_benches.h"
 #include "bench/common/timed.h"
 #include "common/keep_heap.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "raster/renderers.h"
+#include "raster/tiled/frame_work.h"
 
 namespace rvr::raster {
 namespace {
 
 const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
 const char* const kSphere = "gen:sphere?tris=1000000";
+const char* const kPlane = "plane";  // bench/common/frame_benches.h
 
 const Scene& cached_scene(const std::string& source) {
   static std::map<std::string, std::unique_ptr<Scene>> scenes;
   auto& slot = scenes[source];
-  if (!slot) slot = std::make_unique<Scene>(load_scene(source));
+  if (!slot)
+    slot = std::make_unique<Scene>(source == kPlane ? rvr::bench::full_screen_plane()
+                                                    : load_scene(source));
   return *slot;
 }
 
@@ -51,6 +63,8 @@ std::unique_ptr<Renderer> make(const std::string& variant) {
   if (variant == "full") return make_serial_renderer(Traversal::Full);
   if (variant == "bbox") return make_serial_renderer(Traversal::BoundingBox);
   if (variant == "scanline") return make_serial_renderer(Traversal::Scanline);
+  if (variant == "tiled-store") return make_tiled_renderer_doing(TiledWork::Store);
+  if (variant == "tiled-depth") return make_tiled_renderer_doing(TiledWork::DepthOnly);
   return make_tiled_renderer();
 }
 
@@ -86,13 +100,13 @@ void run_render(benchmark::State& state, const Renderer& renderer, const Scene& 
 
 // spans: raster:tiled's option (raster/pipeline.h), or empty for its default.
 void bench_variant(benchmark::State& state, std::string variant, std::string source, int width,
-                   int height, int threads, bool deferred, std::string spans) {
+                   int height, int threads, bool deferred, std::string spans, ShadingMode shading) {
   const Scene& scene = cached_scene(source);
   RenderSettings settings;
   settings.width = width;
   settings.height = height;
   settings.threads = threads;
-  settings.shading = ShadingMode::Phong;
+  settings.shading = shading;
   settings.deferred = deferred;
   if (!spans.empty()) settings.options["spans"] = spans;
   const auto renderer = make(variant);
@@ -227,6 +241,7 @@ void bench_stream_rss(benchmark::State& state, bool stream) {
 
 int main(int argc, char** argv) {
   using namespace rvr::raster;
+  using rvr::ShadingMode;
   using rvr::bench::timed_in_ms;
   rvr::keep_freed_memory_in_heap();
   benchmark::Initialize(&argc, argv);
@@ -239,27 +254,48 @@ int main(int argc, char** argv) {
     const std::string base = std::string("/") + c.scene_name;
     // raster:full is quadratic (every screen sample per triangle): a small image only
     benchmark::RegisterBenchmark(("Render/full" + base + "/96x54/threads:1").c_str(), bench_variant,
-                                 "full", c.source, 96, 54, 1, false, "")
+                                 "full", c.source, 96, 54, 1, false, "", ShadingMode::Phong)
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->Iterations(1);
     for (const char* v : {"bbox", "scanline"})
       timed_in_ms(benchmark::RegisterBenchmark(
           (std::string("Render/") + v + base + "/1920x1080/threads:1").c_str(), bench_variant, v,
-          c.source, 1920, 1080, 1, false, ""));
+          c.source, 1920, 1080, 1, false, "", ShadingMode::Phong));
     for (int threads : {1, 2}) {
       timed_in_ms(benchmark::RegisterBenchmark(
           ("Render/tiled" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
-          bench_variant, "tiled", c.source, 1920, 1080, threads, false, ""));
+          bench_variant, "tiled", c.source, 1920, 1080, threads, false, "", ShadingMode::Phong));
       timed_in_ms(benchmark::RegisterBenchmark(
           ("Render/tiled-descent" + base + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
-          bench_variant, "tiled", c.source, 1920, 1080, threads, false, "0"));
+          bench_variant, "tiled", c.source, 1920, 1080, threads, false, "0", ShadingMode::Phong));
       timed_in_ms(benchmark::RegisterBenchmark(
           ("Render/tiled-deferred" + base + "/1920x1080/threads:" + std::to_string(threads))
               .c_str(),
-          bench_variant, "tiled", c.source, 1920, 1080, threads, true, ""));
+          bench_variant, "tiled", c.source, 1920, 1080, threads, true, "", ShadingMode::Phong));
+      for (const char* v : {"tiled-store", "tiled-depth"})
+        timed_in_ms(benchmark::RegisterBenchmark(
+            (std::string("Render/") + v + base + "/1920x1080/threads:" + std::to_string(threads))
+                .c_str(),
+            bench_variant, v, c.source, 1920, 1080, threads, false, "", ShadingMode::Phong));
     }
   }
+  for (int threads : {1, 2}) {
+    const std::string suffix = "/threads:" + std::to_string(threads);
+    for (const ShadingMode mode :
+         {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+          ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
+      timed_in_ms(benchmark::RegisterBenchmark(
+                      ("Plane/tiled/" + std::string(rvr::to_string(mode)) + suffix).c_str(),
+                      bench_variant, "tiled", kPlane, 1920, 1080, threads, false, "", mode),
+                  0.5);
+    for (const char* v : {"tiled-store", "tiled-depth"})
+      timed_in_ms(benchmark::RegisterBenchmark((std::string("Plane/") + v + suffix).c_str(),
+                                               bench_variant, v, kPlane, 1920, 1080, threads, false,
+                                               "", ShadingMode::Phong),
+                  0.5);
+  }
+  rvr::bench::register_frame_write_benchmarks();
   for (int size : {10, 25, 50, 100, 250, 500})
     for (int threads : {1, 2})
       timed_in_ms(benchmark::RegisterBenchmark(

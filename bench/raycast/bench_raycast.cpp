@@ -9,6 +9,11 @@
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
 //                                     or stored; so bare -> store is what writing the frame
 //                                     costs, store -> embree what shading costs
+//   embree_plane/SHADING/threads:N    the full-screen plane of issue 18 (every sample shaded
+//                                     once) in each shading mode, packets of the native width;
+//                                     embree_store/plane and embree_bare/plane beside it
+//   memset/threads:N, frame_clear/threads:N  a frame's bytes written by memset and by a clear
+//                                     (bench/common/frame_benches.h)
 //   embree_build/SCENE/QUALITY        the BVH build alone (2 threads)
 //   embree_quality/SCENE/QUALITY      full frames (packet16, 1 thread) over each build quality
 //   shade_only/SCENE                  shade() alone over one frame's hits (1 thread)
@@ -33,6 +38,7 @@
 #include <memory>
 #include <string>
 
+#include "bench/common/frame_benches.h"
 #include "bench/common/timed.h"
 #include "common/culling.h"
 #include "common/keep_heap.h"
@@ -55,24 +61,27 @@ const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
 const char* const kSphere = "gen:sphere?tris=1000000";
 
 std::string scene_source(std::string_view name) { return name == "bunny" ? kBunny : kSphere; }
+Scene load_scene_named(std::string_view name) {
+  return name == "plane" ? rvr::bench::full_screen_plane() : load_scene(scene_source(name));
+}
 
 // Scenes are loaded once per process and kept.
 const Scene& scene_named(std::string_view name) {
   static std::map<std::string, std::unique_ptr<Scene>, std::less<>> cache;
   auto it = cache.find(name);
   if (it == cache.end())
-    it = cache.emplace(std::string(name), std::make_unique<Scene>(load_scene(scene_source(name))))
-             .first;
+    it = cache.emplace(std::string(name), std::make_unique<Scene>(load_scene_named(name))).first;
   return *it->second;
 }
 
-RenderSettings frame_settings(int width, int height, int threads) {
+RenderSettings frame_settings(int width, int height, int threads,
+                              ShadingMode shading = ShadingMode::Phong) {
   RenderSettings s;
   s.width = width;
   s.height = height;
   s.spp = 1;
   s.threads = threads;
-  s.shading = ShadingMode::Phong;
+  s.shading = shading;
   return s;
 }
 
@@ -102,9 +111,9 @@ const EmbreeScene& embree_scene_named(std::string_view name, RTCBuildQuality qua
 // shaded: the renderer's frame (render_embree_frame); else its stores alone, every hit white
 // (store_embree_frame).
 void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads,
-                     RTCBuildQuality quality, bool shaded) {
+                     RTCBuildQuality quality, bool shaded, ShadingMode shading) {
   const Scene& scene = scene_named(scene_name);
-  const RenderSettings settings = frame_settings(1920, 1080, threads);
+  const RenderSettings settings = frame_settings(1920, 1080, threads, shading);
   const EmbreeFrameJob job(embree_scene_named(scene_name, quality), scene, settings, mode);
   Frame frame =
       Frame::allocate(settings.width, settings.height, 1, job.shading.background, false, nullptr);
@@ -250,6 +259,26 @@ void bm_brute(benchmark::State& state, std::string scene_name, int width, int he
 
 void register_all() {
   using benchmark::RegisterBenchmark;
+  for (int threads : {1, 2}) {
+    const std::string suffix = "/threads:" + std::to_string(threads);
+    const EmbreeMode mode = kDefaultEmbreeMode;
+    for (const ShadingMode shading :
+         {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+          ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
+      timed_in_ms(
+          RegisterBenchmark(("embree_plane/" + std::string(to_string(shading)) + suffix).c_str(),
+                            bm_embree_frame, "plane", mode, threads, RTC_BUILD_QUALITY_MEDIUM, true,
+                            shading),
+          0.5);
+    const std::string plane = "plane/" + std::string(to_string(mode)) + suffix;
+    timed_in_ms(RegisterBenchmark(("embree_store/" + plane).c_str(), bm_embree_frame, "plane", mode,
+                                  threads, RTC_BUILD_QUALITY_MEDIUM, false, ShadingMode::Phong),
+                0.5);
+    timed_in_ms(
+        RegisterBenchmark(("embree_bare/" + plane).c_str(), bm_embree_bare, "plane", mode, threads),
+        0.5);
+  }
+  rvr::bench::register_frame_write_benchmarks();
   for (const char* scene : {"bunny", "sphere1m"}) {
     for (int threads : {1, 2})
       for (const EmbreeMode mode : embree_modes()) {
@@ -257,14 +286,15 @@ void register_all() {
         const std::string suffix = std::string(scene) + "/" + std::string(to_string(mode)) +
                                    "/threads:" + std::to_string(threads);
         timed_in_ms(RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, scene, mode,
-                                      threads, RTC_BUILD_QUALITY_MEDIUM, true))
-            ->MinTime(0.5);
-        timed_in_ms(RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, scene,
-                                      mode, threads, RTC_BUILD_QUALITY_MEDIUM, false))
-            ->MinTime(0.5);
+                                      threads, RTC_BUILD_QUALITY_MEDIUM, true, ShadingMode::Phong),
+                    0.5);
+        timed_in_ms(
+            RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, scene, mode,
+                              threads, RTC_BUILD_QUALITY_MEDIUM, false, ShadingMode::Phong),
+            0.5);
         timed_in_ms(RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, scene,
-                                      mode, threads))
-            ->MinTime(0.5);
+                                      mode, threads),
+                    0.5);
       }
     for (const auto& [quality, name] :
          {std::pair{RTC_BUILD_QUALITY_LOW, "low"}, std::pair{RTC_BUILD_QUALITY_MEDIUM, "medium"},
@@ -272,10 +302,11 @@ void register_all() {
       timed_in_ms(RegisterBenchmark((std::string("embree_build/") + scene + "/" + name).c_str(),
                                     bm_embree_build, scene, quality));
       // What the build quality buys in traversal (one thread: CPU time is the thread's own).
-      timed_in_ms(RegisterBenchmark(
-                      (std::string("embree_quality/") + scene + "/" + name + "/threads:1").c_str(),
-                      bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality, true))
-          ->MinTime(0.5);
+      timed_in_ms(
+          RegisterBenchmark(
+              (std::string("embree_quality/") + scene + "/" + name + "/threads:1").c_str(),
+              bm_embree_frame, scene, EmbreeMode::Packet16, 1, quality, true, ShadingMode::Phong),
+          0.5);
     }
     for (const auto& [path, name] : {std::pair{ShadePath::Prefetched, "shade_only/"},
                                      std::pair{ShadePath::FetchAndShade, "fetch_and_shade/"},

@@ -54,4 +54,27 @@ class ShadeInBatches {
 
 using BatchedWriter = FragmentWriter<ShadeInBatches>;
 
+// The benchmarks' decomposition of the frame (raster/tiled/frame_work.h): every passing
+// fragment stored as ShadeInBatches stores it, but white, with no fetch and no shading...
+class StoreWhite {
+ public:
+  explicit StoreWhite(const FrameTargets& targets) : targets_(targets) {}
+  void begin(const SetupTriangle&, const BatchView&) {}
+  void shade(size_t sample, const Hit& hit) { targets_.frame->store(sample, hit, glm::vec3(1.0f)); }
+  void flush() {}
+
+ private:
+  const FrameTargets& targets_;
+};
+// ... or depth-tested and dropped: only the z-buffer (the frame's depth) is written.
+class DropFragments {
+ public:
+  explicit DropFragments(const FrameTargets&) {}
+  void begin(const SetupTriangle&, const BatchView&) {}
+  void shade(size_t, const Hit&) {}
+  void flush() {}
+};
+using StoreOnlyWriter = FragmentWriter<StoreWhite>;
+using DepthOnlyWriter = FragmentWriter<DropFragments>;
+
 }  // namespace rvr::raster::tiled

@@ -48,9 +48,12 @@ inline Rect intersect(const Rect& a, const Rect& b) {
   return {std::max(a.x0, b.x0), std::max(a.y0, b.y0), std::min(a.x1, b.x1), std::min(a.y1, b.y1)};
 }
 
+// Writer: a FragmentWriter (raster/fragment.h); the renderer's is BatchedWriter, the store-only
+// benchmark frame's StoreOnlyWriter (raster/tiled/batched_shading.h).
+template <class Writer>
 class TileRasterizer {
  public:
-  TileRasterizer(const SampleGrid& grid, int span_limit, BatchedWriter& writer)
+  TileRasterizer(const SampleGrid& grid, int span_limit, Writer& writer)
       : grid_(grid), span_limit_(span_limit), writer_(writer) {
     min_ox_ = min_oy_ = kSubpixelScale;
     max_ox_ = max_oy_ = 0;
@@ -223,7 +226,7 @@ class TileRasterizer {
 
   const SampleGrid& grid_;
   const int span_limit_;  // RasterOptions::span_limit
-  BatchedWriter& writer_;
+  Writer& writer_;
   int32_t min_ox_, max_ox_, min_oy_, max_oy_;
   EdgeEquations e_;
   I64x8 lane_offset_[3];

@@ -34,6 +34,7 @@
 #include "raster/renderers.h"
 #include "raster/tiled/batched_shading.h"
 #include "raster/tiled/bins.h"
+#include "raster/tiled/frame_work.h"
 #include "raster/tiled/tile_rasterizer.h"
 #include "raster/tiled/vertex_stage.h"
 #include "raster/wireframe.h"
@@ -44,7 +45,9 @@ namespace tiled {
 namespace {
 
 // The state of one frame of raster:tiled and its steps, in the order draw() calls them.
-// Every step but the constructor runs inside the frame's arena.
+// Every step but the constructor runs inside the frame's arena. Writer: what becomes of the
+// passing fragments (BatchedWriter; the benchmarks' others, raster/tiled/frame_work.h).
+template <class Writer>
 class TiledFrame {
  public:
   TiledFrame(const FrameContext& context, const RenderSettings& settings, Stats& stats,
@@ -116,7 +119,7 @@ class TiledFrame {
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles_.count(), 1),
         [&](const tbb::blocked_range<int>& range) {
-          BatchedWriter writer(buffers_.targets(), raster_counters_[worker_index()]);
+          Writer writer(buffers_.targets(), raster_counters_[worker_index()]);
           TileRasterizer rasterizer(context_.grid, context_.options.span_limit, writer);
           for (int t = range.begin(); t != range.end(); ++t)
             draw_tile(t, tile_rect(t), chunks_.data(), chunk_count_, batch, writer, rasterizer);
@@ -157,7 +160,8 @@ class TiledFrame {
   // arguments, not as members: the fragments' writes might alias a member, which the
   // compiler would then load again after every triangle.
   static void draw_tile(int t, const Rect& rect, const Chunk* chunks, size_t chunk_count,
-                        const BatchView& batch, BatchedWriter& writer, TileRasterizer& rasterizer) {
+                        const BatchView& batch, Writer& writer,
+                        TileRasterizer<Writer>& rasterizer) {
     for (size_t c = 0; c < chunk_count; ++c) {
       const Chunk& chunk = chunks[c];
       const uint32_t end = chunk.tile_start[size_t(t) + 1];
@@ -209,7 +213,8 @@ class TiledFrame {
   int64_t booked_bins_ = 0;
 };
 
-class TiledRenderer final : public RasterRenderer<TiledRenderer> {
+template <class Writer>
+class TiledRenderer final : public RasterRenderer<TiledRenderer<Writer>> {
  public:
   // Each batch ends in a barrier (all tiles drawn before the next batch is binned), so
   // batches are large, for the threads to stay busy; the bins are reused batch after batch
@@ -234,7 +239,7 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer> {
              const TriangleMesh* mesh, Frame&& storage, ForEachBatch&& for_each_batch) const {
     RenderTargets buffers(context, settings, stats, std::move(storage), FrameClear::InSlices);
     LineMask* lines = buffers.lines();
-    TiledFrame frame(context, settings, stats, buffers);
+    TiledFrame<Writer> frame(context, settings, stats, buffers);
     // One arena of exactly `threads` threads for the whole frame: its workers stay awake
     // from step to step instead of joining a new arena per batch.
     run_with_threads(context.threads, [&] {
@@ -258,6 +263,17 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer> {
 }  // namespace
 }  // namespace tiled
 
-std::unique_ptr<Renderer> make_tiled_renderer() { return std::make_unique<tiled::TiledRenderer>(); }
+std::unique_ptr<Renderer> make_tiled_renderer() {
+  return make_tiled_renderer_doing(TiledWork::Shade);
+}
+
+std::unique_ptr<Renderer> make_tiled_renderer_doing(TiledWork work) {
+  switch (work) {
+    case TiledWork::Store: return std::make_unique<tiled::TiledRenderer<tiled::StoreOnlyWriter>>();
+    case TiledWork::DepthOnly:
+      return std::make_unique<tiled::TiledRenderer<tiled::DepthOnlyWriter>>();
+    default: return std::make_unique<tiled::TiledRenderer<tiled::BatchedWriter>>();
+  }
+}
 
 }  // namespace rvr::raster
