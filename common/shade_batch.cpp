@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
 #include <cstring>
 
 #if defined(__SSE2__)
@@ -9,64 +10,11 @@
 #endif
 
 #include "common/shading_steps.h"
+#include "common/texture.h"
 
 namespace rvr {
 
 using namespace shading_steps;
-
-ShadeBatch::ShadeBatch(const ShadingContext& context)
-    : context_(context),
-      lit_(context.lights.size() * kShadeLanes, 1.0f),
-      scalar_lit_(context.lights.size() * kShadeLanes, 1.0f) {
-  const bool vector_mode = context.mode == ShadingMode::Phong || context.mode == ShadingMode::Flat;
-  for (const Material& m : context.materials) {
-    vector_material_.push_back(vector_mode && m.kd_texture < 0 && m.ks == glm::vec3(0.0f));
-    kd_table_.push_back(m.kd);
-  }
-  single_material_ = context.materials.size() == 1;
-  uniform_vector_ = single_material_ && vector_material_[0];
-  if (uniform_vector_)
-    for (int a = 0; a < 3; ++a)
-      for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[0][a];
-}
-
-void ShadeBatch::set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal) {
-  for (int a = 0; a < 3; ++a) {
-    p_[v][a][lane] = position[a];
-    n_[v][a][lane] = normal[a];
-  }
-}
-
-void ShadeBatch::set_surface(int lane, uint32_t material, const Hit& hit) {
-  for (int a = 0; a < 3; ++a) kd_[a][lane] = kd_table_[material][a];
-  b1_[lane] = hit.b1;
-  b2_[lane] = hit.b2;
-}
-
-void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
-  const size_t lights = context_.lights.size();
-  any_visibility_ = true;
-  has_visibility_[lane] = true;
-  for (size_t i = 0; i < lights; ++i) {
-    lit_[i * kShadeLanes + size_t(lane)] = light_visibility[i];
-    scalar_lit_[size_t(lane) * lights + i] = light_visibility[i];
-  }
-}
-
-void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) {
-  assert(count_ < kShadeLanes && !mesh_);  // room, and one way of adding per batch
-  by_triangle_ = true;
-  const int lane = count_++;
-  hit_[lane] = hit;
-  if (light_visibility) add_visibility(lane, light_visibility);
-  scalar_[lane] = !vector_material_[t.material];
-  if (scalar_[lane]) {
-    triangle_[lane] = t;
-    return;
-  }
-  for (int v = 0; v < 3; ++v) set_vertex(lane, v, t.p[v], t.n[v]);
-  set_surface(lane, t.material, hit);
-}
 
 namespace {
 
@@ -101,10 +49,10 @@ void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)
 #endif
 }
 
-// triangle[k], b1[k], b2[k] = hits[k]'s, for all sixteen lanes: a Hit is 16 bytes (the id
-// and three floats), so four hits are one 4x4 transpose.
+// triangle[k], b1[k], b2[k], depth[k] = hits[k]'s, for all sixteen lanes: a Hit is 16 bytes
+// (the id and three floats), so four hits are one 4x4 transpose.
 void split_hits(const Hit (&hits)[kShadeLanes], uint32_t (&triangle)[kShadeLanes],
-                float (&b1)[kShadeLanes], float (&b2)[kShadeLanes]) {
+                float (&b1)[kShadeLanes], float (&b2)[kShadeLanes], float (&depth)[kShadeLanes]) {
   static_assert(sizeof(Hit) == 16 && alignof(Hit) == 4, "an id and three floats");
 #if defined(__SSE2__)
   for (int k = 0; k < kShadeLanes; k += 4) {
@@ -115,47 +63,18 @@ void split_hits(const Hit (&hits)[kShadeLanes], uint32_t (&triangle)[kShadeLanes
     _mm_storeu_si128(reinterpret_cast<__m128i*>(&triangle[k]), _mm_castps_si128(r0));
     _mm_storeu_ps(&b1[k], r1);
     _mm_storeu_ps(&b2[k], r2);
+    _mm_storeu_ps(&depth[k], r3);
   }
 #else
   for (int k = 0; k < kShadeLanes; ++k) {
     triangle[k] = hits[k].triangle;
     b1[k] = hits[k].b1;
     b2[k] = hits[k].b2;
+    depth[k] = hits[k].depth;
   }
 #endif
 }
 
-}  // namespace
-
-// The attributes of every lane, fetched from the mesh one attribute at a time for all sixteen
-// lanes: sixteen independent loads whose cache misses overlap, not a chain of dependent loads
-// per hit. Unused lanes repeat lane 0's hit.
-void ShadeBatch::fetch_from_mesh() {
-  const TriangleMesh& mesh = *mesh_;
-  mesh_ = nullptr;
-  for (int k = count_; k < kShadeLanes; ++k) hit_[k] = hit_[0];
-  uint32_t triangle[kShadeLanes];
-  split_hits(hit_, triangle, b1_, b2_);
-  uint32_t index[3][kShadeLanes];
-  gather_rows(mesh.indices, triangle, index);
-  for (int v = 0; v < 3; ++v) {
-    gather_rows(mesh.positions, index[v], p_[v]);
-    gather_rows(mesh.normals, index[v], n_[v]);
-  }
-  if (uniform_vector_) return;
-  uint32_t material[kShadeLanes];
-  for (int k = 0; k < kShadeLanes; ++k)
-    material[k] = single_material_ ? 0 : mesh.materials[triangle[k]];
-  for (int a = 0; a < 3; ++a)
-    for (int k = 0; k < kShadeLanes; ++k) kd_[a][k] = kd_table_[material[k]][a];
-  // Lanes whose material needs shade() itself take their whole triangle.
-  for (int k = 0; k < count_; ++k) {
-    scalar_[k] = !vector_material_[material[k]];
-    if (scalar_[k]) triangle_[k] = mesh.triangle(triangle[k]);
-  }
-}
-
-namespace {
 inline glm::vec3 lane_vec(const float (&v)[3][kShadeLanes], int k) {
   return {v[0][k], v[1][k], v[2][k]};
 }
@@ -164,41 +83,244 @@ inline void set_lane(float (&v)[3][kShadeLanes], int k, glm::vec3 x) {
   v[1][k] = x.y;
   v[2][k] = x.z;
 }
+
 }  // namespace
 
-// Every lane, used or not (unused lanes compute on stale or zero values and are never read):
-// fixed-length loops without branches between lanes, so each one is a few vector instructions.
-template <bool kFlat>
-void ShadeBatch::shade_vector_lanes() {
-  const glm::vec3 eye = context_.eye, ambient = context_.ambient;
-  // As shade(): the point, the face, the side seen, the normal facing the viewer.
+ShadeBatch::ShadeBatch(const ShadingContext& context)
+    : context_(context), visible_(context.lights.size() * kShadeLanes, 1.0f) {
+  const ShadingMode mode = context.mode;
+  lit_ = mode == ShadingMode::Flat || mode == ShadingMode::Gouraud || mode == ShadingMode::Phong;
+  geometry_ = lit_ || mode == ShadingMode::Normal;
+  textured_ = specular_ = false;
+  for (const Material& m : context.materials) {
+    const bool shiny = m.ks != glm::vec3(0.0f);
+    kd_table_.push_back(m.kd);
+    ks_table_.push_back(m.ks);
+    ns_table_.push_back(m.ns);
+    texture_table_.push_back(m.kd_texture);
+    shiny_table_.push_back(shiny);
+    textured_ |= lit_ && m.kd_texture >= 0;
+    specular_ |= lit_ && shiny;
+  }
+  single_material_ = context.materials.size() == 1;
+  fixed_material_ = lit_ && single_material_ && !textured_;
+  if (fixed_material_)
+    for (int k = 0; k < kShadeLanes; ++k) {
+      set_lane(kd_, k, kd_table_[0]);
+      set_lane(ks_, k, ks_table_[0]);
+      ns_[k] = ns_table_[0];
+      shiny_[k] = shiny_table_[0];
+    }
+}
+
+void ShadeBatch::add_visibility(int lane, const float* light_visibility) {
+  any_visibility_ = true;
+  for (size_t i = 0; i < context_.lights.size(); ++i)
+    visible_[i * kShadeLanes + size_t(lane)] = light_visibility[i];
+}
+
+void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) {
+  assert(count_ < kShadeLanes && !mesh_);  // room, and one way of adding per batch
+  by_triangle_ = true;
+  const int lane = count_++;
+  hit_[lane] = hit;
+  if (light_visibility) add_visibility(lane, light_visibility);
+  material_[lane] = t.material;
+  if (geometry_)
+    for (int v = 0; v < 3; ++v)
+      for (int a = 0; a < 3; ++a) {
+        p_[v][a][lane] = t.p[v][a];
+        n_[v][a][lane] = t.n[v][a];
+      }
+  if (textured_)
+    for (int v = 0; v < 3; ++v) uv_[lane][v] = t.uv[v];
+}
+
+// The attributes of every lane, fetched from the mesh one attribute at a time for all sixteen
+// lanes: sixteen independent loads whose cache misses overlap, not a chain of dependent loads
+// per hit. Unused lanes repeat lane 0's hit. Only what the mode reads.
+void ShadeBatch::fetch_from_mesh() {
+  const TriangleMesh& mesh = *mesh_;
+  mesh_ = nullptr;
+  for (int k = count_; k < kShadeLanes; ++k) hit_[k] = hit_[0];
+  split_hits(hit_, triangle_, b1_, b2_, depth_);
+  if (!geometry_) return;
+  uint32_t index[3][kShadeLanes];
+  // A large triangle's fragments (raster:tiled) or a block of samples on a coarse mesh: often
+  // one triangle in every lane. Then its vertices are read once and copied to every lane.
+  bool one_triangle = true;
+  for (int k = 1; k < kShadeLanes; ++k) one_triangle &= triangle_[k] == triangle_[0];
+  if (one_triangle) {
+    const glm::uvec3 corners = mesh.indices[triangle_[0]];
+    for (int v = 0; v < 3; ++v) {
+      const glm::vec3 p = mesh.positions[corners[v]], n = mesh.normals[corners[v]];
+      for (int k = 0; k < kShadeLanes; ++k) {
+        index[v][k] = corners[v];
+        set_lane(p_[v], k, p);
+        set_lane(n_[v], k, n);
+      }
+    }
+  } else {
+    gather_rows(mesh.indices, triangle_, index);
+    for (int v = 0; v < 3; ++v) {
+      gather_rows(mesh.positions, index[v], p_[v]);
+      gather_rows(mesh.normals, index[v], n_[v]);
+    }
+  }
+  if (!lit_ || fixed_material_) return;
+  for (int k = 0; k < kShadeLanes; ++k)
+    material_[k] = single_material_ ? 0 : mesh.materials[triangle_[k]];
+  if (textured_)
+    for (int k = 0; k < count_; ++k)
+      if (texture_table_[material_[k]] >= 0)
+        for (int v = 0; v < 3; ++v)
+          uv_[k][v] = mesh.uvs.empty() ? glm::vec2(0.0f) : mesh.uvs[index[v][k]];
+}
+
+// The lanes' materials: kd (textured where the material is), ks, ns.
+void ShadeBatch::set_materials() {
+  for (int k = 0; k < kShadeLanes; ++k) set_lane(kd_, k, kd_table_[material_[k]]);
+  if (specular_)
+    for (int k = 0; k < kShadeLanes; ++k) {
+      set_lane(ks_, k, ks_table_[material_[k]]);
+      ns_[k] = ns_table_[material_[k]];
+      shiny_[k] = shiny_table_[material_[k]];
+    }
+  if (!textured_) return;
+  // As shade(): kd times the texture at the point, or (gouraud) at each vertex.
+  const bool gouraud = context_.mode == ShadingMode::Gouraud;
+  if (gouraud)
+    for (auto& kd_of_vertex : kd_vertex_) std::memcpy(kd_of_vertex, kd_, sizeof kd_);
+  for (int k = 0; k < count_; ++k) {
+    const int texture = texture_table_[material_[k]];
+    if (texture < 0) continue;
+    const Texture& image = context_.textures[size_t(texture)];
+    const glm::vec3 kd = kd_table_[material_[k]];
+    if (gouraud) {
+      for (int v = 0; v < 3; ++v)
+        set_lane(kd_vertex_[v], k, kd * sample_bilinear(image, uv_[k][v]));
+    } else {
+      const glm::vec2 uv = interpolate_uv(b1_[k], b2_[k], uv_[k][0], uv_[k][1], uv_[k][2]);
+      set_lane(kd_, k, kd * sample_bilinear(image, uv));
+    }
+  }
+}
+
+// As shade(), for every lane: the point, the vector to the eye, the side seen and the normal
+// facing the viewer (the face's for flat, the interpolated one for phong and normal; gouraud
+// orients its vertex normals itself).
+void ShadeBatch::orient_lanes() {
+  const glm::vec3 eye = context_.eye;
+  const bool flat = context_.mode == ShadingMode::Flat;
   for (int k = 0; k < kShadeLanes; ++k) {
     const glm::vec3 p0 = lane_vec(p_[0], k), p1 = lane_vec(p_[1], k), p2 = lane_vec(p_[2], k);
     const glm::vec3 position = interpolate(b1_[k], b2_[k], p0, p1, p2);
     const glm::vec3 face = face_normal(p0, p1, p2);
-    const bool flip = sees_back(face, eye - position);
-    const glm::vec3 n = kFlat ? safe_normalize(face)
-                              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
-                                                           lane_vec(n_[1], k), lane_vec(n_[2], k)));
+    const glm::vec3 to_eye = eye - position;
+    const bool flip = sees_back(face, to_eye);
+    const glm::vec3 n = flat ? safe_normalize(face)
+                             : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
+                                                          lane_vec(n_[1], k), lane_vec(n_[2], k)));
     set_lane(position_, k, position);
+    set_lane(to_eye_, k, to_eye);
     set_lane(normal_, k, flip ? -n : n);
-    set_lane(color_, k, ambient * lane_vec(kd_, k));
+    flip_[k] = flip;
   }
-  // As light_point(), without the specular term: one light at a time over all lanes.
+}
+
+// color = light_point() of shade() for every lane, at `position` with unit normal `normal`
+// (facing the viewer) and diffuse colour `kd`; to_eye_ holds the vector to the eye. One light
+// at a time over all lanes. kSpecular: some lane's material has ks != 0; its powers are
+// raised lane by lane between two vector loops.
+template <bool kSpecular>
+void ShadeBatch::light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal,
+                             const Vec3Lanes& kd, Vec3Lanes& color) {
+  const glm::vec3 ambient = context_.ambient;
+  for (int k = 0; k < kShadeLanes; ++k) set_lane(color, k, ambient * lane_vec(kd, k));
+  alignas(64) Vec3Lanes view;
+  if constexpr (kSpecular)
+    for (int k = 0; k < kShadeLanes; ++k) set_lane(view, k, safe_normalize(lane_vec(to_eye_, k)));
   for (size_t i = 0; i < context_.lights.size(); ++i) {
     const Light& light = context_.lights[i];
-    const float* lit = &lit_[i * kShadeLanes];
-    auto add_term = [&](int k, const LightSample& sample) {
-      const glm::vec3 term = blinn_phong(sample, light.color, lane_vec(kd_, k), glm::vec3(0.0f),
-                                         0.0f, false, lane_vec(normal_, k), glm::vec3(0.0f));
-      const glm::vec3 color = lane_vec(color_, k);
-      set_lane(color_, k, lit[k] != 0.0f ? color + term : color);
+    const float* visible = &visible_[i * kShadeLanes];
+    const bool directional = light.type == Light::Type::Directional;
+    const LightSample sun = directional_light(light);
+    auto sample_at = [&](int k) {
+      return directional ? sun : point_light(light, lane_vec(position, k));
     };
-    if (light.type == Light::Type::Directional) {
-      const LightSample sample = directional_light(light);
-      for (int k = 0; k < kShadeLanes; ++k) add_term(k, sample);
+    auto add_term = [&](int k, const LightSample& sample, bool with_power) {
+      const glm::vec3 n = lane_vec(normal, k);
+      const float n_dot_l = glm::dot(n, sample.to_light);
+      glm::vec3 contribution = lane_vec(kd, k) * n_dot_l;
+      if (with_power) contribution = contribution + lane_vec(ks_, k) * power_[k];
+      const glm::vec3 term = light_term(sample, light.color, n_dot_l, contribution);
+      const glm::vec3 c = lane_vec(color, k);
+      set_lane(color, k, visible[k] != 0.0f ? c + term : c);
+    };
+    if constexpr (!kSpecular) {
+      // Two loops, so that each is one straight run without the light type's branch.
+      if (directional)
+        for (int k = 0; k < kShadeLanes; ++k) add_term(k, sun, false);
+      else
+        for (int k = 0; k < kShadeLanes; ++k)
+          add_term(k, point_light(light, lane_vec(position, k)), false);
     } else {
-      for (int k = 0; k < kShadeLanes; ++k) add_term(k, point_light(light, lane_vec(position_, k)));
+      for (int k = 0; k < kShadeLanes; ++k) {
+        const float n_dot_h =
+            half_vector_cosine(lane_vec(normal, k), sample_at(k).to_light, lane_vec(view, k));
+        has_power_[k] = shiny_[k] && n_dot_h > 0.0f;
+        power_[k] = n_dot_h;
+      }
+      for (int k = 0; k < count_; ++k)
+        if (has_power_[k]) power_[k] = std::pow(power_[k], ns_[k]);
+      for (int k = 0; k < kShadeLanes; ++k) add_term(k, sample_at(k), has_power_[k] != 0);
+    }
+  }
+}
+
+void ShadeBatch::shade_lanes() {
+  const ShadingMode mode = context_.mode;
+  if (mode == ShadingMode::TriangleId) {
+    for (int k = 0; k < kShadeLanes; ++k)
+      set_lane(color_, k, shading_steps::id_color(triangle_[k]));
+    return;
+  }
+  if (mode == ShadingMode::Barycentric) {
+    for (int k = 0; k < kShadeLanes; ++k)
+      set_lane(color_, k, glm::vec3(1.0f - b1_[k] - b2_[k], b1_[k], b2_[k]));
+    return;
+  }
+  if (mode == ShadingMode::Depth) {
+    const float lo = context_.depth_lo, hi = context_.depth_hi;
+    for (int k = 0; k < kShadeLanes; ++k)
+      set_lane(color_, k, glm::vec3(depth_grey(depth_[k], lo, hi)));
+    return;
+  }
+  if (lit_ && !fixed_material_) set_materials();
+  orient_lanes();
+  if (mode == ShadingMode::Normal) {
+    for (int k = 0; k < kShadeLanes; ++k) set_lane(color_, k, normal_color(lane_vec(normal_, k)));
+    return;
+  }
+  auto light = [&](const Vec3Lanes& position, const Vec3Lanes& kd, Vec3Lanes& color) {
+    specular_ ? light_lanes<true>(position, normal_, kd, color)
+              : light_lanes<false>(position, normal_, kd, color);
+  };
+  if (mode != ShadingMode::Gouraud) return light(position_, kd_, color_);
+  // Lit at the three vertices, each with its own view direction, then interpolated.
+  const glm::vec3 eye = context_.eye;
+  for (int v = 0; v < 3; ++v) {
+    for (int k = 0; k < kShadeLanes; ++k) {
+      const glm::vec3 n = lane_vec(n_[v], k), p = lane_vec(p_[v], k);
+      set_lane(normal_, k, flip_[k] ? -n : n);
+      set_lane(to_eye_, k, eye - p);
+    }
+    light(p_[v], textured_ ? kd_vertex_[v] : kd_, lit_color_);
+    for (int k = 0; k < kShadeLanes; ++k) {
+      const float b0 = 1.0f - b1_[k] - b2_[k];
+      const float w = v == 0 ? b0 : v == 1 ? b1_[k] : b2_[k];
+      const glm::vec3 sum = v == 0 ? glm::vec3(0.0f) : lane_vec(color_, k);
+      set_lane(color_, k, sum + w * lane_vec(lit_color_, k));
     }
   }
 }
@@ -206,7 +328,7 @@ void ShadeBatch::shade_vector_lanes() {
 // colors[k] = lane k of color_, for the batch's lanes: per four lanes one 4x4 transpose (the
 // fourth row unused) and a 16-byte store per lane, whose fourth float the next lane's store
 // overwrites; the group's last lane stores only its 12 bytes.
-void ShadeBatch::write_vector_colors(glm::vec3* colors) const {
+void ShadeBatch::write_colors(glm::vec3* colors) const {
   int k = 0;
 #if defined(__SSE2__)
   static_assert(sizeof(glm::vec3) == 12, "three packed floats");
@@ -226,28 +348,15 @@ void ShadeBatch::write_vector_colors(glm::vec3* colors) const {
 }
 
 void ShadeBatch::shade(glm::vec3* colors) {
-  if (mesh_) fetch_from_mesh();
-  bool any_vector = uniform_vector_ && count_ > 0;
-  if (!uniform_vector_)
-    for (int k = 0; k < count_; ++k) any_vector |= !scalar_[k];
-  if (any_vector) {
-    if (context_.mode == ShadingMode::Flat)
-      shade_vector_lanes<true>();
-    else
-      shade_vector_lanes<false>();
-  }
-  const size_t lights = context_.lights.size();
-  if (uniform_vector_)
-    write_vector_colors(colors);
+  if (count_ == 0) return;
+  if (mesh_)
+    fetch_from_mesh();
   else
-    for (int k = 0; k < count_; ++k)
-      colors[k] = scalar_[k]
-                      ? rvr::shade(context_, triangle_[k], hit_[k],
-                                   has_visibility_[k] ? &scalar_lit_[size_t(k) * lights] : nullptr)
-                      : lane_vec(color_, k);
+    split_hits(hit_, triangle_, b1_, b2_, depth_);
+  shade_lanes();
+  write_colors(colors);
   if (any_visibility_) {  // back to all lit for the next batch
-    std::fill(lit_.begin(), lit_.end(), 1.0f);
-    std::fill(std::begin(has_visibility_), std::end(has_visibility_), false);
+    std::fill(visible_.begin(), visible_.end(), 1.0f);
     any_visibility_ = false;
   }
   count_ = 0;

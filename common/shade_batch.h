@@ -2,12 +2,14 @@
 // shade() for many hits at once: the fast path beside it, with the same colours to the bit.
 //
 // A renderer adds up to kShadeLanes hits with their triangles' attributes, then shades them
-// together. The attributes go into structure-of-arrays form and the common case (Phong or
-// flat, untextured, no specular term) runs as loops over all lanes at once, which the
-// compiler turns into SIMD: one vector square root and one vector division for sixteen hits
-// instead of sixteen dependent chains. Each lane goes through shade()'s own inline steps
-// (common/shading_steps.h), so the bits are shade()'s; other modes and materials go through
-// shade() itself, lane by lane. tests/common/test_shade_batch.cpp checks both.
+// together. The attributes go into structure-of-arrays form and every mode runs as loops over
+// all lanes at once, which the compiler turns into SIMD: one vector square root and one vector
+// division for sixteen hits instead of sixteen dependent chains. Each lane goes through
+// shade()'s own inline steps (common/shading_steps.h) in shade()'s order, so the bits are
+// shade()'s. What has no vector form stays a loop over the lanes that need it, between the
+// vector loops: texture lookups and the specular power. A mode fetches only what it reads:
+// the id, depth and barycentric views no vertex at all. tests/common/test_shade_batch.cpp
+// checks every mode against shade().
 #include <cassert>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -51,45 +53,62 @@ class ShadeBatch {
   void shade(glm::vec3* colors);
 
  private:
-  void set_vertex(int lane, int v, glm::vec3 position, glm::vec3 normal);
-  void set_surface(int lane, uint32_t material, const Hit& hit);
+  using Lanes = float[kShadeLanes];
+  using Vec3Lanes = float[3][kShadeLanes];  // [axis][lane]
+
   void add_visibility(int lane, const float* light_visibility);
   void fetch_from_mesh();
-  void write_vector_colors(glm::vec3* colors) const;
-  template <bool kFlat>
-  void shade_vector_lanes();
+  void set_materials();
+  void shade_lanes();
+  void orient_lanes();
+  template <bool kSpecular>
+  void light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal, const Vec3Lanes& kd,
+                   Vec3Lanes& color);
+  void write_colors(glm::vec3* colors) const;
 
   const ShadingContext& context_;
-  std::vector<uint8_t> vector_material_;  // per material: 1 where its hits take the vector path
-  std::vector<glm::vec3> kd_table_;       // per material: its diffuse colour
-  bool single_material_;                  // the mesh's material ids are all 0
-  // Single material on the vector path: kd_ holds its colour in every lane for good, and no
-  // lane ever goes to shade(), so the per-lane material steps are skipped.
-  bool uniform_vector_;
-  int count_ = 0;
+  // What the mode reads, fixed for the batch's life.
+  bool geometry_;         // positions and normals (flat, gouraud, phong, normal)
+  bool lit_;              // materials and lights (flat, gouraud, phong)
+  bool textured_;         // lit, and some material has a texture
+  bool specular_;         // lit, and some material has a specular term
+  bool single_material_;  // the mesh's material ids are all 0
+  // Single untextured material: kd_, ks_, ns_, shiny_ hold it in every lane for good.
+  bool fixed_material_;
+  // Per material.
+  std::vector<glm::vec3> kd_table_, ks_table_;
+  std::vector<float> ns_table_;
+  std::vector<int> texture_table_;
+  std::vector<uint8_t> shiny_table_;  // 1 where ks != 0
 
-  // Per lane.
-  alignas(64) Hit hit_[kShadeLanes];
-  bool scalar_[kShadeLanes] = {};  // shaded by shade() from triangle_
-  bool has_visibility_[kShadeLanes] = {};
-  Triangle triangle_[kShadeLanes];
+  int count_ = 0;
   const TriangleMesh* mesh_ = nullptr;  // set while the lanes added from it wait to be fetched
   bool by_triangle_ = false;            // lanes were added by triangle
 
-  // Vector lanes, structure of arrays: [vertex][axis][lane] and [axis][lane].
+  // Per lane: the hits as added and split, structure of arrays ([vertex][axis][lane] and
+  // [axis][lane]).
+  alignas(64) Hit hit_[kShadeLanes];
+  alignas(64) uint32_t triangle_[kShadeLanes] = {};
+  alignas(64) uint32_t material_[kShadeLanes] = {};
+  alignas(64) Lanes b1_ = {}, b2_ = {}, depth_ = {};
   alignas(64) float p_[3][3][kShadeLanes] = {};
   alignas(64) float n_[3][3][kShadeLanes] = {};
-  alignas(64) float kd_[3][kShadeLanes] = {};
-  alignas(64) float b1_[kShadeLanes] = {}, b2_[kShadeLanes] = {};
-  alignas(64) float position_[3][kShadeLanes] = {};
-  alignas(64) float normal_[3][kShadeLanes] = {};
-  alignas(64) float color_[3][kShadeLanes] = {};
+  glm::vec2 uv_[kShadeLanes][3] = {};  // textured_ only
+  alignas(64) Vec3Lanes kd_ = {}, ks_ = {};
+  alignas(64) Lanes ns_ = {};
+  alignas(64) int32_t shiny_[kShadeLanes] = {};          // the lane's material has ks != 0
+  alignas(64) float kd_vertex_[3][3][kShadeLanes] = {};  // gouraud, textured: kd per vertex
+  // Intermediate values.
+  alignas(64) Vec3Lanes position_ = {}, to_eye_ = {}, normal_ = {}, lit_color_ = {};
+  alignas(64) int32_t flip_[kShadeLanes] = {};
+  alignas(64) Lanes power_ = {};  // the specular power of one light, where it applies
+  alignas(64) int32_t has_power_[kShadeLanes] = {};
+  alignas(64) Vec3Lanes color_ = {};
 
-  // Light visibility, kept only while some lane has it: [light][lane] for the vector lanes
-  // (1 where a lane has none), [lane][light] for shade().
+  // Light visibility, [light][lane] (1 where a lane has none), kept only while some lane has
+  // it.
   bool any_visibility_ = false;
-  std::vector<float> lit_;
-  std::vector<float> scalar_lit_;
+  std::vector<float> visible_;
 };
 
 }  // namespace rvr

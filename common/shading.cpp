@@ -21,9 +21,12 @@ constexpr std::array<std::pair<ShadingMode, std::string_view>, 7> kModeNames{{
 }};
 
 using shading_steps::blinn_phong;
+using shading_steps::depth_grey;
 using shading_steps::face_normal;
 using shading_steps::interpolate;
+using shading_steps::interpolate_uv;
 using shading_steps::light_sample;
+using shading_steps::normal_color;
 using shading_steps::safe_normalize;
 using shading_steps::sees_back;
 
@@ -101,16 +104,7 @@ glm::vec3 hit_position(const Triangle& t, const Hit& hit) {
   return interpolate(hit.b1, hit.b2, t.p[0], t.p[1], t.p[2]);
 }
 
-glm::vec3 id_color(uint32_t triangle) {
-  // A 32-bit integer hash (Wang's / murmur finaliser) spread over three bytes.
-  uint32_t h = triangle * 0x9E3779B1u;
-  h ^= h >> 16;
-  h *= 0x85EBCA6Bu;
-  h ^= h >> 13;
-  h *= 0xC2B2AE35u;
-  h ^= h >> 16;
-  return glm::vec3(float(h & 0xFF), float((h >> 8) & 0xFF), float((h >> 16) & 0xFF)) / 255.0f;
-}
+glm::vec3 id_color(uint32_t triangle) { return shading_steps::id_color(triangle); }
 
 glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
                 const float* light_visibility) {
@@ -119,10 +113,7 @@ glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
   switch (c.mode) {
     case ShadingMode::TriangleId: return id_color(hit.triangle);
     case ShadingMode::Barycentric: return {b0, hit.b1, hit.b2};
-    case ShadingMode::Depth: {
-      const float g = 1.0f - (hit.depth - c.depth_lo) / (c.depth_hi - c.depth_lo);
-      return glm::vec3(std::clamp(g, 0.0f, 1.0f));
-    }
+    case ShadingMode::Depth: return glm::vec3(depth_grey(hit.depth, c.depth_lo, c.depth_hi));
     default: break;
   }
 
@@ -135,11 +126,11 @@ glm::vec3 shade(const ShadingContext& c, const Triangle& t, const Hit& hit,
   auto oriented = [flip](glm::vec3 n) { return flip ? -n : n; };
   const glm::vec3 interpolated = interpolate(hit.b1, hit.b2, t.n[0], t.n[1], t.n[2]);
 
-  if (c.mode == ShadingMode::Normal) return 0.5f * (oriented(safe_normalize(interpolated)) + 1.0f);
+  if (c.mode == ShadingMode::Normal) return normal_color(oriented(safe_normalize(interpolated)));
 
   glm::vec3 kd = m.kd;
   if (m.kd_texture >= 0) {
-    const glm::vec2 uv = b0 * t.uv[0] + hit.b1 * t.uv[1] + hit.b2 * t.uv[2];
+    const glm::vec2 uv = interpolate_uv(hit.b1, hit.b2, t.uv[0], t.uv[1], t.uv[2]);
     kd *= sample_bilinear(c.textures[m.kd_texture], uv);
   }
 

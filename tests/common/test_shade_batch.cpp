@@ -10,36 +10,21 @@
 #include "common/scene_loader.h"
 #include "common/shade_batch.h"
 #include "common/shading.h"
+#include "tests/common/every_surface_scene.h"
 
 namespace rvr {
 namespace {
 
 bool same_bits(glm::vec3 a, glm::vec3 b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
-// A sphere seen from outside and from inside (back faces), with four materials: plain, a
-// different colour, specular, textured; three lights (directional, point, point).
+// A sphere seen from outside and from inside (back faces), with every kind of material
+// (tests/common/every_surface_scene.h) and three lights: directional, point, and a point
+// inside the sphere that lights the back faces.
 Scene test_scene() {
-  Scene scene = load_scene("gen:sphere?tris=2000");
-  scene.materials.push_back(Material{"red", {0.9f, 0.1f, 0.1f}, {0.0f, 0.0f, 0.0f}, 32.0f, -1});
-  scene.materials.push_back(Material{"shiny", {0.3f, 0.5f, 0.7f}, {0.5f, 0.5f, 0.5f}, 20.0f, -1});
-  Texture texture;
-  texture.width = texture.height = 2;
-  texture.texels = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}};
-  scene.textures.push_back(texture);
-  scene.materials.push_back(Material{"textured", {1.0f, 1.0f, 1.0f}, {0.0f, 0.0f, 0.0f}, 32.0f, 0});
-  scene.mesh.uvs.assign(scene.mesh.positions.size(), glm::vec2(0.3f, 0.6f));
-  for (size_t t = 0; t < scene.mesh.materials.size(); ++t)
-    scene.mesh.materials[t] = uint32_t(t % 4);
-  Light sun;
-  sun.direction = glm::normalize(glm::vec3(0.3f, -1.0f, -0.2f));
-  Light lamp;
-  lamp.type = Light::Type::Point;
-  lamp.position = scene.camera.eye + glm::vec3(0.5f, 1.0f, 0.0f);
-  lamp.intensity = 4.0f;
-  lamp.color = {1.0f, 0.9f, 0.8f};
-  Light inside = lamp;
-  inside.position = glm::vec3(0.0f);  // inside the sphere: lights the back faces
-  scene.lights = {sun, lamp, inside};
+  Scene scene = test::every_surface_scene("gen:sphere?tris=2000");
+  Light inside = scene.lights.at(1);
+  inside.position = glm::vec3(0.0f);
+  scene.lights.push_back(inside);
   return scene;
 }
 
@@ -49,7 +34,10 @@ struct Sample {
   bool with_visibility;
 };
 
-std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t count) {
+// with_visibility: the share of samples that come with light visibility (else null: all lit);
+// 1 shadows every light of those that do.
+std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t count,
+                                   float with_visibility = 0.5f) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   std::uniform_int_distribution<uint32_t> triangle(0, uint32_t(scene.mesh.triangle_count() - 1));
@@ -58,8 +46,8 @@ std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t cou
     float b1 = unit(rng), b2 = unit(rng);
     if (b1 + b2 > 1.0f) b1 = 1.0f - b1, b2 = 1.0f - b2;
     s.hit = Hit{triangle(rng), b1, b2, 1.0f + unit(rng)};
-    for (float& v : s.visibility) v = unit(rng) < 0.3f ? 0.0f : 1.0f;
-    s.with_visibility = unit(rng) < 0.5f;
+    for (float& v : s.visibility) v = with_visibility == 1.0f || unit(rng) < 0.3f ? 0.0f : 1.0f;
+    s.with_visibility = unit(rng) < with_visibility;
   }
   return samples;
 }
@@ -67,9 +55,10 @@ std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t cou
 // Shades `samples` in batches of `lanes` (adding by triangle or from the mesh) and compares
 // every colour with shade()'s.
 void expect_batch_matches_shade(const Scene& scene, const Camera& camera, ShadingMode mode,
-                                int lanes, bool from_mesh) {
+                                int lanes, bool from_mesh, float with_visibility = 0.5f) {
   const ShadingContext context = make_shading_context(scene, camera, mode);
-  const std::vector<Sample> samples = random_samples(scene, 7u + uint32_t(lanes), 997);
+  const std::vector<Sample> samples =
+      random_samples(scene, 7u + uint32_t(lanes), 997, with_visibility);
   ShadeBatch batch(context);
   glm::vec3 colors[kShadeLanes];
   size_t mismatches = 0, first = 0;
@@ -110,6 +99,78 @@ TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
       for (int lanes : {1, 5, kShadeLanes})
         for (bool from_mesh : {false, true})
           expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh);
+}
+
+// One material on the whole mesh, as most scenes have: the batch's single-material paths.
+enum class Surface { Plain, Shiny, Textured, TexturedShiny, TexturedWithoutUvs };
+enum class Lights { Headlight, Directional, PointsInAndOut };
+enum class Visibility { None, Random, AllShadowed };
+
+Scene single_material_scene(Surface surface, Lights lights) {
+  Scene scene = load_scene("gen:sphere?tris=2000");
+  Material& m = scene.materials.at(0);
+  m.kd = {0.7f, 0.6f, 0.4f};
+  if (surface == Surface::Shiny || surface == Surface::TexturedShiny) {
+    m.ks = {0.4f, 0.5f, 0.6f};
+    m.ns = 17.0f;
+  }
+  if (surface != Surface::Plain && surface != Surface::Shiny) {
+    Texture texture;
+    texture.width = 3;
+    texture.height = 2;
+    texture.texels = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 1}, {0.5f, 0.2f, 0.1f}, {0, 0, 0}};
+    scene.textures.push_back(texture);
+    m.kd_texture = 0;
+    scene.mesh.uvs.clear();
+    if (surface != Surface::TexturedWithoutUvs)
+      for (const glm::vec3& p : scene.mesh.positions)
+        scene.mesh.uvs.push_back({0.5f + 2.0f * p.x, 0.25f - 1.5f * p.y});
+  }
+  if (lights != Lights::Headlight) {
+    Light sun;
+    sun.direction = glm::normalize(glm::vec3(-0.4f, -0.8f, -0.3f));
+    sun.color = {1.0f, 0.95f, 0.9f};
+    scene.lights.push_back(sun);
+  }
+  if (lights == Lights::PointsInAndOut) {
+    Light lamp;
+    lamp.type = Light::Type::Point;
+    lamp.position = scene.camera.eye + glm::vec3(-0.7f, 0.8f, 0.2f);
+    lamp.intensity = 3.0f;
+    scene.lights.push_back(lamp);
+    lamp.position = glm::vec3(0.1f, 0.0f, 0.0f);  // inside: lights the back faces
+    scene.lights.push_back(lamp);
+  }
+  return scene;
+}
+
+// Every mode x surface x lights x visibility, from outside and inside, by triangle and from
+// the mesh, in full and partial batches: shade()'s bits everywhere.
+TEST(ShadeBatch, EveryModeSurfaceLightAndVisibilityGivesShadesBits) {
+  for (Surface surface : {Surface::Plain, Surface::Shiny, Surface::Textured, Surface::TexturedShiny,
+                          Surface::TexturedWithoutUvs})
+    for (Lights lights : {Lights::Headlight, Lights::Directional, Lights::PointsInAndOut}) {
+      const Scene scene = single_material_scene(surface, lights);
+      CameraParams inside = scene.camera;
+      inside.eye = glm::vec3(0.0f, 0.05f, 0.1f);
+      inside.near = 1e-3f;
+      for (Visibility visibility : {Visibility::None, Visibility::Random, Visibility::AllShadowed})
+        for (const CameraParams& params : {scene.camera, inside})
+          for (ShadingMode mode :
+               {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+                ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
+            for (int lanes : {3, kShadeLanes})
+              for (bool from_mesh : {false, true}) {
+                SCOPED_TRACE("surface " + std::to_string(int(surface)) + ", lights " +
+                             std::to_string(int(lights)) + ", visibility " +
+                             std::to_string(int(visibility)) +
+                             (params.eye == inside.eye ? ", inside" : ", outside"));
+                expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh,
+                                           visibility == Visibility::None     ? 0.0f
+                                           : visibility == Visibility::Random ? 0.5f
+                                                                              : 1.0f);
+              }
+    }
 }
 
 TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {

@@ -14,6 +14,7 @@
 #include "common/triangle_stream.h"
 #include "raster/pipeline.h"
 #include "raster_test_util.h"
+#include "tests/common/every_surface_scene.h"
 
 namespace rvr::raster {
 namespace {
@@ -75,6 +76,23 @@ TEST(RasterVariants, BitIdenticalOnSeededRandomViews) {
     }
   }
   EXPECT_GT(clipped, 0u) << "the random views never exercised the clipper";
+}
+
+// raster:tiled shades in batches (common/shade_batch.h), the teaching variants with shade()
+// itself: every shading mode on every kind of surface, forward and deferred, gives the same
+// bits.
+TEST(RasterVariants, EveryShadingModeOnEverySurfaceGivesShadesBits) {
+  const Scene scene = rvr::test::every_surface_scene();
+  for (ShadingMode mode :
+       {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+        ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
+    for (bool deferred : {false, true}) {
+      RenderSettings settings = small(1, mode);
+      const Frame reference = test::render("bbox", scene, settings);
+      settings.deferred = deferred;
+      EXPECT_TRUE(frames_identical(reference, test::render("tiled", scene, settings)))
+          << to_string(mode) << (deferred ? ", deferred" : ", forward");
+    }
 }
 
 // raster:tiled fills a triangle's part of a tile by spans up to the option's size (a row in

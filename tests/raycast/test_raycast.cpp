@@ -11,6 +11,7 @@
 #include "raycast/embree/embree_renderer.h"
 #include "raycast/embree/embree_scene.h"
 #include "raycast_test_util.h"
+#include "tests/common/every_surface_scene.h"
 
 namespace rvr::raycast {
 namespace {
@@ -312,6 +313,37 @@ TEST(RaycastEmbree, StoreStepWritesTheFramesDepthsAndIdsInWhite) {
   EXPECT_GT(hits, 0u);
   EXPECT_LT(hits, shaded.sample_count());
   EXPECT_EQ(trace_embree_frame(job), hits);
+}
+
+// raycast:embree shades in batches (common/shade_batch.h): in every mode its colours are
+// shade()'s of its own hits. The frame keeps each hit's triangle and depth; the barycentric
+// view's colour (1 - b1 - b2, b1, b2) gives back b1 and b2 to the bit.
+TEST(RaycastEmbree, EveryShadingModeOnEverySurfaceGivesShadesBits) {
+  const Scene scene = rvr::test::every_surface_scene();
+  RenderSettings settings = small_settings(83, 61);
+  settings.shading = ShadingMode::Barycentric;
+  const Camera camera = make_camera(scene, settings);
+  const Frame weights = render("raycast:embree", scene, settings);
+  size_t hits = 0;
+  for (ShadingMode mode :
+       {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+        ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric}) {
+    settings.shading = mode;
+    const Frame frame = render("raycast:embree", scene, settings);
+    const ShadingContext context = make_shading_context(scene, camera, mode);
+    size_t mismatches = 0;
+    hits = 0;
+    for (size_t i = 0; i < frame.sample_count(); ++i) {
+      ASSERT_EQ(frame.triangle[i], weights.triangle[i]);
+      if (frame.triangle[i] == kNoTriangle) continue;
+      ++hits;
+      const Hit hit{frame.triangle[i], weights.color[i].y, weights.color[i].z, frame.depth[i]};
+      const glm::vec3 expected = shade(context, scene.mesh.triangle(hit.triangle), hit);
+      mismatches += std::memcmp(&expected, &frame.color[i], sizeof expected) != 0;
+    }
+    EXPECT_EQ(mismatches, 0u) << to_string(mode);
+  }
+  EXPECT_GT(hits, size_t(settings.width * settings.height) / 5);  // the sphere fills the view
 }
 
 // The device's error callback turns an Embree error into an exception with Embree's words.
