@@ -29,3 +29,7 @@ target_link_libraries(rvr_common
   PUBLIC glm::glm nlohmann_json::nlohmann_json TBB::tbb
   PRIVATE OpenImageIO::OpenImageIO tinyobjloader::tinyobjloader)
 target_compile_definitions(rvr_common PUBLIC GLM_FORCE_XYZW_ONLY)
+# ShadeBatch's lane loops (common/shade_batch.h) become SIMD only where GCC may evaluate both
+# sides of a select, square roots and divisions included: without traps, which nothing here
+# enables, IEEE results are the same bits (tests/common/test_shade_batch.cpp checks them).
+set_source_files_properties(shade_batch.cpp PROPERTIES COMPILE_OPTIONS -fno-trapping-math)

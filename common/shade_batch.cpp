@@ -153,11 +153,10 @@ void ShadeBatch::fetch_from_mesh() {
   if (one_triangle) {
     const glm::uvec3 corners = mesh.indices[triangle_[0]];
     for (int v = 0; v < 3; ++v) {
-      const glm::vec3 p = mesh.positions[corners[v]], n = mesh.normals[corners[v]];
-      for (int k = 0; k < kShadeLanes; ++k) {
-        index[v][k] = corners[v];
-        set_lane(p_[v], k, p);
-        set_lane(n_[v], k, n);
+      std::fill_n(index[v], kShadeLanes, corners[v]);
+      for (int a = 0; a < 3; ++a) {
+        std::fill_n(p_[v][a], kShadeLanes, mesh.positions[corners[v]][a]);
+        std::fill_n(n_[v][a], kShadeLanes, mesh.normals[corners[v]][a]);
       }
     }
   } else {
@@ -209,29 +208,56 @@ void ShadeBatch::set_materials() {
 // As shade(), for every lane: the point, the vector to the eye, the side seen and the normal
 // facing the viewer (the face's for flat, the interpolated one for phong and normal; gouraud
 // orients its vertex normals itself).
+template <bool kFlat>
 void ShadeBatch::orient_lanes() {
   const glm::vec3 eye = context_.eye;
-  const bool flat = context_.mode == ShadingMode::Flat;
   for (int k = 0; k < kShadeLanes; ++k) {
     const glm::vec3 p0 = lane_vec(p_[0], k), p1 = lane_vec(p_[1], k), p2 = lane_vec(p_[2], k);
     const glm::vec3 position = interpolate(b1_[k], b2_[k], p0, p1, p2);
     const glm::vec3 face = face_normal(p0, p1, p2);
     const glm::vec3 to_eye = eye - position;
     const bool flip = sees_back(face, to_eye);
-    const glm::vec3 n = flat ? safe_normalize(face)
-                             : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
-                                                          lane_vec(n_[1], k), lane_vec(n_[2], k)));
+    const glm::vec3 n = kFlat ? safe_normalize(face)
+                              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
+                                                           lane_vec(n_[1], k), lane_vec(n_[2], k)));
     set_lane(position_, k, position);
     set_lane(to_eye_, k, to_eye);
-    set_lane(normal_, k, flip ? -n : n);
-    flip_[k] = flip;
+    set_lane(normal_, k, select(flip, -n, n));
+    flip_[k] = flip ? -1 : 0;
   }
 }
 
+namespace {
+
+// color += one light's term in every lane where the light is visible: blinn_phong() of
+// shade(), with the specular power raised before (kSpecular, where has_power). A free function
+// of its arrays: as a member, GCC keeps the loop scalar.
+template <bool kSpecular, class SampleAt>
+void add_light_terms(const SampleAt& sample_at, glm::vec3 light_color, const float* visible,
+                     const float (&normal)[3][kShadeLanes], const float (&kd)[3][kShadeLanes],
+                     const float (&ks)[3][kShadeLanes], const float (&power)[kShadeLanes],
+                     const int32_t (&has_power)[kShadeLanes], float (&color)[3][kShadeLanes]) {
+  for (int k = 0; k < kShadeLanes; ++k) {
+    const LightSample sample = sample_at(k);
+    const glm::vec3 n = lane_vec(normal, k);
+    const float n_dot_l = glm::dot(n, sample.to_light);
+    glm::vec3 contribution = lane_vec(kd, k) * n_dot_l;
+    if constexpr (kSpecular)
+      contribution =
+          select(has_power[k] != 0, contribution + lane_vec(ks, k) * power[k], contribution);
+    const glm::vec3 term = light_term(sample, light_color, n_dot_l, contribution);
+    const glm::vec3 c = lane_vec(color, k);
+    set_lane(color, k, select(visible[k] != 0.0f, c + term, c));
+  }
+}
+
+}  // namespace
+
 // color = light_point() of shade() for every lane, at `position` with unit normal `normal`
 // (facing the viewer) and diffuse colour `kd`; to_eye_ holds the vector to the eye. One light
-// at a time over all lanes. kSpecular: some lane's material has ks != 0; its powers are
-// raised lane by lane between two vector loops.
+// at a time over all lanes, each loop one straight run of vector instructions (a loop per
+// light type). kSpecular: some lane's material has ks != 0; its powers are raised lane by
+// lane between two vector loops.
 template <bool kSpecular>
 void ShadeBatch::light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal,
                              const Vec3Lanes& kd, Vec3Lanes& color) {
@@ -243,37 +269,26 @@ void ShadeBatch::light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal,
   for (size_t i = 0; i < context_.lights.size(); ++i) {
     const Light& light = context_.lights[i];
     const float* visible = &visible_[i * kShadeLanes];
-    const bool directional = light.type == Light::Type::Directional;
-    const LightSample sun = directional_light(light);
-    auto sample_at = [&](int k) {
-      return directional ? sun : point_light(light, lane_vec(position, k));
-    };
-    auto add_term = [&](int k, const LightSample& sample, bool with_power) {
-      const glm::vec3 n = lane_vec(normal, k);
-      const float n_dot_l = glm::dot(n, sample.to_light);
-      glm::vec3 contribution = lane_vec(kd, k) * n_dot_l;
-      if (with_power) contribution = contribution + lane_vec(ks_, k) * power_[k];
-      const glm::vec3 term = light_term(sample, light.color, n_dot_l, contribution);
-      const glm::vec3 c = lane_vec(color, k);
-      set_lane(color, k, visible[k] != 0.0f ? c + term : c);
-    };
-    if constexpr (!kSpecular) {
-      // Two loops, so that each is one straight run without the light type's branch.
-      if (directional)
-        for (int k = 0; k < kShadeLanes; ++k) add_term(k, sun, false);
-      else
-        for (int k = 0; k < kShadeLanes; ++k)
-          add_term(k, point_light(light, lane_vec(position, k)), false);
-    } else {
-      for (int k = 0; k < kShadeLanes; ++k) {
-        const float n_dot_h =
-            half_vector_cosine(lane_vec(normal, k), sample_at(k).to_light, lane_vec(view, k));
-        has_power_[k] = shiny_[k] && n_dot_h > 0.0f;
-        power_[k] = n_dot_h;
+    auto add_terms = [&](auto sample_at) {
+      if constexpr (kSpecular) {
+        for (int k = 0; k < kShadeLanes; ++k) {
+          const float n_dot_h =
+              half_vector_cosine(lane_vec(normal, k), sample_at(k).to_light, lane_vec(view, k));
+          has_power_[k] = shiny_[k] != 0 && n_dot_h > 0.0f ? -1 : 0;
+          power_[k] = n_dot_h;
+        }
+        for (int k = 0; k < count_; ++k)
+          if (has_power_[k]) power_[k] = std::pow(power_[k], ns_[k]);
       }
-      for (int k = 0; k < count_; ++k)
-        if (has_power_[k]) power_[k] = std::pow(power_[k], ns_[k]);
-      for (int k = 0; k < kShadeLanes; ++k) add_term(k, sample_at(k), has_power_[k] != 0);
+      add_light_terms<kSpecular>(sample_at, light.color, visible, normal, kd, ks_, power_,
+                                 has_power_, color);
+    };
+    if (light.type == Light::Type::Directional) {
+      const LightSample sun = directional_light(light);
+      add_terms([sun](int) { return sun; });  // copies: in registers, not behind the closure
+    } else {
+      add_terms(
+          [lamp = light, &position](int k) { return point_light(lamp, lane_vec(position, k)); });
     }
   }
 }
@@ -297,7 +312,7 @@ void ShadeBatch::shade_lanes() {
     return;
   }
   if (lit_ && !fixed_material_) set_materials();
-  orient_lanes();
+  mode == ShadingMode::Flat ? orient_lanes<true>() : orient_lanes<false>();
   if (mode == ShadingMode::Normal) {
     for (int k = 0; k < kShadeLanes; ++k) set_lane(color_, k, normal_color(lane_vec(normal_, k)));
     return;
@@ -307,20 +322,21 @@ void ShadeBatch::shade_lanes() {
               : light_lanes<false>(position, normal_, kd, color);
   };
   if (mode != ShadingMode::Gouraud) return light(position_, kd_, color_);
-  // Lit at the three vertices, each with its own view direction, then interpolated.
+  // Lit at the three vertices, each with its own view direction, then summed with the
+  // weights (1 - b1 - b2, b1, b2) onto zero, in shade()'s order.
   const glm::vec3 eye = context_.eye;
   for (int v = 0; v < 3; ++v) {
     for (int k = 0; k < kShadeLanes; ++k) {
       const glm::vec3 n = lane_vec(n_[v], k), p = lane_vec(p_[v], k);
-      set_lane(normal_, k, flip_[k] ? -n : n);
+      set_lane(normal_, k, select(flip_[k] != 0, -n, n));
       set_lane(to_eye_, k, eye - p);
     }
     light(p_[v], textured_ ? kd_vertex_[v] : kd_, lit_color_);
+    const Lanes& weight = v == 1 ? b1_ : b2_;
     for (int k = 0; k < kShadeLanes; ++k) {
-      const float b0 = 1.0f - b1_[k] - b2_[k];
-      const float w = v == 0 ? b0 : v == 1 ? b1_[k] : b2_[k];
-      const glm::vec3 sum = v == 0 ? glm::vec3(0.0f) : lane_vec(color_, k);
-      set_lane(color_, k, sum + w * lane_vec(lit_color_, k));
+      const float w = v == 0 ? 1.0f - b1_[k] - b2_[k] : weight[k];
+      set_lane(color_, k,
+               (v == 0 ? glm::vec3(0.0f) : lane_vec(color_, k)) + w * lane_vec(lit_color_, k));
     }
   }
 }

@@ -60,6 +60,7 @@ class ShadeBatch {
   void fetch_from_mesh();
   void set_materials();
   void shade_lanes();
+  template <bool kFlat>
   void orient_lanes();
   template <bool kSpecular>
   void light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal, const Vec3Lanes& kd,

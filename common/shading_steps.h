@@ -15,10 +15,16 @@
 
 namespace rvr::shading_steps {
 
+// c ? a : b, component by component: in a loop over SIMD lanes GCC turns this into blends,
+// where `?:` between two glm::vec3 leaves a branch that keeps the loop scalar.
+inline glm::vec3 select(bool c, glm::vec3 a, glm::vec3 b) {
+  return {c ? a.x : b.x, c ? a.y : b.y, c ? a.z : b.z};
+}
+
 // v / |v| with one square root and one division; (0, 0, 1) for the zero vector.
 inline glm::vec3 safe_normalize(glm::vec3 v) {
   const float length2 = glm::dot(v, v);
-  return length2 > 0.0f ? v * (1.0f / std::sqrt(length2)) : glm::vec3(0.0f, 0.0f, 1.0f);
+  return select(length2 > 0.0f, v * (1.0f / std::sqrt(length2)), glm::vec3(0.0f, 0.0f, 1.0f));
 }
 
 // Barycentric interpolation with weights (1 - b1 - b2, b1, b2).
@@ -74,8 +80,8 @@ inline float half_vector_cosine(glm::vec3 n, glm::vec3 to_light, glm::vec3 view)
 // behind the surface.
 inline glm::vec3 light_term(const LightSample& light, glm::vec3 light_color, float n_dot_l,
                             glm::vec3 contribution) {
-  const bool lights_it = light.valid && n_dot_l > 0.0f;
-  return lights_it ? (light.intensity * light_color) * contribution : glm::vec3(0.0f);
+  const bool lights_it = light.valid & (n_dot_l > 0.0f);  // & not &&: no branch
+  return select(lights_it, (light.intensity * light_color) * contribution, glm::vec3(0.0f));
 }
 
 // One light's Blinn-Phong term at a point with unit normal n (already facing the viewer);
