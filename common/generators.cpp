@@ -185,25 +185,35 @@ class TerrainGenerator final : public Generator {
 // ---- stack: N screen-filling quads, farthest first --------------------------------------
 // The camera looks down -z from the origin; layer k lies at depth 2 + k * 0.5 counted from
 // the front, and is emitted back to front so that every layer passes the depth test:
-// depth complexity and overdraw are exactly N at every sample.
+// depth complexity and overdraw are exactly N at every sample. Each layer is a grid of
+// n x n cells, two triangles each, so that the triangle count can stay fixed while the depth
+// complexity grows (the performance report's depth sweep).
 class StackGenerator final : public Generator {
  public:
-  explicit StackGenerator(uint64_t layers) : layers_(layers) {}
-  uint64_t vertex_count() const override { return 4 * layers_; }
-  uint64_t triangle_count() const override { return 2 * layers_; }
+  StackGenerator(uint64_t layers, uint64_t tris) : layers_(layers) {
+    const double per_layer = std::ceil(double(tris) / double(layers));
+    n_ = std::max<uint64_t>(1, uint64_t(std::ceil(std::sqrt(per_layer / 2.0))));
+  }
+  uint64_t vertex_count() const override { return layer_vertices() * layers_; }
+  uint64_t triangle_count() const override { return 2 * n_ * n_ * layers_; }
   glm::vec3 position(uint64_t v) const override {
-    const uint64_t emitted = v / 4, corner = v % 4;
+    const uint64_t emitted = v / layer_vertices(), k = v % layer_vertices();
+    const uint64_t i = k % (n_ + 1), j = k / (n_ + 1);
     const float depth = layer_depth(emitted);
     // Wide enough to cover a 45 degree view at any aspect up to 8:1.
     const float half = depth * 4.0f;
-    return {corner & 1 ? half : -half, corner & 2 ? half : -half, -depth};
+    return {half * (2.0f * float(i) / float(n_) - 1.0f),
+            half * (2.0f * float(j) / float(n_) - 1.0f), -depth};
   }
   glm::vec3 normal(uint64_t) const override { return {0.0f, 0.0f, 1.0f}; }
   glm::uvec3 triangle(uint64_t t) const override {
-    const uint32_t base = uint32_t(4 * (t / 2));
-    return t % 2 == 0 ? glm::uvec3(base, base + 1, base + 3) : glm::uvec3(base, base + 3, base + 2);
+    const uint64_t layer = t / (2 * n_ * n_), cell = (t / 2) % (n_ * n_);
+    const uint64_t i = cell % n_, j = cell / n_;
+    const uint32_t a = uint32_t(layer * layer_vertices() + j * (n_ + 1) + i), b = a + 1,
+                   c = uint32_t(a + n_ + 1), d = c + 1;
+    return t % 2 == 0 ? glm::uvec3(a, b, d) : glm::uvec3(a, d, c);
   }
-  uint32_t material(uint64_t t) const override { return uint32_t((t / 2) % kColors); }
+  uint32_t material(uint64_t t) const override { return uint32_t((t / (2 * n_ * n_)) % kColors); }
   Scene environment() const override {
     Scene s = basic_environment(glm::vec3(0.0f), {0.0f, 0.0f, -1.0f}, 0.5f, layer_depth(0) + 10.0f);
     s.materials.clear();
@@ -223,7 +233,8 @@ class StackGenerator final : public Generator {
   static constexpr int kColors = 8;
   // Emitted layer 0 is the farthest.
   float layer_depth(uint64_t emitted) const { return 2.0f + 0.5f * float(layers_ - 1 - emitted); }
-  uint64_t layers_;
+  uint64_t layer_vertices() const { return (n_ + 1) * (n_ + 1); }
+  uint64_t layers_, n_;
 };
 
 // ---- plane: a square in z = 0 facing +z, split into a jittered grid ---------------------
@@ -308,7 +319,7 @@ std::unique_ptr<Generator> make_terrain(const OptionValues& p) {
   return std::make_unique<TerrainGenerator>(p.integer("tris"), p.integer("seed"));
 }
 std::unique_ptr<Generator> make_stack(const OptionValues& p) {
-  return std::make_unique<StackGenerator>(p.integer("layers"));
+  return std::make_unique<StackGenerator>(p.integer("layers"), p.integer("tris"));
 }
 std::unique_ptr<Generator> make_plane(const OptionValues& p) {
   return std::make_unique<PlaneGenerator>(p.integer("tris"), p.integer("seed"), p.real("jitter"));
@@ -342,8 +353,11 @@ const std::vector<GeneratorKind>& generator_kinds() {
                                  seed_parameter("the height field's waves")}),
        make_terrain},
       {"stack", "N screen-filling quads at increasing depth: depth complexity N at every sample",
-       OptionTable("parameter", {integer_option("layers", 4, 1, 1024,
-                                                "quads, 2 triangles each, drawn back to front")}),
+       OptionTable("parameter",
+                   {integer_option("layers", 4, 1, 1024, "quads, drawn back to front"),
+                    integer_option("tris", 2, 2, kMaxTris,
+                                   "triangles in all, spread evenly over the layers: each is "
+                                   "a grid of n x n cells, rounded up")}),
        make_stack},
       {"plane", "a 3 x 3 square facing the camera, a jittered grid of triangles (watertightness)",
        OptionTable("parameter",

@@ -17,6 +17,7 @@
 //              seed    [0, 18446744073709551615] (1)
 //   stack    N screen-filling quads at increasing depth: depth complexity N at every sample
 //              layers  [1, 1024] (4)
+//              tris    [2, 100000000] (2)     spread over the layers, each an n x n grid of cells
 //   plane    a 3 x 3 square facing the camera, split into a grid of triangles whose interior
 //            vertices are jittered (for watertightness tests)
 //              tris    [2, 100000000] (20000)
@@ -24,7 +25,8 @@
 //              jitter  [0, 0.9] (0.25)        interior vertices move up to jitter/2 cells per axis
 //
 // Triangle counts: sphere, terrain and plane round tris up to the nearest count their
-// grid can make (at most a few percent more); soup and stack are exact (stack: 2 per layer).
+// grid can make (at most a few percent more); soup is exact; stack rounds each layer up to
+// 2 n^2 (by default 2 triangles per layer).
 #include <cstdint>
 #include <map>
 #include <memory>

@@ -69,8 +69,9 @@ TEST(Generators, ClosedMeshesShareEveryEdgeTwiceWithOppositeDirections) {
 
 TEST(Generators, WindingMatchesTheNormals) {
   // Counter-clockwise seen from the side the normals point to.
-  for (const char* uri : {"gen:sphere?tris=3000", "gen:terrain?tris=3000", "gen:plane?tris=3000",
-                          "gen:stack?layers=3", "gen:soup?tris=300"}) {
+  for (const char* uri :
+       {"gen:sphere?tris=3000", "gen:terrain?tris=3000", "gen:plane?tris=3000",
+        "gen:stack?layers=3", "gen:stack?layers=3&tris=200", "gen:soup?tris=300"}) {
     const Scene s = load_scene(uri);
     for (size_t t = 0; t < s.mesh.triangle_count(); ++t) {
       const Triangle tri = s.mesh.triangle(t);
@@ -78,6 +79,37 @@ TEST(Generators, WindingMatchesTheNormals) {
       EXPECT_GT(glm::dot(face, tri.n[0] + tri.n[1] + tri.n[2]), 0.0f) << uri << " triangle " << t;
     }
   }
+}
+
+TEST(Generators, StackKeepsItsTriangleCountAsItsLayersGrow) {
+  // The depth sweep: the same triangles, spread over 1 to 64 layers. Each layer is tiled
+  // exactly by its grid: every triangle lies in its layer's plane, inside its square, facing
+  // the camera, and the areas add up to the square's (a gap or an overlap would not).
+  for (uint64_t layers : {1ull, 2ull, 7ull, 64ull}) {
+    const std::string uri = "gen:stack?layers=" + std::to_string(layers) + "&tris=4096";
+    const Scene s = load_scene(uri);
+    EXPECT_GE(s.mesh.triangle_count(), 4096u) << uri;
+    EXPECT_LE(double(s.mesh.triangle_count()), 4096 * 1.25 + 2.0 * double(layers)) << uri;
+    std::map<float, double> area_by_depth;
+    std::map<float, float> half_by_depth;
+    for (size_t t = 0; t < s.mesh.triangle_count(); ++t) {
+      const Triangle tri = s.mesh.triangle(t);
+      const float z = tri.p[0].z;
+      ASSERT_EQ(tri.p[1].z, z) << uri;
+      ASSERT_EQ(tri.p[2].z, z) << uri;
+      const glm::vec3 face = glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]);
+      ASSERT_GT(face.z, 0.0f) << uri << " triangle " << t;
+      area_by_depth[z] += 0.5 * double(face.z);
+      for (const glm::vec3& p : tri.p)
+        half_by_depth[z] = std::max({half_by_depth[z], std::abs(p.x), std::abs(p.y)});
+    }
+    ASSERT_EQ(area_by_depth.size(), layers) << uri;
+    for (const auto& [z, area] : area_by_depth) {
+      const double side = 2.0 * double(half_by_depth[z]);
+      EXPECT_NEAR(area, side * side, side * side * 1e-4) << uri << " layer at z " << z;
+    }
+  }
+  EXPECT_EQ(make_generator("gen:stack?layers=5")->triangle_count(), 10u);  // 2 per layer
 }
 
 TEST(Generators, DefaultCameraSeesTheWholeStackAndPlane) {
