@@ -56,7 +56,8 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
     }
   }
   for (int p = 0; p < kPhaseCount; ++p) result.median_seconds[p] = median(seconds[p]);
-  result.median_seconds[int(Phase::Load)] = load_seconds;
+  // Opening the scene, once, and what a stream spends producing its triangles, every frame.
+  result.median_seconds[int(Phase::Load)] += load_seconds;
   return result;
 }
 

@@ -284,18 +284,23 @@ class GeneratorStream final : public TriangleStream {
     const uint64_t total = generator_->triangle_count();
     for (uint64_t first = 0; first < total; first += triangles.size()) {
       const size_t n = size_t(std::min<uint64_t>(triangles.size(), total - first));
-      for (size_t k = 0; k < n; ++k) {
-        const uint64_t id = first + k;
-        const glm::uvec3 index = generator_->triangle(id);
-        Triangle& t = triangles[k];
-        for (int c = 0; c < 3; ++c) {
-          t.p[c] = generator_->position(index[c]);
-          t.n[c] = generator_->normal(index[c]);
-          t.uv[c] = generator_->uv(index[c]);
-        }
-        t.material = generator_->material(id);
-        ids[k] = uint32_t(id);
-      }
+      // Each triangle is a function of its index alone, so the threads fill the chunk in any
+      // order with the same result; one thread alone took as long as rendering it.
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 12),
+                        [&](const tbb::blocked_range<size_t>& range) {
+                          for (size_t k = range.begin(); k != range.end(); ++k) {
+                            const uint64_t id = first + k;
+                            const glm::uvec3 index = generator_->triangle(id);
+                            Triangle& t = triangles[k];
+                            for (int c = 0; c < 3; ++c) {
+                              t.p[c] = generator_->position(index[c]);
+                              t.n[c] = generator_->normal(index[c]);
+                              t.uv[c] = generator_->uv(index[c]);
+                            }
+                            t.material = generator_->material(id);
+                            ids[k] = uint32_t(id);
+                          }
+                        });
       consume(std::span<const Triangle>(triangles.data(), n),
               std::span<const uint32_t>(ids.data(), n));
     }

@@ -58,20 +58,28 @@ struct FrameContext {
 inline constexpr size_t kStreamBatchTriangles = 1 << 16;
 // Calls fn(BatchView&) for each batch of a stream, booking one batch (the chunk the stream
 // fills for us) under Scratch while it runs. The stream's own resident data (an OBJ's
-// positions) is the caller's to book: it lives as long as the stream does.
+// positions) is the caller's to book: it lives as long as the stream does. The time the
+// stream spends producing its triangles between the batches (generating them, or reading an
+// OBJ's faces) is the scene's loading, and goes to Phase::Load, so that a streamed render's
+// phases hold all of its time.
 template <class Fn>
-void for_each_stream_batch(TriangleStream& stream, MemoryLedger& ledger, Fn&& fn) {
+void for_each_stream_batch(TriangleStream& stream, Stats& stats, Fn&& fn) {
   const int64_t scratch = int64_t(kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t)));
-  ledger.add(MemoryCategory::Scratch, scratch);
+  stats.memory.add(MemoryCategory::Scratch, scratch);
+  const int64_t start = monotonic_ns();
+  int64_t in_batches = 0;
   stream.for_each_chunk(kStreamBatchTriangles,
                         [&](std::span<const Triangle> triangles, std::span<const uint32_t> ids) {
+                          const int64_t batch_start = monotonic_ns();
                           BatchView batch;
                           batch.triangles = triangles.data();
                           batch.ids = ids.data();
                           batch.count = triangles.size();
                           fn(batch);
+                          in_batches += monotonic_ns() - batch_start;
                         });
-  ledger.release(MemoryCategory::Scratch, scratch);
+  stats.time(Phase::Load) += double(monotonic_ns() - start - in_batches) * 1e-9;
+  stats.memory.release(MemoryCategory::Scratch, scratch);
 }
 
 // Adds front-end and raster counters (and samples) to stats.

@@ -39,7 +39,7 @@ class RasterRenderer : public Renderer {
                       const RenderSettings& settings, Stats& stats) const override {
     FrameContext context(environment, settings, *this, true);
     return derived().draw(context, settings, stats, nullptr, Frame{},
-                          [&](auto&& fn) { for_each_stream_batch(triangles, stats.memory, fn); });
+                          [&](auto&& fn) { for_each_stream_batch(triangles, stats, fn); });
   }
 
  private:

@@ -9,10 +9,14 @@
 //            eye ->   (looking down -z)       soup of 50000 triangles at z > 0, behind it
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <string>
+#include <thread>
 
 #include "app/renderers.h"
+#include "common/generators.h"
 #include "common/scene_loader.h"
+#include "common/triangle_stream.h"
 
 namespace rvr {
 namespace {
@@ -46,6 +50,48 @@ TEST(Phases, TriangleSetupCountsAsBuildInEveryRenderer) {
     // Setup is in build. The margin is wide: render here is a loop over nothing (a few
     // microseconds) against thousands of triangles' setup.
     EXPECT_GT(build, 2.0 * render) << "build " << build << " s, render " << render << " s";
+  }
+}
+
+// A stream that takes its time producing each chunk, as a generator or an OBJ reader does.
+class SlowStream final : public TriangleStream {
+ public:
+  explicit SlowStream(std::unique_ptr<TriangleStream> inner) : inner_(std::move(inner)) {}
+  void for_each_chunk(size_t max_chunk, const ChunkConsumer& consume) override {
+    inner_->for_each_chunk(
+        max_chunk, [&](std::span<const Triangle> t, std::span<const uint32_t> i) {
+          std::this_thread::sleep_for(std::chrono::milliseconds(kMillisecondsPerChunk));
+          ++chunks;
+          consume(t, i);
+        });
+  }
+  static constexpr int kMillisecondsPerChunk = 20;
+  int chunks = 0;
+
+ private:
+  std::unique_ptr<TriangleStream> inner_;
+};
+
+TEST(Phases, AStreamsProductionCountsAsLoadInEveryStreamingRenderer) {
+  // The time a stream spends making its triangles is in no renderer's build or render: it is
+  // the scene's loading, and the phases must hold it (else a streamed run's wall time is
+  // far above its phases' sum).
+  const std::string uri = "gen:sphere?tris=300000";
+  const Scene environment = make_generator(uri)->environment();
+  RenderSettings settings;
+  settings.width = 8;
+  settings.height = 8;
+  const RendererRegistry registry = all_renderers();
+  for (const std::string& name : registry.names()) {
+    const auto renderer = registry.create(name);
+    if (!renderer->can_stream()) continue;
+    SCOPED_TRACE(name);
+    SlowStream stream(stream_generator(make_generator(uri)));
+    Stats stats;
+    renderer->render_stream(environment, stream, settings, stats);
+    ASSERT_GT(stream.chunks, 1);
+    const double slept = 1e-3 * SlowStream::kMillisecondsPerChunk * stream.chunks;
+    EXPECT_GE(stats.time(Phase::Load), slept);
   }
 }
 
