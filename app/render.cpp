@@ -29,6 +29,9 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const std::unique_ptr<Renderer> renderer = registry.create(c.renderer);
   RenderSettings settings = c.settings;
 
+  // What the process holds before the scene (libraries, runtime): the benchmarks' baseline.
+  const int64_t baseline_rss = process_peak_rss_bytes();
+  const double cpu_start = process_cpu_seconds();
   RenderResult result;
   Scene scene;
   const int64_t load_start = monotonic_ns();
@@ -50,6 +53,10 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     if (!c.shading_given) settings.shading = scene.shading;
     result = render_repeated(*renderer, scene, settings, c.repeat, load);
   }
+
+  // Before the images are written: what loading and rendering held at most, and their CPU.
+  const int64_t render_peak_rss = process_peak_rss_bytes();
+  const double cpu_per_frame = (process_cpu_seconds() - cpu_start) / c.repeat;
 
   // Every output as a temporary, then all renamed: an error on any leaves none of them.
   const int64_t write_start = monotonic_ns();
@@ -78,6 +85,10 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     j["settings"] = settings_json(settings);
     // the whole process's peak, beside the ledger's categories: libraries and allocator included
     j["process_peak_rss_bytes"] = process_peak_rss_bytes();
+    // the same before loading the scene and after rendering (before writing the images)
+    j["process_baseline_rss_bytes"] = baseline_rss;
+    j["render_peak_rss_bytes"] = render_peak_rss;
+    j["render_cpu_seconds_per_frame"] = cpu_per_frame;  // loading included, writing not
     outputs.add(c.stats_out).write(j.dump(2) + "\n");
   }
   outputs.commit();

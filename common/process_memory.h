@@ -13,4 +13,7 @@ namespace rvr {
 // own size.
 int64_t process_peak_rss_bytes();
 
+// The CPU time this process has used so far, user and system, of every thread (getrusage).
+double process_cpu_seconds();
+
 }  // namespace rvr

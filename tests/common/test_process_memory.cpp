@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 #include <sys/mman.h>
 
+#include <chrono>
+#include <cmath>
 #include <cstring>
+#include <thread>
 
 #include "common/process_memory.h"
 
@@ -25,6 +28,19 @@ TEST(ProcessMemory, PeakResidentSetCountsPagesThisProcessTouches) {
   EXPECT_GE(after, before + kMargin);
   EXPECT_GE(process_peak_rss_bytes(), int64_t(bytes))
       << "a high-water mark (not the resident set now) does not fall when the pages go";
+}
+
+TEST(ProcessCpu, CountsTheCpuThisProcessSpendsAndNotItsSleep) {
+  const double start = process_cpu_seconds();
+  std::this_thread::sleep_for(std::chrono::milliseconds(200));
+  const double after_sleep = process_cpu_seconds();
+  EXPECT_LT(after_sleep - start, 0.1) << "sleeping costs (almost) no CPU";
+  // Spin until 50 ms of CPU have passed; would never end if the clock did not count it.
+  volatile double sink = 0.0;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  while (process_cpu_seconds() - after_sleep < 0.05 && std::chrono::steady_clock::now() < deadline)
+    for (int i = 0; i < 100000; ++i) sink = sink + std::sqrt(double(i));
+  EXPECT_GE(process_cpu_seconds() - after_sleep, 0.05);
 }
 
 }  // namespace
