@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "app/arguments.h"
+#include "app/bench_cli.h"
 #include "app/commands.h"
 #include "common/error.h"
 #include "common/generators.h"
@@ -180,6 +181,8 @@ int main(int argc, char** argv) {
   info_cmd->add_option("scene", info.scene, "the scene: .obj, .json or gen:...")->required();
   info_settings.add_to(*info_cmd, info.settings, false);
 
+  rvr::BenchCli bench(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -188,6 +191,7 @@ int main(int argc, char** argv) {
   }
 
   try {
+    if (bench.selected()) return bench.run(std::cout);
     if (*render_cmd) {
       render.shading_given = render_settings.apply(render.settings);
       return rvr::run_render(render, std::cout);

@@ -1,0 +1,336 @@
+// rvr bench and rvr bench-one: the sweep's configurations, each measured in a child process
+// (`rvr render ... --stats`), written as Google Benchmark JSON (app/bench_results.h).
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <ostream>
+#include <sstream>
+
+#include "app/bench_commands.h"
+#include "app/bench_progress.h"
+#include "app/bench_results.h"
+#include "app/child_process.h"
+#include "app/renderers.h"
+#include "common/error.h"
+
+namespace rvr {
+
+namespace {
+
+std::string size_text(const BenchConfig& c) {
+  return std::to_string(c.width) + "x" + std::to_string(c.height);
+}
+
+// The `rvr render` line that measures one configuration.
+std::vector<std::string> render_arguments(const std::string& exe, const BenchConfig& c,
+                                          const std::string& scratch) {
+  std::vector<std::string> args = {exe,
+                                   "render",
+                                   c.scene,
+                                   "--renderer",
+                                   c.renderer,
+                                   "--size",
+                                   size_text(c),
+                                   "--spp",
+                                   std::to_string(c.spp),
+                                   "--repeat",
+                                   std::to_string(c.repeat),
+                                   "--stats",
+                                   scratch + "/stats.json",
+                                   "--out",
+                                   scratch + "/image.png"};
+  if (c.deferred) args.push_back("--deferred");
+  if (c.stream) args.push_back("--stream");
+  return args;
+}
+
+// The last lines of a child's log, for a failed configuration's message.
+std::string log_tail(const std::string& path) {
+  std::ifstream in(path);
+  std::string line, last;
+  while (std::getline(in, line))
+    if (!line.empty()) last = line;
+  return last.empty() ? "(no output)" : last;
+}
+
+// A rough cost in seconds, for the progress estimate only: process start, loading (about
+// proportional to triangles), and each frame (triangles and samples).
+double estimate_seconds(const BenchConfig& c) {
+  const double triangles = double(scene_triangle_count(c.scene));
+  const double samples = double(c.width) * double(c.height) * double(c.spp);
+  return 0.3 + triangles * 3e-7 + c.repeat * (0.01 + triangles * 3e-7 + samples * 2e-8);
+}
+
+// Measures one configuration in a child process; a failure becomes a failed entry.
+nlohmann::json measure(const BenchConfig& c, const std::string& exe, double timeout_seconds,
+                       const std::function<void(double)>& while_waiting, ChildResult& child) {
+  char pattern[] = "/tmp/rvr-bench-XXXXXX";
+  if (!mkdtemp(pattern)) throw_input_error("cannot make a scratch folder in /tmp");
+  const std::string scratch = pattern;
+  const std::string log = scratch + "/log.txt";
+  nlohmann::json entry;
+  child = run_child(render_arguments(exe, c, scratch), log, timeout_seconds, while_waiting);
+  if (child.timed_out) {
+    entry = failed_entry(c, "timed out after " + std::to_string(int(timeout_seconds)) + " s");
+  } else if (child.exit_code != 0) {
+    entry = failed_entry(
+        c, child.signal ? "killed by signal " + std::to_string(child.signal) : log_tail(log));
+  } else {
+    std::ifstream stats_file(scratch + "/stats.json");
+    try {
+      entry = bench_entry(c, nlohmann::json::parse(stats_file), child);
+    } catch (const nlohmann::json::exception& e) {
+      entry = failed_entry(c, std::string("unreadable --stats: ") + e.what());
+    }
+  }
+  std::error_code ec;
+  std::filesystem::remove_all(scratch, ec);
+  return entry;
+}
+
+std::string summary(const nlohmann::json& entry) {
+  if (entry.value("error_occurred", false)) return "failed: " + entry.value("error_message", "");
+  std::ostringstream s;
+  s.precision(3);
+  s << entry["real_time"].get<double>() << " ms per frame";
+  if (entry.value("build_per_scene", 0) == 1)
+    s << ", build " << entry.value("build_ms", 0.0) << " ms";
+  return s.str();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string bench_one_line(const std::string& exe, const BenchConfig& c, const std::string& out) {
+  std::string line = shell_quote(exe) + " bench-one --group " + shell_quote(c.group) + " --axis " +
+                     c.axis + " --family " + shell_quote(c.family) + " --renderer " +
+                     c.renderer_label() + " --n " + std::to_string(c.n) + " --size " +
+                     size_text(c) + " --spp " + std::to_string(c.spp) + " --repeat " +
+                     std::to_string(c.repeat) + (c.stream ? " --stream" : "") + " --out " +
+                     shell_quote(out);
+  return line;
+}
+
+// One crossover of the sweep file: its renderers a and b at one size and spp, over n.
+struct Crossover {
+  std::string name, family, a, b;
+  uint64_t lo = 0, hi = 0;
+  int steps = 0, width = 0, height = 0, spp = 1, repeat = 3;
+  std::vector<int> amortise_over;
+
+  static Crossover from_json(const nlohmann::json& j, int default_repeat) {
+    Crossover x;
+    try {
+      j.at("name").get_to(x.name);
+      j.at("scene").get_to(x.family);
+      j.at("a").get_to(x.a);
+      j.at("b").get_to(x.b);
+      x.lo = uint64_t(j.at("n").at(0).get<double>());
+      x.hi = uint64_t(j.at("n").at(1).get<double>());
+      j.at("steps").get_to(x.steps);
+      const std::string size = j.at("size").get<std::string>();
+      const size_t at = size.find('x');
+      x.width = std::stoi(size.substr(0, at));
+      x.height = std::stoi(size.substr(at + 1));
+      j.at("spp").get_to(x.spp);
+      x.amortise_over = j.value("amortise_over", std::vector<int>{});
+      x.repeat = j.value("repeat", default_repeat);
+    } catch (const std::exception& e) {
+      throw_input_error("crossover " + j.dump() + ": " + e.what());
+    }
+    if (x.lo < 1 || x.hi <= x.lo || x.steps < 0 || x.steps > 20)
+      throw_input_error("crossover " + x.name + ": needs n [lo, hi] with 1 <= lo < hi, 0-20 steps");
+    return x;
+  }
+  BenchConfig config(const std::string& label, uint64_t n) const {
+    BenchConfig c;
+    c.group = name;
+    c.axis = "triangles";
+    c.family = family;
+    c.set_renderer_label(label);
+    c.n = n;
+    c.scene = expand_scene(family, n);
+    c.width = width;
+    c.height = height;
+    c.spp = spp;
+    c.repeat = repeat;
+    return c;
+  }
+  // The n values --list gives in place of the bisection: steps + 2 points, evenly in log n.
+  std::vector<uint64_t> grid() const {
+    std::vector<uint64_t> ns;
+    const int points = steps + 2;
+    for (int i = 0; i < points; ++i)
+      ns.push_back(uint64_t(std::llround(
+          std::exp(std::log(double(lo)) +
+                   (std::log(double(hi)) - std::log(double(lo))) * i / (points - 1)))));
+    return ns;
+  }
+};
+
+// Runs the sweep's entries and its crossovers' bisections, reusing what was measured.
+class SweepRunner {
+ public:
+  SweepRunner(const std::string& exe, double timeout, BenchProgress& progress)
+      : exe_(exe), timeout_(timeout), progress_(progress) {}
+
+  const nlohmann::json& run(const BenchConfig& c) {
+    progress_.start(c.name(), estimate_seconds(c));
+    ChildResult child;
+    nlohmann::json entry = measure(
+        c, exe_, timeout_, [&](double elapsed) { progress_.tick(elapsed); }, child);
+    progress_.finish(summary(entry), child.wall_seconds);
+    if (entry.value("error_occurred", false)) ++failed_;
+    entries_.push_back(std::move(entry));
+    return entries_.back();
+  }
+
+  // Bisection over n (geometrically) for each criterion: where a's frame, with its build
+  // spread over k frames (none for "frame"), becomes faster than b's. Every measured point is
+  // an entry; the report interpolates between them.
+  void bisect(const Crossover& x) {
+    std::vector<double> over = {0.0};  // 0: the frame alone
+    for (int k : x.amortise_over) over.push_back(double(k));
+    for (double k : over) {
+      uint64_t lo = x.lo, hi = x.hi;
+      double f_lo = difference(x, lo, k), f_hi = difference(x, hi, k);
+      if (std::isnan(f_lo) || std::isnan(f_hi) || (f_lo < 0) == (f_hi < 0)) continue;
+      for (int step = 0; step < x.steps && hi > lo + 1; ++step) {
+        const uint64_t mid = uint64_t(std::llround(std::sqrt(double(lo) * double(hi))));
+        if (mid <= lo || mid >= hi) break;
+        const double f = difference(x, mid, k);
+        if (std::isnan(f)) break;
+        ((f < 0) == (f_lo < 0) ? lo : hi) = mid;
+      }
+    }
+  }
+
+  const std::vector<nlohmann::json>& entries() const { return entries_; }
+  int failed() const { return failed_; }
+
+ private:
+  // a's frame (+ its build / k) minus b's frame (+ its build / k), in ms; NaN if one failed.
+  double difference(const Crossover& x, uint64_t n, double k) {
+    auto cost = [&](const std::string& label) {
+      const nlohmann::json& e = measured(x, label, n);
+      if (e.value("error_occurred", false)) return std::nan("");
+      const double build = e.value("build_per_scene", 0) == 1 ? e.value("build_ms", 0.0) : 0.0;
+      return e["real_time"].get<double>() + (k > 0 ? build / k : 0.0);
+    };
+    return cost(x.a) - cost(x.b);
+  }
+  // An entry of the same renderer, scene, size and spp from any group, else a new one.
+  const nlohmann::json& measured(const Crossover& x, const std::string& label, uint64_t n) {
+    const BenchConfig want = x.config(label, n);
+    for (const nlohmann::json& e : entries_) {
+      const nlohmann::json& c = e["rvr_config"];
+      if (c["scene"] == want.scene && c["renderer"] == want.renderer &&
+          c["deferred"] == want.deferred && c["width"] == want.width &&
+          c["height"] == want.height && c["spp"] == want.spp && c["stream"] == false)
+        return e;
+    }
+    progress_.expect(estimate_seconds(want));
+    return run(want);
+  }
+
+  std::string exe_;
+  double timeout_;
+  BenchProgress& progress_;
+  std::vector<nlohmann::json> entries_;
+  int failed_ = 0;
+};
+
+int default_repeat(const std::string& sweep_path) {
+  std::ifstream in(sweep_path);
+  const nlohmann::json root = nlohmann::json::parse(in, nullptr, false);
+  if (root.is_discarded()) return 3;
+  return root.value("defaults", nlohmann::json::object()).value("repeat", 3);
+}
+
+}  // namespace
+
+std::string bench_source_dir() { return RVR_BENCH_DIR; }
+
+int run_bench(const BenchCommand& command, std::ostream& log) {
+  const std::string exe = this_executable();
+  const std::string sweep_path =
+      command.sweep.empty() ? bench_source_dir() + "/sweep.json" : command.sweep;
+  const RendererRegistry registry = all_renderers();
+  const Sweep sweep = load_sweep(sweep_path, command.quick, command.only, registry);
+  std::vector<Crossover> crossovers;
+  for (const nlohmann::json& x : sweep.crossovers)
+    crossovers.push_back(Crossover::from_json(x, default_repeat(sweep_path)));
+  const std::string out_dir = std::filesystem::absolute(command.out_dir).string();
+
+  if (command.list) {
+    // One line per configuration, each writing its own results file into the out folder.
+    log << "# rvr bench --list: " << sweep_path << (command.quick ? " (quick)" : "") << "\n";
+    for (const std::string& note : sweep.notes) log << "# " << note << "\n";
+    for (const BenchConfig& c : sweep.configs) log << bench_one_line(exe, c, out_dir) << "\n";
+    for (const Crossover& x : crossovers) {
+      log << "# " << x.name << ": a grid over n in place of the bisection (rvr bench bisects)\n";
+      for (uint64_t n : x.grid())
+        for (const std::string& label : {x.a, x.b})
+          log << bench_one_line(exe, x.config(label, n), out_dir) << "\n";
+    }
+    return 0;
+  }
+  if (sweep.configs.empty() && crossovers.empty())
+    throw_input_error(sweep_path + ": no configuration matches" +
+                      (command.only.empty() ? std::string() : " --only '" + command.only + "'"));
+  // Refuse an unwritable folder now, not after an hour of measuring.
+  write_text_file(out_dir + "/.rvr-bench-writable", "");
+  std::filesystem::remove(out_dir + "/.rvr-bench-writable");
+
+  for (const std::string& note : sweep.notes) log << "note: " << note << "\n";
+  BenchProgress progress(isatty(STDERR_FILENO) ? std::cerr : log, isatty(STDERR_FILENO) != 0);
+  for (const BenchConfig& c : sweep.configs) progress.expect(estimate_seconds(c));
+  const nlohmann::json context = bench_context(exe);
+  SweepRunner runner(exe, command.timeout_seconds, progress);
+  for (const BenchConfig& c : sweep.configs) runner.run(c);
+  for (const Crossover& x : crossovers) runner.bisect(x);
+  progress.close();
+
+  // One file per group, in the order the groups first appear, and all of them together.
+  std::vector<std::string> groups;
+  std::map<std::string, nlohmann::json> by_group;
+  nlohmann::json all = nlohmann::json::array();
+  for (const nlohmann::json& e : runner.entries()) {
+    const std::string g = e["rvr_config"]["group"];
+    if (!by_group.count(g)) groups.push_back(g);
+    by_group[g].push_back(e);
+    all.push_back(e);
+  }
+  for (const std::string& g : groups)
+    write_text_file(out_dir + "/" + g + ".json",
+                    results_document(context, by_group[g]).dump(2) + "\n");
+  write_text_file(out_dir + "/results.json", results_document(context, all).dump(2) + "\n");
+  log << "wrote " << out_dir << "/results.json: " << all.size() << " entries in " << groups.size()
+      << " groups (" << runner.failed() << " failed), and one file per group\n";
+  return runner.failed() == 0 ? 0 : 1;
+}
+
+int run_bench_one(const BenchOneCommand& command, std::ostream& log) {
+  const BenchConfig& c = command.config;
+  const RendererRegistry registry = all_renderers();
+  if (!registry.contains(c.renderer)) registry.create(c.renderer);  // throws, naming the known
+  const std::string exe = this_executable();
+  const std::string path = command.out_dir + "/" + c.file_stem() + ".json";
+  write_text_file(path + ".rvr-writable", "");  // refuse an unwritable folder before measuring
+  std::filesystem::remove(path + ".rvr-writable");
+  ChildResult child;
+  const nlohmann::json entry = measure(c, exe, command.timeout_seconds, nullptr, child);
+  write_text_file(
+      path, results_document(bench_context(exe), nlohmann::json::array({entry})).dump(2) + "\n");
+  log << c.name() << ": " << summary(entry) << "\nwrote " << path << "\n";
+  return entry.value("error_occurred", false) ? 1 : 0;
+}
+
+}  // namespace rvr

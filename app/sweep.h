@@ -1,0 +1,59 @@
+#pragma once
+// The performance sweep (`rvr bench`): its configurations, read from one file a reader can
+// edit (bench/sweep.json, whose "about" says what each field means). A configuration is one
+// renderer on one generated scene at one size and sample count; each is measured in a child
+// process of its own (app/bench_measure.h), so that its peak resident set is its own.
+#include <cstdint>
+#include <iosfwd>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "common/registry.h"
+
+namespace rvr {
+
+struct BenchConfig {
+  std::string group;     // the sweep group it belongs to ("triangles_sphere")
+  std::string axis;      // what the group varies: triangles, pixels, spp or layers
+  std::string family;    // the scene URI with {n} in it ("gen:sphere?tris={n}")
+  std::string renderer;  // a registered name, without "+deferred"
+  bool deferred = false;
+  uint64_t n = 0;     // the value that replaced {n}
+  std::string scene;  // the URI rendered
+  int width = 0, height = 0, spp = 1;
+  int repeat = 1;  // frames rendered; each phase's median is kept
+  bool stream = false;
+
+  // "triangles_sphere/raster:tiled+deferred/gen:sphere?tris=1000/1920x1080/spp:1": unique
+  // within a sweep, and the benchmark name in the results.
+  std::string name() const;
+  std::string renderer_label() const;                 // "raster:tiled+deferred"
+  void set_renderer_label(const std::string& label);  // sets renderer and deferred
+  // A file name made of name()'s letters, for the results of one configuration.
+  std::string file_stem() const;
+  nlohmann::json to_json() const;
+  static BenchConfig from_json(const nlohmann::json& j);  // throws InputError naming the field
+};
+
+// Renderers in the sweep file that are not registered (yet): left out, named in a note.
+struct Sweep {
+  std::vector<BenchConfig> configs;                     // in the file's order: group by group
+  std::vector<std::string> notes;                       // what was left out, and why
+  nlohmann::json crossovers = nlohmann::json::array();  // the file's bisections, as written
+};
+
+// Reads the sweep file; `quick` applies each group's "quick" overrides (and drops groups
+// without one, and the crossovers); `only` keeps the configurations whose name() contains a
+// match of this ECMAScript regular expression (all when empty). Throws InputError naming the
+// file and the field for a malformed sweep.
+Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
+                 const RendererRegistry& registry);
+
+// A generated scene's triangle count without generating it; 0 for a file (not read here).
+uint64_t scene_triangle_count(const std::string& scene);
+
+// "gen:sphere?tris={n}" with n = 1000 -> "gen:sphere?tris=1000".
+std::string expand_scene(const std::string& family, uint64_t n);
+
+}  // namespace rvr
