@@ -11,6 +11,7 @@
 #include <set>
 #include <sstream>
 
+#include "app/bench_progress.h"
 #include "app/bench_results.h"
 #include "app/child_process.h"
 #include "app/renderers.h"
@@ -165,6 +166,36 @@ TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
   EXPECT_NEAR(ray["unaccounted_ms"].get<double>(), 270.0, 1e-6);
   c.renderer = "raster:tiled";
   EXPECT_NEAR(bench_entry(c, stats, child)["real_time"].get<double>(), 15.0, 1e-9);
+}
+
+TEST(BenchProgress, EstimatesTheTimeLeftFromHowTheFinishedOnesCompared) {
+  std::ostringstream plain;
+  BenchProgress progress(plain, false);
+  for (double estimate : {1.0, 1.0, 2.0}) progress.expect(estimate);
+  EXPECT_DOUBLE_EQ(progress.seconds_left(0.0), 4.0);  // nothing measured: the estimates
+  progress.start("first", 1.0);
+  progress.finish("12 ms per frame", 3.0);            // three times its estimate
+  EXPECT_DOUBLE_EQ(progress.seconds_left(0.0), 9.0);  // so 3 x the 3 still to come
+  EXPECT_DOUBLE_EQ(progress.seconds_left(4.0), 5.0);  // less what the running one has had
+  EXPECT_EQ(plain.str(), "[1/3] first: 12 ms per frame (3s, about 9s left)\n");
+  EXPECT_EQ(BenchProgress::duration_text(3725), "1h02m");
+  EXPECT_EQ(BenchProgress::duration_text(192), "3m12s");
+
+  std::ostringstream terminal;
+  BenchProgress bar(terminal, true);
+  bar.expect(1.0);
+  bar.expect(1.0);
+  bar.start("running/config", 1.0);
+  bar.tick(0.5);
+  // A bar of 24: empty, then half full.
+  EXPECT_NE(terminal.str().find("\r\033[K[" + std::string(24, '.') + "] 0/2 running/config"),
+            std::string::npos)
+      << terminal.str();
+  bar.finish("done", 1.0);
+  EXPECT_NE(terminal.str().rfind("[" + std::string(12, '#') + std::string(12, '.') + "] 1/2"),
+            std::string::npos)
+      << terminal.str();
+  EXPECT_EQ(terminal.str().find('\n'), std::string::npos) << "redrawn in place";
 }
 
 // Writes a results file of the given entries, as from a build with this id.
