@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdlib>
 #include <ctime>
@@ -131,9 +132,12 @@ nlohmann::json bench_entry(const BenchConfig& c, const nlohmann::json& stats,
     e[phase + "_ms"] = seconds.get<double>() * 1e3;
     phases += seconds.get<double>() * (phase == "load" || phase == "write" ? 1.0 : c.repeat);
   }
-  // What the child's wall time holds beyond its phases: process start and exit, library
-  // loading, the repeats' bookkeeping.
-  e["unaccounted_ms"] = (child.wall_seconds - phases) * 1e3;
+  // Starting the process (the loader, the libraries' constructors), before any phase.
+  const double startup = std::max(0.0, stats.value("process_startup_seconds", 0.0));
+  e["startup_ms"] = startup * 1e3;
+  // What the child's wall time holds beyond starting and its phases: its exit (freeing,
+  // unmapping), writing --stats, the repeats' bookkeeping.
+  e["unaccounted_ms"] = (child.wall_seconds - startup - phases) * 1e3;
   for (const auto& [category, bytes] : stats.at("memory").items())
     e["ledger_" + category + "_peak_bytes"] = bytes.at("peak_bytes");
   for (const auto& [counter, value] : stats.at("counters").items()) e[counter] = value;

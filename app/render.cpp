@@ -29,6 +29,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const std::unique_ptr<Renderer> renderer = registry.create(c.renderer);
   RenderSettings settings = c.settings;
 
+  const double startup_seconds = seconds_since_process_start();
   // What the process holds before the scene (libraries, runtime): the benchmarks' baseline.
   const int64_t baseline_rss = process_peak_rss_bytes();
   const double cpu_start = process_cpu_seconds();
@@ -89,6 +90,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     j["process_baseline_rss_bytes"] = baseline_rss;
     j["render_peak_rss_bytes"] = render_peak_rss;
     j["render_cpu_seconds_per_frame"] = cpu_per_frame;  // loading included, writing not
+    // from exec to here: the loader and the libraries' constructors, before any phase
+    j["process_startup_seconds"] = startup_seconds;
     outputs.add(c.stats_out).write(j.dump(2) + "\n");
   }
   outputs.commit();

@@ -1,8 +1,10 @@
 #include "common/process_memory.h"
 
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -20,6 +22,23 @@ int64_t process_peak_rss_bytes() {
     return -1;
   }
   return -1;
+}
+
+double seconds_since_process_start() {
+  std::ifstream stat("/proc/self/stat");
+  std::string text((std::istreambuf_iterator<char>(stat)), std::istreambuf_iterator<char>());
+  // The command name (field 2) may hold spaces and parentheses: count fields after its ')'.
+  const size_t close = text.rfind(')');
+  if (close == std::string::npos) return -1.0;
+  std::istringstream fields(text.substr(close + 2));
+  std::string field;
+  for (int i = 3; i < 22 && fields >> field; ++i) {
+  }
+  unsigned long long start_ticks = 0;
+  std::ifstream uptime_file("/proc/uptime");
+  double uptime = -1.0;
+  if (!(fields >> start_ticks) || !(uptime_file >> uptime)) return -1.0;
+  return uptime - double(start_ticks) / double(sysconf(_SC_CLK_TCK));
 }
 
 double process_cpu_seconds() {

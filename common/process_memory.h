@@ -13,6 +13,12 @@ namespace rvr {
 // own size.
 int64_t process_peak_rss_bytes();
 
+// Wall-clock seconds since this process was started (exec), from /proc/self/stat's start time
+// and /proc/uptime, at the kernel's clock-tick resolution (10 ms); -1 where unreadable. At
+// the top of main it is what starting took: the loader mapping and relocating the shared
+// libraries, and their static constructors.
+double seconds_since_process_start();
+
 // The CPU time this process has used so far, user and system, of every thread (getrusage).
 double process_cpu_seconds();
 

@@ -442,7 +442,8 @@ def accounting_rows(entries):
         if not cfg(e)["stream"] and e.get("triangles", 0) < 1e7:
             continue
         phases = {p: e.get(p + "_ms", 0.0) for p in ("load", "build", "render", "shade", "write")}
-        rows.append((e["name"], fmt_ms(e.get("child_wall_ms")), fmt_ms(phases["load"]),
+        rows.append((e["name"], fmt_ms(e.get("child_wall_ms")), fmt_ms(e.get("startup_ms")),
+                     fmt_ms(phases["load"]),
                      fmt_ms(phases["build"]), fmt_ms(phases["render"]), fmt_ms(phases["write"]),
                      fmt_ms(e.get("unaccounted_ms"))))
     return rows
@@ -575,8 +576,8 @@ def main():
     memory_header = ("configuration", "ledger peak MiB", "RSS above baseline MiB", "RSS/ledger",
                      "gap")
     accounting = accounting_rows(entries)
-    accounting_header = ("configuration", "child wall ms", "load", "build", "render", "write",
-                         "outside the phases")
+    accounting_header = ("configuration", "child wall ms", "process start", "load", "build",
+                         "render", "write", "outside these")
     failed_rows = [(e["name"], e.get("error_message", "")) for e in failed]
     all_rows = [(e["name"], fmt_ms(e["real_time"]), fmt_ms(e.get("build_ms")),
                  fmt_ms(e.get("cpu_time")), fmt_mib(e.get("ledger_total_peak_bytes")),

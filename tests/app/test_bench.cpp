@@ -142,7 +142,8 @@ TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
         {"total", {{"current_bytes", 0}, {"peak_bytes", 5000}}}}},
       {"triangles", 100},
       {"process_baseline_rss_bytes", 10000},
-      {"render_peak_rss_bytes", 16000}};
+      {"render_peak_rss_bytes", 16000},
+      {"process_startup_seconds", 0.07}};
   ChildResult child;
   child.wall_seconds = 1.0;
   BenchConfig c;
@@ -162,8 +163,9 @@ TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
   EXPECT_EQ(ray["rss_above_baseline_bytes"], 6000);
   EXPECT_EQ(ray["ledger_total_peak_bytes"], 5000);
   EXPECT_EQ(ray["rays"], 3072);
-  // 1 s of wall: load 0.5 + write 0.2 + 2 x 15 ms of frames, and 0.27 s outside the phases.
-  EXPECT_NEAR(ray["unaccounted_ms"].get<double>(), 270.0, 1e-6);
+  // 1 s of wall: starting 0.07, load 0.5, write 0.2, 2 x 15 ms of frames, and 0.2 s besides.
+  EXPECT_NEAR(ray["startup_ms"].get<double>(), 70.0, 1e-9);
+  EXPECT_NEAR(ray["unaccounted_ms"].get<double>(), 200.0, 1e-6);
   c.renderer = "raster:tiled";
   EXPECT_NEAR(bench_entry(c, stats, child)["real_time"].get<double>(), 15.0, 1e-9);
 }

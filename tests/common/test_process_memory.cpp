@@ -30,6 +30,17 @@ TEST(ProcessMemory, PeakResidentSetCountsPagesThisProcessTouches) {
       << "a high-water mark (not the resident set now) does not fall when the pages go";
 }
 
+TEST(ProcessStart, SecondsSinceTheStartGrowWithTheWallClock) {
+  const double first = seconds_since_process_start();
+  ASSERT_GE(first, 0.0) << "/proc/self/stat or /proc/uptime unreadable";
+  EXPECT_LT(first, 3600.0) << "this test process started within the hour";
+  std::this_thread::sleep_for(std::chrono::milliseconds(150));
+  const double second = seconds_since_process_start();
+  // Clock ticks of 10 ms on both readings: 150 ms less two ticks at least.
+  EXPECT_GE(second - first, 0.12);
+  EXPECT_LT(second - first, 10.0);
+}
+
 TEST(ProcessCpu, CountsTheCpuThisProcessSpendsAndNotItsSleep) {
   const double start = process_cpu_seconds();
   std::this_thread::sleep_for(std::chrono::milliseconds(200));
