@@ -11,6 +11,7 @@
 #include <limits>
 
 #include "app/arguments.h"
+#include "app/bench_cli.h"
 #include "app/commands.h"
 #include "app/renderers.h"
 #include "app/viz/viz_cli.h"
@@ -217,6 +218,8 @@ int main(int argc, char** argv) {
 
   rvr::viz::VizSubcommands viz(app);
 
+  rvr::BenchCli bench(app);
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -226,6 +229,7 @@ int main(int argc, char** argv) {
 
   try {
     if (viz.chosen()) return viz.run(std::cout);
+    if (bench.selected()) return bench.run(std::cout);
     if (*render_cmd) {
       render.shading_given = render_settings.apply(render.settings);
       rvr::as_usage_error([&] { rvr::check_repeat(render.repeat); });
