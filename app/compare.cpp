@@ -53,7 +53,9 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     renderers.push_back(registry.create(n));  // unknown names fail early
 
   const int64_t load_start = monotonic_ns();
-  const Scene scene = load_scene(c.scene);
+  std::vector<const Renderer*> used;
+  for (const auto& r : renderers) used.push_back(r.get());
+  const Scene scene = load_scene_within_budget(c.scene, used, c.settings);
   const double load = double(monotonic_ns() - load_start) * 1e-9;
   RenderSettings settings = c.settings;
   if (!c.shading_given) settings.shading = scene.shading;

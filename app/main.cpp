@@ -13,10 +13,28 @@
 #include "app/commands.h"
 #include "common/error.h"
 #include "common/generators.h"
+#include "common/memory_budget.h"
 #include "common/shading.h"
 #include "common/verdict.h"
 
 namespace {
+
+// A --max-memory size that does not parse is a misused command line (exit 2), like any other
+// CLI11 check.
+CLI::Validator memory_size() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        try {
+          (void)rvr::parse_memory_size(text);
+        } catch (const rvr::InputError& e) {
+          const std::string message = e.what();  // CLI11 names the option itself
+          const std::string option = "--max-memory: ";
+          return message.starts_with(option) ? message.substr(option.size()) : message;
+        }
+        return {};
+      },
+      "SIZE");
+}
 
 // The options every rendering subcommand shares, bound to one RenderSettings.
 struct SettingsOptions {
@@ -24,6 +42,7 @@ struct SettingsOptions {
   std::string shading;
   std::string wireframe;
   std::vector<std::string> options;
+  std::string max_memory;
 
   void add_to(CLI::App& app, rvr::RenderSettings& s, bool rendering) {
     app.add_option("--size", size, "image size in pixels, WIDTHxHEIGHT")->capture_default_str();
@@ -40,6 +59,10 @@ struct SettingsOptions {
     app.add_flag("--deferred", s.deferred, "raster: shade each sample once, after visibility");
     app.add_option("--wireframe", wireframe,
                    "raster: draw triangle edges with naive, dda or bresenham");
+    app.add_option("--max-memory", max_memory,
+                   "refuse a render expected to need more memory than this, e.g. 4G or 512M "
+                   "(default: 80% of this machine's)")
+        ->check(memory_size());
     app.add_option("--option", options,
                    "renderer-specific KEY=VALUE, repeatable, each key once "
                    "(e.g. quality=high; each renderer's are listed below)");
@@ -50,6 +73,7 @@ struct SettingsOptions {
     for (const std::string& o : options) rvr::parse_option(o, s);
     if (!wireframe.empty()) s.wireframe = rvr::parse_line_algorithm(wireframe);
     if (!shading.empty()) s.shading = rvr::parse_shading(shading);
+    if (!max_memory.empty()) s.max_memory_bytes = rvr::parse_memory_size(max_memory);
     return !shading.empty();
   }
 };

@@ -8,6 +8,7 @@
 #include "app/shared.h"
 #include "common/error.h"
 #include "common/image_io.h"
+#include "common/memory_budget.h"
 #include "common/output_file.h"
 #include "common/process_memory.h"
 #include "common/scene_loader.h"
@@ -34,7 +35,12 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const int64_t load_start = monotonic_ns();
   if (c.stream) {
     if (!renderer->can_stream()) throw_input_error(cannot_stream_message(c.renderer));
+    // A generator's size is known from its name, before its bounds are computed; an OBJ's
+    // once its positions are read.
+    if (const std::optional<SceneSize> size = scene_size_from_name(c.scene))
+      check_memory_budget(*renderer, *size, settings, true);
     StreamedScene streamed = open_scene_stream(c.scene);
+    check_memory_budget(*renderer, {streamed.triangles->size_hint(), 0}, settings, true);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
@@ -45,7 +51,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
                              });
     scene = std::move(streamed.environment);
   } else {
-    scene = load_scene(c.scene);
+    scene = load_scene_within_budget(c.scene, {renderer.get()}, settings);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = scene.shading;
     result = render_repeated(*renderer, scene, settings, c.repeat, load);

@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "common/memory_budget.h"
+#include "common/scene_loader.h"
 #include "common/shading.h"
 
 namespace rvr {
@@ -50,6 +52,18 @@ nlohmann::json phases_json(const std::array<double, kPhaseCount>& seconds) {
   nlohmann::json phases = nlohmann::json::object();
   for (int p = 0; p < kPhaseCount; ++p) phases[std::string(to_string(Phase(p)))] = seconds[p];
   return phases;
+}
+
+Scene load_scene_within_budget(const std::string& source,
+                               const std::vector<const Renderer*>& renderers,
+                               const RenderSettings& settings) {
+  auto check = [&](const SceneSize& size) {
+    for (const Renderer* r : renderers) check_memory_budget(*r, size, settings);
+  };
+  if (const std::optional<SceneSize> size = scene_size_from_name(source)) check(*size);
+  Scene scene = load_scene(source);
+  check({scene.mesh.triangle_count(), scene.mesh.vertex_count()});
+  return scene;
 }
 
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,

@@ -60,6 +60,14 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
   return result;
 }
 
+// load_scene(source), refused before any work when a renderer's memory estimate exceeds the
+// budget (settings.max_memory_bytes, common/memory_budget.h): a generator's from its name,
+// before generating; a file's once loaded, before rendering. Every command that renders a
+// scene in memory loads it through this.
+Scene load_scene_within_budget(const std::string& source,
+                               const std::vector<const Renderer*>& renderers,
+                               const RenderSettings& settings);
+
 // The same for an in-memory scene.
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
                              const RenderSettings& settings, int repeat, double load_seconds);

@@ -7,6 +7,7 @@ add_library(rvr_common
   generators.cpp
   image_io.cpp
   json_scene.cpp
+  memory_budget.cpp
   obj_loader.cpp
   obj_text.cpp
   options.cpp

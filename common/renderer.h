@@ -27,6 +27,8 @@ struct RenderSettings {
   bool deferred = false;                          // raster: shade once per sample after visibility
   bool collect_cost = false;                      // fill Frame::cost
   LineAlgorithm wireframe = LineAlgorithm::None;  // raster: draw edges over the image
+  // The most bytes a render may expect to need (common/memory_budget.h); 0: 80% of memory.
+  uint64_t max_memory_bytes = 0;
   // Renderer-specific knobs, e.g. {"quality", "high"} for Embree, checked against the
   // renderer's options() table: unknown keys and bad values are errors.
   OptionText options;

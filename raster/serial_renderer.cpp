@@ -5,6 +5,7 @@
 //               interpolate, depth test, shade                             (raster/fragment.h)
 // The two loops run a batch of triangles at a time, so that setup is timed as build in
 // every raster variant (raster:tiled sets up and bins a batch before drawing it too).
+#include <bit>
 #include <string>
 #include <vector>
 
@@ -118,9 +119,9 @@ MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
   m.framebuffer_bytes = samples * (sizeof(glm::vec3) + sizeof(float) + sizeof(uint32_t)) +
                         (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
                         (settings.collect_cost ? samples * sizeof(uint32_t) : 0);
-  // One batch of setups.
+  // One batch of setups, in a vector grown by doubling (the ledger books its capacity).
   m.acceleration_bytes =
-      std::min<uint64_t>(triangles, kStreamBatchTriangles) * sizeof(SetupTriangle);
+      std::bit_ceil(std::min<uint64_t>(triangles, kStreamBatchTriangles)) * sizeof(SetupTriangle);
   return m;
 }
 

@@ -54,12 +54,24 @@ class TiledFrame {
         stats_(stats),
         buffers_(buffers),
         threads_(context.threads),
-        tiles_{(settings.width + kBinTileSize - 1) / kBinTileSize,
-               (settings.height + kBinTileSize - 1) / kBinTileSize},
+        tiles_(tile_grid(settings)),
         counts_(size_t(threads_) + 1),
         raster_counters_(size_t(threads_) + 1) {}
   TiledFrame(const TiledFrame&) = delete;
   TiledFrame& operator=(const TiledFrame&) = delete;
+
+  // What reserve_chunks() gives each chunk: its setups with room for clipped pieces, two tile
+  // entries per triangle, the per-tile table (estimate_memory counts the bins from these).
+  static constexpr size_t kReservedSetups = kChunkTriangles + kChunkTriangles / 8;
+  static constexpr size_t kReservedEntries = 2 * kChunkTriangles;
+  static TileGrid tile_grid(const RenderSettings& settings) {
+    return {(settings.width + kBinTileSize - 1) / kBinTileSize,
+            (settings.height + kBinTileSize - 1) / kBinTileSize};
+  }
+  static uint64_t reserved_chunk_bytes(const TileGrid& tiles) {
+    return kReservedSetups * sizeof(SetupTriangle) + kReservedEntries * sizeof(uint32_t) +
+           (uint64_t(tiles.count()) + 1) * sizeof(uint32_t);
+  }
 
   // `clearing`: the arena's task group for the clear, which its owner waits for on every
   // way out of the arena (an error from a stream included), so no task outlives the arena.
@@ -178,8 +190,8 @@ class TiledFrame {
     if (chunks_.size() >= count) return;
     chunks_.resize(count);
     for (Chunk& chunk : chunks_) {
-      chunk.setups.reserve(kChunkTriangles + kChunkTriangles / 8);
-      chunk.entries.reserve(2 * kChunkTriangles);
+      chunk.setups.reserve(kReservedSetups);
+      chunk.entries.reserve(kReservedEntries);
       chunk.tile_start.reserve(size_t(tiles_.count()) + 1);
     }
     for (auto& c : counts_) c.reserve(size_t(tiles_.count()) + 1);
@@ -222,10 +234,12 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer> {
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
     MemoryEstimate m = estimate_raster_memory(triangles, vertices, settings);
-    // Bins: one setup and about one tile entry per triangle of a batch; the projected vertices.
+    // Bins: the chunks of one batch as reserve_chunks() sizes them; the projected vertices.
     const uint64_t batch = std::min<uint64_t>(triangles, kMeshBatchTriangles);
+    const uint64_t chunks = (batch + kChunkTriangles - 1) / kChunkTriangles;
     m.acceleration_bytes =
-        batch * (sizeof(SetupTriangle) + sizeof(uint32_t) + 8) + vertices * sizeof(ProjectedVertex);
+        chunks * TiledFrame::reserved_chunk_bytes(TiledFrame::tile_grid(settings)) +
+        vertices * sizeof(ProjectedVertex);
     return m;
   }
 

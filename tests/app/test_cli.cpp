@@ -10,6 +10,8 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
+#include "app/renderers.h"
+#include "common/memory_budget.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"
 
@@ -61,6 +63,44 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("render gen:sphere --no-such-option").exit_code, 2);
   EXPECT_EQ(run("frobnicate").exit_code, 2);
   EXPECT_EQ(run("render gen:sphere --spp many").exit_code, 2);
+}
+
+// Issue 16: a render that would not fit the memory budget is refused before any work,
+// naming the estimate and the budget (exit 1: the scene is too big for this budget), and
+// leaves no output; a size that does not parse is a misused command line (exit 2).
+TEST(Cli, RenderOverTheMemoryBudgetIsRefusedBeforeWork) {
+  testing::TempFolder dir;
+  const std::string huge = "'gen:soup?tris=100000000' --size 16384x16384 --max-memory 1G";
+  expect_bad_input("render " + huge + " --renderer raycast:embree --out " + dir.path("x.png"),
+                   "more than the memory budget of 1.0 GiB (--max-memory)");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
+  expect_bad_input(
+      "render " + huge + " --renderer raster:tiled --stream --out " + dir.path("x.png"),
+      "raster:tiled needs about");
+  expect_bad_input("compare " + huge + " --out " + dir.path("c"), "raycast:embree needs about");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("c/report.md")));
+  for (const char* size : {"4X", "0", "-1G", "G"})
+    EXPECT_EQ(run(std::string("render gen:sphere --max-memory ") + size).exit_code, 2) << size;
+}
+
+// Without --max-memory the budget is 80% of the machine's memory: issue 16's command needs
+// about 30 GiB.
+TEST(Cli, HugeRenderIsRefusedByTheDefaultBudget) {
+  RenderSettings settings;
+  settings.width = settings.height = 16384;
+  const uint64_t estimate = all_renderers()
+                                .create("raycast:embree")
+                                ->estimate_memory(100'000'000, 300'000'000, settings)
+                                .total();
+  if (estimate <= default_memory_budget())
+    GTEST_SKIP() << "this machine's default budget (" << memory_size_text(default_memory_budget())
+                 << ") holds the render's " << memory_size_text(estimate);
+  testing::TempFolder dir;
+  expect_bad_input(
+      "render 'gen:soup?tris=100000000' --renderer raycast:embree --size "
+      "16384x16384 --out " +
+          dir.path("x.png"),
+      "80% of this machine's memory");
 }
 
 TEST(Cli, BadInputNamesTheCulprit) {
