@@ -14,12 +14,26 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(RVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RVR_TSAN "Build with ThreadSanitizer" OFF)
+option(RVR_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; ASan + UBSan)" OFF)
+option(RVR_BENCHMARKS "Build the Google Benchmark suites in bench/" ON)
 option(RVR_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
+if((RVR_SANITIZE AND RVR_TSAN) OR (RVR_FUZZ AND RVR_TSAN))
+  message(FATAL_ERROR "ThreadSanitizer (RVR_TSAN) cannot be combined with AddressSanitizer")
+endif()
+if(RVR_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "RVR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
 
 add_compile_options(-Wall -Wextra)
 # GCC 12 warns falsely about `"text" + std::string` at -O2 (GCC bug 105329).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
+endif()
+# Clang before 19 leaves C++14's sized deallocation off by default (common/frame.h's
+# allocator calls it).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  add_compile_options(-fsized-deallocation)
 endif()
 # No fused multiply-add contraction: scalar and SIMD paths must round alike so that
 # every raster variant gives bit-identical output.
@@ -30,8 +44,23 @@ add_compile_options(-fno-math-errno)
 if(RVR_NATIVE)
   add_compile_options(-march=native)
 endif()
+# The sanitizer builds optimise a little: at -O0 under ASan the brute-force ray caster's
+# agreement tests ran past CTest's 600 s limit; -O1 keeps the stacks readable and the
+# assertions (Debug keeps NDEBUG unset).
+if(RVR_SANITIZE OR RVR_TSAN OR RVR_FUZZ)
+  add_compile_options(-O1 -fno-omit-frame-pointer)
+endif()
 if(RVR_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(RVR_TSAN)
+  add_compile_options(-fsanitize=thread)
+  add_link_options(-fsanitize=thread)
+endif()
+if(RVR_FUZZ)
+  # Every library gets libFuzzer's coverage hooks; only the targets link its main().
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -65,4 +94,6 @@ add_subdirectory(raycast)
 add_subdirectory(raster)
 add_subdirectory(app)
 add_subdirectory(tests)
-add_subdirectory(bench)
+if(RVR_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,16 +1,37 @@
 #!/usr/bin/env bash
-# Configures and builds rvr into a build folder (default: build/, Release).
-#   scripts/build.sh                 Release build in build/
-#   scripts/build.sh --sanitize      Debug + AddressSanitizer/UBSan build in build-sanitize/
+# Configures and builds rvr into a build folder of its own per kind of build.
+#   scripts/build.sh                       Release build in build/
+#   scripts/build.sh --sanitize [TARGET]   Debug -O1 + AddressSanitizer/UBSan in build-sanitize/
+#   scripts/build.sh --thread [TARGET]     Debug -O1 + ThreadSanitizer in build-thread/
+#   scripts/build.sh --fuzz [TARGET]       clang, libFuzzer + ASan/UBSan in build-fuzz/
+# The sanitizer and fuzz builds leave out the benchmarks (timing under a sanitizer means
+# nothing). TARGETs build only those (default: everything). CMAKE_CXX_COMPILER_LAUNCHER in
+# the environment (e.g. ccache) is honoured by CMake.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
 build_dir=build
 cmake_args=(-DCMAKE_BUILD_TYPE=Release)
-if [ "${1:-}" = "--sanitize" ]; then
-  build_dir=build-sanitize
-  cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON)
-fi
+case "${1:-}" in
+  --sanitize)
+    build_dir=build-sanitize
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON -DRVR_BENCHMARKS=OFF)
+    shift ;;
+  --thread)
+    build_dir=build-thread
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_TSAN=ON -DRVR_BENCHMARKS=OFF)
+    shift ;;
+  --fuzz)
+    build_dir=build-fuzz
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_FUZZ=ON -DRVR_BENCHMARKS=OFF
+                -DCMAKE_CXX_COMPILER=clang++)
+    shift ;;
+  --*)
+    echo "build: unknown option '$1' (known: --sanitize, --thread, --fuzz)" >&2
+    exit 2 ;;
+esac
+targets=()
+for t in "$@"; do targets+=(--target "$t"); done
 
 generator=()
 command -v ninja >/dev/null 2>&1 && generator=(-G Ninja)
@@ -19,4 +40,4 @@ if [ ! -f "$build_dir/CMakeCache.txt" ]; then
 else
   cmake -S . -B "$build_dir" "${cmake_args[@]}" >/dev/null
 fi
-cmake --build "$build_dir" -j"$(nproc)"
+cmake --build "$build_dir" -j"$(nproc)" "${targets[@]}"

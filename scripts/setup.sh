@@ -2,7 +2,8 @@
 # Installs every Debian 12 package rvr needs to build, test and benchmark: glmark2-data for
 # the Stanford bunny (/usr/share/glmark2/models/bunny.obj) that the tests, the benchmarks and
 # the demo render, embree-tools for Embree's viewer_stream (bench/raycast/
-# compare_viewer_stream.sh). The Cornell box is our own (scenes/cornell_box.obj): data from
+# compare_viewer_stream.sh), clang and libclang-rt-14-dev (libFuzzer and clang's sanitizer
+# runtimes, which clang only recommends) for scripts/fuzz.sh. The Cornell box is our own (scenes/cornell_box.obj): data from
 # packages must lie outside the folders that slim images keep dpkg from unpacking (docs, man
 # and info pages, locales), which tests/common/test_scene_files.cpp checks.
 # Idempotent: does nothing when everything is already installed.
@@ -14,6 +15,7 @@ packages=(
   libbenchmark-dev libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev
   glmark2-data embree-tools
+  clang libclang-rt-14-dev
 )
 
 missing=()
