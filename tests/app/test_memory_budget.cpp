@@ -69,10 +69,10 @@ TEST(MemoryBudget, EveryRendererIsRefusedJustOverItsEstimate) {
     settings.max_memory_bytes = estimate;
     EXPECT_NO_THROW(check_memory_budget(*renderer, size, settings));
     settings.max_memory_bytes = estimate - 1;
-    testing::expect_input_error([&] { check_memory_budget(*renderer, size, settings); },
-                                {name, "needs about " + memory_size_text(estimate),
-                                 "memory budget of " + memory_size_text(estimate - 1),
-                                 "--max-memory"});
+    testing::expect_input_error(
+        [&] { check_memory_budget(*renderer, size, settings); },
+        {name, "needs about " + memory_size_text(estimate),
+         "memory budget of " + memory_size_text(estimate - 1), "--max-memory"});
   }
 }
 
