@@ -119,7 +119,20 @@ void load_obj(const std::string& path, Scene& scene) {
   std::vector<char> needs_normal;     // per new vertex: the file gave it no normal
   std::vector<uint32_t> position_of;  // per new vertex: its OBJ position index
 
+  // validate_obj_text checked every index, but tinyobjloader may read a line otherwise (it
+  // reads on past a '#' inside a face line: "f 1 2 3# 4" has a fourth vertex for it), so an
+  // index is checked again where it is used, never read out of bounds.
+  // (-1: none given, allowed for a normal or a texture coordinate)
+  auto check_index = [&](int index, bool optional, size_t defined, const char* what) {
+    if ((index == -1 && optional) || (index >= 0 && size_t(index) < defined)) return;
+    throw_input_error(path, 0,
+                      std::string("a face refers to ") + what + " " + std::to_string(index + 1) +
+                          ", but the file defines " + std::to_string(defined));
+  };
   auto vertex = [&](const tinyobj::index_t& idx) -> uint32_t {
+    check_index(idx.vertex_index, false, attrib.vertices.size() / 3, "vertex");
+    check_index(idx.normal_index, true, attrib.normals.size() / 3, "normal");
+    check_index(idx.texcoord_index, true, attrib.texcoords.size() / 2, "texture coordinate");
     const VertexKey key{idx.vertex_index, idx.normal_index, idx.texcoord_index};
     auto [it, inserted] = vertex_of.try_emplace(key, uint32_t(mesh.positions.size()));
     if (!inserted) return it->second;
@@ -229,6 +242,13 @@ class ObjStream final : public TriangleStream {
       Pass& p = *static_cast<Pass*>(user);
       auto position = [&](int raw) {
         const int64_t i = raw > 0 ? raw - 1 : p.vertices_seen + raw;  // OBJ: 1-based or relative
+        // checked again here, as load_obj does (tinyobjloader may read a line otherwise
+        // than validate_obj_text)
+        if (i < 0 || size_t(i) >= p.self->positions_.size())
+          throw_input_error(p.self->path_, 0,
+                            "a face refers to vertex " + std::to_string(i + 1) +
+                                ", but the file defines " +
+                                std::to_string(p.self->positions_.size()));
         return p.self->positions_[size_t(i)];
       };
       for (int k = 1; k + 1 < n; ++k) {

@@ -228,6 +228,24 @@ TEST(ObjLoader, TrailingCommentsAreAllowed) {
   EXPECT_EQ(scene.mesh.triangle_count(), 1u);
 }
 
+// Found by tests/fuzz (fuzz_obj): a '#' glued to a face's last vertex ends the line for
+// validate_obj_text, but tinyobjloader reads on and takes "4/4/18" as a fourth vertex, with
+// a normal the file lacks; its indices were read out of bounds (ASan: heap-buffer-overflow
+// in load_obj). Both paths now refuse the face, naming the file.
+TEST(ObjLoader, FaceIndicesPastAGluedCommentAreRefusedLoadedOrStreamed) {
+  TempFolder dir;
+  const std::string obj =
+      dir.write("glued.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1# 4/4/18\n");
+  expect_input_error([&] { load_scene(obj); }, {"glued.obj", "a face refers to"});
+  expect_input_error(
+      [&] {
+        StreamedScene streamed = open_scene_stream(obj);
+        streamed.triangles->for_each_chunk(
+            16, [](std::span<const Triangle>, std::span<const uint32_t>) {});
+      },
+      {"glued.obj", "a face refers to vertex 4"});
+}
+
 TEST(ObjLoader, UndefinedMaterialsAreErrorsLoadedOrStreamed) {
   TempFolder dir;
   dir.write("m.mtl", "newmtl red\nKd 1 0 0\n");
