@@ -123,7 +123,9 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   const ExternalImages images = external ? read_external_images(c) : ExternalImages{};
 
   const int64_t load_start = monotonic_ns();
-  const Scene scene = load_scene(c.scene, c.load);
+  std::vector<const Renderer*> used;
+  for (const auto& r : renderers) used.push_back(r.get());
+  const Scene scene = load_scene_within_budget(c.scene, used, c.settings, c.load);
   print_load_warnings(scene, std::cerr);
   const double load = double(monotonic_ns() - load_start) * 1e-9;
   RenderSettings settings = c.settings;

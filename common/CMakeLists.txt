@@ -11,6 +11,7 @@ add_library(rvr_common
   json_text.cpp
   model_paths.cpp
   load_warnings.cpp
+  memory_budget.cpp
   obj_loader.cpp
   obj_text.cpp
   options.cpp

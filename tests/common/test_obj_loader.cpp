@@ -224,6 +224,26 @@ TEST(ObjLoader, TrailingCommentsAreAllowed) {
   EXPECT_EQ(scene.mesh.triangle_count(), 1u);
 }
 
+// Found by tests/fuzz (fuzz_obj): a '#' glued to a face's last vertex ends the line for
+// validate_obj_text, but tinyobjloader reads on and takes "4/4/18" as a fourth vertex, with
+// a normal the file lacks; its indices were read out of bounds (ASan: heap-buffer-overflow
+// in load_obj). Both paths now refuse the face, naming the file.
+// Found by fuzzing, when tinyobjloader read the faces: it read on past a '#' glued to a face
+// line and saw a fourth corner whose indices the file does not define. Our reader ends the line
+// at the '#', loaded and streamed alike: one triangle.
+TEST(ObjLoader, AGluedCommentEndsTheFaceLoadedOrStreamed) {
+  TempFolder dir;
+  const std::string obj =
+      dir.write("glued.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\nf 1//1 2//1 3//1# 4/4/18\n");
+  EXPECT_EQ(load_scene(obj).mesh.triangle_count(), 1u);
+  StreamedScene streamed = open_scene_stream(obj);
+  size_t streamed_count = 0;
+  streamed.triangles->for_each_chunk(
+      16,
+      [&](std::span<const Triangle> t, std::span<const uint32_t>) { streamed_count += t.size(); });
+  EXPECT_EQ(streamed_count, 1u);
+}
+
 TEST(ObjLoader, UndefinedMaterialsAreErrorsLoadedOrStreamed) {
   TempFolder dir;
   dir.write("m.mtl", "newmtl red\nKd 1 0 0\n");
