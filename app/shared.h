@@ -12,6 +12,7 @@
 
 #include "common/frame.h"
 #include "common/keep_heap.h"
+#include "common/load_warnings.h"
 #include "common/renderer.h"
 #include "common/stats.h"
 

@@ -243,7 +243,7 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer<Writer>> {
     const uint64_t batch = std::min<uint64_t>(triangles, kMeshBatchTriangles);
     const uint64_t chunks = (batch + kChunkTriangles - 1) / kChunkTriangles;
     m.acceleration_bytes =
-        chunks * TiledFrame::reserved_chunk_bytes(TiledFrame::tile_grid(settings)) +
+        chunks * TiledFrame<Writer>::reserved_chunk_bytes(TiledFrame<Writer>::tile_grid(settings)) +
         vertices * sizeof(ProjectedVertex);
     return m;
   }

@@ -174,6 +174,20 @@ TEST(ImageIo, AFullFilesystemFailsNamingTheFileAndLeavesNothing) {
   }
 }
 
+// OpenEXR stamps every file with the time it was written (the "capDate" header attribute:
+// name, type "string", a 4-byte length, the text); blank it so that two files written in
+// different seconds compare equal.
+std::string without_capture_date(std::string bytes) {
+  const std::string key("capDate\0string\0", 15);
+  const size_t at = bytes.find(key);
+  if (at == std::string::npos || at + key.size() + 4 > bytes.size()) return bytes;
+  const size_t start = at + key.size() + 4;
+  uint32_t length = 0;
+  std::memcpy(&length, bytes.data() + at + key.size(), 4);
+  for (size_t i = start; i < start + length && i < bytes.size(); ++i) bytes[i] = '-';
+  return bytes;
+}
+
 TEST(ImageIo, WritingThroughATemporaryGivesOpenImageIOsOwnBytes) {
   // The bytes OpenImageIO writes when it opens the file by name itself, as write_image did
   // before it wrote through a temporary.
@@ -197,7 +211,7 @@ TEST(ImageIo, WritingThroughATemporaryGivesOpenImageIOsOwnBytes) {
     ASSERT_TRUE(linear ? out->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data())
                        : out->write_image(OIIO::TypeDesc::UINT8, bytes.data()));
     ASSERT_TRUE(out->close());
-    EXPECT_EQ(read_file(ours), read_file(direct));
+    EXPECT_EQ(without_capture_date(read_file(ours)), without_capture_date(read_file(direct)));
     EXPECT_GT(read_file(ours).size(), 100u);
   }
 }
