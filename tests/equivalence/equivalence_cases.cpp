@@ -141,6 +141,7 @@ std::vector<PairContract> renderer_pairs() {
   Thresholds loop_orders;
   loop_orders.max_mismatch_percent = 2.0;
   pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, barycentric(loop_orders), false,
+                   false, false,
                    "ids differ on at most 2% of covered samples at 128x96, none unexplained; "
                    "colour within 2/255 (barycentric view: on all but 3% of pixels) and "
                    "depth within 1% where the ids agree"});
@@ -149,10 +150,26 @@ std::vector<PairContract> renderer_pairs() {
   // float, so even the barycentric view agrees within 2/255.
   Thresholds ray_casters;
   ray_casters.max_mismatch_percent = 2.0;
-  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, ray_casters, false,
+  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, ray_casters, false, false, false,
                    "ids differ on at most 2% of covered samples, none unexplained; colour "
                    "within 2/255 and depth within 1% where the ids agree"});
-  // (The row for raster:tiled against gl:llvmpipe goes here, with uncut_views_only.)
+#ifdef RVR_WITH_GL
+  // A production pipeline: both snap vertices to 1/256 pixel and give samples on an edge by
+  // the top-left rule, so where the near plane cuts nothing (GL clips in clip space) the ids
+  // agree on at least 99.99% of the covered samples, pooled over the scene's uncut views;
+  // every mismatch within 1/128 pixel of an edge (GL's viewport arithmetic rounds a vertex
+  // to the other side of a snap boundary) or a depth tie where surfaces cross (gen:soup);
+  // colour within 2/255 where the ids agree, except where raster:tiled's barycentrics on
+  // its snapped triangle are off the exact hit and GL's are not.
+  Thresholds pipelines;
+  pipelines.max_mismatch_percent = 0.01;  // pooled
+  pipelines.fail = pipelines.warn = 1.0;  // colour judged per sample instead
+  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, pipelines, true, true, true,
+                   "ids agree on at least 99.99% of covered samples pooled over the scene's "
+                   "views the near plane does not cut, every mismatch an edge or depth tie; "
+                   "colour within 2/255 where the ids agree, but for raster:tiled's snapped "
+                   "barycentrics"});
+#endif
   return pairs;
 }
 

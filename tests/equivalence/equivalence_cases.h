@@ -1,8 +1,8 @@
 #pragma once
 // The equivalence suite's one table: which scenes, which views of each, and which pairs of
 // renderers must agree under which contract. Every pair is judged on every view of every
-// scene, so another pair is one more row of renderer_pairs() (e.g. raster:tiled against
-// gl:llvmpipe, whose contract holds on the views where the near plane cuts nothing).
+// scene, so another pair is one more row of renderer_pairs() (raster:tiled against
+// gl:llvmpipe is one, built with gl/, judged on the views where the near plane cuts nothing).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -49,6 +49,16 @@ struct PairContract {
   // Judged only on the views where the near plane cuts nothing (a renderer that clips in
   // clip space against one that cuts in view space).
   bool uncut_views_only = false;
+  // Judge the mismatch percent pooled over the scene's judged views instead of per view
+  // (thresholds.max_mismatch_percent is then the pooled limit; each view's unexplained
+  // mismatches are still judged): where one edge tie is 0.01% to 0.1% of a small view's
+  // covered samples, a per-view 0.01% would demand none at all.
+  bool pooled_mismatch_percent = false;
+  // Judge colour per sample where the ids agree (tests/equivalence/snapped_colour.h): within
+  // 2/255 except where the reference, interpolating on its snapped triangle, is off the exact
+  // hit and the other is on it (counted and printed). The thresholds' colour is then not
+  // judged.
+  bool excuse_reference_snapping = false;
   std::string why;  // the contract in words, for the failure message
 };
 

@@ -1,8 +1,10 @@
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
 // (tests/equivalence/equivalence_cases.h), judged by the verdict `rvr compare` gives
-// (common/verdict.h). Each scene is its own test; each prints, per pair, its worst view by
-// the share of covered samples that see another triangle, and the largest colour and depth
-// differences where the ids agree.
+// (common/verdict.h), and for a pair with pooled_mismatch_percent or
+// excuse_reference_snapping by those figures too. Each scene is its own test; each prints,
+// per pair, its worst view by the share of covered samples that see another triangle, the
+// largest colour and depth differences where the ids agree, and where pooled, the pooled
+// share and the samples excused as the reference's snapping.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -14,6 +16,7 @@
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "tests/equivalence/equivalence_cases.h"
+#include "tests/equivalence/snapped_colour.h"
 
 namespace rvr::equivalence {
 namespace {
@@ -28,6 +31,13 @@ struct Worst {
   double colour = 0.0, depth = 0.0;  // colour in [0, 1] of 8-bit steps; depth relative
   std::string colour_view, depth_view;
   int views = 0;
+  uint64_t covered = 0, id_mismatches = 0;  // summed over the views, for the pooled share
+  uint64_t reference_snapped = 0;           // samples excused (excuse_reference_snapping)
+  int colour_besides = 0;                   // 8-bit steps on the other id-equal samples
+  std::string colour_besides_view;
+  double pooled_percent() const {
+    return covered ? 100.0 * double(id_mismatches) / double(covered) : 0.0;
+  }
 };
 
 std::string describe(const View& v) {
@@ -77,13 +87,28 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
           view.mode == ShadingMode::Barycentric ? pair.barycentric_thresholds : pair.thresholds;
       const bool percent_judged =
           double(c.covered) >= kMinCoveredShareForPercent * double(c.samples);
-      if (!percent_judged) thresholds.max_mismatch_percent = 100.0;
+      if (!percent_judged || pair.pooled_mismatch_percent) thresholds.max_mismatch_percent = 100.0;
       const Verdict verdict = judge(c, thresholds);
       EXPECT_NE(verdict.level, VerdictLevel::Fail)
           << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
           << ": " << verdict.line() << "\n(contract: " << pair.why << ")";
       Worst& w = worst[k];
       ++w.views;
+      w.covered += c.covered;
+      w.id_mismatches += c.id_mismatches;
+      if (pair.excuse_reference_snapping) {
+        const SnappedColour sc = snapped_colour(frame_of(pair.reference), frame_of(pair.other),
+                                                scene, camera, view.mode);
+        EXPECT_LE(sc.largest_besides, 2)
+            << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
+            << ": colours of id-equal samples differ by " << sc.largest_besides
+            << "/255, and not by " << pair.reference << "'s snapped barycentrics";
+        w.reference_snapped += sc.reference_snapped;
+        if (sc.largest_besides > w.colour_besides) {
+          w.colour_besides = sc.largest_besides;
+          w.colour_besides_view = describe(view);
+        }
+      }
       const VerdictFigures& f = verdict.figures;
       if (percent_judged && f.mismatch_percent() > w.mismatch_percent) {
         w.mismatch_percent = f.mismatch_percent();
@@ -110,6 +135,27 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
         pair.c_str(), source.c_str(), w.views, w.mismatch_percent, w.mismatch_view.c_str(),
         w.colour * 255.0, w.colour_view.empty() ? "-" : w.colour_view.c_str(), w.depth,
         w.depth_view.empty() ? "-" : w.depth_view.c_str());
+    if (pairs[k].pooled_mismatch_percent) {
+      std::printf(
+          "[ pooled   ] %s on %s, %d views: ids differ on %llu of %llu covered samples "
+          "(%.5f%%, limit %g%%)\n",
+          pair.c_str(), source.c_str(), w.views, (unsigned long long)w.id_mismatches,
+          (unsigned long long)w.covered, w.pooled_percent(),
+          pairs[k].thresholds.max_mismatch_percent);
+      EXPECT_LE(w.pooled_percent(), pairs[k].thresholds.max_mismatch_percent)
+          << pair << " on " << source << ": pooled over " << w.views << " views"
+          << "\n(contract: " << pairs[k].why << ")";
+      RecordProperty(pair + " pooled id mismatch percent", std::to_string(w.pooled_percent()));
+    }
+    if (pairs[k].excuse_reference_snapping) {
+      std::printf(
+          "[ snapped  ] %s on %s: %llu samples over 2/255 from %s's snapped "
+          "barycentrics; besides those %d/255 at %s\n",
+          pair.c_str(), source.c_str(), (unsigned long long)w.reference_snapped,
+          pairs[k].reference.c_str(), w.colour_besides,
+          w.colour_besides_view.empty() ? "-" : w.colour_besides_view.c_str());
+      RecordProperty(pair + " samples excused as snapped", std::to_string(w.reference_snapped));
+    }
     RecordProperty(pair + " worst id mismatch percent", std::to_string(w.mismatch_percent));
     RecordProperty(pair + " worst view", w.mismatch_view);
     RecordProperty(pair + " worst colour difference /255", std::to_string(w.colour * 255.0));

@@ -18,8 +18,8 @@
 #include "gl/gl_renderer.h"
 #include "gl/sample_positions.h"
 #include "raster/renderers.h"
+#include "tests/common/exact_hit.h"
 #include "tests/common/expect_error.h"
-#include "tests/gl/exact_hit.h"
 
 namespace rvr {
 namespace {
