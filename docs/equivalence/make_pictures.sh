@@ -27,4 +27,14 @@ picture near_plane docs/equivalence/near_plane.json --size 160x120 --spp 16
 "$rvr" compare gen:soup --size 160x120 --spp 4 --image "$out/image.png" \
   --id-image "$out/ids.exr" --depth-image "$out/depth.exr" --out "$out/external" | tail -n 1
 cp "$out/external/raycast_embree_vs_image_mismatch.png" docs/equivalence/external.png
-# (gl:llvmpipe: when it lands, its example goes here; see docs/equivalence.md)
+
+# A renderer of another origin: gl:llvmpipe, Mesa's OpenGL, where the build has gl/.
+if "$rvr" --help | grep -q 'gl:llvmpipe'; then
+  "$rvr" render gen:soup --renderer gl:llvmpipe --size 160x120 --spp 4 --out "$out/gl.png" \
+    --id-out "$out/gl_ids.exr" --depth-out "$out/gl_depth.exr" >/dev/null
+  "$rvr" compare gen:soup --size 160x120 --spp 4 --image "$out/gl.png" \
+    --id-image "$out/gl_ids.exr" --depth-image "$out/gl_depth.exr" --out "$out/gl" | tail -n 1
+  cp "$out/gl/raycast_embree_vs_image_mismatch.png" docs/equivalence/gl_llvmpipe.png
+else
+  echo "gl:llvmpipe not built: docs/equivalence/gl_llvmpipe.png left as it is" >&2
+fi
