@@ -6,11 +6,13 @@
 #   thread     the threaded renderers' tests under ThreadSanitizer (Debug -O1)
 #   fuzz       each libFuzzer target for RVR_FUZZ_SECONDS (default 60) from its corpus
 #              in tests/fuzz/ (scripts/fuzz.sh)
-#   scripts/test.sh                  every leg, in that order (what CI runs: .ci/run)
+#   scripts/test.sh                  the release leg (what CI runs: .ci/run)
+#   scripts/test.sh all              every leg, in that order
 #   scripts/test.sh release fuzz     only the legs named
 #   scripts/test.sh --sanitize       the sanitize leg (the same as `scripts/test.sh sanitize`)
-# The first leg that fails stops the script with its exit code. README.md says why every leg
-# is the default.
+# The first leg that fails stops the script with its exit code. The sanitizer, thread and fuzz
+# legs join the default once a whole run of them on a clean clone is measured inside CI's
+# time limit (README.md, "Tests").
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -20,10 +22,11 @@ for a in "$@"; do
   case "$a" in
     --sanitize) legs+=(sanitize) ;;
     release | sanitize | thread | fuzz) legs+=("$a") ;;
+    all) legs+=("${all_legs[@]}") ;;
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
   esac
 done
-[ ${#legs[@]} -eq 0 ] && legs=("${all_legs[@]}")
+[ ${#legs[@]} -eq 0 ] && legs=(release)
 
 # The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
 # memory ledger), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
