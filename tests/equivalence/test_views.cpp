@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -50,6 +51,15 @@ std::string describe(const View& v) {
   return text;
 }
 
+// The random views' seed: FNV-1a of the scene's file name, not of its path, so that every
+// checkout (and CI's clone) draws the same views.
+uint64_t seed_of(const std::string& source) {
+  uint64_t h = 14695981039346656037ull;
+  for (unsigned char c : std::filesystem::path(source).filename().string())
+    h = (h ^ c) * 1099511628211ull;
+  return h;
+}
+
 class Equivalence : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
@@ -57,8 +67,7 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
   Scene scene = load_scene(source);
   const RendererRegistry registry = all_renderers();
   const std::vector<PairContract> pairs = renderer_pairs();
-  const std::vector<View> views =
-      views_of(scene, kWidth, kHeight, kRandomViews, std::hash<std::string>{}(source));
+  const std::vector<View> views = views_of(scene, kWidth, kHeight, kRandomViews, seed_of(source));
   std::vector<Worst> worst(pairs.size());
 
   for (const View& view : views) {
