@@ -1,9 +1,10 @@
 #!/bin/sh
 # The peers that are not renderers in rvr's registry, measured for the report's targets and
 # written as a results file `rvr report` merges with the sweep's: Embree's own viewer_stream
-# (embree-tools) on the same OBJ, camera and size as raycast:embree (bench/raycast/
-# compare_viewer_stream.sh's approach), and bench_raycast's embree_store and embree_bare frames
-# (the full frame's stores without shading, and the bare intersect loop). Each is the best of
+# (embree-tools) on the same OBJ, camera and size as raycast:embree, and bench_raycast's
+# embree_store and embree_bare frames (the full frame's stores without shading, and the bare
+# intersect loop), measured by bench/raycast/viewer_stream_rounds.sh as
+# compare_viewer_stream.sh measures them. Each is the best of
 # ROUNDS runs at THREADS threads, as the compare scripts take it (other work on a shared
 # machine only ever adds time). gl:llvmpipe needs nothing here: it is in the registry, and the
 # sweep's peers groups measure it beside raster:tiled.
@@ -18,26 +19,11 @@ out=$2
 build=${3:-build}
 threads=${4:-2}
 rounds=${5:-3}
-bench="$build/bench/raycast/bench_raycast"
-[ -x "$bench" ] || { echo "$bench not found (ninja -C $build bench_raycast)" >&2; exit 1; }
-command -v viewer_stream >/dev/null || { echo "viewer_stream not found (apt-get install embree-tools)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-"$bench" --write-obj sphere1m "$tmp/sphere1m.obj"
 : > "$tmp/times"
-round=1
-while [ "$round" -le "$rounds" ]; do
-  for scene in bunny sphere1m; do
-    if [ "$scene" = bunny ]; then model=/usr/share/glmark2/models/bunny.obj; else model="$tmp/sphere1m.obj"; fi
-    # shellcheck disable=SC2046 # the camera arguments are meant to split into words
-    viewer_stream -i "$model" --size 1920 1080 $("$bench" --print-viewer-args "$scene") \
-        --threads "$threads" --benchmark 4 16 2>&1 |
-      awk -v s="$scene" '/BENCHMARK_RENDER_AVG /{printf "viewer_stream %s %.4f\n", s, 1000/$2}' >> "$tmp/times"
-    "$bench" --benchmark_filter="^embree(_bare|_store)?/$scene/packet16/threads:$threads/" 2>/dev/null |
-      awk -v s="$scene" '/^embree/{split($1, p, "/"); print p[1], s, $2}' >> "$tmp/times"
-  done
-  round=$((round + 1))
-done
+"$(dirname "$0")/../raycast/viewer_stream_rounds.sh" "$build/bench/raycast/bench_raycast" \
+  "$threads" "$rounds" "$tmp/times"
 /usr/bin/python3 - "$results" "$out" "$tmp/times" "$threads" <<'EOF'
 import json, sys
 results, out, times, threads = sys.argv[1:5]
