@@ -56,8 +56,9 @@ void scan_spans(const EdgeEquations& e, const SampleGrid& grid, int x_lo, int y_
       if (lo > hi) continue;                                // the row misses the triangle
       // the span: start at its left end, then one addition per edge per sample
       int64_t e0 = row[0] + step[0] * lo, e1 = row[1] + step[1] * lo, e2 = row[2] + step[2] * lo;
+      if (writer.counts_edges())  // cost view only, kept out of the span's loop
+        for (int64_t x = lo; x <= hi; ++x) writer.count_edges(grid_index(grid, int(x), y, s), 3);
       for (int64_t x = lo; x <= hi; ++x) {
-        writer.count_edges(grid_index(grid, int(x), y, s), 3);
         writer.fragment(grid_index(grid, int(x), y, s), e0, e1, e2);
         e0 += step[0];
         e1 += step[1];
