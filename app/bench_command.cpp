@@ -10,6 +10,7 @@
 #include <ostream>
 #include <sstream>
 
+#include "app/arguments.h"
 #include "app/bench_commands.h"
 #include "app/bench_progress.h"
 #include "app/bench_results.h"
@@ -135,10 +136,7 @@ struct Crossover {
       x.lo = uint64_t(j.at("n").at(0).get<double>());
       x.hi = uint64_t(j.at("n").at(1).get<double>());
       j.at("steps").get_to(x.steps);
-      const std::string size = j.at("size").get<std::string>();
-      const size_t at = size.find('x');
-      x.width = std::stoi(size.substr(0, at));
-      x.height = std::stoi(size.substr(at + 1));
+      std::tie(x.width, x.height) = parse_size(j.at("size").get<std::string>());
       j.at("spp").get_to(x.spp);
       x.amortise_over = j.value("amortise_over", std::vector<int>{});
       x.repeat = j.value("repeat", default_repeat);
