@@ -61,6 +61,7 @@ void check_gl_settings(const ContextLock& lock, const RenderSettings& settings) 
 GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettings& settings,
                  Stats& stats)
     : stats_(stats),
+      buffers_(stats),
       width_(settings.width),
       height_(settings.height),
       spp_(settings.spp),
@@ -86,14 +87,12 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
                       " lights; the draw program takes at most " + std::to_string(kMaxLights));
   const TriangleMesh& mesh = scene.mesh;
   const uint64_t tbo_limit = uint64_t(lock.info().max_texture_buffer_size);
-  uint64_t texels = 0;
-  for (const Texture& t : scene.textures) texels += t.texels.size();
-  if (3 * uint64_t(mesh.triangle_count()) > tbo_limit || mesh.vertex_count() > tbo_limit ||
-      texels > tbo_limit)
+  if (largest_texture_buffer(scene) > tbo_limit)
     throw_input_error("gl:llvmpipe: " + std::to_string(mesh.triangle_count()) + " triangles, " +
-                      std::to_string(mesh.vertex_count()) + " vertices and " +
-                      std::to_string(texels) + " texels: more than a GL texture buffer holds (" +
-                      std::to_string(tbo_limit) + " texels)");
+                      std::to_string(mesh.vertex_count()) + " vertices and their texels need " +
+                      std::to_string(largest_texture_buffer(scene)) +
+                      " texels in one GL texture buffer, more than it holds (" +
+                      std::to_string(tbo_limit) + ")");
 
   std::vector<uint32_t> kept;
   if (settings.cull_backfaces) kept = kept_triangles(mesh, camera.eye(), true);
@@ -123,11 +122,7 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
 GlFrame::~GlFrame() { release(); }
 
 void GlFrame::release() {
-  for (const Buffer& b : buffers_) {
-    glDeleteTextures(1, &b.texture);
-    glDeleteBuffers(1, &b.buffer);
-  }
-  buffers_.clear();
+  buffers_.release();
   if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
   textures_.clear();
   glDeleteRenderbuffers(1, &depth_buffer_);
@@ -138,58 +133,19 @@ void GlFrame::release() {
   // The programs stay in cached_program's cache.
   depth_buffer_ = draw_framebuffer_ = resolve_framebuffer_ = query_ = vertex_array_ = 0;
   draw_program_ = resolve_program_ = 0;
-  stats_.memory.release(MemoryCategory::SceneGeometry, scene_bytes_);
   stats_.memory.release(MemoryCategory::Framebuffers, framebuffer_bytes_);
   stats_.memory.release(MemoryCategory::Scratch, scratch_bytes_);
-  scene_bytes_ = framebuffer_bytes_ = scratch_bytes_ = 0;
-}
-
-void GlFrame::add_texture_buffer(int unit, GLenum format, const void* data, size_t bytes) {
-  // GL has no empty texture buffer to bind; an empty array gets one zero texel nothing reads.
-  static const std::array<uint32_t, 4> kZero{};
-  if (bytes == 0) {
-    data = kZero.data();
-    bytes = sizeof kZero;
-  }
-  Buffer b;
-  glGenBuffers(1, &b.buffer);
-  glBindBuffer(GL_TEXTURE_BUFFER, b.buffer);
-  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-  glGenTextures(1, &b.texture);
-  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
-  glBindTexture(GL_TEXTURE_BUFFER, b.texture);
-  glTexBuffer(GL_TEXTURE_BUFFER, format, b.buffer);
-  buffers_.resize(size_t(unit::kCount));
-  buffers_[size_t(unit)] = b;
-  scene_bytes_ += int64_t(bytes);
-  stats_.memory.add(MemoryCategory::SceneGeometry, int64_t(bytes));
+  framebuffer_bytes_ = scratch_bytes_ = 0;
 }
 
 void GlFrame::upload(const Scene& scene, const std::vector<uint32_t>* kept) {
   const TriangleMesh& mesh = scene.mesh;
-  buffers_.resize(size_t(unit::kCount));
-  add_texture_buffer(unit::kIndices, GL_R32UI, mesh.indices.data(), bytes_of(mesh.indices));
-  add_texture_buffer(unit::kPositions, GL_RGB32F, mesh.positions.data(), bytes_of(mesh.positions));
-  add_texture_buffer(unit::kNormals, GL_RGB32F, mesh.normals.data(), bytes_of(mesh.normals));
-  add_texture_buffer(unit::kUvs, GL_RG32F, mesh.uvs.data(), bytes_of(mesh.uvs));
-  add_texture_buffer(unit::kTriangleMaterials, GL_R32UI, mesh.materials.data(),
-                     bytes_of(mesh.materials));
-  std::vector<glm::vec4> materials;  // (kd, ns), (ks, texture index)
-  for (const Material& m : scene.materials) {
-    materials.emplace_back(m.kd, m.ns);
-    materials.emplace_back(m.ks, float(m.kd_texture));
-  }
-  add_texture_buffer(unit::kMaterials, GL_RGBA32F, materials.data(), bytes_of(materials));
-  std::vector<glm::ivec4> table;  // (first texel, width, height, 0)
-  std::vector<glm::vec3> texels;
-  for (const Texture& t : scene.textures) {
-    table.emplace_back(int(texels.size()), t.width, t.height, 0);
-    texels.insert(texels.end(), t.texels.begin(), t.texels.end());
-  }
-  add_texture_buffer(unit::kTextureTable, GL_RGBA32I, table.data(), bytes_of(table));
-  add_texture_buffer(unit::kTexels, GL_RGB32F, texels.data(), bytes_of(texels));
-  add_texture_buffer(unit::kKept, GL_R32UI, kept ? kept->data() : nullptr,
-                     kept ? bytes_of(*kept) : 0);
+  buffers_.add(unit::kIndices, GL_R32UI, mesh.indices.data(), bytes_of(mesh.indices));
+  buffers_.add(unit::kPositions, GL_RGB32F, mesh.positions.data(), bytes_of(mesh.positions));
+  buffers_.add(unit::kNormals, GL_RGB32F, mesh.normals.data(), bytes_of(mesh.normals));
+  buffers_.add(unit::kUvs, GL_RG32F, mesh.uvs.data(), bytes_of(mesh.uvs));
+  buffers_.add_materials(scene);
+  buffers_.add(unit::kKept, GL_R32UI, kept ? kept->data() : nullptr, kept ? bytes_of(*kept) : 0);
   check_gl("uploading the scene");
 }
 
@@ -247,42 +203,19 @@ void GlFrame::make_targets() {
 }
 
 void GlFrame::set_uniforms() {
-  const ShadingContext& shading = shading_;
   const GLuint p = draw_program_;
   auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
   // glm is column-major, as GL.
   glProgramUniformMatrix4fv(p, at("clip_from_world"), 1, GL_FALSE, &clip_from_world_[0][0]);
-  glProgramUniform3fv(p, at("eye"), 1, &shading.eye[0]);
-  glProgramUniform3fv(p, at("ambient"), 1, &shading.ambient[0]);
-  glProgramUniform1f(p, at("depth_lo"), shading.depth_lo);
-  glProgramUniform1f(p, at("depth_hi"), shading.depth_hi);
   glProgramUniform2f(p, at("viewport_size"), float(width_), float(height_));
   glProgramUniform3fv(p, at("ray_forward"), 1, &ray_forward_[0]);
   glProgramUniform3fv(p, at("ray_right"), 1, &ray_right_[0]);
   glProgramUniform3fv(p, at("ray_up"), 1, &ray_up_[0]);
-  std::vector<GLint> is_point;
-  std::vector<glm::vec3> position, direction, color;
-  std::vector<float> intensity;
-  for (const Light& light : shading.lights) {
-    is_point.push_back(light.type == Light::Type::Point ? 1 : 0);
-    position.push_back(light.position);
-    direction.push_back(light.direction);
-    color.push_back(light.color);
-    intensity.push_back(light.intensity);
-  }
-  const GLsizei n = GLsizei(shading.lights.size());
-  glProgramUniform1iv(p, at("light_is_point"), n, is_point.data());
-  glProgramUniform3fv(p, at("light_position"), n, &position[0][0]);
-  glProgramUniform3fv(p, at("light_direction"), n, &direction[0][0]);
-  glProgramUniform3fv(p, at("light_color"), n, &color[0][0]);
-  glProgramUniform1fv(p, at("light_intensity"), n, intensity.data());
+  set_shading_uniforms(p, shading_);
 }
 
 void GlFrame::bind_draw_state() {
-  for (int u = 0; u < unit::kCount; ++u) {
-    glActiveTexture(GLenum(GL_TEXTURE0 + u));
-    glBindTexture(GL_TEXTURE_BUFFER, buffers_[size_t(u)].texture);
-  }
+  buffers_.bind();
   glViewport(0, 0, width_, height_);
   glUseProgram(draw_program_);
   set_uniforms();

@@ -15,6 +15,7 @@
 #include "common/stats.h"
 #include "gl/context.h"
 #include "gl/gl_api.h"
+#include "gl/texture_buffers.h"
 
 namespace rvr::gl {
 
@@ -45,17 +46,14 @@ class GlFrame {
   size_t triangles_drawn() const { return triangles_drawn_; }
 
  private:
-  struct Buffer {
-    GLuint buffer = 0, texture = 0;
-  };
   void upload(const Scene& scene, const std::vector<uint32_t>* kept);
-  void add_texture_buffer(int unit, GLenum format, const void* data, size_t bytes);
   void make_targets();
   void set_uniforms();  // the program is shared (cached_program): set before every draw
   void bind_draw_state();
   void release();  // every GL object and ledger entry; safe on a half-built frame
 
   Stats& stats_;
+  TextureBuffers buffers_;
   int width_, height_, spp_;
   glm::vec3 background_;
   glm::mat4 clip_from_world_;
@@ -63,12 +61,11 @@ class GlFrame {
   ShadingContext shading_;
   size_t triangles_drawn_ = 0;
   uint64_t samples_passed_ = 0;
-  std::vector<Buffer> buffers_;
   GLuint draw_program_ = 0, resolve_program_ = 0, vertex_array_ = 0, query_ = 0;
   GLuint draw_framebuffer_ = 0, resolve_framebuffer_ = 0;
   std::vector<GLuint> textures_;  // attachments of both framebuffers
   GLuint depth_buffer_ = 0;
-  int64_t scene_bytes_ = 0, framebuffer_bytes_ = 0, scratch_bytes_ = 0;
+  int64_t framebuffer_bytes_ = 0, scratch_bytes_ = 0;
 };
 
 }  // namespace rvr::gl

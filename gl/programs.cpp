@@ -38,10 +38,9 @@ void main() {
 }
 )";
 
-// common/shading.cpp and common/shading_steps.h, step for step, in GLSL.
-const char* const kFragmentMain = R"(
-layout(binding = 2) uniform samplerBuffer normals;
-layout(binding = 3) uniform samplerBuffer uvs;
+// common/shading.cpp and common/shading_steps.h, step for step, in GLSL: what both
+// programs' fragment shaders share (materials, textures, lights, Blinn-Phong).
+const char* const kShadingFunctions = R"(
 layout(binding = 4) uniform usamplerBuffer triangle_materials;
 layout(binding = 5) uniform samplerBuffer materials;
 layout(binding = 6) uniform isamplerBuffer texture_table;
@@ -55,16 +54,6 @@ uniform vec3 light_position[kLights];
 uniform vec3 light_direction[kLights];
 uniform vec3 light_color[kLights];
 uniform float light_intensity[kLights];
-
-in vec3 barycentric;
-in float view_depth;
-#if SAMPLE_RAYS
-uniform vec2 viewport_size;  // width, height
-uniform vec3 ray_forward, ray_right, ray_up;  // Camera: direction = forward + sx right + sy up
-#endif
-layout(location = 0) out vec4 out_color;
-layout(location = 1) out uint out_triangle;
-layout(location = 2) out float out_depth;
 
 vec3 safe_normalize(vec3 v) {
   float length2 = dot(v, v);
@@ -126,6 +115,22 @@ vec3 light_point(vec3 kd, vec3 ks, float ns, vec3 position, vec3 to_eye, vec3 n)
   }
   return color;
 }
+
+)";
+
+// The witness's fragment shader: shade() for the hit GL (or the sample's ray) gives.
+const char* const kWitnessFragment = R"(
+layout(binding = 2) uniform samplerBuffer normals;
+layout(binding = 3) uniform samplerBuffer uvs;
+in vec3 barycentric;
+in float view_depth;
+#if SAMPLE_RAYS
+uniform vec2 viewport_size;  // width, height
+uniform vec3 ray_forward, ray_right, ray_up;  // Camera: direction = forward + sx right + sy up
+#endif
+layout(location = 0) out vec4 out_color;
+layout(location = 1) out uint out_triangle;
+layout(location = 2) out float out_depth;
 
 vec3 shade(uint triangle, float b0, float b1, float b2, float depth) {
 #if MODE == MODE_ID
@@ -219,6 +224,46 @@ void main() {
 }
 )";
 
+// The application program: vertex arrays and indexed drawing, the vertex stage transforming
+// each vertex once and GL interpolating position, normal and uv; Phong from those, the
+// material by gl_PrimitiveID; colour only.
+const char* const kApplicationVertex = R"(
+layout(location = 0) in vec3 position;
+layout(location = 1) in vec3 normal;
+layout(location = 2) in vec2 uv;  // (0, 0) when the mesh has none: the attribute is off
+uniform mat4 clip_from_world;
+out vec3 world_position;
+out vec3 world_normal;
+out vec2 texture_uv;
+void main() {
+  vec4 clip = clip_from_world * vec4(position, 1.0);
+  world_position = position;
+  world_normal = normal;
+  texture_uv = uv;
+  gl_Position = vec4(clip.x, -clip.y, clip.z, clip.w);  // y-down, as the witness's
+}
+)";
+
+const char* const kApplicationFragment = R"(
+in vec3 world_position;
+in vec3 world_normal;
+in vec2 texture_uv;
+layout(location = 0) out vec4 out_color;
+void main() {
+  int m = int(texelFetch(triangle_materials, gl_PrimitiveID).r);
+  vec4 m0 = texelFetch(materials, 2 * m), m1 = texelFetch(materials, 2 * m + 1);
+  vec3 kd = m0.rgb;
+  int texture = int(m1.a);
+  if (texture >= 0) kd *= sample_bilinear(texture, texture_uv);
+  // Two-sided as shade(): GL's front face is the one whose corners run counter-clockwise
+  // seen from the eye (glFrontFace(GL_CW) undoes the y flip).
+  float side = gl_FrontFacing ? 1.0 : -1.0;
+  vec3 color = light_point(kd, m1.rgb, m0.a, world_position, eye - world_position,
+                           side * safe_normalize(world_normal));
+  out_color = vec4(color, 1.0);
+}
+)";
+
 std::string header(ShadingMode mode, size_t light_count, bool culling, bool has_uvs,
                    bool sample_rays) {
   std::string h = "#version 450 core\n";
@@ -268,7 +313,37 @@ GLuint compile(GLenum type, const std::string& source) {
 ProgramSources draw_program_sources(ShadingMode mode, size_t light_count, bool culling,
                                     bool has_uvs, bool sample_rays) {
   const std::string h = header(mode, light_count, culling, has_uvs, sample_rays);
-  return {h + kDrawDeclarations + kVertexMain, h + kDrawDeclarations + kFragmentMain};
+  return {h + kDrawDeclarations + kVertexMain,
+          h + kDrawDeclarations + kShadingFunctions + kWitnessFragment};
+}
+
+ProgramSources application_program_sources(size_t light_count, bool has_uvs) {
+  const std::string h = header(ShadingMode::Phong, light_count, false, has_uvs, false);
+  return {h + kApplicationVertex, h + kShadingFunctions + kApplicationFragment};
+}
+
+void set_shading_uniforms(GLuint p, const ShadingContext& shading) {
+  auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
+  glProgramUniform3fv(p, at("eye"), 1, &shading.eye[0]);
+  glProgramUniform3fv(p, at("ambient"), 1, &shading.ambient[0]);
+  glProgramUniform1f(p, at("depth_lo"), shading.depth_lo);
+  glProgramUniform1f(p, at("depth_hi"), shading.depth_hi);
+  std::vector<GLint> is_point;
+  std::vector<glm::vec3> position, direction, color;
+  std::vector<float> intensity;
+  for (const Light& light : shading.lights) {
+    is_point.push_back(light.type == Light::Type::Point ? 1 : 0);
+    position.push_back(light.position);
+    direction.push_back(light.direction);
+    color.push_back(light.color);
+    intensity.push_back(light.intensity);
+  }
+  const GLsizei n = GLsizei(shading.lights.size());
+  glProgramUniform1iv(p, at("light_is_point"), n, is_point.data());
+  glProgramUniform3fv(p, at("light_position"), n, &position[0][0]);
+  glProgramUniform3fv(p, at("light_direction"), n, &direction[0][0]);
+  glProgramUniform3fv(p, at("light_color"), n, &color[0][0]);
+  glProgramUniform1fv(p, at("light_intensity"), n, intensity.data());
 }
 
 ProgramSources resolve_program_sources() {

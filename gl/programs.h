@@ -20,6 +20,7 @@
 #include <string>
 
 #include "common/scene.h"
+#include "common/shading.h"
 #include "gl/gl_api.h"
 
 namespace rvr::gl {
@@ -59,6 +60,12 @@ struct ProgramSources {
 ProgramSources draw_program_sources(ShadingMode mode, size_t light_count, bool culling,
                                     bool has_uvs, bool sample_rays);
 ProgramSources resolve_program_sources();
+// The application program (gl/app_frame.h): Phong, colour only, from vertex arrays.
+ProgramSources application_program_sources(size_t light_count, bool has_uvs);
+
+// The shading contract's uniforms of either program: eye, ambient, the depth view's range,
+// the lights.
+void set_shading_uniforms(GLuint program, const ShadingContext& shading);
 
 // Compiles and links; throws InputError with GL's log when either fails.
 GLuint link_program(const ProgramSources& sources);

@@ -7,6 +7,10 @@
 //                                            glClear of its attachments, glDrawArrays,
 //                                            glFinish; ms per frame, Mtris/s and Mpixels/s,
 //                                            "covered" pixels
+//   llvmpipe_app/<scene>/1920x1080/threads:<n>  the same image drawn as an application draws
+//                                            for speed (gl/app_frame.h: vertex arrays,
+//                                            glDrawElements, RGBA8 colour, 24-bit depth):
+//                                            llvmpipe at its best, the report's peer
 //
 // The same work as gl:llvmpipe's `rvr render` (gl/gl_frame.h), the build phase (upload,
 // compile, framebuffers, warm-up draw) done once outside the timing, as bench_raster's
@@ -37,6 +41,7 @@
 #include "common/keep_heap.h"
 #include "common/renderer.h"
 #include "common/scene_loader.h"
+#include "gl/app_frame.h"
 #include "gl/context.h"
 #include "gl/gl_frame.h"
 #include "raster/renderers.h"
@@ -46,11 +51,13 @@ namespace {
 
 const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
 const char* const kSphere = "gen:sphere?tris=1000000";
+const char* const kSphere4M = "gen:sphere?tris=4000000";
 constexpr int kWidth = 1920, kHeight = 1080;
 
 std::string scene_source(const std::string& name) {
   if (name == "bunny") return kBunny;
   if (name == "sphere1M") return kSphere;
+  if (name == "sphere4M") return kSphere4M;
   return name;  // any scene rvr loads
 }
 
@@ -76,6 +83,7 @@ struct Session {
   std::map<std::string, std::unique_ptr<Scene>> scenes;
   std::map<std::string, Stats> stats;
   std::map<std::string, std::unique_ptr<gl::GlFrame>> frames;  // destroyed before the lock
+  std::map<std::string, std::unique_ptr<gl::AppFrame>> app_frames;
 
   const Scene& scene(const std::string& source) {
     auto& slot = scenes[source];
@@ -89,8 +97,34 @@ struct Session {
                                            stats[source]);
     return *slot;
   }
-  ~Session() { frames.clear(); }
+  gl::AppFrame& app_frame(const std::string& source) {
+    auto& slot = app_frames[source];
+    if (!slot)
+      slot = std::make_unique<gl::AppFrame>(lock, scene(source), settings_for(lp_threads()),
+                                            stats[source + " app"]);
+    return *slot;
+  }
+  ~Session() {
+    frames.clear();
+    app_frames.clear();
+  }
 };
+
+// The application draw (gl/app_frame.h): what an application drawing for speed gets from
+// llvmpipe, the report's peer.
+void bench_app_frame(benchmark::State& state, Session* session, std::string source) {
+  try {
+    gl::AppFrame& g = session->app_frame(source);
+    for (auto _ : state) g.draw();
+    const double iterations = double(state.iterations());
+    state.counters["Mtris/s"] = benchmark::Counter(double(g.triangles_drawn()) * iterations / 1e6,
+                                                   benchmark::Counter::kIsRate);
+    state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
+                                                     benchmark::Counter::kIsRate);
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+  }
+}
 
 uint64_t covered_pixels(const Frame& frame) {
   uint64_t covered = 0;
@@ -208,13 +242,20 @@ int main(int argc, char** argv) {
   int rest_argc = int(rest.size());
   benchmark::Initialize(&rest_argc, rest.data());
   if (benchmark::ReportUnrecognizedArguments(rest_argc, rest.data())) return 2;
-  for (const auto& [name, source] : {std::pair{"bunny", kBunny}, std::pair{"sphere1M", kSphere}})
-    benchmark::RegisterBenchmark(
-        ("llvmpipe/" + std::string(name) + "/1920x1080/threads:" + std::to_string(threads)).c_str(),
-        bench_frame, session.get(), std::string(source))
+  const std::string suffix = "/1920x1080/threads:" + std::to_string(threads);
+  for (const auto& [name, source] : {std::pair{"bunny", kBunny}, std::pair{"sphere1M", kSphere},
+                                     std::pair{"sphere4M", kSphere4M}}) {
+    benchmark::RegisterBenchmark(("llvmpipe/" + std::string(name) + suffix).c_str(), bench_frame,
+                                 session.get(), std::string(source))
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime()
         ->MeasureProcessCPUTime();
+    benchmark::RegisterBenchmark(("llvmpipe_app/" + std::string(name) + suffix).c_str(),
+                                 bench_app_frame, session.get(), std::string(source))
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MeasureProcessCPUTime();
+  }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   return 0;

@@ -20,7 +20,8 @@ keep() { awk -F, '/^"/ && $3 != "" { gsub("\"", "", $1); sub("/process_time.*$",
 round=1
 while [ "$round" -le "$rounds" ]; do
   for threads in 1 2; do
-    GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=$threads "$dir/bench_llvmpipe" --benchmark_format=csv 2>/dev/null | keep
+    GALLIUM_DRIVER=llvmpipe LP_NUM_THREADS=$threads "$dir/bench_llvmpipe" --benchmark_format=csv \
+        --benchmark_filter='/(bunny|sphere1M)/' 2>/dev/null | keep
   done
   "$dir/bench_raster" --benchmark_format=csv \
       --benchmark_filter='^Render/tiled/(bunny|sphere1M)/1920x1080/threads:[12]/' 2>/dev/null | keep
@@ -30,14 +31,18 @@ echo "best of $rounds rounds, ms per 1920x1080 frame, wall-clock (process CPU in
 awk '
   { if (!($1 in best) || $2 < best[$1]) { best[$1] = $2; cpu[$1] = $3 } }
   END {
-    printf "  %-9s %-7s %18s %18s %15s\n", "scene", "threads", "llvmpipe", "raster:tiled", "tiled/llvmpipe"
+    printf "  %-9s %-7s %18s %18s %18s %11s %11s\n", "scene", "threads", "llvmpipe_app",
+           "gl:llvmpipe", "raster:tiled", "tiled/app", "tiled/gl"
     split("bunny sphere1M", scenes, " ")
     for (s = 1; s <= 2; ++s) for (t = 1; t <= 2; ++t) {
+      app = "llvmpipe_app/" scenes[s] "/1920x1080/threads:" t
       lp = "llvmpipe/" scenes[s] "/1920x1080/threads:" t
       ti = "Render/tiled/" scenes[s] "/1920x1080/threads:" t
-      if (!(lp in best) || !(ti in best)) { printf "  %-9s %-7s missing\n", scenes[s], t; continue }
-      printf "  %-9s %-7s %8.2f (%7.2f) %8.2f (%7.2f) %15.2f\n", scenes[s], t,
-             best[lp], cpu[lp], best[ti], cpu[ti], best[ti] / best[lp]
+      if (!(app in best) || !(lp in best) || !(ti in best)) { printf "  %-9s %-7s missing\n", scenes[s], t; continue }
+      printf "  %-9s %-7s %8.2f (%7.2f) %8.2f (%7.2f) %8.2f (%7.2f) %11.2f %11.2f\n", scenes[s], t,
+             best[app], cpu[app], best[lp], cpu[lp], best[ti], cpu[ti], best[ti] / best[app],
+             best[ti] / best[lp]
     }
   }' "$tmp/times"
-echo "target: tiled/llvmpipe <= 0.50 at 2 threads"
+echo "target: tiled/app <= 0.50 at 2 threads (llvmpipe_app: llvmpipe at its best, gl/app_frame.h;"
+echo "gl:llvmpipe: the witness, which also keeps ids and float depth)"

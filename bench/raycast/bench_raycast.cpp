@@ -23,7 +23,8 @@
 //   brute/SCENE/threads:N             raycast:brute at a small size
 //
 // SCENE is the bunny (/usr/share/glmark2/models/bunny.obj, its automatic camera) and a
-// 1M-triangle sphere (gen:sphere?tris=1000000, the generator's camera), 1920x1080, spp 1.
+// 1M-triangle sphere (gen:sphere?tris=1000000, the generator's camera), 1920x1080, spp 1;
+// embree*/sphere4m/packet16 the 4M sphere for the report's peers.
 //
 // Extra commands, for the comparison with Embree's viewer_stream (compare_viewer_stream.sh):
 //   bench_raycast --print-viewer-args SCENE    the viewer's --vp/--vi/--vu/--fov for our camera
@@ -60,7 +61,11 @@ using rvr::bench::timed_in_ms;
 const char* const kBunny = "/usr/share/glmark2/models/bunny.obj";
 const char* const kSphere = "gen:sphere?tris=1000000";
 
-std::string scene_source(std::string_view name) { return name == "bunny" ? kBunny : kSphere; }
+const char* const kSphere4M = "gen:sphere?tris=4000000";  // the peers' third scene only
+std::string scene_source(std::string_view name) {
+  if (name == "bunny") return kBunny;
+  return name == "sphere4m" ? kSphere4M : kSphere;
+}
 Scene load_scene_named(std::string_view name) {
   return name == "plane" ? rvr::bench::full_screen_plane() : load_scene(scene_source(name));
 }
@@ -279,6 +284,22 @@ void register_all() {
         0.5);
   }
   rvr::bench::register_frame_write_benchmarks();
+  // The 4M sphere for the report's peers (bench/raycast/viewer_stream_rounds.sh): the
+  // packet width viewer_stream is compared at, full, store and bare frames.
+  for (int threads : {1, 2}) {
+    const std::string suffix = "sphere4m/packet16/threads:" + std::to_string(threads);
+    timed_in_ms(RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, "sphere4m",
+                                  EmbreeMode::Packet16, threads, RTC_BUILD_QUALITY_MEDIUM, true,
+                                  ShadingMode::Phong),
+                0.5);
+    timed_in_ms(RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, "sphere4m",
+                                  EmbreeMode::Packet16, threads, RTC_BUILD_QUALITY_MEDIUM, false,
+                                  ShadingMode::Phong),
+                0.5);
+    timed_in_ms(RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, "sphere4m",
+                                  EmbreeMode::Packet16, threads),
+                0.5);
+  }
   for (const char* scene : {"bunny", "sphere1m"}) {
     for (int threads : {1, 2})
       for (const EmbreeMode mode : embree_modes()) {

@@ -19,8 +19,8 @@ awk -v t="$threads" '
   END {
     printf "  %-9s %14s %8s %8s %8s %14s %12s %12s\n", "model", "viewer_stream", "embree", "store",
            "bare", "embree/viewer", "embree/bare", "store/bare"
-    split("bunny sphere1m", models, " ")
-    for (m = 1; m <= 2; ++m) {
+    n = split("bunny sphere1m sphere4m", models, " ")
+    for (m = 1; m <= n; ++m) {
       vs = "viewer_stream/" models[m]
       full = "embree/" models[m]
       store = "embree_store/" models[m]
@@ -33,4 +33,4 @@ awk -v t="$threads" '
              best[store] / best[bare]
     }
   }' "$tmp/times"
-echo "targets at 2 threads: embree/viewer <= 1.00, embree/bare <= 1.15"
+echo "targets at 2 threads: embree/viewer <= 1.00, embree/store <= 1.15 (embree/bare: the bare loop, for reference)"

@@ -1,10 +1,10 @@
 #!/bin/sh
 # The measurement behind compare_viewer_stream.sh and bench/report/peers.sh: ROUNDS rounds,
 # each running Embree's own viewer_stream (embree-tools) and then bench_raycast's full, store
-# and bare frames (default mode, packet16) on the bunny and the 1M sphere, same OBJ, camera and
+# and bare frames (default mode, packet16) on the bunny and the 1M and 4M spheres, same OBJ, camera and
 # 1920x1080 image, at THREADS threads. Appends one line per run to TIMES:
-#   WHO SCENE MS    WHO: viewer_stream, embree, embree_store or embree_bare; SCENE: bunny or
-#                   sphere1m; MS: milliseconds per frame
+#   WHO SCENE MS    WHO: viewer_stream, embree, embree_store or embree_bare; SCENE: bunny,
+#                   sphere1m or sphere4m; MS: milliseconds per frame
 # Callers keep each one's best round (other work on a shared machine only ever adds time).
 #   bench/raycast/viewer_stream_rounds.sh BENCH_RAYCAST THREADS ROUNDS TIMES
 set -eu
@@ -17,10 +17,11 @@ command -v viewer_stream >/dev/null || { echo "viewer_stream not found (apt-get 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 "$bench" --write-obj sphere1m "$tmp/sphere1m.obj"
+"$bench" --write-obj sphere4m "$tmp/sphere4m.obj"
 round=1
 while [ "$round" -le "$rounds" ]; do
-  for scene in bunny sphere1m; do
-    if [ "$scene" = bunny ]; then model=/usr/share/glmark2/models/bunny.obj; else model="$tmp/sphere1m.obj"; fi
+  for scene in bunny sphere1m sphere4m; do
+    if [ "$scene" = bunny ]; then model=/usr/share/glmark2/models/bunny.obj; else model="$tmp/$scene.obj"; fi
     # shellcheck disable=SC2046 # the camera arguments are meant to split into words
     viewer_stream -i "$model" --size 1920 1080 $("$bench" --print-viewer-args "$scene") \
         --threads "$threads" --benchmark 4 16 2>&1 |

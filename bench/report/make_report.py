@@ -399,17 +399,20 @@ def targets_section(entries):
     def ours_for(renderer, pred):
         return (find("embree_full", pred) or find(RAY, pred)) if renderer == RAY else \
             find(renderer, pred)
-    for peer, ours, limit in (("gl:llvmpipe", RASTER, 0.5), ("viewer_stream", RAY, 1.0)):
+    # llvmpipe at its best is llvmpipe_app (peers.sh: bench_llvmpipe's application draw); the
+    # witness gl:llvmpipe, which also keeps ids and float depth, is shown beside it.
+    for peer, ours, limit in (("llvmpipe_app", RASTER, 0.5), ("gl:llvmpipe", RASTER, None),
+                              ("viewer_stream", RAY, 1.0)):
+        target = f"{ours} <= {limit}x {peer}" if limit else f"{ours} / {peer} (the witness)"
         for name, pred in scenes:
             a, b = ours_for(ours, pred), find(peer, pred)
             if a and b:
                 r = a["real_time"] / b["real_time"]
-                rows.append((f"{ours} <= {limit}x {peer}", name, f"{r:.2f}",
-                             "met" if r <= limit else "not met"))
+                verdict = ("met" if r <= limit else "not met") if limit else "for reference"
+                rows.append((target, name, f"{r:.2f}", verdict))
             else:
                 missing = peer if not b else ours
-                rows.append((f"{ours} <= {limit}x {peer}", name, "no data",
-                             f"{missing} not in these results"))
+                rows.append((target, name, "no data", f"{missing} not in these results"))
     for name, pred in scenes:
         a, b, bare = ours_for(RAY, pred), find("embree_store", pred), find("embree_bare", pred)
         if a and b:

@@ -4,10 +4,12 @@
 # (embree-tools) on the same OBJ, camera and size as raycast:embree, and bench_raycast's
 # embree_store and embree_bare frames (the full frame's stores without shading, and the bare
 # intersect loop), measured by bench/raycast/viewer_stream_rounds.sh as
-# compare_viewer_stream.sh measures them. Each is the best of
-# ROUNDS runs at THREADS threads, as the compare scripts take it (other work on a shared
-# machine only ever adds time). gl:llvmpipe needs nothing here: it is in the registry, and the
-# sweep's peers groups measure it beside raster:tiled.
+# compare_viewer_stream.sh measures them; and llvmpipe at its best, bench_llvmpipe's
+# llvmpipe_app frames (gl/app_frame.h: the same image drawn as an application draws for speed,
+# LP_NUM_THREADS=THREADS, freed memory kept in the heap), on the bunny and the 1M and 4M
+# spheres. Each is the best of ROUNDS runs at THREADS threads, as the compare scripts take it
+# (other work on a shared machine only ever adds time). gl:llvmpipe itself, the witness, is in
+# the registry: the sweep's peers groups measure it beside raster:tiled.
 #
 #   bench/report/peers.sh SWEEP_RESULTS.json OUT.json [build folder] [threads] [rounds]
 #
@@ -24,11 +26,21 @@ trap 'rm -rf "$tmp"' EXIT
 : > "$tmp/times"
 "$(dirname "$0")/../raycast/viewer_stream_rounds.sh" "$build/bench/raycast/bench_raycast" \
   "$threads" "$rounds" "$tmp/times"
+llvmpipe=$build/bench/raster/bench_llvmpipe
+[ -x "$llvmpipe" ] || { echo "$llvmpipe not found (ninja -C $build bench_llvmpipe; needs libosmesa6-dev)" >&2; exit 1; }
+round=1
+while [ "$round" -le "$rounds" ]; do
+  # CSV rows: "llvmpipe_app/SCENE/1920x1080/threads:N/process_time/real_time",iterations,real_time,...
+  "$llvmpipe" --threads "$threads" --benchmark_filter='^llvmpipe_app/' --benchmark_format=csv 2>/dev/null |
+    awk -F, '/^"llvmpipe_app\// { gsub("\"", "", $1); split($1, p, "/"); print p[1], tolower(p[2]), $3 }' >> "$tmp/times"
+  round=$((round + 1))
+done
 /usr/bin/python3 - "$results" "$out" "$tmp/times" "$threads" <<'EOF'
 import json, sys
 results, out, times, threads = sys.argv[1:5]
 context = json.load(open(results))["context"]
-scenes = {"bunny": "/usr/share/glmark2/models/bunny.obj", "sphere1m": "gen:sphere?tris=1000000"}
+scenes = {"bunny": "/usr/share/glmark2/models/bunny.obj", "sphere1m": "gen:sphere?tris=1000000",
+          "sphere4m": "gen:sphere?tris=4000000"}
 best = {}
 for line in open(times):
     who, scene, ms = line.split()

@@ -145,7 +145,7 @@ TEST_F(PerfReport, FindsTheCrossoverAndTheExponentsOfKnownCurves) {
       << md;
   // The streamed 1e8 target: 1.05 x (framebuffers) above baseline, well within 32 MiB.
   EXPECT_NE(row(md, "raster streaming 1e8").find("| met |"), std::string::npos) << md;
-  EXPECT_NE(row(md, "raster:tiled <= 0.5x gl:llvmpipe | bunny").find("no data"), std::string::npos)
+  EXPECT_NE(row(md, "raster:tiled <= 0.5x llvmpipe_app | bunny").find("no data"), std::string::npos)
       << md;
   // The resolution at which the order flips: embree's pixels/2e5 ms against tiled's
   // 2 + pixels/2e6, equal at 4.4e5 pixels, between the measured 1280x720 and 256x256.

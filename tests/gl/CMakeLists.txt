@@ -2,6 +2,6 @@
 # raster:tiled is a row of the equivalence suite (tests/equivalence/equivalence_cases.h).
 # Built with gl/, where OSMesa is found.
 rvr_add_test(rvr_gl_tests
-  SOURCES test_gl_renderer.cpp
+  SOURCES test_app_frame.cpp test_gl_renderer.cpp
   LIBS rvr_gl rvr_app rvr_common)
 target_include_directories(rvr_gl_tests PRIVATE ${PROJECT_SOURCE_DIR})

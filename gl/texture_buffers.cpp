@@ -1,0 +1,80 @@
+#include "gl/texture_buffers.h"
+
+#include <algorithm>
+#include <array>
+
+#include "gl/programs.h"
+
+namespace rvr::gl {
+
+namespace {
+template <class T>
+size_t bytes_of(const std::vector<T>& v) {
+  return v.size() * sizeof(T);
+}
+}  // namespace
+
+void TextureBuffers::add(int unit, GLenum format, const void* data, size_t bytes) {
+  static const std::array<uint32_t, 4> kZero{};
+  if (bytes == 0) {
+    data = kZero.data();
+    bytes = sizeof kZero;
+  }
+  Buffer b;
+  b.unit = unit;
+  glGenBuffers(1, &b.buffer);
+  glBindBuffer(GL_TEXTURE_BUFFER, b.buffer);
+  glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+  glGenTextures(1, &b.texture);
+  glActiveTexture(GLenum(GL_TEXTURE0 + unit));
+  glBindTexture(GL_TEXTURE_BUFFER, b.texture);
+  glTexBuffer(GL_TEXTURE_BUFFER, format, b.buffer);
+  buffers_.push_back(b);
+  bytes_ += int64_t(bytes);
+  stats_.memory.add(MemoryCategory::SceneGeometry, int64_t(bytes));
+}
+
+void TextureBuffers::add_materials(const Scene& scene) {
+  add(unit::kTriangleMaterials, GL_R32UI, scene.mesh.materials.data(),
+      bytes_of(scene.mesh.materials));
+  std::vector<glm::vec4> materials;  // (kd, ns), (ks, texture index)
+  for (const Material& m : scene.materials) {
+    materials.emplace_back(m.kd, m.ns);
+    materials.emplace_back(m.ks, float(m.kd_texture));
+  }
+  add(unit::kMaterials, GL_RGBA32F, materials.data(), bytes_of(materials));
+  std::vector<glm::ivec4> table;  // (first texel, width, height, 0)
+  std::vector<glm::vec3> texels;
+  for (const Texture& t : scene.textures) {
+    table.emplace_back(int(texels.size()), t.width, t.height, 0);
+    texels.insert(texels.end(), t.texels.begin(), t.texels.end());
+  }
+  add(unit::kTextureTable, GL_RGBA32I, table.data(), bytes_of(table));
+  add(unit::kTexels, GL_RGB32F, texels.data(), bytes_of(texels));
+}
+
+void TextureBuffers::bind() const {
+  for (const Buffer& b : buffers_) {
+    glActiveTexture(GLenum(GL_TEXTURE0 + b.unit));
+    glBindTexture(GL_TEXTURE_BUFFER, b.texture);
+  }
+}
+
+void TextureBuffers::release() {
+  for (const Buffer& b : buffers_) {
+    glDeleteTextures(1, &b.texture);
+    glDeleteBuffers(1, &b.buffer);
+  }
+  buffers_.clear();
+  stats_.memory.release(MemoryCategory::SceneGeometry, bytes_);
+  bytes_ = 0;
+}
+
+uint64_t largest_texture_buffer(const Scene& scene) {
+  uint64_t texels = 0;
+  for (const Texture& t : scene.textures) texels += t.texels.size();
+  return std::max(
+      {3 * uint64_t(scene.mesh.triangle_count()), uint64_t(scene.mesh.vertex_count()), texels});
+}
+
+}  // namespace rvr::gl

@@ -1,0 +1,46 @@
+#pragma once
+// The scene's arrays as GL texture buffers, bound to the texture units of programs.h, their
+// bytes booked in a Stats ledger under SceneGeometry. Both of gl/'s frames read the
+// materials and textures this way; the witness (gl_frame.h) its whole mesh too.
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "common/scene.h"
+#include "common/stats.h"
+#include "gl/gl_api.h"
+
+namespace rvr::gl {
+
+class TextureBuffers {
+ public:
+  explicit TextureBuffers(Stats& stats) : stats_(stats) {}
+  ~TextureBuffers() { release(); }
+  TextureBuffers(const TextureBuffers&) = delete;
+  TextureBuffers& operator=(const TextureBuffers&) = delete;
+
+  // `bytes` of `data` as texture buffer `unit` in `format` (one zero texel when empty: GL has
+  // no empty texture buffer to bind, and nothing reads it).
+  void add(int unit, GLenum format, const void* data, size_t bytes);
+  // Per triangle its material; per material (kd, ns), (ks, texture index); per texture
+  // (first texel, width, height); every texture's texels.
+  void add_materials(const Scene& scene);
+  void bind() const;  // every unit added, each to its texture unit
+  void release();     // the GL objects and their ledger entry; safe when empty
+  int64_t bytes() const { return bytes_; }
+
+ private:
+  struct Buffer {
+    int unit = 0;
+    GLuint buffer = 0, texture = 0;
+  };
+  Stats& stats_;
+  std::vector<Buffer> buffers_;
+  int64_t bytes_ = 0;
+};
+
+// The most texels any of the scene's arrays needs in one texture buffer, for the
+// GL_MAX_TEXTURE_BUFFER_SIZE check: indices, vertices, texels.
+uint64_t largest_texture_buffer(const Scene& scene);
+
+}  // namespace rvr::gl
