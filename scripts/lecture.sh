@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Regenerates every picture docs/lecture.md shows, into docs/lecture/, from scratch, with the
-# rvr built in build/ (scripts/build.sh). Each command is the one the page names.
-#   scripts/lecture.sh            all pictures
+# Regenerates every picture and figure docs/lecture.md shows, into docs/lecture/, from
+# scratch, with the rvr built in build/ (scripts/build.sh). Each command is the one the page
+# names. The sweep at the end takes a few minutes; run it on a quiet machine, as its times are
+# this machine's.
+#   scripts/lecture.sh            all pictures and the sweep's report
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rvr=build/rvr
@@ -32,3 +34,16 @@ done
 "$rvr" viz clip "$scene" --out "$out/clip.png"
 "$rvr" viz grid "$scene" --out "$out/grid.png"
 "$rvr" viz memory gen:sphere?tris=20000 --size 1920x1080 --stream --out "$out/memory.png"
+# What ray casting gets for free: a shadow ray per shaded sample and light. Raster refuses.
+for s in off on; do
+  flag=$([ "$s" = on ] && echo --shadows || true)
+  # shellcheck disable=SC2086 # an empty flag is no argument
+  "$rvr" render scenes/shadows.json -r raycast:embree --size "$size" $flag \
+    --out "$out/shadows_$s.png" > /dev/null
+done
+# Time against triangles and pixels, and the crossover: a small sweep of the two fast loop
+# orders (bench/lecture_sweep.json) and its report.
+sweep=$(mktemp -d)
+trap 'rm -rf "$sweep"' EXIT
+"$rvr" bench --sweep bench/lecture_sweep.json --out "$sweep"
+"$rvr" report "$sweep/results.json" --out "$out/times"

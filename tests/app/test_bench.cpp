@@ -132,6 +132,23 @@ TEST(SweepFile, TheShippedSweepLoadsWithAQuickPartOfAtLeastEightEntries) {
   EXPECT_EQ(axes, (std::set<std::string>{"triangles", "pixels", "spp", "layers", "peers"}));
 }
 
+// scripts/lecture.sh's sweep (docs/lecture.md's row on time against N and pixels): the two
+// fast loop orders over triangles and pixels, and the crossover over N.
+TEST(SweepFile, TheLecturesSweepLoadsWithBothAxesAndItsCrossover) {
+  const RendererRegistry registry = all_renderers();
+  const Sweep s =
+      load_sweep(std::string(RVR_SOURCE_DIR) + "/bench/lecture_sweep.json", false, "", registry);
+  std::set<std::string> axes, renderers;
+  for (const BenchConfig& c : s.configs) {
+    axes.insert(c.axis);
+    renderers.insert(c.renderer);
+  }
+  EXPECT_EQ(axes, (std::set<std::string>{"triangles", "pixels"}));
+  EXPECT_EQ(renderers, (std::set<std::string>{"raycast:embree", "raster:tiled"}));
+  ASSERT_EQ(s.crossovers.size(), 1u);
+  EXPECT_EQ(s.crossovers[0]["a"], "raycast:embree");
+}
+
 TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
   const nlohmann::json stats = {
       {"seconds",
