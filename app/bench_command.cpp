@@ -245,6 +245,33 @@ class SweepRunner {
   int failed_ = 0;
 };
 
+// bench/report/peers.sh with this build's benchmarks (the folder that holds this rvr), at the
+// sweep's threads and rounds; its entries, or none (with a note naming its log) when it fails,
+// e.g. where embree-tools' viewer_stream is missing: the report's targets then say which peer
+// is missing.
+nlohmann::json measure_peers(const std::string& exe, const std::string& out_dir,
+                             const nlohmann::json& peers, std::ostream& log) {
+  const std::string build = std::filesystem::path(exe).parent_path().string();
+  const std::string out = out_dir + "/" + std::string(kPeersGroup) + ".json";
+  const std::string log_path = out_dir + "/" + std::string(kPeersGroup) + ".log";
+  const int threads = peers["threads"], rounds = peers["rounds"];
+  log << "peers: bench/report/peers.sh, " << threads << " threads, best of " << rounds
+      << " rounds (log: " << log_path << ")\n";
+  const ChildResult child =
+      run_child({"/bin/sh", bench_source_dir() + "/report/peers.sh", out_dir + "/results.json", out,
+                 build, std::to_string(threads), std::to_string(rounds)},
+                log_path, 3600.0);
+  std::ifstream in(out);
+  const nlohmann::json doc = nlohmann::json::parse(in, nullptr, false);
+  if (child.exit_code != 0 || doc.is_discarded() || !doc.contains("benchmarks")) {
+    log << "note: the peers were not measured (peers.sh exit " << child.exit_code << ", see "
+        << log_path << ")\n";
+    return nlohmann::json::array();
+  }
+  log << "peers: " << doc["benchmarks"].size() << " entries in " << child.wall_seconds << " s\n";
+  return doc["benchmarks"];
+}
+
 int default_repeat(const std::string& sweep_path) {
   std::ifstream in(sweep_path);
   const nlohmann::json root = nlohmann::json::parse(in, nullptr, false);
@@ -306,10 +333,23 @@ int run_bench(const BenchCommand& command, std::ostream& log) {
     by_group[g].push_back(e);
     all.push_back(e);
   }
+  write_text_file(out_dir + "/results.json", results_document(context, all).dump(2) + "\n");
+  if (!sweep.peers.is_null()) {
+    // The peers outside the registry, in the same run: peers.sh reads results.json's context
+    // and writes their entries, which join the sweep's.
+    nlohmann::json peers = measure_peers(exe, out_dir, sweep.peers, log);
+    if (!peers.empty()) {
+      groups.push_back(std::string(kPeersGroup));
+      for (nlohmann::json& e : peers) {
+        by_group[std::string(kPeersGroup)].push_back(e);
+        all.push_back(std::move(e));
+      }
+      write_text_file(out_dir + "/results.json", results_document(context, all).dump(2) + "\n");
+    }
+  }
   for (const std::string& g : groups)
     write_text_file(out_dir + "/" + g + ".json",
                     results_document(context, by_group[g]).dump(2) + "\n");
-  write_text_file(out_dir + "/results.json", results_document(context, all).dump(2) + "\n");
   log << "wrote " << out_dir << "/results.json: " << all.size() << " entries in " << groups.size()
       << " groups (" << runner.failed() << " failed), and one file per group\n";
   return runner.failed() == 0 ? 0 : 1;

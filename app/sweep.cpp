@@ -227,6 +227,15 @@ Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
     for (const nlohmann::json& x : root["crossovers"])
       if (std::regex_search(in.field(x, "a crossover", "name").get<std::string>(), pattern))
         sweep.crossovers.push_back(x);
+  if (!quick && root.contains("peers") && std::regex_search(std::string(kPeersGroup), pattern)) {
+    const nlohmann::json& p = root["peers"];
+    for (const char* key : {"threads", "rounds"}) {
+      const nlohmann::json& v = in.field(p, "the peers", key);
+      if (!v.is_number_integer() || v.get<int>() < 1 || v.get<int>() > 64)
+        in.fail("the peers", std::string("\"") + key + "\" must be a whole number in [1, 64]");
+    }
+    sweep.peers = p;
+  }
   return sweep;
 }
 

@@ -130,6 +130,25 @@ TEST(SweepFile, TheShippedSweepLoadsWithAQuickPartOfAtLeastEightEntries) {
   std::set<std::string> axes;
   for (const BenchConfig& c : full.configs) axes.insert(c.axis);
   EXPECT_EQ(axes, (std::set<std::string>{"triangles", "pixels", "spp", "layers", "peers"}));
+  // The peers outside the registry run after the full sweep, not after the quick one, nor
+  // when --only leaves them out.
+  EXPECT_EQ(full.peers.value("threads", 0), 2);
+  EXPECT_GE(full.peers.value("rounds", 0), 1);
+  EXPECT_TRUE(quick.peers.is_null());
+  EXPECT_TRUE(load_sweep(path, false, "triangles_sphere", registry).peers.is_null());
+  EXPECT_FALSE(load_sweep(path, false, "peers_external", registry).peers.is_null());
+}
+
+TEST(SweepFile, PeersNeedWholeThreadsAndRounds) {
+  const RendererRegistry registry = all_renderers();
+  TempFolder dir;
+  for (const char* peers : {R"({"threads": 2})", R"({"threads": 0, "rounds": 1})",
+                            R"({"threads": 2, "rounds": 1.5})"}) {
+    SCOPED_TRACE(peers);
+    const std::string path =
+        dir.write("p.json", std::string(R"({"groups": [], "peers": )") + peers + "}");
+    expect_input_error([&] { load_sweep(path, false, "", registry); }, {"p.json", "the peers"});
+  }
 }
 
 // scripts/lecture.sh's sweep (docs/lecture.md's row on time against N and pixels): the two
