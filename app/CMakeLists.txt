@@ -6,6 +6,7 @@ add_library(rvr_app
   bench_results.cpp
   child_process.cpp
   compare.cpp
+  crossover.cpp
   info.cpp
   perf_report_command.cpp
   render.cpp
