@@ -8,7 +8,9 @@ add_library(rvr_app
   compare.cpp
   info.cpp
   perf_report_command.cpp
+  progress_line.cpp
   render.cpp
+  render_progress_display.cpp
   renderers.cpp
   report.cpp
   shared.cpp

@@ -43,7 +43,8 @@ std::vector<std::string> render_arguments(const std::string& exe, const BenchCon
                                    "--stats",
                                    scratch + "/stats.json",
                                    "--out",
-                                   scratch + "/image.png"};
+                                   scratch + "/image.png",
+                                   "--no-progress"};  // measured as no one watches
   if (c.deferred) args.push_back("--deferred");
   if (c.stream) args.push_back("--stream");
   return args;
@@ -288,7 +289,9 @@ int run_bench(const BenchCommand& command, std::ostream& log) {
   std::filesystem::remove(out_dir + "/.rvr-bench-writable");
 
   for (const std::string& note : sweep.notes) log << "note: " << note << "\n";
-  BenchProgress progress(isatty(STDERR_FILENO) ? std::cerr : log, isatty(STDERR_FILENO) != 0);
+  // Redrawn in place on a terminal outside CI, else plain lines into the log.
+  const bool terminal = show_progress(ProgressMode::Auto);
+  BenchProgress progress(terminal ? std::cerr : log, terminal);
   for (const BenchConfig& c : sweep.configs) progress.expect(estimate_seconds(c));
   const nlohmann::json context = bench_context(exe);
   SweepRunner runner(exe, command.timeout_seconds, progress);

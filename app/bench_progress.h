@@ -1,17 +1,19 @@
 #pragma once
 // What `rvr bench` shows while it runs: on a terminal, one line redrawn in place, with a bar,
 // the configuration running and an estimate of the time left; otherwise (a log, a pipe) one
-// plain line per finished configuration.
+// plain line per finished configuration. The line is drawn by app/progress_line.h.
 #include <cstdint>
 #include <iosfwd>
 #include <string>
+
+#include "app/progress_line.h"
 
 namespace rvr {
 
 class BenchProgress {
  public:
   // `terminal`: redraw in place on `out`; else plain lines.
-  BenchProgress(std::ostream& out, bool terminal) : out_(out), terminal_(terminal) {}
+  BenchProgress(std::ostream& out, bool terminal) : out_(out), line_(out), terminal_(terminal) {}
 
   // Adds work to come, in estimated seconds (any unit works: only ratios are used).
   void expect(double estimate) {
@@ -27,11 +29,11 @@ class BenchProgress {
 
   // Seconds left: the estimates still to come, scaled by how the finished ones compared.
   double seconds_left(double running_child_seconds) const;
-  static std::string duration_text(double seconds);  // "1h02m", "3m12s", "8s"
 
  private:
   void draw(double child_seconds);
   std::ostream& out_;
+  ProgressLine line_;
   bool terminal_;
   double total_estimate_ = 0, done_estimate_ = 0, done_seconds_ = 0, running_estimate_ = 0;
   int total_count_ = 0, done_count_ = 0;

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "app/progress_line.h"
 #include "common/load_warnings.h"
 #include "common/renderer.h"
 #include "common/verdict.h"
@@ -25,7 +26,8 @@ struct RenderCommand {
   std::string stats_out;  // optional: Stats as JSON
   int repeat = 1;
   bool stream = false;
-  LoadOptions load;  // --strict
+  LoadOptions load;                            // --strict
+  ProgressMode progress = ProgressMode::Auto;  // on stderr (app/render_progress_display.h)
 };
 int run_render(const RenderCommand& command, std::ostream& log);
 
@@ -52,6 +54,7 @@ struct CompareCommand {
   // several; its ids and depths when given (encodings: common/image_io.h write_id_exr).
   std::string image, id_image, depth_image;
   LoadOptions load;
+  ProgressMode progress = ProgressMode::Auto;  // each renderer's, on stderr
 };
 // The reference `rvr compare --image` checks against when --renderers names none.
 inline constexpr const char* kDefaultReference = "raycast:embree";

@@ -122,10 +122,15 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
     renderers.push_back(registry.create(n));  // unknown names fail early
   const ExternalImages images = external ? read_external_images(c) : ExternalImages{};
 
+  // On a terminal: the scene's loading, then each renderer's tiles or triangles done.
+  RenderProgressDisplay progress(std::cerr, show_progress(c.progress));
+  const ProgressTicker ticker(progress);
+  progress.begin_stage(kLoadingStage, 0);
   const int64_t load_start = monotonic_ns();
   std::vector<const Renderer*> used;
   for (const auto& r : renderers) used.push_back(r.get());
   const Scene scene = load_scene_within_budget(c.scene, used, c.settings, c.load);
+  progress.end_stage();
   print_load_warnings(scene, std::cerr);
   const double load = double(monotonic_ns() - load_start) * 1e-9;
   RenderSettings settings = c.settings;
@@ -140,9 +145,15 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   OutputBatch outputs;
 
   // Step 1: each renderer's image and triangle ids.
+  settings.progress = progress.counter();
   std::vector<RenderResult> results;
   for (size_t i = 0; i < renderers.size(); ++i) {
-    results.push_back(render_repeated(*renderers[i], scene, settings, 1, load));
+    progress.begin_stage(names.size() > 1 ? names[i] + " " + std::to_string(i + 1) + "/" +
+                                                std::to_string(names.size())
+                                          : names[i],
+                         1);
+    results.push_back(render_repeated(*renderers[i], scene, settings, 1, load, &progress));
+    progress.end_stage();
     const RenderResult& r = results.back();
     print_summary(log, names[i], r);
     const std::string base = file_name_for(names[i]);

@@ -47,6 +47,7 @@ struct SettingsOptions {
   std::string wireframe;
   std::vector<std::string> options;
   std::string max_memory;
+  bool progress = false, no_progress = false;
 
   void add_to(CLI::App& app, rvr::RenderSettings& s, rvr::LoadOptions& load, bool rendering) {
     app.add_flag("--strict", load.strict,
@@ -73,6 +74,16 @@ struct SettingsOptions {
     app.add_option("--option", options,
                    "renderer-specific KEY=VALUE, repeatable, each key once "
                    "(e.g. quality=high; each renderer's are listed below)");
+    CLI::Option* on = app.add_flag(
+        "--progress", progress,
+        "show progress on stderr (frames, tiles or triangles done, time left) even when it is "
+        "not a terminal or CI is set; by default only on a terminal outside CI, after 1 s");
+    app.add_flag("--no-progress", no_progress, "never show progress")->excludes(on);
+  }
+  rvr::ProgressMode progress_mode() const {
+    return progress      ? rvr::ProgressMode::Always
+           : no_progress ? rvr::ProgressMode::Never
+                         : rvr::ProgressMode::Auto;
   }
   // Fills the settings from the strings and checks their ranges; returns whether --shading
   // was given. A bad value is a misused command line (UsageError, exit 2).
@@ -256,12 +267,14 @@ int main(int argc, char** argv) {
     if (bench.selected()) return bench.run(std::cout);
     if (*render_cmd) {
       render.shading_given = render_settings.apply(render.settings);
+      render.progress = render_settings.progress_mode();
       rvr::as_usage_error([&] { rvr::check_repeat(render.repeat); });
       rvr::check_render_command_line(render.renderer, render.settings, render.stream);
       return rvr::run_render(render, std::cout);
     }
     if (*compare_cmd) {
       compare.shading_given = compare_settings.apply(compare.settings);
+      compare.progress = compare_settings.progress_mode();
       rvr::as_usage_error([&] {
         for (const std::string& name : compare.renderers) (void)rvr::all_renderers().create(name);
       });

@@ -37,6 +37,11 @@ int run_render(const RenderCommand& c, std::ostream& log) {
   const double cpu_start = process_cpu_seconds();
   RenderResult result;
   Scene scene;
+  // On a terminal: the frames and their tiles or triangles done, once past a second.
+  RenderProgressDisplay progress(std::cerr, show_progress(c.progress));
+  const ProgressTicker ticker(progress);
+  settings.progress = progress.counter();
+  progress.begin_stage(kLoadingStage, 0);
   const int64_t load_start = monotonic_ns();
   if (c.stream) {
     if (!renderer->can_stream()) throw_input_error(cannot_stream_message(c.renderer));
@@ -45,24 +50,31 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     if (const std::optional<SceneSize> size = scene_size_from_name(c.scene))
       check_memory_budget(*renderer, *size, settings, true);
     StreamedScene streamed = open_scene_stream(c.scene, c.load);
+    progress.end_stage();
     print_load_warnings(streamed.environment, std::cerr);
     check_memory_budget(*renderer, {streamed.triangles->size_hint(), 0}, settings, true);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
-    result = render_repeated(c.repeat, load, int64_t(streamed.triangles->resident_bytes()),
-                             [&](Stats& stats, Frame& frame) {
-                               frame = renderer->render_stream(
-                                   streamed.environment, *streamed.triangles, settings, stats);
-                             });
+    progress.begin_stage("", c.repeat);
+    result = render_repeated(
+        c.repeat, load, int64_t(streamed.triangles->resident_bytes()),
+        [&](Stats& stats, Frame& frame) {
+          frame =
+              renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
+        },
+        &progress);
     scene = std::move(streamed.environment);
   } else {
     scene = load_scene_within_budget(c.scene, {renderer.get()}, settings, c.load);
+    progress.end_stage();
     print_load_warnings(scene, std::cerr);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = scene.shading;
-    result = render_repeated(*renderer, scene, settings, c.repeat, load);
+    progress.begin_stage("", c.repeat);
+    result = render_repeated(*renderer, scene, settings, c.repeat, load, &progress);
   }
+  progress.end_stage();
 
   // Before the images are written: what loading and rendering held at most, and their CPU.
   const int64_t render_peak_rss = process_peak_rss_bytes();

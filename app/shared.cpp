@@ -67,10 +67,12 @@ Scene load_scene_within_budget(const std::string& source,
 }
 
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
-                             const RenderSettings& settings, int repeat, double load_seconds) {
+                             const RenderSettings& settings, int repeat, double load_seconds,
+                             RenderProgressDisplay* progress) {
   return render_repeated(
       repeat, load_seconds, int64_t(scene.mesh.bytes()),
-      [&](Stats& stats, Frame& frame) { renderer.render_into(scene, settings, stats, frame); });
+      [&](Stats& stats, Frame& frame) { renderer.render_into(scene, settings, stats, frame); },
+      progress);
 }
 
 void print_load_warnings(const Scene& scene, std::ostream& err) {

@@ -10,6 +10,7 @@
 #include <string_view>
 #include <vector>
 
+#include "app/render_progress_display.h"
 #include "common/frame.h"
 #include "common/keep_heap.h"
 #include "common/load_warnings.h"
@@ -37,10 +38,11 @@ struct RenderResult {
 // `resident_bytes` of scene geometry (loaded once, outside the render, but held all the while)
 // and the same frame (so repeats after the first reuse its buffers, as frame after frame of a
 // real-time renderer would; a streamed render makes a new frame each time), and keeps each
-// phase's median and the last run's frame, counters and memory.
+// phase's median and the last run's frame, counters and memory. `progress` (when given) is
+// told of each frame done; the renderer counts within the frame through settings.progress.
 template <class RenderOnce>
 RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes,
-                             RenderOnce&& render_once) {
+                             RenderOnce&& render_once, RenderProgressDisplay* progress = nullptr) {
   RenderResult result;
   std::array<std::vector<double>, kPhaseCount> seconds;
   if (repeat > 1)
@@ -49,6 +51,7 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
     Stats stats;
     stats.memory.add(MemoryCategory::SceneGeometry, resident_bytes);
     render_once(stats, result.frame);
+    if (progress) progress->frame_done();
     for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
     if (r + 1 == repeat) {
       result.stats.counters = stats.counters;
@@ -73,7 +76,8 @@ Scene load_scene_within_budget(const std::string& source,
 
 // The same for an in-memory scene.
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
-                             const RenderSettings& settings, int repeat, double load_seconds);
+                             const RenderSettings& settings, int repeat, double load_seconds,
+                             RenderProgressDisplay* progress = nullptr);
 
 // Each of the scene's load warnings as a line "rvr: warning: ..." on `err`.
 void print_load_warnings(const Scene& scene, std::ostream& err);

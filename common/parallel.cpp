@@ -6,6 +6,7 @@
 
 #include <thread>
 
+#include "common/render_progress.h"
 #include "common/streaming_copy.h"
 
 namespace rvr {
@@ -29,7 +30,8 @@ void run_with_threads(int threads, const std::function<void()>& fn) {
 }
 
 void for_each_tile(int width, int height, int threads,
-                   const std::function<void(const Tile&, int worker)>& tile_fn, int tile_size) {
+                   const std::function<void(const Tile&, int worker)>& tile_fn, int tile_size,
+                   RenderProgress* progress) {
   const int tiles_x = (width + tile_size - 1) / tile_size;
   const int tiles_y = (height + tile_size - 1) / tile_size;
   const int tile_count = tiles_x * tiles_y;
@@ -38,9 +40,13 @@ void for_each_tile(int width, int height, int threads,
     return Tile{tx * tile_size, ty * tile_size, std::min(width, (tx + 1) * tile_size),
                 std::min(height, (ty + 1) * tile_size), i};
   };
+  begin_progress(progress, ProgressUnit::Tiles, uint64_t(tile_count));
   threads = resolve_thread_count(threads);
   if (threads == 1) {
-    for (int i = 0; i < tile_count; ++i) tile_fn(make_tile(i), 0);
+    for (int i = 0; i < tile_count; ++i) {
+      tile_fn(make_tile(i), 0);
+      count_progress(progress, 0, 1);
+    }
     streaming_copy_fence();
     return;
   }
@@ -49,7 +55,10 @@ void for_each_tile(int width, int height, int threads,
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
           const int worker = tbb::this_task_arena::current_thread_index();
-          for (int i = r.begin(); i < r.end(); ++i) tile_fn(make_tile(i), worker);
+          for (int i = r.begin(); i < r.end(); ++i) {
+            tile_fn(make_tile(i), worker);
+            count_progress(progress, worker, 1);
+          }
           streaming_copy_fence();  // once per range: a fence waits for every store in flight
         });
   });

@@ -7,6 +7,8 @@
 
 namespace rvr {
 
+class RenderProgress;
+
 inline constexpr int kTileSize = 8;  // pixels per tile side
 
 struct Tile {
@@ -20,10 +22,11 @@ int resolve_thread_count(int requested);  // 0 -> every core
 // threads (1: the calling thread, in order). worker is in [0, threads) and lets callers keep
 // per-thread counters without sharing. tile_size defaults to kTileSize. tile_fn may write with
 // non-temporal stores (common/streaming_copy.h): each worker fences them before it reports its
-// tiles done, so they are all visible when for_each_tile returns.
+// tiles done, so they are all visible when for_each_tile returns. `progress` (when not null)
+// counts the tiles as they finish (common/render_progress.h), one add per tile.
 void for_each_tile(int width, int height, int threads,
                    const std::function<void(const Tile&, int worker)>& tile_fn,
-                   int tile_size = kTileSize);
+                   int tile_size = kTileSize, RenderProgress* progress = nullptr);
 
 // Runs fn inside a TBB arena of exactly `threads` threads (for code that uses TBB itself,
 // such as Embree's BVH build).

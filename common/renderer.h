@@ -13,6 +13,7 @@
 
 namespace rvr {
 
+class RenderProgress;  // common/render_progress.h
 class TriangleStream;
 
 enum class LineAlgorithm { None, Naive, Dda, Bresenham };
@@ -34,6 +35,9 @@ struct RenderSettings {
   // Renderer-specific knobs, e.g. {"quality", "high"} for Embree, checked against the
   // renderer's options() table: unknown keys and bad values are errors.
   OptionText options;
+  // Where the renderer counts the units of its frame done (tiles or triangles, never
+  // samples), for a display on another thread; null: nobody watches, nothing is counted.
+  RenderProgress* progress = nullptr;
 };
 
 inline constexpr int kMaxThreads = 1024;

@@ -139,9 +139,12 @@ void cast_frame(const Scene& scene, const Camera& camera, const RenderSettings& 
                                              std::vector<float>(shading.lights.size(), 1.0f));
   {
     PhaseTimer timer(stats, Phase::Render);
-    for_each_tile(frame.width, frame.height, threads, [&](const Tile& tile, int worker) {
-      cast_tile(job, tile, counters[size_t(worker)], visibility[size_t(worker)]);
-    });
+    for_each_tile(
+        frame.width, frame.height, threads,
+        [&](const Tile& tile, int worker) {
+          cast_tile(job, tile, counters[size_t(worker)], visibility[size_t(worker)]);
+        },
+        kTileSize, settings.progress);
   }
   add_counters(stats, counters, frame.sample_count(), with_cells);
 }

@@ -461,7 +461,7 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
         hits[size_t(worker)] += render_tile<Work>(job, tile, frame, scratch[size_t(worker)]);
         if (timed) book_tile_time(tile, monotonic_ns() - start, *frame);
       },
-      kEmbreeTileSize);
+      kEmbreeTileSize, job.progress);
   job.accel.throw_if_error(Work == TileWork::Shade ? "rendering" : "tracing");
   uint64_t total = 0;
   for (uint64_t h : hits) total += h;
@@ -538,7 +538,8 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
       shadows(settings.shadows),
       shadow_offset(raycast::shadow_offset(scene_.bounds())),
       threads(resolve_thread_count(settings.threads)),
-      covered(covered_pixels(accel_, camera)) {}
+      covered(covered_pixels(accel_, camera)),
+      progress(settings.progress) {}
 
 void render_embree_frame(const EmbreeFrameJob& job, Frame& frame, Stats& stats) {
   std::vector<TileScratch> scratch;

@@ -69,6 +69,7 @@ struct EmbreeFrameJob {
   // corners, plus a margin); a tile outside it misses everything and casts no rays. The whole
   // image when a corner lies behind the eye.
   glm::ivec4 covered;
+  RenderProgress* progress;  // the settings': counts the tiles done, when not null
 };
 
 // Traces, shades and stores every sample of `frame` (sized for the job's size and spp; misses

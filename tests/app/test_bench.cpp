@@ -180,8 +180,8 @@ TEST(BenchProgress, EstimatesTheTimeLeftFromHowTheFinishedOnesCompared) {
   EXPECT_DOUBLE_EQ(progress.seconds_left(0.0), 9.0);  // so 3 x the 3 still to come
   EXPECT_DOUBLE_EQ(progress.seconds_left(4.0), 5.0);  // less what the running one has had
   EXPECT_EQ(plain.str(), "[1/3] first: 12 ms per frame (3s, about 9s left)\n");
-  EXPECT_EQ(BenchProgress::duration_text(3725), "1h02m");
-  EXPECT_EQ(BenchProgress::duration_text(192), "3m12s");
+  EXPECT_EQ(ProgressLine::duration(3725), "1h02m");
+  EXPECT_EQ(ProgressLine::duration(192), "3m12s");
 
   std::ostringstream terminal;
   BenchProgress bar(terminal, true);
