@@ -9,7 +9,9 @@ add_library(rvr_app
   crossover.cpp
   info.cpp
   perf_report_command.cpp
+  progress_line.cpp
   render.cpp
+  render_progress_display.cpp
   renderers.cpp
   report.cpp
   shared.cpp
