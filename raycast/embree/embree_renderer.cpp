@@ -19,6 +19,7 @@
 #include "common/shade_batch.h"
 #include "common/streaming_copy.h"
 #include "raycast/cast_frame.h"
+#include "raycast/embree/pixel_order.h"
 #include "raycast/memory_estimate.h"
 #include "raycast/renderers.h"
 #include "raycast/settings_check.h"
@@ -88,8 +89,10 @@ struct alignas(64) TileScratch {
 RTCIntersectContext make_context(EmbreeMode mode) {
   RTCIntersectContext context;
   rtcInitIntersectContext(&context);
-  // Camera rays of a tile start at one eye and fan out over a few pixels: coherent.
-  if (mode != EmbreeMode::Single) context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
+  // Camera rays of a tile start at one eye and fan out over a few pixels: coherent. Single
+  // rays make no use of the flag; shuffled ones are not coherent.
+  if (mode != EmbreeMode::Single && mode != EmbreeMode::Shuffled)
+    context.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   return context;
 }
 
@@ -192,13 +195,15 @@ void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots
   }
 }
 
-// Stream and single modes share the staging: one RTCRayHit per inside slot.
-void stage_camera_rays(const EmbreeFrameJob& job, const Tile& tile, int slots,
+// Stream, single and shuffled modes share the staging: one RTCRayHit per inside slot, where
+// sample_of(j) is slot j's sample (a tile's slot_sample, or the shuffled order's).
+template <class SampleOf>
+void stage_camera_rays(const EmbreeFrameJob& job, int slots, SampleOf sample_of,
                        TileScratch& scratch) {
   scratch.stream.clear();
   scratch.stream_slot.clear();
   for (int j = 0; j < slots; ++j) {
-    const SlotSample ss = slot_sample(tile, j);
+    const SlotSample ss = sample_of(j);
     if (!ss.inside) continue;
     const Ray ray = job.camera.ray_through(sample_position(ss.x, ss.y, job.pattern[size_t(ss.s)]));
     RTCRayHit rh;
@@ -221,9 +226,13 @@ void collect_stream_hits(const EmbreeFrameJob& job, TileScratch& scratch) {
   }
 }
 
+auto tile_slots(const Tile& tile) {
+  return [&tile](int slot) { return slot_sample(tile, slot); };
+}
+
 void trace_camera_stream(const EmbreeFrameJob& job, const Tile& tile, int slots,
                          TileScratch& scratch) {
-  stage_camera_rays(job, tile, slots, scratch);
+  stage_camera_rays(job, slots, tile_slots(tile), scratch);
   RTCIntersectContext context = make_context(job.mode);
   if (!scratch.stream.empty())
     rtcIntersect1M(job.accel.handle(), &context, scratch.stream.data(),
@@ -231,12 +240,17 @@ void trace_camera_stream(const EmbreeFrameJob& job, const Tile& tile, int slots,
   collect_stream_hits(job, scratch);
 }
 
-void trace_camera_single(const EmbreeFrameJob& job, const Tile& tile, int slots,
-                         TileScratch& scratch) {
-  stage_camera_rays(job, tile, slots, scratch);
+// The staged rays one rtcIntersect1 at a time (single and shuffled modes).
+void intersect_one_by_one(const EmbreeFrameJob& job, TileScratch& scratch) {
   RTCIntersectContext context = make_context(job.mode);
   for (RTCRayHit& rh : scratch.stream) rtcIntersect1(job.accel.handle(), &context, &rh);
   collect_stream_hits(job, scratch);
+}
+
+void trace_camera_single(const EmbreeFrameJob& job, const Tile& tile, int slots,
+                         TileScratch& scratch) {
+  stage_camera_rays(job, slots, tile_slots(tile), scratch);
+  intersect_one_by_one(job, scratch);
 }
 
 // ---- Pass 2: shadow rays -> visibility ------------------------------------------------------
@@ -313,7 +327,9 @@ struct ModeEntry {
 };
 
 // The one list of trace modes, indexed by EmbreeMode. Packet has no passes of its own: it
-// stands for one of the fixed widths, chosen when the job is made (resolve_mode).
+// stands for one of the fixed widths, chosen when the job is made (resolve_mode). Shuffled
+// has no tiles, so no camera pass over one: run_frame gives it its own loop
+// (render_shuffled_batch), which traces one by one as single does.
 constexpr ModeEntry kModes[] = {
     {EmbreeMode::Packet, "packet", nullptr, nullptr},
     {EmbreeMode::Packet4, "packet4", trace_camera_packets<4>, trace_shadow_packets<4>},
@@ -321,6 +337,7 @@ constexpr ModeEntry kModes[] = {
     {EmbreeMode::Packet16, "packet16", trace_camera_packets<16>, trace_shadow_packets<16>},
     {EmbreeMode::Stream, "stream", trace_camera_stream, trace_shadow_rays_1},
     {EmbreeMode::Single, "single", trace_camera_single, trace_shadow_rays_1},
+    {EmbreeMode::Shuffled, "shuffled", nullptr, trace_shadow_rays_1},
 };
 
 constexpr bool modes_indexed_by_mode() {
@@ -363,6 +380,40 @@ enum class TileWork {
   Shade,  // everything
 };
 
+inline Hit miss_hit() { return {kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()}; }
+
+// Pass 3: the hits shaded sixteen at a time in SIMD lanes (common/shade_batch.h), or white
+// (Store), each handed to store(slot, hit, colour) in hit_slots' order.
+template <TileWork Work, class StoreHit>
+void shade_hits(const EmbreeFrameJob& job, TileScratch& scratch, StoreHit store) {
+  glm::vec3 colors[kShadeLanes];
+  if constexpr (Work == TileWork::Store)
+    std::fill(std::begin(colors), std::end(colors), glm::vec3(1.0f));
+  const size_t lights = job.shading.lights.size();
+  const size_t count = scratch.hit_slots.size();
+  for (size_t first = 0; first < count; first += kShadeLanes) {
+    const size_t last = std::min(count, first + kShadeLanes);
+    if constexpr (Work == TileWork::Shade) {
+      ShadeBatch& batch = *scratch.batch;
+      for (size_t h = first; h < last; ++h) {
+        const uint16_t j = scratch.hit_slots[h];
+        const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
+        batch.add(job.scene.mesh, scratch.hits[j], lit);
+      }
+      batch.shade(colors);
+    }
+    for (size_t h = first; h < last; ++h) {
+      const uint16_t j = scratch.hit_slots[h];
+      store(j, scratch.hits[j], colors[h - first]);
+    }
+  }
+}
+
+void count_shaded(const EmbreeFrameJob& job, uint64_t hits, RayCounters& counters) {
+  counters.shaded += hits;
+  if (job.shadows) counters.shadow_rays += hits * job.shading.lights.size();
+}
+
 // Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade into the tile's image, which then
 // replaces the tile's samples in the frame: the frame is not cleared before a render
 // (Frame::resize_for_overwrite), each tile writes all of its samples, misses too.
@@ -389,42 +440,89 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   if constexpr (!kStores) return hits;
 
   // Pass 2: one shadow ray per light from every hit.
-  const size_t lights = job.shading.lights.size();
   if (Work == TileWork::Shade && job.shadows) trace_shadow_rays(job, scratch);
 
-  // Pass 3: shade the hits, sixteen at a time in SIMD lanes (common/shade_batch.h), into the
-  // tile's image over its misses (Store: white); copy the image out, and put its misses back.
+  // Pass 3: shade the hits into the tile's image over its misses; copy the image out, and put
+  // its misses back.
   Frame& image = scratch.image;
-  glm::vec3 colors[kShadeLanes];
-  if constexpr (Work == TileWork::Store)
-    std::fill(std::begin(colors), std::end(colors), glm::vec3(1.0f));
-  const size_t count = scratch.hit_slots.size();
-  for (size_t first = 0; first < count; first += kShadeLanes) {
-    const size_t last = std::min(count, first + kShadeLanes);
-    if constexpr (Work == TileWork::Shade) {
-      ShadeBatch& batch = *scratch.batch;
-      for (size_t h = first; h < last; ++h) {
-        const uint16_t j = scratch.hit_slots[h];
-        const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-        batch.add(job.scene.mesh, scratch.hits[j], lit);
-      }
-      batch.shade(colors);
-    }
-    for (size_t h = first; h < last; ++h) {
-      const uint16_t j = scratch.hit_slots[h];
-      image.store(tile_image_index(tile, slot_sample(tile, j), image), scratch.hits[j],
-                  colors[h - first]);
-    }
-  }
+  shade_hits<Work>(job, scratch, [&](int j, const Hit& hit, glm::vec3 rgb) {
+    image.store(tile_image_index(tile, slot_sample(tile, j), image), hit, rgb);
+  });
   copy_tile_image(image, tile, *frame);
-  const Hit miss{kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()};
   for (const uint16_t j : scratch.hit_slots)
-    image.store(tile_image_index(tile, slot_sample(tile, j), image), miss, job.shading.background);
-  if constexpr (Work == TileWork::Shade) {
-    counters.shaded += hits;
-    if (job.shadows) counters.shadow_rays += hits * lights;
-  }
+    image.store(tile_image_index(tile, slot_sample(tile, j), image), miss_hit(),
+                job.shading.background);
+  if constexpr (Work == TileWork::Shade) count_shaded(job, hits, counters);
   return hits;
+}
+
+// ---- Shuffled order: single rays over the whole frame, no tiles ----------------------------
+
+// A worker's batch of the shuffled order: as many pixels as a tile has, so that its slots fit
+// the same scratch. Its samples lie anywhere in the frame and are stored there one by one.
+constexpr int kShuffledBatchPixels = kEmbreeTileSize * kEmbreeTileSize;
+
+struct ShuffledBatch {
+  size_t first;  // into job.pixel_order
+  int pixels;
+};
+
+// Slot j of a batch: sample s = j / pixels of the batch's pixel j % pixels, sample by sample
+// as in a tile. A pixel off the scene's projected bounds casts no ray, as a tile there casts
+// none: it is a miss.
+inline SlotSample shuffled_sample(const EmbreeFrameJob& job, const ShuffledBatch& batch, int slot) {
+  const uint32_t pixel = job.pixel_order[batch.first + size_t(slot % batch.pixels)];
+  const uint32_t width = uint32_t(job.camera.width());
+  const int x = int(pixel % width), y = int(pixel / width);
+  const glm::ivec4& c = job.covered;
+  return {x, y, slot / batch.pixels, x >= c.x && x < c.z && y >= c.y && y < c.w};
+}
+
+// A batch: its camera rays one by one, its shadow rays one by one, its hits shaded as a tile's
+// are and stored into the frame, then its misses.
+template <TileWork Work>
+uint64_t render_shuffled_batch(const EmbreeFrameJob& job, const ShuffledBatch& batch, Frame* frame,
+                               TileScratch& scratch) {
+  const int slots = batch.pixels * int(job.pattern.size());
+  const auto sample_of = [&](int slot) { return shuffled_sample(job, batch, slot); };
+  scratch.counters.rays += uint64_t(slots);
+  scratch.hit_slots.clear();
+  stage_camera_rays(job, slots, sample_of, scratch);
+  intersect_one_by_one(job, scratch);
+  const uint64_t hits = scratch.hit_slots.size();
+  if constexpr (Work == TileWork::Trace) return hits;
+
+  if (Work == TileWork::Shade && job.shadows) trace_shadow_rays(job, scratch);
+  Frame& f = *frame;
+  shade_hits<Work>(job, scratch, [&](int j, const Hit& hit, glm::vec3 rgb) {
+    const SlotSample ss = sample_of(j);
+    f.store(f.index(ss.x, ss.y, ss.s), hit, rgb);
+  });
+  // hit_slots is in slot order: the slots between its entries are the misses.
+  const size_t count = scratch.hit_slots.size();
+  size_t next_hit = 0;
+  for (int j = 0; j < slots; ++j) {
+    if (next_hit < count && scratch.hit_slots[next_hit] == j) {
+      ++next_hit;
+      continue;
+    }
+    const SlotSample ss = sample_of(j);
+    f.store(f.index(ss.x, ss.y, ss.s), miss_hit(), job.shading.background);
+  }
+  if constexpr (Work == TileWork::Shade) count_shaded(job, hits, scratch.counters);
+  return hits;
+}
+
+// A batch's time, shared out over its samples (rounded down), into Frame::cost.
+void book_batch_time(const EmbreeFrameJob& job, const ShuffledBatch& batch, int64_t nanoseconds,
+                     Frame& frame) {
+  const int slots = batch.pixels * frame.spp;
+  const uint32_t share =
+      uint32_t(std::min<uint64_t>(uint64_t(nanoseconds) / uint64_t(slots), UINT32_MAX));
+  for (int j = 0; j < slots; ++j) {
+    const SlotSample ss = shuffled_sample(job, batch, j);
+    frame.cost[frame.index(ss.x, ss.y, ss.s)] = share;
+  }
 }
 
 // A tile's time, shared out over its samples (rounded down), into Frame::cost.
@@ -453,15 +551,39 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
       s.image.reset(kEmbreeTileSize, kEmbreeTileSize, spp, job.shading.background, false, nullptr);
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
-  for_each_tile(
-      job.camera.width(), job.camera.height(), job.threads,
-      [&](const Tile& tile, int worker) {
-        const bool timed = frame && !frame->cost.empty();  // collect_cost: time per tile
-        const int64_t start = timed ? monotonic_ns() : 0;
-        hits[size_t(worker)] += render_tile<Work>(job, tile, frame, scratch[size_t(worker)]);
-        if (timed) book_tile_time(tile, monotonic_ns() - start, *frame);
-      },
-      kEmbreeTileSize);
+  // One tile or batch on `worker`, timed when the frame collects cost (time per tile).
+  const auto run = [&](int worker, auto&& render_unit, auto&& book_time) {
+    const bool timed = frame && !frame->cost.empty();
+    const int64_t start = timed ? monotonic_ns() : 0;
+    hits[size_t(worker)] += render_unit(scratch[size_t(worker)]);
+    if (timed) book_time(monotonic_ns() - start);
+  };
+  if (job.mode == EmbreeMode::Shuffled) {
+    // The batches as the tiles of a one-row image, each one pixel wide.
+    const size_t pixels = job.pixel_order.size();
+    const int batches = int((pixels + kShuffledBatchPixels - 1) / kShuffledBatchPixels);
+    for_each_tile(
+        batches, 1, job.threads,
+        [&](const Tile& t, int worker) {
+          const size_t first = size_t(t.x0) * kShuffledBatchPixels;
+          const ShuffledBatch batch{first,
+                                    int(std::min<size_t>(kShuffledBatchPixels, pixels - first))};
+          run(
+              worker,
+              [&](TileScratch& s) { return render_shuffled_batch<Work>(job, batch, frame, s); },
+              [&](int64_t ns) { book_batch_time(job, batch, ns, *frame); });
+        },
+        1);
+  } else {
+    for_each_tile(
+        job.camera.width(), job.camera.height(), job.threads,
+        [&](const Tile& tile, int worker) {
+          run(
+              worker, [&](TileScratch& s) { return render_tile<Work>(job, tile, frame, s); },
+              [&](int64_t ns) { book_tile_time(tile, ns, *frame); });
+        },
+        kEmbreeTileSize);
+  }
   job.accel.throw_if_error(Work == TileWork::Shade ? "rendering" : "tracing");
   uint64_t total = 0;
   for (uint64_t h : hits) total += h;
@@ -535,6 +657,9 @@ EmbreeFrameJob::EmbreeFrameJob(const EmbreeScene& accel_, const Scene& scene_,
       pattern(sample_pattern_sixteenths(settings.spp)),
       directions(camera, pattern, camera.width(), camera.height(), kEmbreeTileSize),
       mode(resolve_mode(mode_, accel_.native_packet_width())),
+      pixel_order(mode == EmbreeMode::Shuffled
+                      ? shuffled_pixel_order(camera.width(), camera.height())
+                      : std::vector<uint32_t>{}),
       shadows(settings.shadows),
       shadow_offset(raycast::shadow_offset(scene_.bounds())),
       threads(resolve_thread_count(settings.threads)),
@@ -581,7 +706,8 @@ class EmbreeRenderer final : public Renderer {
         {choice_option("quality", "medium", {"low", "medium", "high"}, "the BVH build quality"),
          choice_option("mode", std::string(to_string(kDefaultEmbreeMode)), mode_choices(),
                        "how rays are traced: packets of the native width or of 4, 8 or 16, "
-                       "rtcIntersect1M over a tile, or one by one")});
+                       "rtcIntersect1M over a tile, one by one, or one by one in a shuffled "
+                       "pixel order (no tiles)")});
     return table;
   }
 

@@ -12,6 +12,10 @@
 //   trace:  by mode (options["mode"], EmbreeMode below): packets of the device's native width
 //           (the default), packets of 4, 8 or 16, a stream over the tile, or single rays;
 //           bench/raycast/README.md says what each costs
+//   shuffled: the one mode without tiles: single rays over the whole frame in a fixed, seeded
+//           permutation of its pixels, 256 pixels to a worker's batch, each sample stored
+//           straight into the frame; the same image as every other mode, traced with no
+//           coherence between one ray and the next (bench/coherence/README.md)
 //
 // options["quality"] = low | medium (default) | high: the BVH build quality.
 // The BVH is built and timed as Phase::Build; tracing and shading as Phase::Render.
@@ -39,6 +43,7 @@ enum class EmbreeMode {
   Packet16,  // rtcIntersect16 / rtcOccluded16: one block
   Stream,    // rtcIntersect1M / rtcOccluded1M over the tile, RTC_INTERSECT_CONTEXT_FLAG_COHERENT
   Single,    // rtcIntersect1 / rtcOccluded1 per ray
+  Shuffled,  // the same single rays, in a shuffled pixel order over the frame (no tiles)
 };
 inline constexpr EmbreeMode kDefaultEmbreeMode = EmbreeMode::Packet;
 
@@ -62,6 +67,9 @@ struct EmbreeFrameJob {
   std::span<const glm::ivec2> pattern;
   SampleDirections directions;  // the packets' ray directions, by table (camera_rays.h)
   EmbreeMode mode;              // resolved: never Packet
+  // Shuffled mode: every pixel (y * width + x) once, in the seeded order it is traced in;
+  // empty in the other modes.
+  std::vector<uint32_t> pixel_order;
   bool shadows;
   float shadow_offset;
   int threads;  // resolved: >= 1

@@ -2,4 +2,5 @@
 # built-in scene and seeded random views, and the edge cases of issue 3.
 rvr_add_test(rvr_raycast_tests
   SOURCES test_watertight.cpp test_camera_rays.cpp test_agreement.cpp test_raycast.cpp
+    test_pixel_order.cpp
   LIBS rvr_raycast rvr_common embree)

@@ -264,7 +264,8 @@ TEST(RaycastEmbree, EveryModeAndQualitySameTriangleIds) {
   const RenderSettings settings = small_settings(160, 120);
   const Camera camera = make_camera(scene, settings);
   const Frame reference = render("raycast:embree", scene, settings);
-  for (const char* mode : {"packet", "packet4", "packet8", "packet16", "stream", "single"})
+  for (const char* mode :
+       {"packet", "packet4", "packet8", "packet16", "stream", "single", "shuffled"})
     for (const char* quality : {"low", "medium", "high"}) {
       RenderSettings s = settings;
       s.options["mode"] = mode;
@@ -274,6 +275,48 @@ TEST(RaycastEmbree, EveryModeAndQualitySameTriangleIds) {
       const FrameComparison a = compare_frames(reference, f, scene, camera);
       EXPECT_EQ(a.unexplained, 0u) << mode << " " << quality << ": " << a.first_unexplained;
     }
+}
+
+// The three ray orders the coherence measurements compare (bench/coherence/): packets over
+// tiles, single rays over tiles, single rays in a shuffled pixel order over the frame. Each
+// ray finds the same hit whatever ray came before it, so the frames are the same to the bit:
+// colours, depths and ids, with shadows, 4 samples, partial tiles and a partial last batch
+// (83 x 61 = 19 batches of 256 pixels and one of 199), in a used frame of another size
+// (each sample must be written: the shuffled order stores straight into the frame), and where
+// the scene's projected bounds leave pixels without rays.
+TEST(RaycastEmbree, PacketSingleAndShuffledOrdersGiveBitIdenticalFrames) {
+  const auto renderer = testing::registry().create("raycast:embree");
+  for (const char* uri : {"gen:sphere?tris=20000", "gen:terrain?tris=6000", "gen:soup?tris=3000"}) {
+    SCOPED_TRACE(uri);
+    const Scene scene = load_scene(uri);
+    RenderSettings s = small_settings(83, 61, 4);
+    s.shadows = true;
+    const Frame packets = render("raycast:embree", scene, s);
+    size_t hits = 0;
+    for (const uint32_t id : packets.triangle) hits += id != kNoTriangle;
+    EXPECT_GT(hits, packets.sample_count() / 10);
+    EXPECT_LT(hits, packets.sample_count());
+    for (const char* mode : {"single", "shuffled"}) {
+      SCOPED_TRACE(mode);
+      RenderSettings m = s;
+      m.options["mode"] = mode;
+      Stats stats;
+      Frame used;
+      RenderSettings other = small_settings(97, 70, 16);
+      other.options["mode"] = mode;
+      renderer->render_into(load_scene("gen:sphere?tris=500"), other, stats, used);
+      renderer->render_into(scene, m, stats, used);
+      expect_bit_identical(packets, used);
+    }
+    Stats by_packets, shuffled;
+    render("raycast:embree", scene, s, &by_packets);
+    RenderSettings m = s;
+    m.options["mode"] = "shuffled";
+    render("raycast:embree", scene, m, &shuffled);
+    for (const std::string_view counter :
+         {counter::kRays, counter::kShadowRays, counter::kShadedSamples})
+      EXPECT_EQ(shuffled.count(counter), by_packets.count(counter)) << counter;
+  }
 }
 
 TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
@@ -288,31 +331,35 @@ TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
 
 // The benchmark's middle step (store_embree_frame) writes what the renderer writes, except the
 // colour: the same depths and ids, white where a ray hit, the background where none did; and
-// the bare loop counts exactly the samples that hit.
+// the bare loop counts exactly the samples that hit. In tiles and in the shuffled order.
 TEST(RaycastEmbree, StoreStepWritesTheFramesDepthsAndIdsInWhite) {
   const Scene scene = load_scene("gen:sphere?tris=20000");
   const RenderSettings settings = small_settings(83, 61);  // partial tiles at the right and bottom
   const std::vector<uint32_t> all = kept_triangles(scene.mesh, scene.camera.eye, false);
   const EmbreeScene accel(scene.mesh, all, RTC_BUILD_QUALITY_MEDIUM, 2, nullptr);
-  const EmbreeFrameJob job(accel, scene, settings, EmbreeMode::Packet16);
-  Frame shaded =
-      Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.3f), false, nullptr);
-  Frame stored =
-      Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.7f), false, nullptr);
-  Stats stats;
-  render_embree_frame(job, shaded, stats);
-  store_embree_frame(job, stored);
-  size_t hits = 0;
-  for (size_t i = 0; i < shaded.sample_count(); ++i) {
-    ASSERT_EQ(stored.triangle[i], shaded.triangle[i]) << "sample " << i;
-    ASSERT_EQ(std::memcmp(&stored.depth[i], &shaded.depth[i], sizeof(float)), 0) << "sample " << i;
-    const bool hit = shaded.triangle[i] != kNoTriangle;
-    hits += hit;
-    ASSERT_EQ(stored.color[i], hit ? glm::vec3(1.0f) : job.shading.background) << "sample " << i;
+  for (const EmbreeMode mode : {EmbreeMode::Packet16, EmbreeMode::Shuffled}) {
+    SCOPED_TRACE(to_string(mode));
+    const EmbreeFrameJob job(accel, scene, settings, mode);
+    Frame shaded =
+        Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.3f), false, nullptr);
+    Frame stored =
+        Frame::allocate(settings.width, settings.height, 1, glm::vec3(0.7f), false, nullptr);
+    Stats stats;
+    render_embree_frame(job, shaded, stats);
+    store_embree_frame(job, stored);
+    size_t hits = 0;
+    for (size_t i = 0; i < shaded.sample_count(); ++i) {
+      ASSERT_EQ(stored.triangle[i], shaded.triangle[i]) << "sample " << i;
+      ASSERT_EQ(std::memcmp(&stored.depth[i], &shaded.depth[i], sizeof(float)), 0)
+          << "sample " << i;
+      const bool hit = shaded.triangle[i] != kNoTriangle;
+      hits += hit;
+      ASSERT_EQ(stored.color[i], hit ? glm::vec3(1.0f) : job.shading.background) << "sample " << i;
+    }
+    EXPECT_GT(hits, 0u);
+    EXPECT_LT(hits, shaded.sample_count());
+    EXPECT_EQ(trace_embree_frame(job), hits);
   }
-  EXPECT_GT(hits, 0u);
-  EXPECT_LT(hits, shaded.sample_count());
-  EXPECT_EQ(trace_embree_frame(job), hits);
 }
 
 // raycast:embree shades in batches (common/shade_batch.h): in every mode its colours are
