@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Regenerates every picture docs/lecture.md shows, into docs/lecture/, from scratch, with the
 # rvr built in build/ (scripts/build.sh). Each command is the one the page names.
-#   scripts/lecture.sh            all pictures
+#   scripts/lecture.sh            all pictures, and the coherence tables
+#                                 (docs/lecture/coherence.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rvr=build/rvr
@@ -32,3 +33,7 @@ done
 "$rvr" viz clip "$scene" --out "$out/clip.png"
 "$rvr" viz grid "$scene" --out "$out/grid.png"
 "$rvr" viz memory gen:sphere?tris=20000 --size 1920x1080 --stream --out "$out/memory.png"
+# Coherence and memory behaviour: raycast:embree's three ray orders and raster:tiled under
+# cachegrind, as bench/coherence/README.md reads them (the slowest step: 12 runs under
+# valgrind, about 10 minutes of CPU).
+bench/coherence/coherence.sh "$scene" 640x480 >"$out/coherence.md"

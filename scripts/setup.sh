@@ -5,7 +5,8 @@
 # compare_viewer_stream.sh), python3-matplotlib for the performance report's plots
 # (bench/report/make_report.py), chromium for the test that opens the report page headless
 # (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
-# sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh. The Cornell box is our
+# sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh, valgrind for
+# cachegrind's cache misses (bench/coherence/coherence.sh). The Cornell box is our
 # own (scenes/cornell_box.obj): data from
 # packages must lie outside the folders that slim images keep dpkg from unpacking (docs, man
 # and info pages, locales), which tests/common/test_scene_files.cpp checks.
@@ -20,6 +21,7 @@ packages=(
   glmark2-data embree-tools
   python3-matplotlib chromium
   clang libclang-rt-14-dev
+  valgrind
 )
 
 missing=()
