@@ -34,6 +34,6 @@ done
 "$rvr" viz grid "$scene" --out "$out/grid.png"
 "$rvr" viz memory gen:sphere?tris=20000 --size 1920x1080 --stream --out "$out/memory.png"
 # Coherence and memory behaviour: raycast:embree's three ray orders and raster:tiled under
-# cachegrind, as bench/coherence/README.md reads them (the slowest step: 12 runs under
-# valgrind, about 10 minutes of CPU).
-bench/coherence/coherence.sh "$scene" 640x480 >"$out/coherence.md"
+# cachegrind, as bench/coherence/README.md reads them, with the table less the per-frame
+# setup (the slowest step: 12 runs under valgrind, over 10 minutes of CPU).
+COHERENCE_SETUP=1 bench/coherence/coherence.sh "$scene" 640x480 >"$out/coherence.md"
