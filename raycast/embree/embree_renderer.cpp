@@ -753,6 +753,11 @@ class EmbreeRenderer final : public Renderer {
     e.acceleration_bytes =
         uint64_t(vertices) * 12 + uint64_t(triangles) * (12 + kEmbreeBytesPerTriangle);
     e.framebuffer_bytes = frame_bytes(settings);
+    // mode=shuffled holds its pixel order beside the frame: 4 bytes a pixel.
+    const auto mode = settings.options.find("mode");
+    if (mode != settings.options.end() && mode->second == to_string(EmbreeMode::Shuffled))
+      e.framebuffer_bytes +=
+          uint64_t(settings.width) * uint64_t(settings.height) * sizeof(uint32_t);
     return e;
   }
 };

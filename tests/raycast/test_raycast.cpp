@@ -319,6 +319,17 @@ TEST(RaycastEmbree, PacketSingleAndShuffledOrdersGiveBitIdenticalFrames) {
   }
 }
 
+// The shuffled order's pixel order (4 bytes a pixel) is part of what it expects to hold.
+TEST(RaycastEmbree, ShuffledOrderExpectsItsPixelOrder) {
+  const auto renderer = testing::registry().create("raycast:embree");
+  RenderSettings s = small_settings(640, 480);
+  const uint64_t tiles = renderer->estimate_memory(1000, 600, s).framebuffer_bytes;
+  s.options["mode"] = "shuffled";
+  EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles + 640 * 480 * 4);
+  s.options["mode"] = "single";
+  EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles);
+}
+
 TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
   const Scene scene = load_scene("gen:sphere?tris=20000");
   Stats stats;
