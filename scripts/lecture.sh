@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Regenerates every picture and figure docs/lecture.md shows, into docs/lecture/, from
 # scratch, with the rvr built in build/ (scripts/build.sh). Each command is the one the page
-# names. The sweep at the end takes a few minutes; run it on a quiet machine, as its times are
-# this machine's.
-#   scripts/lecture.sh            all pictures and the sweep's report
+# names. The sweep and the coherence tables at the end take a while (the coherence tables
+# alone over 10 minutes of CPU under valgrind); run them on a quiet machine, as their times
+# are this machine's.
+#   scripts/lecture.sh            all pictures, the sweep's report (docs/lecture/times/) and
+#                                 the coherence tables (docs/lecture/coherence.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rvr=build/rvr
@@ -47,3 +49,7 @@ sweep=$(mktemp -d)
 trap 'rm -rf "$sweep"' EXIT
 "$rvr" bench --sweep bench/lecture_sweep.json --out "$sweep"
 "$rvr" report "$sweep/results.json" --out "$out/times"
+# Coherence and memory behaviour: raycast:embree's three ray orders and raster:tiled under
+# cachegrind, as bench/coherence/README.md reads them, with the table less the per-frame
+# setup (the slowest step: 12 runs under valgrind, over 10 minutes of CPU).
+COHERENCE_SETUP=1 bench/coherence/coherence.sh "$scene" 640x480 >"$out/coherence.md"
