@@ -180,22 +180,25 @@ vec3 shade(uint triangle, float b0, float b1, float b2, float depth) {
 }
 
 #if SAMPLE_RAYS
-// The hit at this sample: the ray through it (Camera::ray_through) meets the triangle's plane
-// (Moeller-Trumbore), giving b1, b2 and the view depth (dot(direction, forward) = 1).
+// The hit at this sample: the ray through it (Camera::ray_through's terms) meets the
+// triangle's plane (Moeller-Trumbore), giving b1, b2 and the view depth (dot(direction,
+// forward) = 1). In double: in float, the cross products of a small triangle far from the eye
+// cancel, and a surface seen nearly edge-on (det near 0) turns that into barycentrics off by
+// a hundredth (gen:plane seen 0.06 degrees off its plane at 128x96: 69/255 in sRGB).
 void sample_hit(uint triangle, out float b1, out float b2, out float depth) {
-  vec3 p[3];
+  dvec3 p[3];
   for (int k = 0; k < 3; ++k)
-    p[k] = texelFetch(positions, int(texelFetch(indices, 3 * int(triangle) + k).r)).xyz;
-  vec2 raster = floor(gl_FragCoord.xy) + gl_SamplePosition;  // window row 0 is our top row
-  float sx = 2.0 * raster.x / viewport_size.x - 1.0;
-  float sy = 1.0 - 2.0 * raster.y / viewport_size.y;
-  vec3 d = ray_forward + sx * ray_right + sy * ray_up;
-  vec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
-  vec3 pv = cross(d, e2), tv = eye - p[0], qv = cross(tv, e1);
-  float inv_det = 1.0 / dot(e1, pv);
-  b1 = dot(tv, pv) * inv_det;
-  b2 = dot(d, qv) * inv_det;
-  depth = dot(e2, qv) * inv_det;
+    p[k] = dvec3(texelFetch(positions, int(texelFetch(indices, 3 * int(triangle) + k).r)).xyz);
+  dvec2 raster = dvec2(floor(gl_FragCoord.xy) + gl_SamplePosition);  // row 0 is our top row
+  double sx = 2.0LF * raster.x / double(viewport_size.x) - 1.0LF;
+  double sy = 1.0LF - 2.0LF * raster.y / double(viewport_size.y);
+  dvec3 d = dvec3(ray_forward) + sx * dvec3(ray_right) + sy * dvec3(ray_up);
+  dvec3 e1 = p[1] - p[0], e2 = p[2] - p[0];
+  dvec3 pv = cross(d, e2), tv = dvec3(eye) - p[0], qv = cross(tv, e1);
+  double inv_det = 1.0LF / dot(e1, pv);
+  b1 = float(dot(tv, pv) * inv_det);
+  b2 = float(dot(d, qv) * inv_det);
+  depth = float(dot(e2, qv) * inv_det);
 }
 #endif
 

@@ -1,6 +1,7 @@
 # raster/: triangles-then-pixels. Depends on common/ only.
-#   the teaching core: clip, setup, the z-buffer, fragment.h, traverse_{full,bbox,scanline},
-#     spans.h, lines and the wireframe, serial_renderer (raster:full, bbox, scanline)
+#   the teaching core: clip, setup, the z-buffer, fragment.h and unsnapped (interpolation),
+#     traverse_{full,bbox,scanline}, spans.h, lines and the wireframe, serial_renderer
+#     (raster:full, bbox, scanline)
 #   tiled/: raster:tiled, the fast path: SIMD vertex stage, bins, tile rasterizer, batched
 #     shading. Nothing in the teaching core includes it.
 add_library(rvr_raster
@@ -14,6 +15,7 @@ add_library(rvr_raster
   traverse_bbox.cpp
   traverse_full.cpp
   traverse_scanline.cpp
+  unsnapped.cpp
   wireframe.cpp
   tiled/bins.cpp
   tiled/tiled_renderer.cpp

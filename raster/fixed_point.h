@@ -27,13 +27,26 @@ inline constexpr int32_t kSubpixelScale = 1 << kSubpixelBits;  // fixed units pe
 inline constexpr float kGuardBandPixels = 8192.0f;             // beyond each screen edge
 inline constexpr float kMaxCoordinatePixels = 32768.0f;        // clamp of last resort
 
-// Round-to-nearest snap of a raster coordinate (pixels) to fixed point.
-inline int32_t snap(float raster) {
+// A raster coordinate (pixels) in fixed units, clamped, before rounding (exact: a power of 2).
+inline float to_fixed_units(float raster) {
   // (comparisons, not fmin/fmax: those are library calls without -ffast-math)
   const float clamped = raster < -kMaxCoordinatePixels  ? -kMaxCoordinatePixels
                         : raster > kMaxCoordinatePixels ? kMaxCoordinatePixels
                                                         : raster;
-  return int32_t(std::lrint(clamped * float(kSubpixelScale)));
+  return clamped * float(kSubpixelScale);
+}
+
+// Round-to-nearest snap of a raster coordinate (pixels) to fixed point.
+inline int32_t snap(float raster) { return int32_t(std::lrint(to_fixed_units(raster))); }
+
+// What the snap rounded off, in 1/kResidualScale fixed units: the unsnapped vertex is at
+// snapped + residual / kResidualScale, to 1/2^16 pixel. Coverage uses the snapped vertex
+// alone; depth and attributes are interpolated on the unsnapped one (raster/unsnapped.h).
+// |rounded off| <= 1/2 fixed unit, so |residual| <= 127: an int8. (The difference is exact
+// in float; a NaN coordinate, snapped to 0, gives 0.)
+inline constexpr float kResidualScale = 254.0f;
+inline int8_t snap_residual(float raster, int32_t snapped) {
+  return int8_t(std::lrint((to_fixed_units(raster) - float(snapped)) * kResidualScale));
 }
 
 // Floor and ceiling of a / b for b > 0, for negative a too (C++ division truncates).

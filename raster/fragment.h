@@ -1,6 +1,7 @@
 #pragma once
 // What happens to one covered sample, in every variant alike: perspective-correct
-// interpolation from the exact integer edge values, the depth test, then forward shading
+// interpolation on the unsnapped triangle from the exact integer edge values
+// (raster/unsnapped.h), the depth test, then forward shading
 // (default) or a write to the visibility buffer (deferred). Traversal variants only decide
 // WHICH samples are covered; they all end here, which keeps their output bit-identical.
 #include <cassert>
@@ -15,6 +16,7 @@
 #include "raster/batch.h"
 #include "raster/fixed_point.h"
 #include "raster/setup.h"
+#include "raster/unsnapped.h"
 #include "raster/zbuffer.h"
 
 namespace rvr::raster {
@@ -54,31 +56,41 @@ struct alignas(64) RasterCounters {
   }
 };
 
-// Interpolated values at a sample. With screen-space weights e_i / area and q_i = e_i / w_i,
-// an attribute u interpolates perspective-correctly as sum(q_i u_i) / sum(q_i), and the view
-// depth is 1 / sum((e_i / area) / w_i) = area / sum(q_i). One expression, in float, for every
-// variant: the e_i are exact integers, so every variant computes the same bits.
+// Interpolated values at a sample: the unsnapped triangle's plane equations at it. Its
+// barycentrics, in units of the snapped area, are l_i = sum_j m_ij e_j (raster/unsnapped.h);
+// with q_i = l_i / w_i an attribute u interpolates perspective-correctly as
+// sum(q_i u_i) / sum(q_i), and the view depth is sum(l_i) / sum(q_i). A covered sample may
+// lie just outside the unsnapped triangle (by less than the snap): there the planes
+// extrapolate, as a pipeline's do (llvmpipe's, and the ray through the sample meets the
+// triangle's plane there too), with 1 / depth kept >= UnsnappedWeights::min_inv_depth, so
+// that a sliver seen edge-on cannot extrapolate past its plane's horizon. One expression, in
+// float, for every variant: the e_j are exact integers, so every variant computes the same
+// bits (raster:tiled's SIMD lanes too, TileRasterizer::write_lanes).
 struct Fragment {
-  float q0, q1, q2;  // e_i / w_i
-  float inv_sum;     // 1 / sum(q_i)
+  float q0, q1, q2;  // l_i / w_i
+  float inv_sum;     // 1 / sum(q_i), or 1 / (sum(l_i) * min_inv_depth) where that is larger
   float depth;       // view depth
 };
 
 // Step 1, what the depth test needs.
-inline Fragment interpolate_depth(const SetupTriangle& t, int64_t e0, int64_t e1, int64_t e2) {
+inline Fragment interpolate_depth(const UnsnappedWeights& w, int64_t e0, int64_t e1, int64_t e2) {
+  const float f0 = float(e0), f1 = float(e1), f2 = float(e2);
+  float l[3];
+  for (int i = 0; i < 3; ++i) l[i] = (w.m[i][0] * f0 + w.m[i][1] * f1) + w.m[i][2] * f2;
   Fragment f;
-  f.q0 = float(e0) * t.inv_w[0];
-  f.q1 = float(e1) * t.inv_w[1];
-  f.q2 = float(e2) * t.inv_w[2];
-  f.inv_sum = 1.0f / (f.q0 + f.q1 + f.q2);
-  f.depth = float(t.area) * f.inv_sum;
+  f.q0 = l[0] * w.inv_w[0];
+  f.q1 = l[1] * w.inv_w[1];
+  f.q2 = l[2] * w.inv_w[2];
+  const float sum_l = l[0] + l[1] + l[2];  // > 0: the snapped area, to rounding
+  const float sum_q = f.q0 + f.q1 + f.q2, least = sum_l * w.min_inv_depth;
+  f.inv_sum = 1.0f / (sum_q > least ? sum_q : least);
+  f.depth = sum_l * f.inv_sum;
   return f;
 }
 // Step 2, only for fragments that pass: the source triangle's barycentrics b1, b2, as
 // sum(q_i b_i) / sum(q_i) with b_i the source's barycentrics at the setup's vertex i. For the
-// source itself they are 0 or 1, so the sum is one q: the same bits, as every q is a finite
-// value >= +0 (e_i >= 0 on a covered sample, 1/w > 0). `clipped`: the table a clipped
-// piece's source indexes (SetupTriangle::source).
+// source itself they are 0 or 1, so the sum is one q, taken directly. `clipped`: the table a
+// clipped piece's source indexes (SetupTriangle::source).
 inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment& f,
                                           const ClipBarycentrics* clipped) {
   if (t.source == kSourceInOrder) return {f.q1 * f.inv_sum, f.q2 * f.inv_sum};
@@ -164,13 +176,16 @@ class FragmentWriter {
   void begin(const SetupTriangle& t, const BatchView& batch, const ClipBarycentrics* clipped) {
     triangle_ = &t;
     clipped_ = clipped;
+    weights_ = unsnapped_weights(t);
     shading_.begin(t, batch);
   }
+  // The current triangle's interpolation weights (raster:tiled's lanes broadcast them).
+  const UnsnappedWeights& weights() const { return weights_; }
 
   // Always inlined: called per sample from the traversals' inner loops, which the compiler
   // would otherwise leave calling it once they grow past its inlining budget.
   [[gnu::always_inline]] void fragment(size_t sample, int64_t e0, int64_t e1, int64_t e2) {
-    fragment(sample, interpolate_depth(*triangle_, e0, e1, e2));
+    fragment(sample, interpolate_depth(weights_, e0, e1, e2));
   }
 
   // The same, with step 1 of the interpolation done by the caller (raster:tiled does it for
@@ -225,6 +240,7 @@ class FragmentWriter {
   uint32_t* edge_cost_;    // ... edge-function evaluations
   const SetupTriangle* triangle_ = nullptr;
   const ClipBarycentrics* clipped_ = nullptr;
+  UnsnappedWeights weights_{};
   Shading shading_;
 };
 

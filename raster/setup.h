@@ -33,18 +33,20 @@ struct ClipBarycentrics {
 };
 
 // A triangle ready for traversal: snapped, oriented, bounded. Compact (raster:tiled's bins
-// hold one per triangle, raster/tiled/bins.h), which is why the box is int16 and the
-// barycentrics of a clipped piece live in a table beside it.
+// hold one per triangle, raster/tiled/bins.h), which is why the box is int16, the unsnapped
+// position is a residual of 8 bits, and the barycentrics of a clipped piece live in a table
+// beside it.
 struct SetupTriangle {
-  int32_t x[3], y[3];  // vertices in raster space, 1/256 pixel; ordered so that area > 0
+  int32_t x[3], y[3];  // vertices in raster space, 1/256 pixel; ordered so that the area
+                       //   (e0 + e1 + e2 at any point, make_edges) is > 0
   float inv_w[3];      // 1 / view depth per vertex, for perspective-correct interpolation
   uint32_t id;         // global triangle id
-  int64_t area;        // twice the area in (1/256 px)^2, > 0; = e0 + e1 + e2 at any point
   int16_t x_lo, y_lo;  // pixel bounding box, clipped to the screen, inclusive; pixels whose
   int16_t x_hi, y_hi;  //   samples may be covered (empty when x_lo > x_hi or y_lo > y_hi;
                        //   then within [-1, width] x [-1, height], kMaxImageSide < 2^15)
   uint32_t local;      // index of the source triangle in its batch (for its attributes)
   uint32_t source;     // kSourceInOrder, kSourceSwapped, or kSourceClipped + table index
+  int8_t residual_x[3], residual_y[3];  // the unsnapped vertices, fixed_point.h's snap_residual
 };
 static_assert(kMaxImageSide < 32767, "the box fits int16");
 
@@ -145,10 +147,13 @@ inline void keep_setup(const SetupTriangle& t, const ClipBarycentrics pieces[kMa
 // data; false when its area is zero. `piece`: null for a source triangle itself (source then
 // says whether vertices 1 and 2 were exchanged), or a clipped piece's barycentrics, reordered
 // here with its vertices (source is then kSourceClipped; the caller adds the piece's index).
+// residual_x, residual_y: what snapping rounded off each vertex (snap_residual), or null for
+// vertices given exactly in fixed point.
 // Inline: raster:tiled's binning loop calls it per triangle (raster/tiled/vertex_stage.h).
 inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const float inv_w[3],
                            ClipBarycentrics* piece, int width, int height, uint32_t id,
-                           uint32_t local, SetupTriangle& t) {
+                           uint32_t local, SetupTriangle& t, const int8_t* residual_x = nullptr,
+                           const int8_t* residual_y = nullptr) {
   // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
   const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
                        (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
@@ -160,6 +165,11 @@ inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const f
   t.x[0] = x_in[0], t.x[1] = x_in[v1], t.x[2] = x_in[v2];
   t.y[0] = y_in[0], t.y[1] = y_in[v1], t.y[2] = y_in[v2];
   t.inv_w[0] = inv_w[0], t.inv_w[1] = inv_w[v1], t.inv_w[2] = inv_w[v2];
+  const int8_t none[3] = {0, 0, 0};
+  const int8_t* rx = residual_x ? residual_x : none;
+  const int8_t* ry = residual_y ? residual_y : none;
+  t.residual_x[0] = rx[0], t.residual_x[1] = rx[v1], t.residual_x[2] = rx[v2];
+  t.residual_y[0] = ry[0], t.residual_y[1] = ry[v1], t.residual_y[2] = ry[v2];
   if (piece) {
     if (swap) {
       std::swap(piece->b1[1], piece->b1[2]);
@@ -169,7 +179,6 @@ inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const f
   } else {
     t.source = swap ? kSourceSwapped : kSourceInOrder;
   }
-  t.area = swap ? -area : area;
   // Step 3: the pixels whose samples can be covered. Pixel x holds samples at
   // x * 256 + [0, 240] (offsets are multiples of 16 fixed units, at most 15/16 pixel).
   const int64_t min_x = std::min({t.x[0], t.x[1], t.x[2]});

@@ -76,11 +76,13 @@ class TileRasterizer {
     const bool one_vector_rows = width <= kRowLanes && height <= span_limit_;
     if (!one_vector_rows && width <= span_limit_ && height <= span_limit_)
       return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
-    for (int i = 0; i < 3; ++i) {  // what the vector paths broadcast
+    const UnsnappedWeights& w = writer_.weights();  // the writer's begin() made them
+    for (int i = 0; i < 3; ++i) {                   // what the vector paths broadcast
       bias_[i] = I64x8{} + e_.bias[i];
-      inv_w_[i] = F32x8{} + t.inv_w[i];
+      inv_w_[i] = F32x8{} + w.inv_w[i];
+      for (int j = 0; j < 3; ++j) m_[i][j] = F32x8{} + w.m[i][j];
     }
-    area_ = F32x8{} + float(t.area);
+    min_inv_depth_ = F32x8{} + w.min_inv_depth;
     if (one_vector_rows) return narrow(box);
     for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
@@ -228,11 +230,16 @@ class TileRasterizer {
   template <class SampleOfLane>
   void write_lanes(const I64x8 (&e)[3], unsigned mask, SampleOfLane sample_of) {
     if (!mask) return;
-    const F32x8 q0 = __builtin_convertvector(e[0], F32x8) * inv_w_[0];
-    const F32x8 q1 = __builtin_convertvector(e[1], F32x8) * inv_w_[1];
-    const F32x8 q2 = __builtin_convertvector(e[2], F32x8) * inv_w_[2];
-    const F32x8 inv_sum = 1.0f / (q0 + q1 + q2);
-    const F32x8 depth = area_ * inv_sum;
+    const F32x8 f0 = __builtin_convertvector(e[0], F32x8);
+    const F32x8 f1 = __builtin_convertvector(e[1], F32x8);
+    const F32x8 f2 = __builtin_convertvector(e[2], F32x8);
+    F32x8 l[3];
+    for (int i = 0; i < 3; ++i) l[i] = (m_[i][0] * f0 + m_[i][1] * f1) + m_[i][2] * f2;
+    const F32x8 q0 = l[0] * inv_w_[0], q1 = l[1] * inv_w_[1], q2 = l[2] * inv_w_[2];
+    const F32x8 sum_l = l[0] + l[1] + l[2];
+    const F32x8 sum_q = q0 + q1 + q2, least = sum_l * min_inv_depth_;
+    const F32x8 inv_sum = 1.0f / (sum_q > least ? sum_q : least);
+    const F32x8 depth = sum_l * inv_sum;
     while (mask) {
       const int l = __builtin_ctz(mask);
       mask &= mask - 1;
@@ -248,7 +255,8 @@ class TileRasterizer {
   I64x8 lane_offset_[3];
   I64x8 bias_[3];
   F32x8 inv_w_[3];  // the vertices' 1 / w, broadcast
-  F32x8 area_;      // float(area), broadcast
+  F32x8 m_[3][3];   // the unsnapped weights (raster/unsnapped.h), broadcast
+  F32x8 min_inv_depth_;
 };
 
 }  // namespace rvr::raster::tiled

@@ -17,10 +17,13 @@ namespace rvr::raster::tiled {
 
 // A vertex run through the vertex stage.
 struct ProjectedVertex {
-  int32_t x, y;      // snapped raster position, 1/256 pixel (valid when outcode has no clip bits)
-  float inv_w;       // 1 / view depth
-  uint32_t outcode;  // raster/clip.h's outcode bits
+  int32_t x, y;                   // snapped raster position, 1/256 pixel (valid when outcode
+                                  //   has no clip bits)
+  float inv_w;                    // 1 / view depth
+  uint16_t outcode;               // raster/clip.h's outcode bits (12 of them)
+  int8_t residual_x, residual_y;  // what snapping rounded off (fixed_point.h's snap_residual)
 };
+static_assert(sizeof(ProjectedVertex) == 16);
 
 // One vertex, with the scalar operations of process_triangle.
 ProjectedVertex project_vertex(const FrontEnd& front_end, glm::vec3 world);
@@ -46,7 +49,9 @@ inline bool process_projected_triangle(const FrontEnd& f, const ProjectedVertex 
   ++counters.after_clipping;
   const int32_t x[3] = {v[0].x, v[1].x, v[2].x}, y[3] = {v[0].y, v[1].y, v[2].y};
   const float inv_w[3] = {v[0].inv_w, v[1].inv_w, v[2].inv_w};
-  if (setup_triangle(x, y, inv_w, nullptr, f.width, f.height, id, local, out)) return true;
+  const int8_t rx[3] = {v[0].residual_x, v[1].residual_x, v[2].residual_x};
+  const int8_t ry[3] = {v[0].residual_y, v[1].residual_y, v[2].residual_y};
+  if (setup_triangle(x, y, inv_w, nullptr, f.width, f.height, id, local, out, rx, ry)) return true;
   ++counters.degenerate;
   return false;
 }

@@ -2,7 +2,7 @@
 # with gl/, gl:llvmpipe against raster:tiled too.
 rvr_add_test(rvr_equivalence_tests
   SOURCES test_loop_orders.cpp test_frame_reuse.cpp test_phases.cpp test_views.cpp
-    equivalence_cases.cpp snapped_colour.cpp test_snapped_colour.cpp
+    equivalence_cases.cpp
   LIBS rvr_app rvr_common)
 if(RVR_WITH_GL)
   target_compile_definitions(rvr_equivalence_tests PRIVATE RVR_WITH_GL=1)

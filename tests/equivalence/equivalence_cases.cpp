@@ -124,33 +124,25 @@ std::vector<View> views_of(const Scene& scene, int width, int height, int random
 
 std::vector<PairContract> renderer_pairs() {
   std::vector<PairContract> pairs;
-  // The barycentric view of a rasterizer against a ray caster: pixels near black step
-  // further than 2/255 (equivalence_cases.h says why), the more the smaller the triangles:
-  // 1.9% of the bunny's at 128x96. At most 3% of them.
-  auto barycentric = [](Thresholds t) {
-    t.fail_percent = 3.0;
-    return t;
-  };
   // The two loop orders: every mismatch an edge or depth tie; colour within 2/255 and depth
-  // within 1% where they see the same triangle (the defaults of rvr compare). Ties are the
-  // samples within 1/128 pixel of an edge, so their share of the covered samples grows as
-  // triangles shrink in pixels: rvr compare's 0.5% holds at its 800x600 (and at
-  // tests/equivalence/test_loop_orders.cpp's 320x240), but these 128x96 frames see the
-  // bunny's triangles at about a pixel each, and up to 1.6% of samples tie. The limit here is
-  // 2%, as for the ray casters; the share is printed for every pair.
+  // within 1% where they see the same triangle (the defaults of rvr compare), the barycentric
+  // view included: raster:tiled interpolates on the unsnapped triangle (raster/unsnapped.h).
+  // Ties are the samples within 1/128 pixel of an edge, so their share of the covered
+  // samples grows as triangles shrink in pixels: rvr compare's 0.5% holds at its 800x600
+  // (and at tests/equivalence/test_loop_orders.cpp's 320x240), but these 128x96 frames see
+  // the bunny's triangles at about a pixel each, and up to 1.6% of samples tie. The limit
+  // here is 2%, as for the ray casters; the share is printed for every pair.
   Thresholds loop_orders;
   loop_orders.max_mismatch_percent = 2.0;
-  pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, barycentric(loop_orders), false,
-                   false, false,
+  pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, false, false,
                    "ids differ on at most 2% of covered samples at 128x96, none unexplained; "
-                   "colour within 2/255 (barycentric view: on all but 3% of pixels) and "
-                   "depth within 1% where the ids agree"});
+                   "colour within 2/255 and depth within 1% where the ids agree"});
   // Two ray casters with different watertight tests: ties on edges only (gen:stack lines its
   // quads' diagonals up with a row of samples: about 1%), at most 2%; both intersect in
   // float, so even the barycentric view agrees within 2/255.
   Thresholds ray_casters;
   ray_casters.max_mismatch_percent = 2.0;
-  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, ray_casters, false, false, false,
+  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, false, false,
                    "ids differ on at most 2% of covered samples, none unexplained; colour "
                    "within 2/255 and depth within 1% where the ids agree"});
 #ifdef RVR_WITH_GL
@@ -159,16 +151,13 @@ std::vector<PairContract> renderer_pairs() {
   // agree on at least 99.99% of the covered samples, pooled over the scene's uncut views;
   // every mismatch within 1/128 pixel of an edge (GL's viewport arithmetic rounds a vertex
   // to the other side of a snap boundary) or a depth tie where surfaces cross (gen:soup);
-  // colour within 2/255 where the ids agree, except where raster:tiled's barycentrics on
-  // its snapped triangle are off the exact hit and GL's are not.
+  // colour within 2/255 where the ids agree: both interpolate on the unsnapped triangle.
   Thresholds pipelines;
   pipelines.max_mismatch_percent = 0.01;  // pooled
-  pipelines.fail = pipelines.warn = 1.0;  // colour judged per sample instead
-  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, pipelines, true, true, true,
+  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, true,
                    "ids agree on at least 99.99% of covered samples pooled over the scene's "
                    "views the near plane does not cut, every mismatch an edge or depth tie; "
-                   "colour within 2/255 where the ids agree, but for raster:tiled's snapped "
-                   "barycentrics"});
+                   "colour within 2/255 and depth within 1% where the ids agree"});
 #endif
   return pairs;
 }

@@ -40,12 +40,9 @@ inline constexpr double kMinCoveredShareForPercent = 0.05;
 struct PairContract {
   std::string reference, other;
   // The verdict of `rvr compare` with these thresholds must not be FAIL on any view (the
-  // mismatch percent only where the view covers kMinCoveredShareForPercent).
+  // mismatch percent only where the view covers kMinCoveredShareForPercent). Colour is
+  // judged on the pixels where the ids agree, in every shading mode alike.
   Thresholds thresholds;
-  // The same for the barycentric view, which shows the raw barycentrics: a rasterizer's come
-  // from vertices snapped to its sub-pixel grid, off by up to snap / triangle size, which
-  // 8-bit sRGB magnifies near black (12.92 steps per step of linear 1/255).
-  Thresholds barycentric_thresholds;
   // Judged only on the views where the near plane cuts nothing (a renderer that clips in
   // clip space against one that cuts in view space).
   bool uncut_views_only = false;
@@ -54,11 +51,6 @@ struct PairContract {
   // mismatches are still judged): where one edge tie is 0.01% to 0.1% of a small view's
   // covered samples, a per-view 0.01% would demand none at all.
   bool pooled_mismatch_percent = false;
-  // Judge colour per sample where the ids agree (tests/equivalence/snapped_colour.h): within
-  // 2/255 except where the reference, interpolating on its snapped triangle, is off the exact
-  // hit and the other is on it (counted and printed). The thresholds' colour is then not
-  // judged.
-  bool excuse_reference_snapping = false;
   std::string why;  // the contract in words, for the failure message
 };
 

@@ -1,12 +1,12 @@
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
 // (tests/equivalence/equivalence_cases.h), judged by the verdict `rvr compare` gives
-// (common/verdict.h), and for a pair with pooled_mismatch_percent or
-// excuse_reference_snapping by those figures too. Each scene is its own test; each prints,
-// per pair, its worst view by the share of covered samples that see another triangle, the
-// largest colour and depth differences where the ids agree, and where pooled, the pooled
-// share and the samples excused as the reference's snapping.
+// (common/verdict.h), and for a pair with pooled_mismatch_percent by the pooled share too.
+// Each scene is its own test; each prints, per pair, its worst view by the share of covered
+// samples that see another triangle, the largest colour and depth differences where the ids
+// agree, and where pooled, the pooled share.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -17,7 +17,6 @@
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "tests/equivalence/equivalence_cases.h"
-#include "tests/equivalence/snapped_colour.h"
 
 namespace rvr::equivalence {
 namespace {
@@ -33,9 +32,6 @@ struct Worst {
   std::string colour_view, depth_view;
   int views = 0;
   uint64_t covered = 0, id_mismatches = 0;  // summed over the views, for the pooled share
-  uint64_t reference_snapped = 0;           // samples excused (excuse_reference_snapping)
-  int colour_besides = 0;                   // 8-bit steps on the other id-equal samples
-  std::string colour_besides_view;
   double pooled_percent() const {
     return covered ? 100.0 * double(id_mismatches) / double(covered) : 0.0;
   }
@@ -43,11 +39,13 @@ struct Worst {
 
 std::string describe(const View& v) {
   const CameraParams& p = v.camera;
-  char text[256];
+  char text[512];
   std::snprintf(text, sizeof text,
-                "%s (spp %d, %s; eye (%g, %g, %g) target (%g, %g, %g) fov %g near %g far %g)",
+                "%s (spp %d, %s; eye (%.9g, %.9g, %.9g) target (%.9g, %.9g, %.9g) up (%.9g, %.9g, "
+                "%.9g) fov %.9g near %.9g far %.9g)",
                 v.name.c_str(), v.spp, std::string(to_string(v.mode)).c_str(), p.eye.x, p.eye.y,
-                p.eye.z, p.target.x, p.target.y, p.target.z, p.fov_y_degrees, p.near, p.far);
+                p.eye.z, p.target.x, p.target.y, p.target.z, p.up.x, p.up.y, p.up.z,
+                p.fov_y_degrees, p.near, p.far);
   return text;
 }
 
@@ -92,8 +90,7 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
       if (pair.uncut_views_only && view.near_plane_cuts) continue;
       const FrameComparison c =
           compare_frames(frame_of(pair.reference), frame_of(pair.other), scene, camera);
-      Thresholds thresholds =
-          view.mode == ShadingMode::Barycentric ? pair.barycentric_thresholds : pair.thresholds;
+      Thresholds thresholds = pair.thresholds;
       const bool percent_judged =
           double(c.covered) >= kMinCoveredShareForPercent * double(c.samples);
       if (!percent_judged || pair.pooled_mismatch_percent) thresholds.max_mismatch_percent = 100.0;
@@ -105,19 +102,6 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
       ++w.views;
       w.covered += c.covered;
       w.id_mismatches += c.id_mismatches;
-      if (pair.excuse_reference_snapping) {
-        const SnappedColour sc = snapped_colour(frame_of(pair.reference), frame_of(pair.other),
-                                                scene, camera, view.mode);
-        EXPECT_LE(sc.largest_besides, 2)
-            << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
-            << ": colours of id-equal samples differ by " << sc.largest_besides
-            << "/255, and not by " << pair.reference << "'s snapped barycentrics";
-        w.reference_snapped += sc.reference_snapped;
-        if (sc.largest_besides > w.colour_besides) {
-          w.colour_besides = sc.largest_besides;
-          w.colour_besides_view = describe(view);
-        }
-      }
       const VerdictFigures& f = verdict.figures;
       if (percent_judged && f.mismatch_percent() > w.mismatch_percent) {
         w.mismatch_percent = f.mismatch_percent();
@@ -156,15 +140,6 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
           << "\n(contract: " << pairs[k].why << ")";
       RecordProperty(pair + " pooled id mismatch percent", std::to_string(w.pooled_percent()));
     }
-    if (pairs[k].excuse_reference_snapping) {
-      std::printf(
-          "[ snapped  ] %s on %s: %llu samples over 2/255 from %s's snapped "
-          "barycentrics; besides those %d/255 at %s\n",
-          pair.c_str(), source.c_str(), (unsigned long long)w.reference_snapped,
-          pairs[k].reference.c_str(), w.colour_besides,
-          w.colour_besides_view.empty() ? "-" : w.colour_besides_view.c_str());
-      RecordProperty(pair + " samples excused as snapped", std::to_string(w.reference_snapped));
-    }
     RecordProperty(pair + " worst id mismatch percent", std::to_string(w.mismatch_percent));
     RecordProperty(pair + " worst view", w.mismatch_view);
     RecordProperty(pair + " worst colour difference /255", std::to_string(w.colour * 255.0));
@@ -184,6 +159,22 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Equivalence, ::testing::ValuesIn(scene_sources(
 
 // The table itself: every mode and both sample counts meet every scene, the fixed views are
 // all there, and the near plane cuts the view made for it and not the outside one.
+// The gl row of the table is there exactly where the build has gl/.
+TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
+  const std::vector<PairContract> pairs = renderer_pairs();
+  const auto gl = std::find_if(pairs.begin(), pairs.end(),
+                               [](const PairContract& p) { return p.other == "gl:llvmpipe"; });
+#ifdef RVR_WITH_GL
+  ASSERT_NE(gl, pairs.end());
+  EXPECT_TRUE(gl->uncut_views_only && gl->pooled_mismatch_percent);
+  EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
+  EXPECT_EQ(gl->thresholds.max_unexplained, 0u);
+  EXPECT_EQ(gl->thresholds.fail, Thresholds{}.fail) << "colour within 2/255, no excuse";
+#else
+  EXPECT_EQ(gl, pairs.end());
+#endif
+}
+
 TEST(EquivalenceViews, CoverEveryModeBothCountsAndTheNearPlane) {
   const Scene scene = load_scene("gen:sphere?tris=500");
   const std::vector<View> views = views_of(scene, kWidth, kHeight, kRandomViews, 1);
@@ -204,6 +195,43 @@ TEST(EquivalenceViews, CoverEveryModeBothCountsAndTheNearPlane) {
   EXPECT_FALSE(by_name["outside"]->near_plane_cuts);
   EXPECT_EQ(views_of(scene, kWidth, kHeight, kRandomViews, 1)[10].camera.eye, views[10].camera.eye)
       << "seeded: the same views every run";
+}
+
+// A view a clean clone drew when the random views were seeded from the scene's path: the
+// Cornell box's walls nearly edge-on at 128x96, spp 4, where raster:tiled interpolated depth
+// on its snapped triangles 1.64% off raycast:embree's (and gl:llvmpipe's, which agreed with
+// it) and barycentrics 13/255 off. Interpolated on the unsnapped triangles (raster/unsnapped.h)
+// it is within the suite's 1% and 2/255, with no excuse.
+TEST(EquivalenceFoundViews, CornellBoxWallsNearlyEdgeOn) {
+  Scene scene = load_scene(RVR_SOURCE_DIR "/scenes/cornell_box.json");
+  scene.camera.eye = {748.375366f, 1414.46826f, 561.577881f};
+  scene.camera.target = {284.117126f, 416.830078f, 258.522827f};
+  scene.camera.up = {0.642536581f, -0.540619135f, -0.543026268f};
+  scene.camera.fov_y_degrees = 84.5073776f;
+  scene.camera.near = 4.80370188f;
+  scene.camera.far = 3191.40112f;
+  RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  settings.spp = 4;
+  settings.shading = ShadingMode::Barycentric;
+  const Camera camera = make_camera(scene, settings);
+  const RendererRegistry registry = all_renderers();
+  Stats stats;
+  const Frame raster = registry.create("raster:tiled")->render(scene, settings, stats);
+  std::vector<std::string> references = {"raycast:embree"};
+#ifdef RVR_WITH_GL
+  references.push_back("gl:llvmpipe");
+#endif
+  for (const std::string& reference : references) {
+    const Frame frame = registry.create(reference)->render(scene, settings, stats);
+    const FrameComparison c = compare_frames(frame, raster, scene, camera);
+    const Verdict verdict = judge(c, Thresholds{});  // rvr compare's defaults: 1%, 2/255
+    EXPECT_NE(verdict.level, VerdictLevel::Fail) << reference << ": " << verdict.line();
+    EXPECT_LT(verdict.figures.max_depth_difference, 1e-3) << reference;
+    std::printf("[ found    ] %s vs raster:tiled: depth %.3g, colour %.0f/255\n", reference.c_str(),
+                verdict.figures.max_depth_difference, verdict.figures.max_difference * 255.0);
+  }
 }
 
 }  // namespace

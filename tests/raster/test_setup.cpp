@@ -129,7 +129,7 @@ TEST(Setup, OrientationKeepsTheSourceBarycentrics) {
   }
   // ... whose hits name the source's vertices: b1 is the weight of the source's vertex 1,
   // which the swapped setup holds as its vertex 2
-  const Fragment f = interpolate_depth(in_order, 100, 300, 500);  // q1 != q2
+  const Fragment f = interpolate_depth(unsnapped_weights(in_order), 100, 300, 500);  // q1 != q2
   const glm::vec2 b = interpolate_barycentrics(in_order, f, nullptr);
   const glm::vec2 b_cw = interpolate_barycentrics(swapped, f, nullptr);
   EXPECT_EQ(b.x, f.q1 * f.inv_sum);
@@ -205,6 +205,8 @@ TEST(VertexStage, SimdLanesGiveTheScalarBits) {
       ASSERT_EQ(lanes[v].outcode, scalar.outcode) << "vertex " << v << " of " << count;
       ASSERT_EQ(lanes[v].x, scalar.x) << "vertex " << v << " of " << count;
       ASSERT_EQ(lanes[v].y, scalar.y) << "vertex " << v << " of " << count;
+      ASSERT_EQ(lanes[v].residual_x, scalar.residual_x) << "vertex " << v << " of " << count;
+      ASSERT_EQ(lanes[v].residual_y, scalar.residual_y) << "vertex " << v << " of " << count;
       ASSERT_EQ(std::memcmp(&lanes[v].inv_w, &scalar.inv_w, sizeof(float)), 0)
           << "vertex " << v << " of " << count << ": " << lanes[v].inv_w << " vs " << scalar.inv_w;
     }
@@ -243,6 +245,11 @@ std::optional<RayHit> cast(const Ray& ray, const Triangle& tri) {
   return RayHit{t, u, v};
 }
 
+// Where both hit, depth (relative) and barycentrics (absolute) agree with the ray cast within
+// these: the unsnapped triangle, to its residuals' 1/2^16 pixel (raster/unsnapped.h), not the
+// snapped one (1/512 pixel moves a grazing triangle's depth by percents).
+constexpr double kDepthTolerance = 2e-4, kBarycentricTolerance = 1e-4;
+
 // Every sample: the rasterizer and the ray cast agree on coverage, except within 1/128 pixel
 // of an edge; where both hit, depth and barycentrics agree.
 void expect_matches_ray_cast(const Scene& scene, std::string_view variant, int expect_clipped) {
@@ -255,6 +262,10 @@ void expect_matches_ray_cast(const Scene& scene, std::string_view variant, int e
   const Camera camera = make_camera(scene, settings);
   const Triangle tri = scene.mesh.triangle(0);
   int covered = 0;
+  struct Largest {
+    double value = 0.0;
+    int x = -1, y = -1;
+  } depth_error, barycentric_error;  // where both hit
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       const glm::vec2 p{x + 0.5f, y + 0.5f};
@@ -275,15 +286,22 @@ void expect_matches_ray_cast(const Scene& scene, std::string_view variant, int e
       }
       if (!hit) continue;
       ++covered;
-      const float depth = frame.depth[frame.index(x, y)];
-      // snapping moves vertices by up to 1/512 pixel: on a steep triangle that moves depth
-      EXPECT_NEAR(depth, hit->t, 1e-3 * hit->t) << variant << " depth at " << x << "," << y;
+      // interpolated on the unsnapped triangle: snapping moves coverage only
+      const double depth = frame.depth[frame.index(x, y)];
+      if (const double d = std::abs(depth - hit->t) / hit->t; d > depth_error.value)
+        depth_error = {d, x, y};
       // perspective-correct barycentrics w.r.t. the ORIGINAL triangle, clipped or not
       const glm::vec3 c = frame.color[frame.index(x, y)];  // (b0, b1, b2) as colour
-      EXPECT_NEAR(c.y, hit->b1, 2e-3) << variant << " b1 at " << x << "," << y;
-      EXPECT_NEAR(c.z, hit->b2, 2e-3) << variant << " b2 at " << x << "," << y;
+      if (const double d = std::max(std::abs(c.y - hit->b1), std::abs(c.z - hit->b2));
+          d > barycentric_error.value)
+        barycentric_error = {d, x, y};
     }
   EXPECT_GT(covered, 0) << variant << ": nothing covered, the case tests nothing";
+  EXPECT_LE(depth_error.value, kDepthTolerance)
+      << variant << ": relative depth error at pixel " << depth_error.x << "," << depth_error.y;
+  EXPECT_LE(barycentric_error.value, kBarycentricTolerance)
+      << variant << ": barycentric error at pixel " << barycentric_error.x << ","
+      << barycentric_error.y;
   EXPECT_EQ(stats.count(counter::kTrianglesClipped), uint64_t(expect_clipped)) << variant;
 }
 
@@ -295,6 +313,31 @@ CameraParams looking_down_minus_z() {
   c.far = 100.0f;
   c.fov_y_degrees = 60.0f;
   return c;
+}
+
+// ---- interpolation on the unsnapped triangle ----------------------------------------------
+
+// A floor seen at a grazing angle up to its horizon: 1 / depth falls to 0 there, linearly in
+// the image, so the 1/512 pixel that snapping moves a vertex by is a large share of a
+// sample's distance from the horizon, and depth interpolated on the snapped triangle drifts
+// by percents (the Cornell box's 1.64% at 128x96 was this).
+TEST(Interpolation, GrazingFloorKeepsTheUnsnappedDepth) {
+  CameraParams camera = looking_down_minus_z();
+  camera.eye = {0.013f, 1.0f, 0.0f};
+  camera.target = {0.0f, 0.9375f, -1.0f};
+  camera.far = 1e5f;
+  const Scene s = one_triangle_scene({-300.0f, 0.0f, -2.0f}, {310.0f, 0.0f, -2.5f},
+                                     {7.0f, 0.0f, -9000.0f}, camera);
+  // (x = +-300 at depth 2 lies beyond the guard band: a clipped piece)
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 1);
+}
+
+// Triangles a few pixels across, at odd sub-pixel positions: snapping moves each vertex by
+// up to 1/512 pixel, a share of the triangle's size that moves its barycentrics.
+TEST(Interpolation, SmallTrianglesKeepTheUnsnappedBarycentrics) {
+  const Scene s = one_triangle_scene({-0.0493f, -0.0284f, -3.0f}, {0.2364f, 0.0308f, -3.4f},
+                                     {0.0352f, 0.2668f, -2.6f}, looking_down_minus_z());
+  for (const char* v : test::kVariants) expect_matches_ray_cast(s, v, 0);
 }
 
 TEST(Clip, TriangleCrossingTheNearPlane) {
