@@ -6,8 +6,11 @@
 #include <glm/glm.hpp>
 #include <map>
 #include <random>
+#include <span>
 
+#include "common/compare.h"
 #include "common/generators.h"
+#include "common/samples.h"
 
 namespace rvr::equivalence {
 
@@ -122,42 +125,60 @@ std::vector<View> views_of(const Scene& scene, int width, int height, int random
   return views;
 }
 
+double snap_risk_percent(const Frame& frame, const Scene& scene, const Camera& camera) {
+  const std::span<const glm::ivec2> pattern = sample_pattern_sixteenths(frame.spp);
+  uint64_t covered = 0, at_risk = 0;
+  for (int y = 0; y < frame.height; ++y)
+    for (int x = 0; x < frame.width; ++x)
+      for (int s = 0; s < frame.spp; ++s) {
+        const uint32_t id = frame.triangle[frame.index(x, y, s)];
+        if (id == kNoTriangle) continue;
+        ++covered;
+        const glm::dvec2 p(sample_position(x, y, pattern[size_t(s)]));
+        at_risk += edge_distance_pixels(camera, scene.mesh.triangle(id), p) < kSnapReachPixels;
+      }
+  return covered ? 100.0 * double(at_risk) / double(covered) : 0.0;
+}
+
 std::vector<PairContract> renderer_pairs() {
   std::vector<PairContract> pairs;
-  // The two loop orders: every mismatch an edge or depth tie; colour within 2/255 and depth
-  // within 1% where they see the same triangle (the defaults of rvr compare), the barycentric
-  // view included: raster:tiled interpolates on the unsnapped triangle (raster/unsnapped.h).
-  // Ties are the samples within 1/128 pixel of an edge, so their share of the covered
-  // samples grows as triangles shrink in pixels: rvr compare's 0.5% holds at its 800x600
-  // (and at tests/equivalence/test_loop_orders.cpp's 320x240), but these 128x96 frames see
-  // the bunny's triangles at about a pixel each, and up to 1.6% of samples tie. The limit
-  // here is 2%, as for the ray casters; the share is printed for every pair.
+  // A rasterizer against an exact intersection: every mismatch an edge or depth tie; colour
+  // within 2/255 and depth within 1% where they see the same triangle (the defaults of rvr
+  // compare), the barycentric view included: raster:tiled interpolates on the unsnapped
+  // triangle (raster/unsnapped.h). Ties lie within the snap's reach of an edge, so their
+  // share of the covered samples grows as triangles shrink in pixels: at most 0.5% (rvr
+  // compare's default) where no more of the view's samples lie that near an edge, at most
+  // that share where more do, and never more than 2%: the bunny at 128x96, its triangles
+  // about a pixel each, has 4.5% to 8% of its covered samples within the reach (and up to
+  // 1.2% tie), gen:stack lines its quads' diagonals up with a row of samples (0.78%).
   Thresholds loop_orders;
-  loop_orders.max_mismatch_percent = 2.0;
-  pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, false, false,
-                   "ids differ on at most 2% of covered samples at 128x96, none unexplained; "
-                   "colour within 2/255 and depth within 1% where the ids agree"});
+  loop_orders.max_mismatch_percent = 0.5;
+  pairs.push_back({"raycast:embree", "raster:tiled", loop_orders, false, 0, false, 2.0,
+                   "ids differ on at most 0.5% of covered samples, or where more lie within "
+                   "the snap's reach of an edge on at most that share up to 2%, none "
+                   "unexplained; colour within 2/255 and depth within 1% where the ids agree"});
   // Two ray casters with different watertight tests: ties on edges only (gen:stack lines its
   // quads' diagonals up with a row of samples: about 1%), at most 2%; both intersect in
   // float, so even the barycentric view agrees within 2/255.
   Thresholds ray_casters;
   ray_casters.max_mismatch_percent = 2.0;
-  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, false, false,
+  pairs.push_back({"raycast:embree", "raycast:grid", ray_casters, false, 0, false, 0.0,
                    "ids differ on at most 2% of covered samples, none unexplained; colour "
                    "within 2/255 and depth within 1% where the ids agree"});
 #ifdef RVR_WITH_GL
   // A production pipeline: both snap vertices to 1/256 pixel and give samples on an edge by
   // the top-left rule, so where the near plane cuts nothing (GL clips in clip space) the ids
-  // agree on at least 99.99% of the covered samples, pooled over the scene's uncut views;
-  // every mismatch within 1/128 pixel of an edge (GL's viewport arithmetic rounds a vertex
-  // to the other side of a snap boundary) or a depth tie where surfaces cross (gen:soup);
-  // colour within 2/255 where the ids agree: both interpolate on the unsnapped triangle.
+  // agree on at least 99.99% of the covered samples in every view, and where a view covers
+  // fewer than 10000 samples (one mismatch is more than 0.01%) on all but one; every
+  // mismatch within 1/128 pixel of an edge; colour within 2/255 and depth within 1% where
+  // the ids agree: both interpolate on the unsnapped triangle.
   Thresholds pipelines;
-  pipelines.max_mismatch_percent = 0.01;  // pooled
-  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, true,
-                   "ids agree on at least 99.99% of covered samples pooled over the scene's "
-                   "views the near plane does not cut, every mismatch an edge or depth tie; "
-                   "colour within 2/255 and depth within 1% where the ids agree"});
+  pipelines.max_mismatch_percent = 0.01;
+  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, 1, true, 0.0,
+                   "ids agree on at least 99.99% of covered samples in each view the near "
+                   "plane does not cut (all but one below 10000 covered samples), every "
+                   "mismatch within 1/128 pixel of an edge; colour within 2/255 and depth "
+                   "within 1% where the ids agree"});
 #endif
   return pairs;
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "common/camera.h"
+#include "common/frame.h"
 #include "common/scene.h"
 #include "common/verdict.h"
 
@@ -37,20 +38,38 @@ std::vector<View> views_of(const Scene& scene, int width, int height, int random
 // edge, and the percent says nothing (its unexplained mismatches are still judged).
 inline constexpr double kMinCoveredShareForPercent = 0.05;
 
+// How far snapping to 1/256 pixel moves an edge at most: each end by 1/512 pixel per axis,
+// so sqrt(2) / 512 pixel. A sample nearer its triangle's edge than this may be covered by
+// the snapped triangle and not by the exact one, or the other way round.
+inline constexpr double kSnapReachPixels = 1.4142135623730951 / 512.0;
+
+// The percent of a frame's covered samples that lie within kSnapReachPixels of an edge of
+// the triangle they see, in double precision: those that a rasterizer's snapping may give
+// to another triangle than an exact intersection does. It grows as triangles shrink in
+// pixels (the bunny at 128x96: about a pixel each).
+double snap_risk_percent(const Frame& frame, const Scene& scene, const Camera& camera);
+
 struct PairContract {
   std::string reference, other;
   // The verdict of `rvr compare` with these thresholds must not be FAIL on any view (the
-  // mismatch percent only where the view covers kMinCoveredShareForPercent). Colour is
-  // judged on the pixels where the ids agree, in every shading mode alike.
+  // mismatch percent, per view, only where the view covers kMinCoveredShareForPercent, but
+  // see below). Colour is judged on the pixels where the ids agree, every mode alike.
   Thresholds thresholds;
   // Judged only on the views where the near plane cuts nothing (a renderer that clips in
   // clip space against one that cuts in view space).
   bool uncut_views_only = false;
-  // Judge the mismatch percent pooled over the scene's judged views instead of per view
-  // (thresholds.max_mismatch_percent is then the pooled limit; each view's unexplained
-  // mismatches are still judged): where one edge tie is 0.01% to 0.1% of a small view's
-  // covered samples, a per-view 0.01% would demand none at all.
-  bool pooled_mismatch_percent = false;
+  // Non-zero: every view's mismatch percent is judged, whatever share of the frame it
+  // covers, but a view whose percent limit allows fewer mismatches than this (too few
+  // covered samples: at 0.01%, fewer than 10000 per mismatch) is judged by this count.
+  uint64_t mismatch_count_floor = 0;
+  // Every mismatch within 1/128 pixel of an edge: not even a depth tie.
+  bool edge_ties_only = false;
+  // Non-zero: where more of a view's covered samples than thresholds.max_mismatch_percent
+  // lie within the snap's reach of an edge (snap_risk_percent of the reference's frame), the
+  // view's limit is that share instead, but never more than this: a rasterizer against an
+  // exact intersection, on triangles so small in pixels that the percent limit would demand
+  // that snapping flip fewer samples than lie where it can.
+  double snap_risk_cap_percent = 0.0;
   std::string why;  // the contract in words, for the failure message
 };
 

@@ -1,9 +1,9 @@
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
-// (tests/equivalence/equivalence_cases.h), judged by the verdict `rvr compare` gives
-// (common/verdict.h), and for a pair with pooled_mismatch_percent by the pooled share too.
-// Each scene is its own test; each prints, per pair, its worst view by the share of covered
-// samples that see another triangle, the largest colour and depth differences where the ids
-// agree, and where pooled, the pooled share.
+// (tests/equivalence/equivalence_cases.h), judged per view by the verdict `rvr compare`
+// gives (common/verdict.h), with the pair's count floor, snap-risk limit and edge-ties-only
+// rule. Each scene is its own test; each prints, per pair, its worst view by the share of
+// covered samples that see another triangle (with that view's limit), and the largest colour
+// and depth differences where the ids agree.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -31,10 +31,6 @@ struct Worst {
   double colour = 0.0, depth = 0.0;  // colour in [0, 1] of 8-bit steps; depth relative
   std::string colour_view, depth_view;
   int views = 0;
-  uint64_t covered = 0, id_mismatches = 0;  // summed over the views, for the pooled share
-  double pooled_percent() const {
-    return covered ? 100.0 * double(id_mismatches) / double(covered) : 0.0;
-  }
 };
 
 std::string describe(const View& v) {
@@ -91,22 +87,38 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
       const FrameComparison c =
           compare_frames(frame_of(pair.reference), frame_of(pair.other), scene, camera);
       Thresholds thresholds = pair.thresholds;
+      double limit = thresholds.max_mismatch_percent;
+      if (pair.snap_risk_cap_percent > 0.0)
+        limit = std::clamp(snap_risk_percent(frame_of(pair.reference), scene, camera), limit,
+                           pair.snap_risk_cap_percent);
+      thresholds.max_mismatch_percent = limit;
+      // with a count floor every view is judged, and one within the floor passes
       const bool percent_judged =
+          pair.mismatch_count_floor > 0 ||
           double(c.covered) >= kMinCoveredShareForPercent * double(c.samples);
-      if (!percent_judged || pair.pooled_mismatch_percent) thresholds.max_mismatch_percent = 100.0;
+      if (!percent_judged || c.id_mismatches <= pair.mismatch_count_floor)
+        thresholds.max_mismatch_percent = 100.0;
       const Verdict verdict = judge(c, thresholds);
       EXPECT_NE(verdict.level, VerdictLevel::Fail)
           << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
-          << ": " << verdict.line() << "\n(contract: " << pair.why << ")";
+          << ": " << verdict.line() << " (limit here " << limit << "%, count floor "
+          << pair.mismatch_count_floor << ")\n(contract: " << pair.why << ")";
+      if (pair.edge_ties_only) {
+        EXPECT_EQ(c.id_mismatches_off_edge, 0u)
+            << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
+            << ": mismatches farther than 1/128 pixel from every edge"
+            << "\n(contract: " << pair.why << ")";
+      }
       Worst& w = worst[k];
       ++w.views;
-      w.covered += c.covered;
-      w.id_mismatches += c.id_mismatches;
       const VerdictFigures& f = verdict.figures;
       if (percent_judged && f.mismatch_percent() > w.mismatch_percent) {
         w.mismatch_percent = f.mismatch_percent();
-        w.mismatch_view = describe(view) + ", " + std::to_string(f.id_mismatches) + " of " +
-                          std::to_string(f.covered_samples) + " covered samples";
+        char text[96];
+        std::snprintf(text, sizeof text, ", %llu of %llu covered samples (limit there %.4g%%)",
+                      (unsigned long long)f.id_mismatches, (unsigned long long)f.covered_samples,
+                      limit);
+        w.mismatch_view = describe(view) + text;
       }
       if (f.max_difference > w.colour) {
         w.colour = f.max_difference;
@@ -128,18 +140,6 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
         pair.c_str(), source.c_str(), w.views, w.mismatch_percent, w.mismatch_view.c_str(),
         w.colour * 255.0, w.colour_view.empty() ? "-" : w.colour_view.c_str(), w.depth,
         w.depth_view.empty() ? "-" : w.depth_view.c_str());
-    if (pairs[k].pooled_mismatch_percent) {
-      std::printf(
-          "[ pooled   ] %s on %s, %d views: ids differ on %llu of %llu covered samples "
-          "(%.5f%%, limit %g%%)\n",
-          pair.c_str(), source.c_str(), w.views, (unsigned long long)w.id_mismatches,
-          (unsigned long long)w.covered, w.pooled_percent(),
-          pairs[k].thresholds.max_mismatch_percent);
-      EXPECT_LE(w.pooled_percent(), pairs[k].thresholds.max_mismatch_percent)
-          << pair << " on " << source << ": pooled over " << w.views << " views"
-          << "\n(contract: " << pairs[k].why << ")";
-      RecordProperty(pair + " pooled id mismatch percent", std::to_string(w.pooled_percent()));
-    }
     RecordProperty(pair + " worst id mismatch percent", std::to_string(w.mismatch_percent));
     RecordProperty(pair + " worst view", w.mismatch_view);
     RecordProperty(pair + " worst colour difference /255", std::to_string(w.colour * 255.0));
@@ -166,13 +166,32 @@ TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
                                [](const PairContract& p) { return p.other == "gl:llvmpipe"; });
 #ifdef RVR_WITH_GL
   ASSERT_NE(gl, pairs.end());
-  EXPECT_TRUE(gl->uncut_views_only && gl->pooled_mismatch_percent);
+  EXPECT_TRUE(gl->uncut_views_only && gl->edge_ties_only);
+  EXPECT_EQ(gl->snap_risk_cap_percent, 0.0) << "the pipelines both snap";
   EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
+  EXPECT_EQ(gl->mismatch_count_floor, 1u) << "where 10000 covered samples are not there";
   EXPECT_EQ(gl->thresholds.max_unexplained, 0u);
   EXPECT_EQ(gl->thresholds.fail, Thresholds{}.fail) << "colour within 2/255, no excuse";
 #else
   EXPECT_EQ(gl, pairs.end());
 #endif
+}
+
+// The snap's reach: gen:stack's scene camera lines its quads' diagonals up with a row of
+// samples, every one of them on an edge (96 of 12288); a sphere of 80 triangles, each
+// hundreds of pixels, has few samples that near an edge.
+TEST(EquivalenceSnapRisk, CountsTheSamplesOnAndNearEdges) {
+  RenderSettings settings;
+  settings.width = kWidth;
+  settings.height = kHeight;
+  auto risk_of = [&](const std::string& source) {
+    const Scene scene = load_scene(source);
+    Stats stats;
+    const Frame frame = all_renderers().create("raycast:embree")->render(scene, settings, stats);
+    return snap_risk_percent(frame, scene, make_camera(scene, settings));
+  };
+  EXPECT_GE(risk_of("gen:stack"), 100.0 * 96.0 / 12288.0);
+  EXPECT_LT(risk_of("gen:sphere?tris=80"), 0.5);
 }
 
 TEST(EquivalenceViews, CoverEveryModeBothCountsAndTheNearPlane) {
