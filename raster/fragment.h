@@ -68,7 +68,7 @@ struct alignas(64) RasterCounters {
 // bits (raster:tiled's SIMD lanes too, TileRasterizer::write_lanes).
 struct Fragment {
   float q0, q1, q2;  // l_i / w_i
-  float inv_sum;     // 1 / sum(q_i), or 1 / (sum(l_i) * min_inv_depth) where that is larger
+  float inv_sum;     // 1 / sum(q_i), or 1 / (sum(l_i) * min_inv_depth) where that is more
   float depth;       // view depth
 };
 
