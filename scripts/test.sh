@@ -6,13 +6,15 @@
 #   thread     the threaded renderers' tests under ThreadSanitizer (Debug -O1)
 #   fuzz       each libFuzzer target for RVR_FUZZ_SECONDS (default 60) from its corpus
 #              in tests/fuzz/ (scripts/fuzz.sh)
-#   scripts/test.sh                  the release leg (what CI runs: .ci/run)
+#   scripts/test.sh                  on a developer's machine: the release leg (minutes);
+#                                    with CI=true (what .ci/run gets): every leg
 #   scripts/test.sh all              every leg, in that order
 #   scripts/test.sh release fuzz     only the legs named
 #   scripts/test.sh --sanitize       the sanitize leg (the same as `scripts/test.sh sanitize`)
-# The first leg that fails stops the script with its exit code. The sanitizer, thread and fuzz
-# legs join the default once a whole run of them on a clean clone is measured inside CI's
-# time limit (README.md, "Tests").
+# A leg that fails does not stop the ones after it (so that one CI run shows every leg's
+# findings); the script then exits 1. Each leg ends with a line "test: --- LEG passed (or
+# FAILED) in N s"; the run ends with those lines again and "test: N passed, N failed", the
+# CTest counts of every leg added up.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -26,46 +28,72 @@ for a in "$@"; do
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
   esac
 done
-[ ${#legs[@]} -eq 0 ] && legs=(release)
+# CI has the time for every leg (measured on a clean clone: the commit that made them CI's
+# default); a developer gets the quick one unless asking for more.
+if [ ${#legs[@]} -eq 0 ]; then
+  if [ "${CI:-}" = true ]; then legs=("${all_legs[@]}"); else legs=(release); fi
+fi
 
 # The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
 # memory ledger), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
 threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming'
 
-run_ctest() {  # BUILD_DIR [ctest arguments...]
-  local dir=$1; shift
-  ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" "$@"
+counts=$(mktemp)
+trap 'rm -f "$counts"' EXIT
+run_ctest() {  # BUILD_DIR [ctest arguments...]: appends "PASSED FAILED" to $counts
+  local dir=$1 log status=0 summary total bad
+  shift
+  log=$(mktemp)
+  ctest --test-dir "$dir" --output-on-failure -j"$(nproc)" "$@" | tee "$log" || status=$?
+  # CTest's summary: "100% tests passed, 0 tests failed out of 352"
+  summary=$(grep -E '^[0-9]+% tests passed, [0-9]+ tests? failed out of [0-9]+' "$log" | tail -1)
+  rm -f "$log"
+  if [ -n "$summary" ]; then
+    bad=$(sed -E 's/.* ([0-9]+) tests? failed.*/\1/' <<<"$summary")
+    total=$(sed -E 's/.* out of ([0-9]+).*/\1/' <<<"$summary")
+    echo "$((total - bad)) $bad" >>"$counts"
+  fi
+  return "$status"
 }
-
-leg() {  # NAME: prints a header and the leg's wall time when it ends
-  echo "test: === $1 ==="
-  leg_start=$SECONDS
-}
-leg_done() { echo "test: --- $1 passed in $((SECONDS - leg_start)) s"; }
 
 scripts/setup.sh
 scripts/format.sh --check
+timings=()
+exit_status=0
 for l in "${legs[@]}"; do
-  leg "$l"
-  case "$l" in
-    release)
-      scripts/build.sh
-      run_ctest build ;;
-    sanitize)
-      scripts/build.sh --sanitize
-      ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-        run_ctest build-sanitize ;;
-    thread)
-      # only the suites that hold threaded tests (CTest lists the others as not built,
-      # which the filter leaves out)
-      scripts/build.sh --thread rvr_common_tests rvr_raycast_tests rvr_raster_tests \
-        rvr_equivalence_tests
-      TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
-        run_ctest build-thread -R "$threaded_tests" ;;
-    fuzz)
-      for target in $(scripts/fuzz.sh --list); do
-        scripts/fuzz.sh "$target" "${RVR_FUZZ_SECONDS:-60}"
-      done ;;
-  esac
-  leg_done "$l"
+  echo "test: === $l ==="
+  leg_start=$SECONDS
+  set +e
+  (
+    set -e
+    case "$l" in
+      release)
+        scripts/build.sh
+        run_ctest build ;;
+      sanitize)
+        scripts/build.sh --sanitize
+        ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+          run_ctest build-sanitize ;;
+      thread)
+        # only the suites that hold threaded tests (CTest lists the others as not built,
+        # which the filter leaves out)
+        scripts/build.sh --thread rvr_common_tests rvr_raycast_tests rvr_raster_tests \
+          rvr_equivalence_tests
+        TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
+          run_ctest build-thread -R "$threaded_tests" ;;
+      fuzz)
+        for target in $(scripts/fuzz.sh --list); do
+          scripts/fuzz.sh "$target" "${RVR_FUZZ_SECONDS:-60}"
+        done ;;
+    esac
+  )
+  leg_status=$?
+  set -e
+  verdict=passed
+  if [ "$leg_status" -ne 0 ]; then verdict="FAILED (exit $leg_status)"; exit_status=1; fi
+  timings+=("test: --- $l $verdict in $((SECONDS - leg_start)) s")
+  echo "${timings[-1]}"
 done
+printf '%s\n' "${timings[@]}"
+awk '{ p += $1; f += $2 } END { printf "test: %d passed, %d failed\n", p, f }' "$counts"
+exit "$exit_status"
