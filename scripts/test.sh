@@ -7,7 +7,7 @@
 #   fuzz       each libFuzzer target for RVR_FUZZ_SECONDS (default 60) from its corpus
 #              in tests/fuzz/ (scripts/fuzz.sh)
 #   scripts/test.sh                  on a developer's machine: the release leg (minutes);
-#                                    with CI=true (what .ci/run gets): every leg
+#                                    with CI=true (what .ci/run gets): the legs in ci_legs
 #   scripts/test.sh all              every leg, in that order
 #   scripts/test.sh release fuzz     only the legs named
 #   scripts/test.sh --sanitize       the sanitize leg (the same as `scripts/test.sh sanitize`)
@@ -28,15 +28,26 @@ for a in "$@"; do
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
   esac
 done
-# CI has the time for every leg (measured on a clean clone: the commit that made them CI's
-# default); a developer gets the quick one unless asking for more.
+# What CI runs: the legs known to pass from a clean clone inside CI's 90 minutes. Not yet
+# the others: the thread leg stops at ThreadSanitizer reports inside oneTBB's and Embree's
+# own code (Debian's libtbb is not built with TSan, so it cannot see TBB hand a task from
+# one thread to another), and no whole run of the sanitize and fuzz legs on a clean clone
+# has been timed. Each joins this list once it has passed such a run (issue 16, part 7).
+ci_legs=(release)
 if [ ${#legs[@]} -eq 0 ]; then
-  if [ "${CI:-}" = true ]; then legs=("${all_legs[@]}"); else legs=(release); fi
+  if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
 
 # The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
 # memory ledger), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
 threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming'
+
+# Left out of the sanitize leg: raycast:brute's pixels x triangles loops over every built-in
+# scene (the bunny included) and over 20 random views; under ASan at -O1 on a loaded machine
+# the first ran past CTest's 1800 s limit and the second took 659 s. The same renderers and loaders run under ASan in
+# the smaller agreement tests (odd tile sizes, 4 samples, culling) and their own suites;
+# the release leg runs these two in full.
+too_slow_under_asan='^RaycastAgreement\.(EveryBuiltInScene|SeededRandomViews)SameTriangleIds$'
 
 counts=$(mktemp)
 trap 'rm -f "$counts"' EXIT
@@ -73,7 +84,7 @@ for l in "${legs[@]}"; do
       sanitize)
         scripts/build.sh --sanitize
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
-          run_ctest build-sanitize ;;
+          run_ctest build-sanitize -E "$too_slow_under_asan" ;;
       thread)
         # only the suites that hold threaded tests (CTest lists the others as not built,
         # which the filter leaves out)
