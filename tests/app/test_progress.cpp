@@ -263,7 +263,9 @@ TEST(ProgressOnTheCommandLine, APipedRunPrintsNothingExtra) {
 TEST(ProgressOnTheCommandLine, CompareNamesEachRenderer) {
   TempFolder dir;
   const CommandResult forced =
-      run("compare 'gen:sphere?tris=3000' --renderers raycast:brute,raster:bbox --size 160x120 "
+      // raycast:brute tests 30000 rays against 4000 triangles: about 2 s on a quiet machine,
+      // past the 1 s the display waits (at 3000 and 160x120 it finished first and skipped)
+      run("compare 'gen:sphere?tris=4000' --renderers raycast:brute,raster:bbox --size 200x150 "
           "--threads 1 --progress --out " +
           dir.path("c"));
   ASSERT_EQ(forced.exit_code, 0) << forced.output;
