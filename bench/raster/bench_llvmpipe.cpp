@@ -110,17 +110,22 @@ struct Session {
   }
 };
 
+// Triangles and pixels per second over the benchmark's iterations, for either frame.
+void set_rates(benchmark::State& state, size_t triangles) {
+  const double iterations = double(state.iterations());
+  state.counters["Mtris/s"] = benchmark::Counter(double(triangles) * iterations / 1e6,
+                                                 benchmark::Counter::kIsRate);
+  state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
+                                                   benchmark::Counter::kIsRate);
+}
+
 // The application draw (gl/app_frame.h): what an application drawing for speed gets from
 // llvmpipe, the report's peer.
 void bench_app_frame(benchmark::State& state, Session* session, std::string source) {
   try {
     gl::AppFrame& g = session->app_frame(source);
     for (auto _ : state) g.draw();
-    const double iterations = double(state.iterations());
-    state.counters["Mtris/s"] = benchmark::Counter(double(g.triangles_drawn()) * iterations / 1e6,
-                                                   benchmark::Counter::kIsRate);
-    state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
-                                                     benchmark::Counter::kIsRate);
+    set_rates(state, g.triangles_drawn());
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
   }
@@ -140,11 +145,7 @@ void bench_frame(benchmark::State& state, Session* session, std::string source) 
     g.read(frame);
     const uint64_t covered = covered_pixels(frame);
     for (auto _ : state) g.draw();
-    const double iterations = double(state.iterations());
-    state.counters["Mtris/s"] = benchmark::Counter(double(g.triangles_drawn()) * iterations / 1e6,
-                                                   benchmark::Counter::kIsRate);
-    state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
-                                                     benchmark::Counter::kIsRate);
+    set_rates(state, g.triangles_drawn());
     state.counters["covered"] = double(covered);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
