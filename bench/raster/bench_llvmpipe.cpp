@@ -113,10 +113,10 @@ struct Session {
 // Triangles and pixels per second over the benchmark's iterations, for either frame.
 void set_rates(benchmark::State& state, size_t triangles) {
   const double iterations = double(state.iterations());
-  state.counters["Mtris/s"] = benchmark::Counter(double(triangles) * iterations / 1e6,
-                                                 benchmark::Counter::kIsRate);
-  state.counters["Mpixels/s"] = benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6,
-                                                   benchmark::Counter::kIsRate);
+  state.counters["Mtris/s"] =
+      benchmark::Counter(double(triangles) * iterations / 1e6, benchmark::Counter::kIsRate);
+  state.counters["Mpixels/s"] =
+      benchmark::Counter(double(kWidth) * kHeight * iterations / 1e6, benchmark::Counter::kIsRate);
 }
 
 // The application draw (gl/app_frame.h): what an application drawing for speed gets from
