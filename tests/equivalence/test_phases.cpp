@@ -10,6 +10,7 @@
 //            eye ->   (looking down -z)       soup of 50000 triangles at z > 0, behind it
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <string>
 #include <thread>
@@ -38,9 +39,15 @@ TEST(Phases, TriangleSetupCountsAsBuildInEveryRenderer) {
   const RendererRegistry registry = all_renderers();
   for (const std::string& name : registry.names()) {
     SCOPED_TRACE(name);
-    Stats stats;
-    registry.create(name)->render(scene, settings, stats);
-    const double build = stats.time(Phase::Build), render = stats.time(Phase::Render);
+    // The least of three renders' times per phase: a thread switched out during one
+    // render's few-microsecond sample loop would otherwise make that loop look long.
+    double build = 1e30, render = 1e30;
+    for (int round = 0; round < 3; ++round) {
+      Stats stats;
+      registry.create(name)->render(scene, settings, stats);
+      build = std::min(build, stats.time(Phase::Build));
+      render = std::min(render, stats.time(Phase::Render));
+    }
     std::printf("[ figures  ] %-16s build %8.3f ms  render %8.3f ms\n", name.c_str(), 1e3 * build,
                 1e3 * render);
     if (name == "raycast:brute") {
