@@ -12,16 +12,12 @@
 
 namespace rvr {
 
-namespace {
-
 double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   const glm::dvec2 ab = b - a;
   const double len2 = glm::dot(ab, ab);
   const double t = len2 > 0.0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
   return glm::length(p - (a + t * ab));
 }
-
-}  // namespace
 
 double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample) {
   // View space in double precision: x right, y up, depth along forward.
@@ -94,6 +90,13 @@ std::optional<double> depth_along_sample(const Camera& camera, const Triangle& t
   constexpr double kSlack = 1e-9;
   if (!hit || hit->u < -kSlack || hit->v < -kSlack || hit->u + hit->v > 1.0 + kSlack)
     return std::nullopt;
+  return hit->depth;
+}
+
+std::optional<double> plane_depth_along_sample(const Camera& camera, const Triangle& t,
+                                               glm::dvec2 sample) {
+  const std::optional<PlaneHit> hit = ray_plane(camera, t, sample);
+  if (!hit) return std::nullopt;
   return hit->depth;
 }
 

@@ -64,12 +64,18 @@ std::string_view mismatch_colour_name(PixelAgreement kind);  // "blue", for lege
 // the triangle's projection (infinite when it lies behind the eye). Tests use this to decide
 // whether a disagreement is a documented tie.
 double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample);
+// Distance from p to the segment from a to b (to a where they coincide), in double.
+double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b);
 
 // The view depth at which the ray through raster point `sample` meets the triangle's plane
 // inside the triangle, in double precision (Moeller-Trumbore with a 1e-9 slack); nullopt if
 // it misses.
 std::optional<double> depth_along_sample(const Camera& camera, const Triangle& triangle,
                                          glm::dvec2 sample);
+// The same for the triangle's whole plane, inside the triangle or not; nullopt where the ray
+// runs parallel to it.
+std::optional<double> plane_depth_along_sample(const Camera& camera, const Triangle& triangle,
+                                               glm::dvec2 sample);
 
 // Whether the planes of two triangles change which is nearer within `distance_pixels` of
 // raster point `sample` (their line of intersection passes that close), in double precision.

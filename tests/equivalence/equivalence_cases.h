@@ -14,8 +14,19 @@
 
 namespace rvr::equivalence {
 
-// Every built-in generator, the bunny and the Cornell box.
-std::vector<std::string> scene_sources();
+// One scene of the suite and the size its views are rendered at.
+struct SceneCase {
+  std::string source;
+  int width, height;
+};
+
+// Every built-in generator, the bunny and the Cornell box, each at a size where its
+// triangles cover enough samples for the 0.5%: a rasterizer's snapping moves every
+// edge within a band of fixed width (kSnapReachPixels), so the share of covered samples that
+// may change hands falls as triangles grow in pixels. At 128x96 the bunny's triangles are
+// about a pixel each and up to 1.21% of a view's covered samples tied; the generators at
+// their parameters below came to 0.58%.
+std::vector<SceneCase> scene_cases();
 
 struct View {
   std::string name;  // "outside", "random 7", ...
@@ -43,11 +54,15 @@ inline constexpr double kMinCoveredShareForPercent = 0.05;
 // the snapped triangle and not by the exact one, or the other way round.
 inline constexpr double kSnapReachPixels = 1.4142135623730951 / 512.0;
 
-// The percent of a frame's covered samples that lie within kSnapReachPixels of an edge of
-// the triangle they see, in double precision: those that a rasterizer's snapping may give
-// to another triangle than an exact intersection does. It grows as triangles shrink in
-// pixels (the bunny at 128x96: about a pixel each).
-double snap_risk_percent(const Frame& frame, const Scene& scene, const Camera& camera);
+// A view a pair holds to another mismatch percent than its contract's, for a reason that is
+// no bug, with the figure that needs it (the suite fails an exception the view no longer
+// needs).
+struct ViewException {
+  std::string scene;  // the source's file name: "bunny.obj"
+  std::string view;   // View::name
+  double max_mismatch_percent;
+  std::string why;
+};
 
 struct PairContract {
   std::string reference, other;
@@ -64,13 +79,11 @@ struct PairContract {
   uint64_t mismatch_count_floor = 0;
   // Every mismatch within 1/128 pixel of an edge: not even a depth tie.
   bool edge_ties_only = false;
-  // Non-zero: where more of a view's covered samples than thresholds.max_mismatch_percent
-  // lie within the snap's reach of an edge (snap_risk_percent of the reference's frame), the
-  // view's limit is that share instead, but never more than this: a rasterizer against an
-  // exact intersection, on triangles so small in pixels that the percent limit would demand
-  // that snapping flip fewer samples than lie where it can.
-  double snap_risk_cap_percent = 0.0;
+  // Every mismatch one that pipeline_tie (tests/equivalence/pipeline_ties.h) names: two
+  // snapping pipelines, one of them llvmpipe.
+  bool pipeline_ties_only = false;
   std::string why;  // the contract in words, for the failure message
+  std::vector<ViewException> exceptions = {};
 };
 
 std::vector<PairContract> renderer_pairs();

@@ -1,9 +1,10 @@
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
 // (tests/equivalence/equivalence_cases.h), judged per view by the verdict `rvr compare`
-// gives (common/verdict.h), with the pair's count floor, snap-risk limit and edge-ties-only
-// rule. Each scene is its own test; each prints, per pair, its worst view by the share of
-// covered samples that see another triangle (with that view's limit), and the largest colour
-// and depth differences where the ids agree.
+// gives (common/verdict.h), with the pair's count floor and its edge-ties-only and
+// pipeline-ties-only rules. Each scene is its own test; each prints, per pair, its worst
+// view by the share of covered samples that see another triangle, and the largest colour
+// and depth differences where the ids agree; a pair judged on pipeline ties prints how many
+// of each kind it met.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -14,13 +15,17 @@
 
 #include "app/renderers.h"
 #include "common/compare.h"
+#include "common/samples.h"
 #include "common/scene_loader.h"
 #include "common/shading.h"
 #include "tests/equivalence/equivalence_cases.h"
+#include "tests/equivalence/pipeline_ties.h"
 
 namespace rvr::equivalence {
 namespace {
 
+// The size of the tests below that draw one scene of their own (each scene of the suite has
+// its own: scene_cases).
 constexpr int kWidth = 128, kHeight = 96;
 constexpr int kRandomViews = 20;
 
@@ -31,6 +36,7 @@ struct Worst {
   double colour = 0.0, depth = 0.0;  // colour in [0, 1] of 8-bit steps; depth relative
   std::string colour_view, depth_view;
   int views = 0;
+  std::map<PipelineTie, uint64_t> ties;  // pipeline_ties_only: the mismatches by kind
 };
 
 std::string describe(const View& v) {
@@ -54,21 +60,51 @@ uint64_t seed_of(const std::string& source) {
   return h;
 }
 
-class Equivalence : public ::testing::TestWithParam<std::string> {};
+// Counts the mismatches of `a` against `b` by pipeline_tie into `ties`, and fails on each
+// that it cannot name; returns how many of them are depth-precision ties farther than 1/128
+// pixel from every edge.
+uint64_t expect_pipeline_ties(const Frame& a, const Frame& b, const Scene& scene,
+                              const Camera& camera, const std::string& where,
+                              std::map<PipelineTie, uint64_t>& ties) {
+  uint64_t off_edge_depth_ties = 0;
+  const auto pattern = sample_pattern_sixteenths(a.spp);
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x)
+      for (int s = 0; s < a.spp; ++s) {
+        const size_t i = a.index(x, y, s);
+        if (a.triangle[i] == b.triangle[i]) continue;
+        const glm::dvec2 sample(sample_position(x, y, pattern[size_t(s)]));
+        const PipelineTie tie = pipeline_tie(camera, scene, sample, a.triangle[i], b.triangle[i]);
+        ++ties[tie];
+        EXPECT_NE(tie, PipelineTie::None)
+            << where << ": pixel (" << x << ", " << y << ") sample " << s << ", triangle "
+            << a.triangle[i] << " vs " << b.triangle[i]
+            << ": no viewport clip, rounding boundary or depth tie allows it";
+        if (tie != PipelineTie::DepthPrecision) continue;
+        bool near_edge = false;
+        for (uint32_t id : {a.triangle[i], b.triangle[i]})
+          near_edge |= edge_distance_pixels(camera, scene.mesh.triangle(id), sample) <= 1.0 / 128.0;
+        off_edge_depth_ties += !near_edge;
+      }
+  return off_edge_depth_ties;
+}
+
+class Equivalence : public ::testing::TestWithParam<SceneCase> {};
 
 TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
-  const std::string source = GetParam();
+  const std::string source = GetParam().source;
+  const int width = GetParam().width, height = GetParam().height;
   Scene scene = load_scene(source);
   const RendererRegistry registry = all_renderers();
   const std::vector<PairContract> pairs = renderer_pairs();
-  const std::vector<View> views = views_of(scene, kWidth, kHeight, kRandomViews, seed_of(source));
+  const std::vector<View> views = views_of(scene, width, height, kRandomViews, seed_of(source));
   std::vector<Worst> worst(pairs.size());
 
   for (const View& view : views) {
     scene.camera = view.camera;
     RenderSettings settings;
-    settings.width = kWidth;
-    settings.height = kHeight;
+    settings.width = width;
+    settings.height = height;
     settings.spp = view.spp;
     settings.shading = view.mode;
     const Camera camera = make_camera(scene, settings);
@@ -86,12 +122,26 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
       if (pair.uncut_views_only && view.near_plane_cuts) continue;
       const FrameComparison c =
           compare_frames(frame_of(pair.reference), frame_of(pair.other), scene, camera);
+      const std::string where =
+          pair.reference + " vs " + pair.other + " on " + source + ", " + describe(view);
       Thresholds thresholds = pair.thresholds;
-      double limit = thresholds.max_mismatch_percent;
-      if (pair.snap_risk_cap_percent > 0.0)
-        limit = std::clamp(snap_risk_percent(frame_of(pair.reference), scene, camera), limit,
-                           pair.snap_risk_cap_percent);
-      thresholds.max_mismatch_percent = limit;
+      const std::string scene_file = std::filesystem::path(source).filename().string();
+      const auto exception = std::find_if(
+          pair.exceptions.begin(), pair.exceptions.end(),
+          [&](const ViewException& e) { return e.scene == scene_file && e.view == view.name; });
+      const bool excepted = exception != pair.exceptions.end();
+      if (excepted) {
+        EXPECT_GT(c.id_mismatches, pair.mismatch_count_floor) << where << ": a stale exception";
+        EXPECT_GT(100.0 * double(c.id_mismatches),
+                  thresholds.max_mismatch_percent * double(c.covered))
+            << where << ": a stale exception, the view keeps the contract's percent";
+        thresholds.max_mismatch_percent = exception->max_mismatch_percent;
+        std::printf(
+            "[ excepted ] %s: %llu of %llu covered samples, %.4f%% (limit %.4g%%)\n", where.c_str(),
+            (unsigned long long)c.id_mismatches, (unsigned long long)c.covered,
+            100.0 * double(c.id_mismatches) / double(c.covered), exception->max_mismatch_percent);
+      }
+      const double limit = thresholds.max_mismatch_percent;
       // with a count floor every view is judged, and one within the floor passes
       const bool percent_judged =
           pair.mismatch_count_floor > 0 ||
@@ -100,24 +150,28 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
         thresholds.max_mismatch_percent = 100.0;
       const Verdict verdict = judge(c, thresholds);
       EXPECT_NE(verdict.level, VerdictLevel::Fail)
-          << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
-          << ": " << verdict.line() << " (limit here " << limit << "%, count floor "
-          << pair.mismatch_count_floor << ")\n(contract: " << pair.why << ")";
-      if (pair.edge_ties_only) {
-        EXPECT_EQ(c.id_mismatches_off_edge, 0u)
-            << pair.reference << " vs " << pair.other << " on " << source << ", " << describe(view)
-            << ": mismatches farther than 1/128 pixel from every edge"
-            << "\n(contract: " << pair.why << ")";
-      }
+          << where << ": " << verdict.line() << " (limit here " << limit << "%, count floor "
+          << pair.mismatch_count_floor << ")\n(contract: " << pair.why << ")"
+          << (excepted ? "\n(exception: " + exception->why + ")" : "");
       Worst& w = worst[k];
       ++w.views;
+      uint64_t off_edge_allowed = 0;  // depth-precision ties, for a pair of pipelines
+      if (pair.pipeline_ties_only && c.id_mismatches > 0)
+        off_edge_allowed = expect_pipeline_ties(frame_of(pair.reference), frame_of(pair.other),
+                                                scene, camera, where, w.ties);
+      if (pair.edge_ties_only) {
+        EXPECT_EQ(c.id_mismatches_off_edge, off_edge_allowed)
+            << where << ": mismatches farther than 1/128 pixel from every edge"
+            << (pair.pipeline_ties_only ? " that are no depth-precision ties" : "")
+            << "\n(contract: " << pair.why << ")";
+      }
       const VerdictFigures& f = verdict.figures;
       if (percent_judged && f.mismatch_percent() > w.mismatch_percent) {
         w.mismatch_percent = f.mismatch_percent();
         char text[96];
-        std::snprintf(text, sizeof text, ", %llu of %llu covered samples (limit there %.4g%%)",
+        std::snprintf(text, sizeof text, ", %llu of %llu covered samples (limit %.4g%%%s)",
                       (unsigned long long)f.id_mismatches, (unsigned long long)f.covered_samples,
-                      limit);
+                      limit, excepted ? ", an exception" : "");
         w.mismatch_view = describe(view) + text;
       }
       if (f.max_difference > w.colour) {
@@ -135,11 +189,20 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
     const Worst& w = worst[k];
     const std::string pair = pairs[k].reference + " vs " + pairs[k].other;
     std::printf(
-        "[ worst    ] %s on %s, %d views: ids %.4f%% at %s; colour %.0f/255 at %s; depth %.3g "
-        "at %s\n",
-        pair.c_str(), source.c_str(), w.views, w.mismatch_percent, w.mismatch_view.c_str(),
-        w.colour * 255.0, w.colour_view.empty() ? "-" : w.colour_view.c_str(), w.depth,
+        "[ worst    ] %s on %s at %dx%d, %d views: ids %.4f%% at %s; colour %.0f/255 at %s; "
+        "depth %.3g at %s\n",
+        pair.c_str(), source.c_str(), width, height, w.views, w.mismatch_percent,
+        w.mismatch_view.c_str(), w.colour * 255.0,
+        w.colour_view.empty() ? "-" : w.colour_view.c_str(), w.depth,
         w.depth_view.empty() ? "-" : w.depth_view.c_str());
+    if (pairs[k].pipeline_ties_only) {
+      std::string kinds;
+      for (const auto& [tie, count] : w.ties)
+        kinds +=
+            (kinds.empty() ? "" : ", ") + std::to_string(count) + " " + std::string(to_string(tie));
+      std::printf("[ ties     ] %s on %s: %s\n", pair.c_str(), source.c_str(),
+                  kinds.empty() ? "no mismatches" : kinds.c_str());
+    }
     RecordProperty(pair + " worst id mismatch percent", std::to_string(w.mismatch_percent));
     RecordProperty(pair + " worst view", w.mismatch_view);
     RecordProperty(pair + " worst colour difference /255", std::to_string(w.colour * 255.0));
@@ -147,27 +210,34 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
   }
 }
 
-std::string test_name(const ::testing::TestParamInfo<std::string>& info) {
-  std::string name = info.param.substr(info.param.find_last_of("/:") + 1);
+std::string test_name(const ::testing::TestParamInfo<SceneCase>& info) {
+  const std::string& source = info.param.source;
+  std::string name = source.substr(source.find_last_of("/:") + 1);
   name = name.substr(0, name.find('.'));
   for (char& ch : name)
     if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return name;
 }
 
-INSTANTIATE_TEST_SUITE_P(Scenes, Equivalence, ::testing::ValuesIn(scene_sources()), test_name);
+INSTANTIATE_TEST_SUITE_P(Scenes, Equivalence, ::testing::ValuesIn(scene_cases()), test_name);
 
 // The table itself: every mode and both sample counts meet every scene, the fixed views are
 // all there, and the near plane cuts the view made for it and not the outside one.
 // The gl row of the table is there exactly where the build has gl/.
 TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
   const std::vector<PairContract> pairs = renderer_pairs();
+  const auto loop_orders = std::find_if(pairs.begin(), pairs.end(), [](const PairContract& p) {
+    return p.reference == "raycast:embree" && p.other == "raster:tiled";
+  });
+  ASSERT_NE(loop_orders, pairs.end());
+  EXPECT_EQ(loop_orders->thresholds.max_mismatch_percent, 0.5) << "the issue's 0.5%, every view";
+  EXPECT_EQ(loop_orders->thresholds.max_unexplained, 0u);
+  EXPECT_EQ(loop_orders->mismatch_count_floor, 0u);
   const auto gl = std::find_if(pairs.begin(), pairs.end(),
                                [](const PairContract& p) { return p.other == "gl:llvmpipe"; });
 #ifdef RVR_WITH_GL
   ASSERT_NE(gl, pairs.end());
-  EXPECT_TRUE(gl->uncut_views_only && gl->edge_ties_only);
-  EXPECT_EQ(gl->snap_risk_cap_percent, 0.0) << "the pipelines both snap";
+  EXPECT_TRUE(gl->uncut_views_only && gl->edge_ties_only && gl->pipeline_ties_only);
   EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
   EXPECT_EQ(gl->mismatch_count_floor, 1u) << "where 10000 covered samples are not there";
   EXPECT_EQ(gl->thresholds.max_unexplained, 0u);
@@ -175,23 +245,6 @@ TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
 #else
   EXPECT_EQ(gl, pairs.end());
 #endif
-}
-
-// The snap's reach: gen:stack's scene camera lines its quads' diagonals up with a row of
-// samples, every one of them on an edge (96 of 12288); a sphere of 80 triangles, each
-// hundreds of pixels, has few samples that near an edge.
-TEST(EquivalenceSnapRisk, CountsTheSamplesOnAndNearEdges) {
-  RenderSettings settings;
-  settings.width = kWidth;
-  settings.height = kHeight;
-  auto risk_of = [&](const std::string& source) {
-    const Scene scene = load_scene(source);
-    Stats stats;
-    const Frame frame = all_renderers().create("raycast:embree")->render(scene, settings, stats);
-    return snap_risk_percent(frame, scene, make_camera(scene, settings));
-  };
-  EXPECT_GE(risk_of("gen:stack"), 100.0 * 96.0 / 12288.0);
-  EXPECT_LT(risk_of("gen:sphere?tris=80"), 0.5);
 }
 
 TEST(EquivalenceViews, CoverEveryModeBothCountsAndTheNearPlane) {

@@ -1,0 +1,62 @@
+#pragma once
+// Why two pipelines that both snap vertices to 1/256 pixel and fill by the top-left rule
+// (raster:tiled and gl:llvmpipe) may still see different triangles at a sample, and proof
+// that a mismatch is one of those. rvr compare explains such a mismatch only as "within
+// 1/128 pixel of an edge"; this names the rule of llvmpipe's that allows it:
+//
+//   - ViewportClip: llvmpipe clips every triangle at the viewport (no guard band:
+//     lp_context.c, draw_set_driver_clipping(..., guard_band_xy false)), raster:tiled only
+//     beyond its 8192-pixel guard band. An edge with an end outside the viewport is drawn by
+//     GL from its snapped inner end to a snapped new vertex on the border, by raster:tiled to
+//     its snapped outer end: two segments each within the snap's reach (kSnapReachPixels) of
+//     the exact edge, so they can give a sample to different sides only within that reach.
+//   - RoundingBoundary: an end of the edge lies, in raster:tiled's float arithmetic, within
+//     kRoundingSlackSteps float steps of a half fixed unit, where GL's own float arithmetic
+//     (its shader's matrix product, its divide and viewport) may round it to the neighbouring
+//     position; again only samples within the snap's reach of that edge can change sides.
+//   - DepthPrecision: both triangles reach the sample (it lies inside each exact triangle or
+//     within the snap's reach of it, so either pipeline may cover it with both), and their
+//     planes' window depths there differ by at most kDepthSteps steps of GL's 32-bit float
+//     depth buffer (2^-24 near 1): GL stores z_w = f / (f - n) * (1 - n / d), whose steps are
+//     d / n times coarser in relative view depth than the float depths raster:tiled compares,
+//     and a tie in it goes to the triangle drawn first (GL_LESS). The bunny's folds (two
+//     triangles on one side of the edge they share, meeting at one depth along it) tie so.
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string_view>
+
+#include "common/camera.h"
+#include "common/scene.h"
+
+namespace rvr::equivalence {
+
+enum class PipelineTie : uint8_t { None, ViewportClip, RoundingBoundary, DepthPrecision };
+std::string_view to_string(PipelineTie tie);
+
+// How near a half fixed unit a coordinate must be, in steps of a float of its size (in
+// fixed units: 2^-8 unit from 128 to 256 pixels), for GL's float arithmetic to round it the
+// other way. The suite's rounding-boundary mismatches lie 0 to 2 steps from it.
+inline constexpr int kRoundingSlackSteps = 4;
+
+// How many steps of GL's depth buffer apart two depths may still tie: each side rounds its
+// own window depth to a step (one), and llvmpipe interpolates z_w in float from the vertices
+// (a few float steps more).
+inline constexpr double kDepthSteps = 4.0;
+inline constexpr double kDepthStep = 1.0 / 16777216.0;  // 2^-24: a float's step below 1
+
+// A world point's raster position as raster:tiled computes it in float before snapping
+// (raster/setup.cpp: the camera's float matrix, 1 / w, raster_from_ndc).
+glm::vec2 float_raster(const Camera& camera, glm::vec3 world);
+
+// Whether such a raster coordinate (pixels) lies within kRoundingSlackSteps float steps of a
+// half fixed unit.
+bool near_rounding_boundary(float raster);
+
+// The first rule above that allows raster:tiled to see triangle `ia` and gl:llvmpipe `ib`
+// (either may be kNoTriangle) at raster point `sample`, or None. For views the near plane
+// cuts nothing (GL clips it in clip space, raster:tiled in view space). Only DepthPrecision
+// can explain a mismatch farther than 1/128 pixel from every edge.
+PipelineTie pipeline_tie(const Camera& camera, const Scene& scene, glm::dvec2 sample, uint32_t ia,
+                         uint32_t ib);
+
+}  // namespace rvr::equivalence
