@@ -12,10 +12,10 @@
 namespace rvr::equivalence {
 
 std::vector<SceneCase> scene_cases() {
-  // Generators with as many triangles as suit a frame of about 128x96 (at their defaults
-  // most triangles are smaller than a pixel, and nearly every sample lies near an edge),
-  // drawn at 256x192: there the worst view ties on 0.24% of its covered samples (0.58% at
-  // 128x96), so 0.5% holds with room.
+  // Every generator (three with fewer triangles than by default, at which most are smaller
+  // than a pixel and nearly every sample lies near an edge), drawn at 256x192: the worst view
+  // ties on 0.39% of its covered samples (gen:stack's own camera, its quads' diagonals
+  // through a row of samples), the others on at most 0.24% (0.78% and 0.58% at 128x96).
   constexpr int kWidth = 256, kHeight = 192;
   const std::map<std::string, std::string> parameters = {
       {"sphere", "?tris=2000"}, {"terrain", "?tris=2000"}, {"plane", "?tris=2000"}};
@@ -26,7 +26,7 @@ std::vector<SceneCase> scene_cases() {
         {"gen:" + kind.name + (it == parameters.end() ? "" : it->second), kWidth, kHeight});
   }
   // scripts/setup.sh installs the bunny (glmark2-data), the Cornell box is in scenes/: a
-  // missing one fails when loaded, never a skip. The bunny's 69666 triangles are about a
+  // missing one fails when loaded, never a skip. The bunny's 70000 triangles are about a
   // pixel each at 128x96 (up to 1.21% tie) and still 0.51% at 256x192; at 384x288, 0.35%.
   cases.push_back({"/usr/share/glmark2/models/bunny.obj", 384, 288});
   cases.push_back({RVR_SOURCE_DIR "/scenes/cornell_box.json", kWidth, kHeight});
