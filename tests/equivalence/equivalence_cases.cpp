@@ -33,6 +33,10 @@ std::vector<SceneCase> scene_cases() {
   return cases;
 }
 
+void PrintTo(const SceneCase& scene_case, std::ostream* out) {
+  *out << scene_case.source << " at " << scene_case.width << "x" << scene_case.height;
+}
+
 namespace {
 
 constexpr std::array<ShadingMode, 7> kModes{

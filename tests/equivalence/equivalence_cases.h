@@ -4,6 +4,7 @@
 // scene, so another pair is one more row of renderer_pairs() (raster:tiled against
 // gl:llvmpipe is one, built with gl/, judged on the views where the near plane cuts nothing).
 #include <cstdint>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct SceneCase {
 // about a pixel each and up to 1.21% of a view's covered samples tied; the generators at
 // their parameters below came to 0.58%.
 std::vector<SceneCase> scene_cases();
+// "gen:stack at 256x192", for the test names' parameters
+void PrintTo(const SceneCase& scene_case, std::ostream* out);
 
 struct View {
   std::string name;  // "outside", "random 7", ...
