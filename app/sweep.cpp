@@ -79,15 +79,20 @@ const nlohmann::json* lookup(const nlohmann::json& group, const nlohmann::json& 
   return nullptr;
 }
 
-// Whether the limits keep this configuration in (teaching variants that would take minutes).
-bool within_limits(const nlohmann::json& limits, const std::string& renderer, uint64_t triangles,
-                   uint64_t samples) {
+// Whether the limits keep this configuration in (teaching variants that would take minutes,
+// scenes a renderer refuses). A renderer's limit is one object or a list of them; one with
+// "scene" applies only to the groups whose scene starts with it (e.g. "gen:soup").
+bool within_limits(const nlohmann::json& limits, const std::string& renderer,
+                   const std::string& family, uint64_t triangles, uint64_t samples) {
   if (!limits.contains(renderer)) return true;
-  const nlohmann::json& l = limits[renderer];
-  if (l.contains("max_triangles") && double(triangles) > l["max_triangles"].get<double>())
-    return false;
-  if (l.contains("max_work") && double(triangles) * double(samples) > l["max_work"].get<double>())
-    return false;
+  const nlohmann::json& given = limits[renderer];
+  for (const nlohmann::json& l : given.is_array() ? given : nlohmann::json::array({given})) {
+    if (l.contains("scene") && family.rfind(l["scene"].get<std::string>(), 0) != 0) continue;
+    if (l.contains("max_triangles") && double(triangles) > l["max_triangles"].get<double>())
+      return false;
+    if (l.contains("max_work") && double(triangles) * double(samples) > l["max_work"].get<double>())
+      return false;
+  }
   return true;
 }
 
@@ -214,7 +219,7 @@ Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
             c.spp = spp;
             const uint64_t samples = uint64_t(c.width) * uint64_t(c.height) * uint64_t(spp);
             const uint64_t triangles = scene_triangle_count(c.scene);
-            if (!within_limits(limits, c.renderer, triangles, samples)) continue;
+            if (!within_limits(limits, c.renderer, family, triangles, samples)) continue;
             if (!std::regex_search(c.name(), pattern)) continue;
             if (!names.insert(c.name()).second) in.fail(where, "lists " + c.name() + " twice");
             sweep.configs.push_back(c);

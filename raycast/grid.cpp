@@ -75,25 +75,34 @@ UniformGrid::UniformGrid(const TriangleMesh& mesh, const std::vector<uint32_t>& 
     return (size_t(z) * size_t(resolution_.y) + size_t(y)) * size_t(resolution_.x) + size_t(x);
   };
 
-  // Step 3: count the references per cell (checked against the limit before allocating them).
-  const size_t cells = size_t(cell_count());
-  cell_start_.assign(cells + 1, 0);
+  // Step 3: the references in all, from each triangle's cell range, checked against the limit
+  // before any cell is counted or allocated, so a scene over it is refused at once.
   uint64_t references = 0;
   for (const uint32_t id : triangles) {
     glm::ivec3 c0, c1;
     cell_range(id, c0, c1);
     references += uint64_t(c1.x - c0.x + 1) * uint64_t(c1.y - c0.y + 1) * uint64_t(c1.z - c0.z + 1);
-    if (references > kMaxGridReferences)
-      throw_input_error("raycast:grid: the grid would hold more than " +
-                        std::to_string(kMaxGridReferences) +
-                        " triangle references (large triangles over many cells); lower "
-                        "options density or use raycast:embree");
+  }
+  static_assert(kMaxGridReferences == uint64_t(1) << 28, "the message names the limit as 2^28");
+  if (references > kMaxGridReferences)
+    throw_input_error(
+        "raycast:grid: the grid would hold " + std::to_string(references) +
+        " triangle references, over its limit of 2^28 = " + std::to_string(kMaxGridReferences) +
+        " (large triangles over many cells); lower options density or use "
+        "raycast:embree");
+
+  // Step 4: count the references per cell.
+  const size_t cells = size_t(cell_count());
+  cell_start_.assign(cells + 1, 0);
+  for (const uint32_t id : triangles) {
+    glm::ivec3 c0, c1;
+    cell_range(id, c0, c1);
     for (int z = c0.z; z <= c1.z; ++z)
       for (int y = c0.y; y <= c1.y; ++y)
         for (int x = c0.x; x <= c1.x; ++x) ++cell_start_[cell_index(x, y, z) + 1];
   }
 
-  // Step 4: prefix sum -> offsets; then fill, in ascending id order.
+  // Step 5: prefix sum -> offsets; then fill, in ascending id order.
   for (size_t c = 0; c < cells; ++c) cell_start_[c + 1] += cell_start_[c];
   cell_triangles_.resize(size_t(references));
   std::vector<uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);

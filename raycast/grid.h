@@ -31,13 +31,13 @@ namespace rvr::raycast {
 // lambda: cells per triangle. 2 is the middle of the range the literature recommends (1 to 4
 // for triangle meshes; options density=L overrides it).
 inline constexpr float kDefaultGridDensity = 2.0f;
-inline constexpr int kMaxGridAxis = 1024;            // cells along one axis
-inline constexpr uint64_t kMaxGridCells = 1u << 26;  // 64M cells (256 MiB of offsets)
-inline constexpr uint64_t kMaxGridReferences = 1u << 28;
+inline constexpr int kMaxGridAxis = 1024;                 // cells along one axis
+inline constexpr uint64_t kMaxGridCells = 1u << 26;       // 64M cells (256 MiB of offsets)
+inline constexpr uint64_t kMaxGridReferences = 1u << 28;  // 1 GiB of uint32 references
 
 class UniformGrid {
  public:
-  // Throws InputError when the grid would exceed kMaxGridReferences.
+  // Throws InputError when the grid would exceed kMaxGridReferences, before counting any cell.
   UniformGrid(const TriangleMesh& mesh, const std::vector<uint32_t>& triangles, float density);
 
   glm::ivec3 resolution() const { return resolution_; }

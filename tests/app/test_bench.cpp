@@ -98,6 +98,28 @@ TEST(Sweep, ExpandsEachGroupIntoItsProductAndNotesUnknownRenderers) {
   EXPECT_TRUE(back.stream);
 }
 
+// A limit with "scene" applies to the groups of that scene only; a renderer's limits may be a
+// list, each applying on its own.
+TEST(Sweep, ALimitWithASceneKeepsOnlyThatScenesConfigurations) {
+  TempFolder dir;
+  const std::string path = dir.write("sweep.json", R"({
+    "defaults": {"size": ["64x48"], "spp": [1], "repeat": 1, "stream": false},
+    "limits": {"raycast:grid": [{"max_triangles": 5000},
+                                {"scene": "gen:soup", "max_triangles": 100}]},
+    "groups": [
+      {"name": "soup", "axis": "triangles", "scene": "gen:soup?tris={n}", "n": [100, 1000],
+       "renderers": ["raycast:grid"]},
+      {"name": "sphere", "axis": "triangles", "scene": "gen:sphere?tris={n}",
+       "n": [1000, 10000], "renderers": ["raycast:grid"]}
+    ]})");
+  std::vector<std::string> names;
+  for (const BenchConfig& c : load_sweep(path, false, "", all_renderers()).configs)
+    names.push_back(c.name());
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"soup/raycast:grid/gen:soup?tris=100/64x48/spp:1",
+                                      "sphere/raycast:grid/gen:sphere?tris=1000/64x48/spp:1"}));
+}
+
 TEST(Sweep, AMalformedSweepNamesTheFileAndTheField) {
   TempFolder dir;
   const RendererRegistry registry = all_renderers();
@@ -130,6 +152,15 @@ TEST(SweepFile, TheShippedSweepLoadsWithAQuickPartOfAtLeastEightEntries) {
   std::set<std::string> axes;
   for (const BenchConfig& c : full.configs) axes.insert(c.axis);
   EXPECT_EQ(axes, (std::set<std::string>{"triangles", "pixels", "spp", "layers", "peers"}));
+  // raycast:grid refuses soups of 10^6 triangles (over 2^28 references): the sweep leaves
+  // them out, and keeps the smaller ones and the spheres.
+  bool grid_soup = false;
+  for (const BenchConfig& c : full.configs)
+    if (c.renderer == "raycast:grid" && c.family.rfind("gen:soup", 0) == 0) {
+      EXPECT_LT(c.n, 1000000u) << c.name();
+      grid_soup = true;
+    }
+  EXPECT_TRUE(grid_soup);
   // The peers outside the registry run after the full sweep, not after the quick one, nor
   // when --only leaves them out.
   EXPECT_EQ(full.peers.value("threads", 0), 2);

@@ -166,6 +166,28 @@ TEST(RaycastGrid, DensityOptionKeepsTheImage) {
   }
 }
 
+// 12000 triangles, each box about 7% of the scene's, over 64 * 12000 cells: about 6e8
+// references, over the grid's 2^28. The build refuses the scene, naming the limit, from the
+// total it sums before any cell is counted or anything is booked.
+TEST(RaycastGrid, RefusesAGridOverItsReferenceLimitBeforeCounting) {
+  const Scene scene = load_scene("gen:soup?tris=12000&size=10");
+  RenderSettings settings = small_settings(16, 16);
+  settings.options["density"] = "64";
+  Stats stats;
+  try {
+    render("raycast:grid", scene, settings, &stats);
+    FAIL() << "raycast:grid rendered a grid over its limit";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("raycast:grid"), std::string::npos) << message;
+    EXPECT_NE(message.find("over its limit of 2^28 = 268435456"), std::string::npos) << message;
+  }
+  EXPECT_EQ(stats.memory.peak(MemoryCategory::AccelerationStructure), 0);
+  // With density 0.01 (120 cells, about 1e5 references) the same scene builds.
+  settings.options["density"] = "0.01";
+  EXPECT_NO_THROW(render("raycast:grid", scene, settings));
+}
+
 // A point light above a small square occluder over a large floor:
 //
 //        * light (0, 3, 0)
