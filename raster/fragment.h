@@ -176,16 +176,24 @@ class FragmentWriter {
   void begin(const SetupTriangle& t, const BatchView& batch, const ClipBarycentrics* clipped) {
     triangle_ = &t;
     clipped_ = clipped;
-    weights_ = unsnapped_weights(t);
+    weights_ready_ = false;
     shading_.begin(t, batch);
   }
-  // The current triangle's interpolation weights (raster:tiled's lanes broadcast them).
-  const UnsnappedWeights& weights() const { return weights_; }
+  // The current triangle's interpolation weights (raster:tiled's lanes broadcast them), made
+  // when its first covered sample asks: most triangles of a dense mesh cover no sample of a
+  // tile they are binned to (a 4M-triangle sphere at 1080p: two in three).
+  const UnsnappedWeights& weights() {
+    if (!weights_ready_) {
+      weights_ = unsnapped_weights(*triangle_);
+      weights_ready_ = true;
+    }
+    return weights_;
+  }
 
   // Always inlined: called per sample from the traversals' inner loops, which the compiler
   // would otherwise leave calling it once they grow past its inlining budget.
   [[gnu::always_inline]] void fragment(size_t sample, int64_t e0, int64_t e1, int64_t e2) {
-    fragment(sample, interpolate_depth(weights_, e0, e1, e2));
+    fragment(sample, interpolate_depth(weights(), e0, e1, e2));
   }
 
   // The same, with step 1 of the interpolation done by the caller (raster:tiled does it for
@@ -241,6 +249,7 @@ class FragmentWriter {
   const SetupTriangle* triangle_ = nullptr;
   const ClipBarycentrics* clipped_ = nullptr;
   UnsnappedWeights weights_{};
+  bool weights_ready_ = false;  // weights_ are the current triangle's
   Shading shading_;
 };
 

@@ -76,13 +76,8 @@ class TileRasterizer {
     const bool one_vector_rows = width <= kRowLanes && height <= span_limit_;
     if (!one_vector_rows && width <= span_limit_ && height <= span_limit_)
       return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
-    const UnsnappedWeights& w = writer_.weights();  // the writer's begin() made them
-    for (int i = 0; i < 3; ++i) {                   // what the vector paths broadcast
-      bias_[i] = I64x8{} + e_.bias[i];
-      inv_w_[i] = F32x8{} + w.inv_w[i];
-      for (int j = 0; j < 3; ++j) m_[i][j] = F32x8{} + w.m[i][j];
-    }
-    min_inv_depth_ = F32x8{} + w.min_inv_depth;
+    for (int i = 0; i < 3; ++i) bias_[i] = I64x8{} + e_.bias[i];  // the vector paths' own
+    broadcast_ = false;  // the weights, at the first covered lane (write_lanes)
     if (one_vector_rows) return narrow(box);
     for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
@@ -230,6 +225,7 @@ class TileRasterizer {
   template <class SampleOfLane>
   void write_lanes(const I64x8 (&e)[3], unsigned mask, SampleOfLane sample_of) {
     if (!mask) return;
+    if (!broadcast_) broadcast_weights();
     const F32x8 f0 = __builtin_convertvector(e[0], F32x8);
     const F32x8 f1 = __builtin_convertvector(e[1], F32x8);
     const F32x8 f2 = __builtin_convertvector(e[2], F32x8);
@@ -247,6 +243,18 @@ class TileRasterizer {
     }
   }
 
+  // The writer's interpolation weights into every lane, once per triangle and tile that
+  // covers a sample.
+  void broadcast_weights() {
+    const UnsnappedWeights& w = writer_.weights();
+    for (int i = 0; i < 3; ++i) {
+      inv_w_[i] = F32x8{} + w.inv_w[i];
+      for (int j = 0; j < 3; ++j) m_[i][j] = F32x8{} + w.m[i][j];
+    }
+    min_inv_depth_ = F32x8{} + w.min_inv_depth;
+    broadcast_ = true;
+  }
+
   const SampleGrid& grid_;
   const int span_limit_;  // RasterOptions::span_limit
   Writer& writer_;
@@ -257,6 +265,7 @@ class TileRasterizer {
   F32x8 inv_w_[3];  // the vertices' 1 / w, broadcast
   F32x8 m_[3][3];   // the unsnapped weights (raster/unsnapped.h), broadcast
   F32x8 min_inv_depth_;
+  bool broadcast_ = false;  // inv_w_, m_ and min_inv_depth_ are the current triangle's
 };
 
 }  // namespace rvr::raster::tiled
