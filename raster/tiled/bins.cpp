@@ -2,18 +2,41 @@
 
 namespace rvr::raster::tiled {
 
+namespace {
+
+// Whether a setup of at most kBinCoverageTestPixels pixels covers none of their samples
+// (grid.spp == 1), by the rasterizer's own test: covered where e_i + bias_i >= 0 for all i.
+bool covers_no_sample(const SetupTriangle& t, const SampleGrid& grid, uint64_t& evaluations) {
+  const EdgeEquations e = make_edges(t);
+  for (int y = t.y_lo; y <= t.y_hi; ++y)
+    for (int x = t.x_lo; x <= t.x_hi; ++x) {
+      const int64_t px = sample_x(grid, x, 0), py = sample_y(grid, y, 0);
+      evaluations += 3;
+      if (evaluate(e, 0, px, py) + e.bias[0] >= 0 && evaluate(e, 1, px, py) + e.bias[1] >= 0 &&
+          evaluate(e, 2, px, py) + e.bias[2] >= 0)
+        return false;
+    }
+  return true;
+}
+
+}  // namespace
+
 // Front end and binning of one chunk (the Build phase).
-// `projected`: the mesh's vertices through project_vertex, or null (streamed batches).
 void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
-                 const ProjectedVertex* projected, size_t begin, size_t end, Chunk& chunk,
-                 std::vector<uint32_t>& counts) {
+                 const ProjectedVertex* projected, const SampleGrid* coverage_grid, size_t begin,
+                 size_t end, Chunk& chunk, std::vector<uint32_t>& counts) {
   auto& setups = chunk.setups;
   chunk.counters = {};
+  chunk.edge_evaluations = 0;
   // One piece per triangle but for clipped fans; room for a whole fan is kept at the end.
   setups.resize(end - begin + kMaxClipTriangles);
   size_t kept = 0;
-  auto keeps = [](const SetupTriangle& t) {  // empty boxes (between samples, off screen) go
-    return t.x_lo <= t.x_hi && t.y_lo <= t.y_hi;
+  auto keeps = [&](const SetupTriangle& t) {  // empty boxes (between samples, off screen) go
+    if (t.x_lo > t.x_hi || t.y_lo > t.y_hi) return false;
+    // and so do small ones that cover no sample
+    return !coverage_grid ||
+           (t.x_hi - t.x_lo + 1) * (t.y_hi - t.y_lo + 1) > kBinCoverageTestPixels ||
+           !covers_no_sample(t, *coverage_grid, chunk.edge_evaluations);
   };
   chunk.clipped.clear();
   SetupTriangle pieces[kMaxClipTriangles];

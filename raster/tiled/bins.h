@@ -11,6 +11,7 @@
 
 #include "common/frame.h"
 #include "raster/batch.h"
+#include "raster/fragment.h"
 #include "raster/setup.h"
 #include "raster/tiled/vertex_stage.h"
 
@@ -36,6 +37,7 @@ struct alignas(64) Chunk {
   // worker heap's trimming costs little here.
   std::vector<ClipBarycentrics> clipped;
   FrontEndCounters counters;
+  uint64_t edge_evaluations = 0;  // of the coverage tests that left triangles out (build_chunk)
   size_t bytes() const {
     return setups.capacity() * sizeof(SetupTriangle) +
            (tile_start.capacity() + entries.capacity()) * sizeof(uint32_t) +
@@ -48,10 +50,20 @@ struct TileGrid {
   int count() const { return columns * rows; }
 };
 
+// A setup whose box holds at most this many pixels has its samples tested while it is binned
+// (one sample per pixel only): where none is covered, no tile could draw a fragment of it, and
+// it is left out of the bins. Most triangles of a dense mesh are like that (the 4M-triangle
+// sphere at 1920x1080: about two in three), and testing them here, where the setup was just
+// written, is cheaper than reading it back from the bins in every tile.
+inline constexpr int kBinCoverageTestPixels = 4;
+
 // Front end and binning of one chunk (the Build phase).
 // `projected`: the mesh's vertices through project_vertex, or null (streamed batches).
+// `coverage_grid`: the frame's sample grid, to leave small setups that cover no sample out
+// of the bins; null keeps every setup with a non-empty box (more than one sample per pixel,
+// or a cost view that books the rasterizer's own edge tests).
 void build_chunk(const FrontEnd& front_end, const TileGrid& tiles, const BatchView& batch,
-                 const ProjectedVertex* projected, size_t begin, size_t end, Chunk& chunk,
-                 std::vector<uint32_t>& counts);
+                 const ProjectedVertex* projected, const SampleGrid* coverage_grid, size_t begin,
+                 size_t end, Chunk& chunk, std::vector<uint32_t>& counts);
 
 }  // namespace rvr::raster::tiled

@@ -107,6 +107,12 @@ class TiledFrame {
   void build_bins(const BatchView& batch) {
     chunk_count_ = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
     reserve_chunks(chunk_count_);
+    // Small setups that cover no sample stay out of the bins (bins.h), but for a cost view of
+    // the edge tests, which books them where the rasterizer makes them, sample by sample.
+    const bool books_edges = !buffers_.targets().frame->cost.empty() &&
+                             buffers_.targets().cost_measure == CostMeasure::Edges;
+    const SampleGrid* coverage_grid =
+        context_.grid.spp == 1 && !books_edges ? &context_.grid : nullptr;
     PhaseTimer timer(stats_, Phase::Build);
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, chunk_count_, 1),
@@ -114,8 +120,9 @@ class TiledFrame {
           std::vector<uint32_t>& counts = counts_[worker_index()];
           for (size_t c = range.begin(); c != range.end(); ++c)
             build_chunk(context_.front_end, tiles_, batch,
-                        projected_.empty() ? nullptr : projected_.data(), c * kChunkTriangles,
-                        std::min(batch.count, (c + 1) * kChunkTriangles), chunks_[c], counts);
+                        projected_.empty() ? nullptr : projected_.data(), coverage_grid,
+                        c * kChunkTriangles, std::min(batch.count, (c + 1) * kChunkTriangles),
+                        chunks_[c], counts);
         },
         tbb::simple_partitioner());
     int64_t bytes = 0;
@@ -138,7 +145,10 @@ class TiledFrame {
           writer.flush();
         },
         tbb::simple_partitioner());
-    for (size_t c = 0; c < chunk_count_; ++c) front_counters_.merge(chunks_[c].counters);
+    for (size_t c = 0; c < chunk_count_; ++c) {
+      front_counters_.merge(chunks_[c].counters);
+      binned_edge_evaluations_ += chunks_[c].edge_evaluations;
+    }
   }
 
   // After the last batch: the bins and the projected vertices are given back before the
@@ -155,6 +165,7 @@ class TiledFrame {
   RasterCounters raster_counters() const {
     RasterCounters total;
     for (const RasterCounters& c : raster_counters_) total.merge(c);
+    total.edge_evaluations += binned_edge_evaluations_;
     return total;
   }
 
@@ -222,6 +233,7 @@ class TiledFrame {
   std::vector<std::vector<uint32_t>> counts_;  // per worker: the counting sort's scratch
   std::vector<RasterCounters> raster_counters_;
   FrontEndCounters front_counters_;
+  uint64_t binned_edge_evaluations_ = 0;  // the binning's coverage tests (bins.h)
   int64_t booked_bins_ = 0;
 };
 

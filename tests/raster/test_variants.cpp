@@ -155,6 +155,26 @@ TEST(RasterTiled, OneAndTwoThreadsGiveTheSameBits) {
   EXPECT_TRUE(frames_identical(one, test::render("scanline", scene, settings)));
 }
 
+// Most triangles of a 200k-triangle sphere in 64x48 pixels are smaller than a pixel: those
+// whose samples they miss stay out of the bins (raster/tiled/bins.h), and the image is the
+// same as raster:bbox's. A cost view of the edge tests keeps them binned (it books the
+// rasterizer's own tests), so it evaluates more edges for the same image.
+TEST(RasterTiled, SmallTrianglesThatCoverNoSampleStayOutOfTheBins) {
+  const Scene scene = load_scene("gen:sphere?tris=200000");
+  RenderSettings settings;
+  settings.width = 64;
+  settings.height = 48;
+  settings.threads = 2;
+  Stats culled, binned;
+  const Frame tiled = test::render("tiled", scene, settings, &culled);
+  EXPECT_TRUE(frames_identical(test::render("bbox", scene, settings), tiled));
+  settings.collect_cost = true;
+  settings.cost_measure = CostMeasure::Edges;
+  EXPECT_TRUE(frames_identical(tiled, test::render("tiled", scene, settings, &binned)));
+  EXPECT_LT(culled.count(counter::kEdgeFunctionEvaluations),
+            binned.count(counter::kEdgeFunctionEvaluations) * 3 / 4);
+}
+
 // ---- watertightness and overdraw (depth test off: every fragment counts) ------------------
 
 RenderSettings counting(int spp, int w = 97, int h = 71) {
