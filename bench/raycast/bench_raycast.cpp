@@ -24,11 +24,14 @@
 //
 // SCENE is the bunny (/usr/share/glmark2/models/bunny.obj, its automatic camera) and a
 // 1M-triangle sphere (gen:sphere?tris=1000000, the generator's camera), 1920x1080, spp 1;
-// embree*/sphere4m/packet16 the 4M sphere for the report's peers.
+// embree*/sphere4m/MODE the 4M sphere for the report's peers, at the native packet width
+// and at 16.
 //
 // Extra commands, for the comparison with Embree's viewer_stream (compare_viewer_stream.sh):
 //   bench_raycast --print-viewer-args SCENE    the viewer's --vp/--vi/--vu/--fov for our camera
 //   bench_raycast --write-obj SCENE FILE       the scene's mesh as an OBJ file
+//   bench_raycast --print-native-mode          the packet mode raycast:embree's default takes
+//                                              here (packet8 on AVX2, packet16 on AVX-512)
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
@@ -262,6 +265,17 @@ void bm_brute(benchmark::State& state, std::string scene_name, int width, int he
   run_cast_frames(state, scene, frame_settings(width, height, threads), tracer);
 }
 
+// The fixed width raycast:embree's default mode (packet: the device's native width) takes on
+// this machine, which the peers are compared at (--print-native-mode).
+EmbreeMode native_packet_mode() {
+  RTCDevice device = rtcNewDevice("verbose=0");
+  if (!device) return EmbreeMode::Packet4;
+  const bool w16 = rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY16_SUPPORTED) != 0;
+  const bool w8 = rtcGetDeviceProperty(device, RTC_DEVICE_PROPERTY_NATIVE_RAY8_SUPPORTED) != 0;
+  rtcReleaseDevice(device);
+  return w16 ? EmbreeMode::Packet16 : w8 ? EmbreeMode::Packet8 : EmbreeMode::Packet4;
+}
+
 void register_all() {
   using benchmark::RegisterBenchmark;
   for (int threads : {1, 2}) {
@@ -284,22 +298,26 @@ void register_all() {
         0.5);
   }
   rvr::bench::register_frame_write_benchmarks();
-  // The 4M sphere for the report's peers (bench/raycast/viewer_stream_rounds.sh): the
-  // packet width viewer_stream is compared at, full, store and bare frames.
-  for (int threads : {1, 2}) {
-    const std::string suffix = "sphere4m/packet16/threads:" + std::to_string(threads);
-    timed_in_ms(RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, "sphere4m",
-                                  EmbreeMode::Packet16, threads, RTC_BUILD_QUALITY_MEDIUM, true,
-                                  ShadingMode::Phong),
-                0.5);
-    timed_in_ms(RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, "sphere4m",
-                                  EmbreeMode::Packet16, threads, RTC_BUILD_QUALITY_MEDIUM, false,
-                                  ShadingMode::Phong),
-                0.5);
-    timed_in_ms(RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, "sphere4m",
-                                  EmbreeMode::Packet16, threads),
-                0.5);
-  }
+  // The 4M sphere for the report's peers (bench/raycast/viewer_stream_rounds.sh): full, store
+  // and bare frames at the packet width viewer_stream is compared at, raycast:embree's default
+  // (the native width), and at 16 for reference.
+  const EmbreeMode native = native_packet_mode();
+  for (int threads : {1, 2})
+    for (const EmbreeMode mode : {native, EmbreeMode::Packet16}) {
+      const std::string suffix =
+          "sphere4m/" + std::string(to_string(mode)) + "/threads:" + std::to_string(threads);
+      timed_in_ms(RegisterBenchmark(("embree/" + suffix).c_str(), bm_embree_frame, "sphere4m", mode,
+                                    threads, RTC_BUILD_QUALITY_MEDIUM, true, ShadingMode::Phong),
+                  0.5);
+      timed_in_ms(
+          RegisterBenchmark(("embree_store/" + suffix).c_str(), bm_embree_frame, "sphere4m", mode,
+                            threads, RTC_BUILD_QUALITY_MEDIUM, false, ShadingMode::Phong),
+          0.5);
+      timed_in_ms(RegisterBenchmark(("embree_bare/" + suffix).c_str(), bm_embree_bare, "sphere4m",
+                                    mode, threads),
+                  0.5);
+      if (native == EmbreeMode::Packet16) break;  // the two are one
+    }
   for (const char* scene : {"bunny", "sphere1m"}) {
     for (int threads : {1, 2})
       for (const EmbreeMode mode : embree_modes()) {
@@ -391,6 +409,10 @@ int main(int argc, char** argv) {
   try {
     if (argc == 3 && std::strcmp(argv[1], "--print-viewer-args") == 0) {
       print_viewer_args(argv[2]);
+      return 0;
+    }
+    if (argc == 2 && std::strcmp(argv[1], "--print-native-mode") == 0) {
+      std::cout << to_string(native_packet_mode()) << "\n";
       return 0;
     }
     if (argc == 4 && std::strcmp(argv[1], "--write-obj") == 0) {

@@ -1,8 +1,10 @@
 #!/bin/sh
 # The measurement behind compare_viewer_stream.sh and bench/report/peers.sh: ROUNDS rounds,
 # each running Embree's own viewer_stream (embree-tools) and then bench_raycast's full, store
-# and bare frames (default mode, packet16) on the bunny and the 1M and 4M spheres, same OBJ, camera and
-# 1920x1080 image, at THREADS threads. Appends one line per run to TIMES:
+# and bare frames on the bunny and the 1M and 4M spheres, same OBJ, camera and 1920x1080
+# image, at THREADS threads, in raycast:embree's default mode: packets of the native width
+# (`bench_raycast --print-native-mode`: packet8 on AVX2, where 16-ray packets are not native,
+# packet16 on AVX-512). Appends one line per run to TIMES:
 #   WHO SCENE MS    WHO: viewer_stream, embree, embree_store or embree_bare; SCENE: bunny,
 #                   sphere1m or sphere4m; MS: milliseconds per frame
 # Callers keep each one's best round (other work on a shared machine only ever adds time).
@@ -16,6 +18,7 @@ times=$4
 command -v viewer_stream >/dev/null || { echo "viewer_stream not found (apt-get install embree-tools)" >&2; exit 1; }
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+mode=$("$bench" --print-native-mode)
 "$bench" --write-obj sphere1m "$tmp/sphere1m.obj"
 "$bench" --write-obj sphere4m "$tmp/sphere4m.obj"
 round=1
@@ -26,7 +29,7 @@ while [ "$round" -le "$rounds" ]; do
     viewer_stream -i "$model" --size 1920 1080 $("$bench" --print-viewer-args "$scene") \
         --threads "$threads" --benchmark 4 16 2>&1 |
       awk -v s="$scene" '/BENCHMARK_RENDER_AVG /{printf "viewer_stream %s %.4f\n", s, 1000/$2}' >> "$times"
-    "$bench" --benchmark_filter="^embree(_bare|_store)?/$scene/packet16/threads:$threads/" 2>/dev/null |
+    "$bench" --benchmark_filter="^embree(_bare|_store)?/$scene/$mode/threads:$threads/" 2>/dev/null |
       awk -v s="$scene" '/^embree/{split($1, p, "/"); print p[1], s, $2}' >> "$times"
   done
   round=$((round + 1))
