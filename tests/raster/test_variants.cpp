@@ -95,6 +95,33 @@ TEST(RasterVariants, EveryShadingModeOnEverySurfaceGivesShadesBits) {
     }
 }
 
+// Issue 18's full-screen plane (bench/common/frame_benches.h) cut into 32 large triangles of
+// every kind of surface: most of raster:tiled's batches hold one triangle in all their lanes,
+// its samples in runs along the rows. Every mode gives raster:bbox's bits, with the depth test
+// and without it (where the ids and depths are stored beside the z-buffer, and the sphere's
+// hidden fragments are drawn over in submission order).
+TEST(RasterVariants, EveryShadingModeOnLargeTrianglesGivesShadesBits) {
+  Scene plane = rvr::test::every_surface_scene("gen:plane?tris=32&jitter=0");
+  for (glm::vec3& p : plane.mesh.positions) p *= 4.0f;
+  plane.camera.eye = {0, 0, 2};
+  plane.camera.target = {0, 0, 0};
+  plane.camera.up = {0, 1, 0};
+  plane.camera.fov_y_degrees = 90.0f;
+  const Scene sphere = rvr::test::every_surface_scene();
+  for (const Scene* scene : {static_cast<const Scene*>(&plane), &sphere})
+    for (ShadingMode mode :
+         {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
+          ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
+      for (const char* depth_test : {"on", "off"}) {
+        RenderSettings settings = small(1, mode);
+        settings.width = 96;  // whole tiles' rows: long runs of adjacent samples
+        settings.options["depth_test"] = depth_test;
+        const Frame reference = test::render("bbox", *scene, settings);
+        EXPECT_TRUE(frames_identical(reference, test::render("tiled", *scene, settings)))
+            << scene->source << ", " << to_string(mode) << ", depth test " << depth_test;
+      }
+}
+
 // raster:tiled fills a triangle's part of a tile by spans up to the option's size (a row in
 // one vector where it is at most 8 pixels wide) and by the block descent above it: every
 // limit gives raster:bbox's bits, on the built-in scenes and on

@@ -373,35 +373,90 @@ TEST(RaycastEmbree, StoreStepWritesTheFramesDepthsAndIdsInWhite) {
   }
 }
 
-// raycast:embree shades in batches (common/shade_batch.h): in every mode its colours are
-// shade()'s of its own hits. The frame keeps each hit's triangle and depth; the barycentric
-// view's colour (1 - b1 - b2, b1, b2) gives back b1 and b2 to the bit.
-TEST(RaycastEmbree, EveryShadingModeOnEverySurfaceGivesShadesBits) {
-  const Scene scene = rvr::test::every_surface_scene();
-  RenderSettings settings = small_settings(83, 61);
+// The hits of a raycast:embree frame: its triangle ids and depths, with the barycentrics of
+// its barycentric view, whose colour (1 - b1 - b2, b1, b2) gives back b1 and b2 to the bit.
+std::vector<Hit> embree_hits(const Scene& scene, RenderSettings settings) {
   settings.shading = ShadingMode::Barycentric;
-  const Camera camera = make_camera(scene, settings);
   const Frame weights = render("raycast:embree", scene, settings);
-  size_t hits = 0;
+  std::vector<Hit> hits;
+  for (size_t i = 0; i < weights.sample_count(); ++i)
+    hits.push_back(
+        Hit{weights.triangle[i], weights.color[i].y, weights.color[i].z, weights.depth[i]});
+  return hits;
+}
+
+// In every mode raycast:embree's colours are shade()'s of its own hits, with the frame's ids
+// and depths; with shadows, shade()'s with one of the visibilities its lights can have (the
+// renderer's shadow rays are not repeated here). Returns the samples that a shadowed light
+// darkens in the Phong view.
+size_t expect_embree_colours_are_shades(const Scene& scene, const RenderSettings& settings) {
+  const Camera camera = make_camera(scene, settings);
+  const std::vector<Hit> hits = embree_hits(scene, settings);
+  size_t darkened = 0, hit_count = 0;
   for (ShadingMode mode :
        {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
         ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric}) {
-    settings.shading = mode;
-    const Frame frame = render("raycast:embree", scene, settings);
+    RenderSettings s = settings;
+    s.shading = mode;
+    const Frame frame = render("raycast:embree", scene, s);
     const ShadingContext context = make_shading_context(scene, camera, mode);
+    const size_t lights = context.lights.size();
     size_t mismatches = 0;
-    hits = 0;
+    hit_count = 0;
     for (size_t i = 0; i < frame.sample_count(); ++i) {
-      ASSERT_EQ(frame.triangle[i], weights.triangle[i]);
+      if (frame.triangle[i] != hits[i].triangle) ++mismatches;
       if (frame.triangle[i] == kNoTriangle) continue;
-      ++hits;
-      const Hit hit{frame.triangle[i], weights.color[i].y, weights.color[i].z, frame.depth[i]};
-      const glm::vec3 expected = shade(context, scene.mesh.triangle(hit.triangle), hit);
-      mismatches += std::memcmp(&expected, &frame.color[i], sizeof expected) != 0;
+      ++hit_count;
+      if (std::memcmp(&frame.depth[i], &hits[i].depth, sizeof(float)) != 0) ++mismatches;
+      const Triangle triangle = scene.mesh.triangle(hits[i].triangle);
+      bool matches = false;
+      // visibility bit l of v: light l lit (all lit first)
+      for (uint32_t v = (1u << lights) - 1; !matches && v != ~0u; --v) {
+        std::vector<float> visibility(lights);
+        for (size_t l = 0; l < lights; ++l) visibility[l] = float((v >> l) & 1u);
+        const glm::vec3 expected = shade(context, triangle, hits[i], visibility.data());
+        matches = std::memcmp(&expected, &frame.color[i], sizeof expected) == 0;
+        if (matches && mode == ShadingMode::Phong && v != (1u << lights) - 1 &&
+            frame.color[i] != shade(context, triangle, hits[i]))
+          ++darkened;
+        if (!settings.shadows) break;
+      }
+      mismatches += !matches;
     }
     EXPECT_EQ(mismatches, 0u) << to_string(mode);
   }
-  EXPECT_GT(hits, size_t(settings.width * settings.height) / 5);  // the sphere fills the view
+  EXPECT_GT(hit_count, size_t(settings.width * settings.height) / 5);  // the scene fills the view
+  return darkened;
+}
+
+// raycast:embree shades in batches (common/shade_batch.h): every mode on a sphere of every
+// kind of surface, and on issue 18's full-screen plane (bench/common/frame_benches.h), whose
+// two triangles put one triangle in every lane of most batches.
+TEST(RaycastEmbree, EveryShadingModeOnEverySurfaceGivesShadesBits) {
+  expect_embree_colours_are_shades(rvr::test::every_surface_scene(), small_settings(83, 61));
+  Scene plane = load_scene("gen:plane?tris=2&jitter=0");
+  for (glm::vec3& p : plane.mesh.positions) p *= 4.0f;
+  plane.camera.eye = {0, 0, 2};
+  plane.camera.target = {0, 0, 0};
+  plane.camera.up = {0, 1, 0};
+  plane.camera.fov_y_degrees = 90.0f;
+  plane.camera.near = 0.1f;
+  plane.camera.far = 10.0f;
+  expect_embree_colours_are_shades(plane, small_settings(83, 61));
+}
+
+// With shadows (light visibility from the shadow rays): the floor under the occluder, lit by
+// a point light and the sun above, in every mode, its colours shade()'s with some visibility,
+// and some of them darkened by a shadow.
+TEST(RaycastEmbree, EveryShadingModeWithShadowsGivesShadesBits) {
+  Scene scene = occluder_scene();
+  Light sun;
+  sun.direction = glm::normalize(glm::vec3(0.1f, -1.0f, 0.05f));
+  scene.lights.push_back(sun);
+  scene.materials.at(0).ks = glm::vec3(0.3f);
+  RenderSettings settings = small_settings(83, 61);
+  settings.shadows = true;
+  EXPECT_GT(expect_embree_colours_are_shades(scene, settings), size_t(83 * 61) / 50);
 }
 
 // The device's error callback turns an Embree error into an exception with Embree's words.
