@@ -150,14 +150,20 @@ void ShadeBatch::fetch_from_mesh() {
   // one triangle in every lane. Then its vertices are read once and copied to every lane.
   bool one_triangle = true;
   for (int k = 1; k < kShadeLanes; ++k) one_triangle &= triangle_[k] == triangle_[0];
+  uniform_ = one_triangle;
   if (one_triangle) {
+    // The lane loops read the vertices as loop invariants (orient_lanes<.., true>), so the
+    // face normal is computed once; gouraud reads them per vertex pass from the lanes.
     const glm::uvec3 corners = mesh.indices[triangle_[0]];
     for (int v = 0; v < 3; ++v) {
       std::fill_n(index[v], kShadeLanes, corners[v]);
-      for (int a = 0; a < 3; ++a) {
-        std::fill_n(p_[v][a], kShadeLanes, mesh.positions[corners[v]][a]);
-        std::fill_n(n_[v][a], kShadeLanes, mesh.normals[corners[v]][a]);
-      }
+      uniform_p_[v] = mesh.positions[corners[v]];
+      uniform_n_[v] = mesh.normals[corners[v]];
+      if (context_.mode == ShadingMode::Gouraud)
+        for (int a = 0; a < 3; ++a) {
+          std::fill_n(p_[v][a], kShadeLanes, uniform_p_[v][a]);
+          std::fill_n(n_[v][a], kShadeLanes, uniform_n_[v][a]);
+        }
     }
   } else {
     gather_rows(mesh.indices, triangle_, index);
@@ -208,18 +214,26 @@ void ShadeBatch::set_materials() {
 // As shade(), for every lane: the point, the vector to the eye, the side seen and the normal
 // facing the viewer (the face's for flat, the interpolated one for phong and normal; gouraud
 // orients its vertex normals itself).
-template <bool kFlat>
+// kUniform: every lane holds one triangle, whose vertices are loop invariants (the face
+// normal, the same operations on the same values, is then computed once, not per lane).
+template <bool kFlat, bool kUniform>
 void ShadeBatch::orient_lanes() {
   const glm::vec3 eye = context_.eye;
+  const glm::vec3 up0 = uniform_p_[0], up1 = uniform_p_[1], up2 = uniform_p_[2];
+  const glm::vec3 un0 = uniform_n_[0], un1 = uniform_n_[1], un2 = uniform_n_[2];
   for (int k = 0; k < kShadeLanes; ++k) {
-    const glm::vec3 p0 = lane_vec(p_[0], k), p1 = lane_vec(p_[1], k), p2 = lane_vec(p_[2], k);
+    const glm::vec3 p0 = kUniform ? up0 : lane_vec(p_[0], k);
+    const glm::vec3 p1 = kUniform ? up1 : lane_vec(p_[1], k);
+    const glm::vec3 p2 = kUniform ? up2 : lane_vec(p_[2], k);
     const glm::vec3 position = interpolate(b1_[k], b2_[k], p0, p1, p2);
     const glm::vec3 face = face_normal(p0, p1, p2);
     const glm::vec3 to_eye = eye - position;
     const bool flip = sees_back(face, to_eye);
-    const glm::vec3 n = kFlat ? safe_normalize(face)
-                              : safe_normalize(interpolate(b1_[k], b2_[k], lane_vec(n_[0], k),
-                                                           lane_vec(n_[1], k), lane_vec(n_[2], k)));
+    const glm::vec3 n0 = kUniform ? un0 : lane_vec(n_[0], k);
+    const glm::vec3 n1 = kUniform ? un1 : lane_vec(n_[1], k);
+    const glm::vec3 n2 = kUniform ? un2 : lane_vec(n_[2], k);
+    const glm::vec3 n =
+        kFlat ? safe_normalize(face) : safe_normalize(interpolate(b1_[k], b2_[k], n0, n1, n2));
     set_lane(position_, k, position);
     set_lane(to_eye_, k, to_eye);
     set_lane(normal_, k, select(flip, -n, n));
@@ -312,7 +326,10 @@ void ShadeBatch::shade_lanes() {
     return;
   }
   if (lit_ && !fixed_material_) set_materials();
-  mode == ShadingMode::Flat ? orient_lanes<true>() : orient_lanes<false>();
+  if (mode == ShadingMode::Flat)
+    uniform_ ? orient_lanes<true, true>() : orient_lanes<true, false>();
+  else
+    uniform_ ? orient_lanes<false, true>() : orient_lanes<false, false>();
   if (mode == ShadingMode::Normal) {
     for (int k = 0; k < kShadeLanes; ++k) set_lane(color_, k, normal_color(lane_vec(normal_, k)));
     return;
@@ -363,14 +380,58 @@ void ShadeBatch::write_colors(glm::vec3* colors) const {
   for (; k < count_; ++k) colors[k] = lane_vec(color_, k);
 }
 
+// image[at[k]] = lane k of color_. Else per four lanes one 4x4 transpose, then per lane a 16-byte
+// store where the next lane's sample is the next one in the image (its fourth float is
+// overwritten by that lane's store, which follows), else 8 bytes and 4.
+void ShadeBatch::write_colors(glm::vec3* image, const size_t* at) const {
+  // A run of adjacent samples (a row of a large triangle's fragments): written as one array.
+  bool run = true;
+  for (int j = 1; j < count_; ++j) run &= at[j] == at[0] + size_t(j);
+  if (run) return write_colors(image + at[0]);
+  int k = 0;
+#if defined(__SSE2__)
+  for (; k + 4 <= count_; k += 4) {
+    __m128 r[4] = {_mm_load_ps(&color_[0][k]), _mm_load_ps(&color_[1][k]),
+                   _mm_load_ps(&color_[2][k]), _mm_setzero_ps()};
+    _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
+    for (int j = 0; j < 4; ++j) {
+      float* out = reinterpret_cast<float*>(&image[at[k + j]]);
+      if (k + j + 1 < count_ && at[k + j + 1] == at[k + j] + 1) {
+        _mm_storeu_ps(out, r[j]);
+      } else {
+        _mm_storel_pi(reinterpret_cast<__m64*>(out), r[j]);
+        _mm_store_ss(out + 2, _mm_movehl_ps(r[j], r[j]));
+      }
+    }
+  }
+#endif
+  for (; k < count_; ++k) image[at[k]] = lane_vec(color_, k);
+}
+
 void ShadeBatch::shade(glm::vec3* colors) {
   if (count_ == 0) return;
+  shade_lanes_of_hits();
+  write_colors(colors);
+  finish();
+}
+
+void ShadeBatch::shade(glm::vec3* image, const size_t* at) {
+  if (count_ == 0) return;
+  shade_lanes_of_hits();
+  write_colors(image, at);
+  finish();
+}
+
+void ShadeBatch::shade_lanes_of_hits() {
+  uniform_ = false;
   if (mesh_)
     fetch_from_mesh();
   else
     split_hits(hit_, triangle_, b1_, b2_, depth_);
   shade_lanes();
-  write_colors(colors);
+}
+
+void ShadeBatch::finish() {
   if (any_visibility_) {  // back to all lit for the next batch
     std::fill(visible_.begin(), visible_.end(), 1.0f);
     any_visibility_ = false;

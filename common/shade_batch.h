@@ -51,6 +51,9 @@ class ShadeBatch {
   // colors[i] = shade(context, triangle_i, hit_i, light_visibility_i) for the hits in the
   // order they were added; then the batch is empty again.
   void shade(glm::vec3* colors);
+  // The same into a frame's colours: image[at[i]] = that colour, written in the order the
+  // hits were added (where two share a sample, the later one stays), with no copy between.
+  void shade(glm::vec3* image, const size_t* at);
 
  private:
   using Lanes = float[kShadeLanes];
@@ -60,12 +63,15 @@ class ShadeBatch {
   void fetch_from_mesh();
   void set_materials();
   void shade_lanes();
-  template <bool kFlat>
+  void shade_lanes_of_hits();
+  template <bool kFlat, bool kUniform>
   void orient_lanes();
   template <bool kSpecular>
   void light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal, const Vec3Lanes& kd,
                    Vec3Lanes& color);
   void write_colors(glm::vec3* colors) const;
+  void write_colors(glm::vec3* image, const size_t* at) const;
+  void finish();
 
   const ShadingContext& context_;
   // What the mode reads, fixed for the batch's life.
@@ -85,6 +91,10 @@ class ShadeBatch {
   int count_ = 0;
   const TriangleMesh* mesh_ = nullptr;  // set while the lanes added from it wait to be fetched
   bool by_triangle_ = false;            // lanes were added by triangle
+  // Every lane's hit is on one triangle (from the mesh): its vertices, not the lane arrays
+  // (p_, n_ hold them only for gouraud).
+  bool uniform_ = false;
+  glm::vec3 uniform_p_[3] = {}, uniform_n_[3] = {};
 
   // Per lane: the hits as added and split, structure of arrays ([vertex][axis][lane] and
   // [axis][lane]).

@@ -13,6 +13,15 @@
 
 namespace rvr::raster::tiled {
 
+// What a passing fragment stores at once, before its colour: its triangle id, and its depth
+// where the depth test has not already written it (the z-buffer is the frame's depth). Its
+// colour follows, white or shaded; every channel of a sample is written in the order the
+// fragments passed, so the last one to pass is what each holds.
+inline void store_visibility(const FrameTargets& targets, size_t sample, const Hit& hit) {
+  targets.frame->triangle[sample] = hit.triangle;
+  if (!targets.depth_test) targets.frame->depth[sample] = hit.depth;
+}
+
 class ShadeInBatches {
  public:
   explicit ShadeInBatches(const FrameTargets& targets)
@@ -21,7 +30,8 @@ class ShadeInBatches {
   void begin(const SetupTriangle& t, const BatchView& batch) { triangle_.begin(t, batch); }
 
   void shade(size_t sample, const Hit& hit) {
-    waiting_[batch_shader_.size()] = {sample, hit};
+    store_visibility(targets_, sample, hit);
+    waiting_[batch_shader_.size()] = sample;
     if (const TriangleMesh* mesh = triangle_.batch().mesh) {
       // in memory: the batch fetches the attributes of all its lanes at once when it shades
       batch_shader_.add(*mesh, hit);
@@ -31,25 +41,14 @@ class ShadeInBatches {
     if (batch_shader_.full()) flush();
   }
 
-  // Shades and stores the fragments that wait.
-  void flush() {
-    if (batch_shader_.size() == 0) return;
-    const int n = batch_shader_.size();
-    glm::vec3 colors[kShadeLanes];
-    batch_shader_.shade(colors);
-    for (int k = 0; k < n; ++k)
-      targets_.frame->store(waiting_[k].sample, waiting_[k].hit, colors[k]);
-  }
+  // Shades the fragments that wait, into their samples' colours.
+  void flush() { batch_shader_.shade(targets_.frame->color.data(), waiting_); }
 
  private:
   const FrameTargets& targets_;
   TriangleAttributes triangle_;
   ShadeBatch batch_shader_;
-  struct Waiting {
-    size_t sample;
-    Hit hit;
-  };
-  Waiting waiting_[kShadeLanes];
+  size_t waiting_[kShadeLanes];  // the waiting fragments' samples
 };
 
 using BatchedWriter = FragmentWriter<ShadeInBatches>;
@@ -60,7 +59,10 @@ class StoreWhite {
  public:
   explicit StoreWhite(const FrameTargets& targets) : targets_(targets) {}
   void begin(const SetupTriangle&, const BatchView&) {}
-  void shade(size_t sample, const Hit& hit) { targets_.frame->store(sample, hit, glm::vec3(1.0f)); }
+  void shade(size_t sample, const Hit& hit) {
+    store_visibility(targets_, sample, hit);
+    targets_.frame->color[sample] = glm::vec3(1.0f);
+  }
   void flush() {}
 
  private:

@@ -382,30 +382,30 @@ enum class TileWork {
 
 inline Hit miss_hit() { return {kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()}; }
 
-// Pass 3: the hits shaded sixteen at a time in SIMD lanes (common/shade_batch.h), or white
-// (Store), each handed to store(slot, hit, colour) in hit_slots' order.
-template <TileWork Work, class StoreHit>
-void shade_hits(const EmbreeFrameJob& job, TileScratch& scratch, StoreHit store) {
-  glm::vec3 colors[kShadeLanes];
-  if constexpr (Work == TileWork::Store)
-    std::fill(std::begin(colors), std::end(colors), glm::vec3(1.0f));
+// Pass 3: the hits stored into `target` at index_of(slot) in hit_slots' order: their depths
+// and ids, and their colours shaded sixteen at a time in SIMD lanes (common/shade_batch.h),
+// written by the batch straight into the target's colours, or white (Store).
+template <TileWork Work, class IndexOf>
+void shade_hits(const EmbreeFrameJob& job, TileScratch& scratch, Frame& target, IndexOf index_of) {
   const size_t lights = job.shading.lights.size();
   const size_t count = scratch.hit_slots.size();
   for (size_t first = 0; first < count; first += kShadeLanes) {
     const size_t last = std::min(count, first + kShadeLanes);
-    if constexpr (Work == TileWork::Shade) {
-      ShadeBatch& batch = *scratch.batch;
-      for (size_t h = first; h < last; ++h) {
-        const uint16_t j = scratch.hit_slots[h];
-        const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
-        batch.add(job.scene.mesh, scratch.hits[j], lit);
-      }
-      batch.shade(colors);
-    }
+    size_t at[kShadeLanes];
     for (size_t h = first; h < last; ++h) {
       const uint16_t j = scratch.hit_slots[h];
-      store(j, scratch.hits[j], colors[h - first]);
+      const Hit& hit = scratch.hits[j];
+      const size_t i = at[h - first] = index_of(j);
+      target.depth[i] = hit.depth;
+      target.triangle[i] = hit.triangle;
+      if constexpr (Work == TileWork::Shade) {
+        const float* lit = job.shadows ? &scratch.visibility[size_t(j) * lights] : nullptr;
+        scratch.batch->add(job.scene.mesh, hit, lit);
+      } else {
+        target.color[i] = glm::vec3(1.0f);
+      }
     }
+    if constexpr (Work == TileWork::Shade) scratch.batch->shade(target.color.data(), at);
   }
 }
 
@@ -445,9 +445,8 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   // Pass 3: shade the hits into the tile's image over its misses; copy the image out, and put
   // its misses back.
   Frame& image = scratch.image;
-  shade_hits<Work>(job, scratch, [&](int j, const Hit& hit, glm::vec3 rgb) {
-    image.store(tile_image_index(tile, slot_sample(tile, j), image), hit, rgb);
-  });
+  shade_hits<Work>(job, scratch, image,
+                   [&](int j) { return tile_image_index(tile, slot_sample(tile, j), image); });
   copy_tile_image(image, tile, *frame);
   for (const uint16_t j : scratch.hit_slots)
     image.store(tile_image_index(tile, slot_sample(tile, j), image), miss_hit(),
@@ -494,9 +493,9 @@ uint64_t render_shuffled_batch(const EmbreeFrameJob& job, const ShuffledBatch& b
 
   if (Work == TileWork::Shade && job.shadows) trace_shadow_rays(job, scratch);
   Frame& f = *frame;
-  shade_hits<Work>(job, scratch, [&](int j, const Hit& hit, glm::vec3 rgb) {
+  shade_hits<Work>(job, scratch, f, [&](int j) {
     const SlotSample ss = sample_of(j);
-    f.store(f.index(ss.x, ss.y, ss.s), hit, rgb);
+    return f.index(ss.x, ss.y, ss.s);
   });
   // hit_slots is in slot order: the slots between its entries are the misses.
   const size_t count = scratch.hit_slots.size();

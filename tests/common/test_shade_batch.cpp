@@ -3,6 +3,7 @@
 // hits were added.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -35,34 +36,52 @@ struct Sample {
 };
 
 // with_visibility: the share of samples that come with light visibility (else null: all lit);
-// 1 shadows every light of those that do.
+// 1 shadows every light of those that do. run: each run of that many samples is on one
+// triangle (a batch of one triangle's fragments, as a large triangle gives).
 std::vector<Sample> random_samples(const Scene& scene, uint32_t seed, size_t count,
-                                   float with_visibility = 0.5f) {
+                                   float with_visibility = 0.5f, size_t run = 1) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<float> unit(0.0f, 1.0f);
   std::uniform_int_distribution<uint32_t> triangle(0, uint32_t(scene.mesh.triangle_count() - 1));
   std::vector<Sample> samples(count);
-  for (Sample& s : samples) {
+  uint32_t run_triangle = 0;
+  for (size_t i = 0; i < count; ++i) {
+    Sample& s = samples[i];
     float b1 = unit(rng), b2 = unit(rng);
     if (b1 + b2 > 1.0f) b1 = 1.0f - b1, b2 = 1.0f - b2;
-    s.hit = Hit{triangle(rng), b1, b2, 1.0f + unit(rng)};
+    if (i % run == 0) run_triangle = triangle(rng);
+    s.hit = Hit{run_triangle, b1, b2, 1.0f + unit(rng)};
     for (float& v : s.visibility) v = with_visibility == 1.0f || unit(rng) < 0.3f ? 0.0f : 1.0f;
     s.with_visibility = unit(rng) < with_visibility;
   }
   return samples;
 }
 
-// Shades `samples` in batches of `lanes` (adding by triangle or from the mesh) and compares
-// every colour with shade()'s.
+// Where the batch's lanes go in an image, for ShadeBatch::shade(image, at): one run of
+// adjacent samples after an untouched one (lane i at 1 + i), or runs with gaps between them
+// (lane i at i + i / 5) and, in batches of more than two, the last lane on the sample of the
+// last but two (a sample two fragments pass: the later wins).
+std::vector<size_t> image_samples(size_t lanes, bool one_run) {
+  std::vector<size_t> at;
+  for (size_t i = 0; i < lanes; ++i) at.push_back(one_run ? 1 + i : i + i / 5);
+  if (!one_run && lanes > 2) at.back() = at[lanes - 3];
+  return at;
+}
+
+// Shades `samples` in batches of `lanes` (adding by triangle or from the mesh), every other
+// batch into an image (shade(image, at), in one run or several), and compares every colour with
+// shade()'s; the image's samples that no lane names keep their colour.
 void expect_batch_matches_shade(const Scene& scene, const Camera& camera, ShadingMode mode,
-                                int lanes, bool from_mesh, float with_visibility = 0.5f) {
+                                int lanes, bool from_mesh, float with_visibility = 0.5f,
+                                size_t run = 1) {
   const ShadingContext context = make_shading_context(scene, camera, mode);
   const std::vector<Sample> samples =
-      random_samples(scene, 7u + uint32_t(lanes), 997, with_visibility);
+      random_samples(scene, 7u + uint32_t(lanes), 997, with_visibility, run);
   ShadeBatch batch(context);
   glm::vec3 colors[kShadeLanes];
-  size_t mismatches = 0, first = 0;
-  for (size_t begin = 0; begin < samples.size(); begin += size_t(lanes)) {
+  const glm::vec3 untouched(-1.0f);
+  size_t mismatches = 0, first = 0, batches = 0;
+  for (size_t begin = 0; begin < samples.size(); begin += size_t(lanes), ++batches) {
     const size_t end = std::min(samples.size(), begin + size_t(lanes));
     for (size_t i = begin; i < end; ++i) {
       const Sample& s = samples[i];
@@ -73,18 +92,35 @@ void expect_batch_matches_shade(const Scene& scene, const Camera& camera, Shadin
         batch.add(scene.mesh.triangle(s.hit.triangle), s.hit, lit);
     }
     ASSERT_EQ(batch.size(), int(end - begin));
-    batch.shade(colors);
+    const bool into_image = batches % 2 == 1;
+    const std::vector<size_t> at = image_samples(end - begin, batches % 4 == 3);
+    std::vector<glm::vec3> image(at.empty() ? 0 : *std::max_element(at.begin(), at.end()) + 2,
+                                 untouched);
+    if (into_image)
+      batch.shade(image.data(), at.data());
+    else
+      batch.shade(colors);
     EXPECT_EQ(batch.size(), 0);
+    std::vector<bool> named(image.size(), false);
     for (size_t i = begin; i < end; ++i) {
       const Sample& s = samples[i];
       const glm::vec3 expected = shade(context, scene.mesh.triangle(s.hit.triangle), s.hit,
                                        s.with_visibility ? s.visibility : nullptr);
-      if (!same_bits(colors[i - begin], expected) && mismatches++ == 0) first = i;
+      const size_t lane = i - begin;
+      // in the image, a lane whose sample a later lane names is overwritten: not compared
+      const bool overwritten = into_image && std::find(at.begin() + std::ptrdiff_t(lane) + 1,
+                                                       at.end(), at[lane]) != at.end();
+      if (into_image) named[at[lane]] = true;
+      const glm::vec3 got = into_image ? image[at[lane]] : colors[lane];
+      if (!overwritten && !same_bits(got, expected) && mismatches++ == 0) first = i;
     }
+    for (size_t j = 0; j < image.size(); ++j)
+      if (into_image && !named[j] && !same_bits(image[j], untouched) && mismatches++ == 0)
+        first = begin;
   }
   EXPECT_EQ(mismatches, 0u) << to_string(mode) << ", " << lanes << " lanes"
-                            << (from_mesh ? ", from the mesh" : ", by triangle")
-                            << "; first mismatch: sample " << first;
+                            << (from_mesh ? ", from the mesh" : ", by triangle") << ", runs of "
+                            << run << "; first mismatch: sample " << first;
 }
 
 TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
@@ -98,7 +134,8 @@ TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
           ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
       for (int lanes : {1, 5, kShadeLanes})
         for (bool from_mesh : {false, true})
-          expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh);
+          for (size_t run : {size_t(1), size_t(lanes)})
+            expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh, 0.5f, run);
 }
 
 // One material on the whole mesh, as most scenes have: the batch's single-material paths.
@@ -160,16 +197,18 @@ TEST(ShadeBatch, EveryModeSurfaceLightAndVisibilityGivesShadesBits) {
                {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
                 ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
             for (int lanes : {3, kShadeLanes})
-              for (bool from_mesh : {false, true}) {
-                SCOPED_TRACE("surface " + std::to_string(int(surface)) + ", lights " +
-                             std::to_string(int(lights)) + ", visibility " +
-                             std::to_string(int(visibility)) +
-                             (params.eye == inside.eye ? ", inside" : ", outside"));
-                expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh,
-                                           visibility == Visibility::None     ? 0.0f
-                                           : visibility == Visibility::Random ? 0.5f
-                                                                              : 1.0f);
-              }
+              for (bool from_mesh : {false, true})
+                for (size_t run : {size_t(1), size_t(lanes)}) {  // one triangle per batch
+                  SCOPED_TRACE("surface " + std::to_string(int(surface)) + ", lights " +
+                               std::to_string(int(lights)) + ", visibility " +
+                               std::to_string(int(visibility)) +
+                               (params.eye == inside.eye ? ", inside" : ", outside"));
+                  expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh,
+                                             visibility == Visibility::None     ? 0.0f
+                                             : visibility == Visibility::Random ? 0.5f
+                                                                                : 1.0f,
+                                             run);
+                }
     }
 }
 
