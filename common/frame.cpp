@@ -10,6 +10,7 @@
 #include "common/error.h"
 #include "common/samples.h"
 #include "common/stats.h"
+#include "common/tsan_handoff.h"
 
 namespace rvr {
 
@@ -54,11 +55,14 @@ void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool 
 }
 
 void Frame::clear_all(glm::vec3 background) {
+  tsan_fork();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, clear_slice_count()),
                     [&](const tbb::blocked_range<size_t>& r) {
+                      const TsanTask task;
                       for (size_t slice = r.begin(); slice != r.end(); ++slice)
                         clear_slice(slice, background);
                     });
+  tsan_join();
 }
 
 void Frame::clear_slice(size_t slice, glm::vec3 background) {

@@ -12,6 +12,7 @@
 #include "common/error.h"
 #include "common/hit.h"
 #include "common/options.h"
+#include "common/tsan_handoff.h"
 
 namespace rvr {
 
@@ -286,8 +287,10 @@ class GeneratorStream final : public TriangleStream {
       const size_t n = size_t(std::min<uint64_t>(triangles.size(), total - first));
       // Each triangle is a function of its index alone, so the threads fill the chunk in any
       // order with the same result; one thread alone took as long as rendering it.
+      tsan_fork();
       tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 12),
                         [&](const tbb::blocked_range<size_t>& range) {
+                          const TsanTask task;
                           for (size_t k = range.begin(); k != range.end(); ++k) {
                             const uint64_t id = first + k;
                             const glm::uvec3 index = generator_->triangle(id);
@@ -301,6 +304,7 @@ class GeneratorStream final : public TriangleStream {
                             ids[k] = uint32_t(id);
                           }
                         });
+      tsan_join();
       consume(std::span<const Triangle>(triangles.data(), n),
               std::span<const uint32_t>(ids.data(), n));
     }
@@ -421,7 +425,9 @@ Scene generate_scene(const Generator& g, const std::string& uri) {
   mesh.indices.resize(triangles);
   mesh.materials.resize(triangles);
   // Each element depends only on its index, so filling in parallel is deterministic.
+  tsan_fork();
   tbb::parallel_for(tbb::blocked_range<uint64_t>(0, vertices, 4096), [&](const auto& r) {
+    const TsanTask task;
     for (uint64_t v = r.begin(); v < r.end(); ++v) {
       mesh.positions[v] = g.position(v);
       mesh.normals[v] = g.normal(v);
@@ -429,30 +435,38 @@ Scene generate_scene(const Generator& g, const std::string& uri) {
     }
   });
   tbb::parallel_for(tbb::blocked_range<uint64_t>(0, triangles, 4096), [&](const auto& r) {
+    const TsanTask task;
     for (uint64_t t = r.begin(); t < r.end(); ++t) {
       mesh.indices[t] = g.triangle(t);
       mesh.materials[t] = g.material(t);
     }
   });
+  tsan_join();
   scene.parts.push_back({uri, 0, size_t(triangles)});
   return scene;
 }
 
 Bounds generator_bounds(const Generator& g) {
   // min and max are exact, so the parallel reduction gives the same bounds in any order.
-  return tbb::parallel_reduce(
+  tsan_fork();
+  const Bounds bounds = tbb::parallel_reduce(
       tbb::blocked_range<uint64_t>(0, g.vertex_count(), 1 << 14), Bounds{},
       [&](const tbb::blocked_range<uint64_t>& r, Bounds b) {
+        const TsanTask task;
         for (uint64_t v = r.begin(); v < r.end(); ++v) b.grow(g.position(v));
         return b;
       },
       [](Bounds a, const Bounds& b) {
+        const TsanTask task;
+        tsan_join();  // b is what another task found
         if (!b.empty()) {
           a.grow(b.lo);
           a.grow(b.hi);
         }
         return a;
       });
+  tsan_join();
+  return bounds;
 }
 
 std::unique_ptr<TriangleStream> stream_generator(std::unique_ptr<Generator> generator) {

@@ -8,6 +8,7 @@
 
 #include "common/render_progress.h"
 #include "common/streaming_copy.h"
+#include "common/tsan_handoff.h"
 
 namespace rvr {
 
@@ -51,9 +52,11 @@ void for_each_tile(int width, int height, int threads,
     return;
   }
   tbb::task_arena arena(threads);
+  tsan_fork();
   arena.execute([&] {
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
+          const TsanTask task;
           const int worker = tbb::this_task_arena::current_thread_index();
           for (int i = r.begin(); i < r.end(); ++i) {
             tile_fn(make_tile(i), worker);
@@ -62,6 +65,7 @@ void for_each_tile(int width, int height, int threads,
           streaming_copy_fence();  // once per range: a fence waits for every store in flight
         });
   });
+  tsan_join();
 }
 
 }  // namespace rvr

@@ -28,6 +28,7 @@
 
 #include "common/frame.h"
 #include "common/parallel.h"
+#include "common/tsan_handoff.h"
 #include "raster/pipeline.h"
 #include "raster/raster_renderer.h"
 #include "raster/render_targets.h"
@@ -80,14 +81,19 @@ class TiledFrame {
   // way out of the arena (an error from a stream included), so no task outlives the arena.
   void start_clear(tbb::task_group& clearing) {
     clearing_ = &clearing;
+    tsan_fork();
     clearing.run([this] {
+      const TsanTask task;
+      tsan_fork();
       tbb::parallel_for(
           tbb::blocked_range<size_t>(0, buffers_.clear_slices(), 1),
           [this](const tbb::blocked_range<size_t>& range) {
+            const TsanTask task;
             for (size_t slice = range.begin(); slice != range.end(); ++slice)
               buffers_.clear_slice(slice);
           },
           tbb::simple_partitioner());
+      tsan_join();
     });
   }
   // The vertex stage once per vertex (each is shared by about six triangles of a closed
@@ -96,11 +102,14 @@ class TiledFrame {
     PhaseTimer timer(stats_, Phase::Build);
     projected_.resize(mesh.vertex_count());
     stats_.memory.add(MemoryCategory::Scratch, projected_bytes());
+    tsan_fork();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, projected_.size(), 1 << 14),
                       [&](const tbb::blocked_range<size_t>& range) {
+                        const TsanTask task;
                         project_vertices(context_.front_end, mesh.positions.data() + range.begin(),
                                          range.size(), projected_.data() + range.begin());
                       });
+    tsan_join();
   }
 
   // Front end and binning of one batch, one chunk per task.
@@ -108,9 +117,11 @@ class TiledFrame {
     chunk_count_ = (batch.count + kChunkTriangles - 1) / kChunkTriangles;
     reserve_chunks(chunk_count_);
     PhaseTimer timer(stats_, Phase::Build);
+    tsan_fork();
     tbb::parallel_for(
         tbb::blocked_range<size_t>(0, chunk_count_, 1),
         [&](const tbb::blocked_range<size_t>& range) {
+          const TsanTask task;
           std::vector<uint32_t>& counts = counts_[worker_index()];
           for (size_t c = range.begin(); c != range.end(); ++c)
             build_chunk(context_.front_end, tiles_, batch,
@@ -118,6 +129,7 @@ class TiledFrame {
                         std::min(batch.count, (c + 1) * kChunkTriangles), chunks_[c], counts);
         },
         tbb::simple_partitioner());
+    tsan_join();
     int64_t bytes = 0;
     for (const Chunk& chunk : chunks_) bytes += int64_t(chunk.bytes());
     stats_.memory.add(MemoryCategory::Bins, bytes - booked_bins_);
@@ -128,9 +140,12 @@ class TiledFrame {
   void draw_tiles(const BatchView& batch) {
     PhaseTimer timer(stats_, Phase::Render);
     clearing_->wait();
+    tsan_join();  // the clear's
+    tsan_fork();
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles_.count(), 1),
         [&](const tbb::blocked_range<int>& range) {
+          const TsanTask task;
           Writer writer(buffers_.targets(), raster_counters_[worker_index()]);
           TileRasterizer rasterizer(context_.grid, context_.options.span_limit, writer);
           for (int t = range.begin(); t != range.end(); ++t)
@@ -138,6 +153,7 @@ class TiledFrame {
           writer.flush();
         },
         tbb::simple_partitioner());
+    tsan_join();
     for (size_t c = 0; c < chunk_count_; ++c) front_counters_.merge(chunks_[c].counters);
   }
 
@@ -266,6 +282,7 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer<Writer>> {
         if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
       });
       clearing.wait();  // a stream of no triangles draws nothing, and still clears
+      tsan_join();
     });
     frame.release_memory();
     RasterCounters raster = frame.raster_counters();
