@@ -83,6 +83,8 @@ class TileRasterizer {
       for (int j = 0; j < 3; ++j) m_[i][j] = F32x8{} + w.m[i][j];
     }
     min_inv_depth_ = F32x8{} + w.min_inv_depth;
+    last_x_ = tile.x1 - 1;  // where the cost view books lanes beyond the tile
+    last_y_ = tile.y1 - 1;
     if (one_vector_rows) return narrow(box);
     for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
       lane_offset_[i] = e_.a[i] * kLaneColumn + e_.b[i] * kLaneRow;
@@ -214,14 +216,16 @@ class TileRasterizer {
     return ~negative_lanes(any_negative) & 0xFFu;
   }
 
-  // What test_lanes counted (3 values per lane), booked to each lane's sample; a lane off
-  // the screen is booked to the nearest pixel on it, so the costs sum to the counter.
+  // What test_lanes counted (3 values per lane), booked to each lane's sample; a lane beyond
+  // the tile (narrow's lanes past the box, a leaf's off the screen) is booked to the nearest
+  // pixel of the tile, so the costs sum to the counter and a thread books only samples of
+  // the tile it draws (a lane in the next tile raced with the thread drawing that one).
   template <class SampleOfLane>
   void count_lane_edges(SampleOfLane sample_of) {
     for (int l = 0; l < kLanes; ++l) writer_.count_edges(sample_of(l), 3);
   }
   size_t clamped_index(int x, int y, int s) const {
-    return grid_index(grid_, std::min(x, grid_.width - 1), std::min(y, grid_.height - 1), s);
+    return grid_index(grid_, std::min(x, last_x_), std::min(y, last_y_), s);
   }
 
   // The fragments of the lanes in mask; sample_of(l) is lane l's sample index. Step 1 of the
@@ -257,6 +261,7 @@ class TileRasterizer {
   F32x8 inv_w_[3];  // the vertices' 1 / w, broadcast
   F32x8 m_[3][3];   // the unsnapped weights (raster/unsnapped.h), broadcast
   F32x8 min_inv_depth_;
+  int last_x_ = 0, last_y_ = 0;  // the tile's last column and row
 };
 
 }  // namespace rvr::raster::tiled

@@ -10,6 +10,8 @@
 #include "raster/fixed_point.h"
 #include "raster/fragment.h"
 #include "raster/setup.h"
+#include "raster/tiled/batched_shading.h"
+#include "raster/tiled/tile_rasterizer.h"
 #include "raster/traverse.h"
 #include "raster/zbuffer.h"
 
@@ -115,6 +117,41 @@ TEST(CostCounts, DepthTestsAndShadingCountTheCoveredSamples) {
                   counted && OneTriangle::inside(x, y) ? 1u : 0u)
             << to_string(m) << " " << x << "," << y;
   }
+}
+
+// raster:tiled draws 64x64 tiles on several threads, each tile's samples by one thread:
+// its cost view must book every edge test inside the tile being drawn. A triangle at most 8
+// pixels wide tests a whole 8-lane row; where the row runs past the tile, those lanes were
+// booked to the next tile's pixels, which another thread may be drawing (a lost update: a
+// flaky EveryRasterMeasureSumsToItsCounter).
+TEST(CostCounts, TiledBooksEveryEdgeTestInsideTheTileItDraws) {
+  constexpr int kWidth = 128, kHeight = 8;
+  const raster::tiled::Rect tile{0, 0, 64, kHeight};
+  // pixels [58, 62] x [1, 5]: 5 wide, so one vector per row, lanes 58 to 65
+  const int32_t x[3] = {fx(58.5), fx(62.5), fx(58.5)}, y[3] = {fx(1.5), fx(1.5), fx(5.5)};
+  const float inv_w[3] = {1, 1, 1};
+  raster::SetupTriangle t;
+  ASSERT_TRUE(raster::setup_triangle(x, y, inv_w, nullptr, kWidth, kHeight, 0, 0, t));
+  Frame frame = Frame::allocate(kWidth, kHeight, 1, glm::vec3(0.0f), true, nullptr);
+  raster::ZBuffer zbuffer(frame.depth.data());
+  std::vector<glm::vec2> bary(frame.sample_count());
+  ShadingContext shading;
+  raster::FrameTargets targets{&frame, &zbuffer, bary.data(), &shading};
+  targets.cost_measure = CostMeasure::Edges;
+  raster::RasterCounters counters;
+  raster::tiled::DepthOnlyWriter writer(targets, counters);
+  raster::BatchView batch;
+  writer.begin(t, batch, nullptr);
+  const raster::SampleGrid grid = raster::make_sample_grid(kWidth, kHeight, 1);
+  raster::tiled::TileRasterizer<raster::tiled::DepthOnlyWriter> rasterizer(grid, 32, writer);
+  rasterizer.draw(t, tile);
+  for (int py = 0; py < kHeight; ++py)
+    for (int px = tile.x1; px < kWidth; ++px)
+      EXPECT_EQ(frame.cost[frame.index(px, py)], 0u)
+          << "booked outside the tile: " << px << "," << py;
+  const std::vector<uint32_t> cost(frame.cost.begin(), frame.cost.end());
+  EXPECT_EQ(sum(cost), counters.edge_evaluations);
+  EXPECT_GT(counters.covered, 0u);
 }
 
 // ---- whole renderers: the cost sums to its counter ---------------------------------------
