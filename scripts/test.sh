@@ -39,8 +39,9 @@ if [ ${#legs[@]} -eq 0 ]; then
 fi
 
 # The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
-# memory ledger), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
-threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming'
+# memory ledger, raster:tiled's cost view, whose tiles once raced on their neighbours'
+# samples), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
+threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming|CostCounts'
 
 # Left out of the sanitize leg: raycast:brute's pixels x triangles loops over every built-in
 # scene (the bunny included) and over 20 random views; under ASan at -O1 on a loaded machine
@@ -89,8 +90,10 @@ for l in "${legs[@]}"; do
         # only the suites that hold threaded tests (CTest lists the others as not built,
         # which the filter leaves out)
         scripts/build.sh --thread rvr_common_tests rvr_raycast_tests rvr_raster_tests \
-          rvr_equivalence_tests
-        TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
+          rvr_equivalence_tests rvr_viz_tests
+        # history_size=7: the longest history TSan keeps, so that it can still show where an
+        # old write was (scripts/tsan.supp matches TBB's own frames on either side of a race)
+        TSAN_OPTIONS="halt_on_error=1 history_size=7 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
           run_ctest build-thread -R "$threaded_tests" ;;
       fuzz)
         for target in $(scripts/fuzz.sh --list); do
