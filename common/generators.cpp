@@ -448,23 +448,24 @@ Scene generate_scene(const Generator& g, const std::string& uri) {
 
 Bounds generator_bounds(const Generator& g) {
   // min and max are exact, so the parallel reduction gives the same bounds in any order.
+  // The tasks read these two by reference: made before tsan_fork(), so TSan sees them made.
+  const auto grow = [&](const tbb::blocked_range<uint64_t>& r, Bounds b) {
+    const TsanTask task;
+    for (uint64_t v = r.begin(); v < r.end(); ++v) b.grow(g.position(v));
+    return b;
+  };
+  const auto combine = [](Bounds a, const Bounds& b) {
+    const TsanTask task;
+    tsan_join();  // b is what another task found
+    if (!b.empty()) {
+      a.grow(b.lo);
+      a.grow(b.hi);
+    }
+    return a;
+  };
   tsan_fork();
   const Bounds bounds = tbb::parallel_reduce(
-      tbb::blocked_range<uint64_t>(0, g.vertex_count(), 1 << 14), Bounds{},
-      [&](const tbb::blocked_range<uint64_t>& r, Bounds b) {
-        const TsanTask task;
-        for (uint64_t v = r.begin(); v < r.end(); ++v) b.grow(g.position(v));
-        return b;
-      },
-      [](Bounds a, const Bounds& b) {
-        const TsanTask task;
-        tsan_join();  // b is what another task found
-        if (!b.empty()) {
-          a.grow(b.lo);
-          a.grow(b.hi);
-        }
-        return a;
-      });
+      tbb::blocked_range<uint64_t>(0, g.vertex_count(), 1 << 14), Bounds{}, grow, combine);
   tsan_join();
   return bounds;
 }
