@@ -28,12 +28,16 @@ for a in "$@"; do
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
   esac
 done
-# What CI runs: the legs known to pass from a clean clone inside CI's 90 minutes. Not yet
-# the others: the thread leg stops at ThreadSanitizer reports inside oneTBB's and Embree's
-# own code (Debian's libtbb is not built with TSan, so it cannot see TBB hand a task from
-# one thread to another), and no whole run of the sanitize and fuzz legs on a clean clone
-# has been timed. Each joins this list once it has passed such a run (issue 16, part 7).
-ci_legs=(release)
+# What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
+# two cores, judged by their CPU time over two cores where the machine was shared (the
+# commit bodies have the figures). Not yet the others:
+#   thread    passes on the threaded raycast and raster suites (nothing reported but TBB's
+#             and Embree's own code, scripts/tsan.supp), but no whole run from a clean clone,
+#             with the common, equivalence and viz suites, has finished yet;
+#   sanitize  no whole run from a clean clone has been timed: its build (every target under
+#             ASan at -O1) is the biggest of all.
+# Each joins this list once it has passed such a run (issue 16, part 7).
+ci_legs=(release fuzz)
 if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
