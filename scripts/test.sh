@@ -30,14 +30,10 @@ for a in "$@"; do
 done
 # What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
 # two cores, judged by their CPU time over two cores where the machine was shared (the
-# commit bodies have the figures). Not yet the others:
-#   thread    passes on the threaded raycast and raster suites (nothing reported but TBB's
-#             and Embree's own code, scripts/tsan.supp), but no whole run from a clean clone,
-#             with the common, equivalence and viz suites, has finished yet;
-#   sanitize  no whole run from a clean clone has been timed: its build (every target under
-#             ASan at -O1) is the biggest of all.
-# Each joins this list once it has passed such a run (issue 16, part 7).
-ci_legs=(release fuzz)
+# commit bodies have the figures). Not yet the sanitize leg: no whole run of it from a clean
+# clone has been timed, and its build (every target under ASan at -O1) is the biggest of
+# all. It joins this list once it has passed such a run (issue 16, part 7).
+ci_legs=(release fuzz thread)
 if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
