@@ -28,19 +28,20 @@ for a in "$@"; do
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
   esac
 done
-# What CI runs: the legs known to pass from a clean clone inside CI's 90 minutes. Not yet
-# the others: the thread leg stops at ThreadSanitizer reports inside oneTBB's and Embree's
-# own code (Debian's libtbb is not built with TSan, so it cannot see TBB hand a task from
-# one thread to another), and no whole run of the sanitize and fuzz legs on a clean clone
-# has been timed. Each joins this list once it has passed such a run (issue 16, part 7).
-ci_legs=(release)
+# What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
+# two cores, judged by their CPU time over two cores where the machine was shared (the
+# commit bodies have the figures). Not yet the sanitize leg: no whole run of it from a clean
+# clone has been timed, and its build (every target under ASan at -O1) is the biggest of
+# all. It joins this list once it has passed such a run (issue 16, part 7).
+ci_legs=(release fuzz thread)
 if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
 
 # The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
-# memory ledger), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
-threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming'
+# memory ledger, raster:tiled's cost view, whose tiles once raced on their neighbours'
+# samples), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
+threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming|CostCounts'
 
 # Left out of the sanitize leg: raycast:brute's pixels x triangles loops over every built-in
 # scene (the bunny included) and over 20 random views; under ASan at -O1 on a loaded machine
@@ -89,8 +90,10 @@ for l in "${legs[@]}"; do
         # only the suites that hold threaded tests (CTest lists the others as not built,
         # which the filter leaves out)
         scripts/build.sh --thread rvr_common_tests rvr_raycast_tests rvr_raster_tests \
-          rvr_equivalence_tests
-        TSAN_OPTIONS="halt_on_error=1 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
+          rvr_equivalence_tests rvr_viz_tests
+        # history_size=7: the longest history TSan keeps, so that it can still show where an
+        # old write was (scripts/tsan.supp matches TBB's own frames on either side of a race)
+        TSAN_OPTIONS="halt_on_error=1 history_size=7 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
           run_ctest build-thread -R "$threaded_tests" ;;
       fuzz)
         for target in $(scripts/fuzz.sh --list); do
