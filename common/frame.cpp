@@ -57,11 +57,10 @@ void Frame::reset(int width_, int height_, int spp_, glm::vec3 background, bool 
 void Frame::clear_all(glm::vec3 background) {
   tsan_fork();
   tbb::parallel_for(tbb::blocked_range<size_t>(0, clear_slice_count()),
-                    [&](const tbb::blocked_range<size_t>& r) {
-                      const TsanTask task;
+                    tsan_task([&](const tbb::blocked_range<size_t>& r) {
                       for (size_t slice = r.begin(); slice != r.end(); ++slice)
                         clear_slice(slice, background);
-                    });
+                    }));
   tsan_join();
 }
 

@@ -1,7 +1,6 @@
 #include "common/generators.h"
 
 #include <tbb/parallel_for.h>
-#include <tbb/parallel_reduce.h>
 
 #include <algorithm>
 #include <cmath>
@@ -289,8 +288,7 @@ class GeneratorStream final : public TriangleStream {
       // order with the same result; one thread alone took as long as rendering it.
       tsan_fork();
       tbb::parallel_for(tbb::blocked_range<size_t>(0, n, 1 << 12),
-                        [&](const tbb::blocked_range<size_t>& range) {
-                          const TsanTask task;
+                        tsan_task([&](const tbb::blocked_range<size_t>& range) {
                           for (size_t k = range.begin(); k != range.end(); ++k) {
                             const uint64_t id = first + k;
                             const glm::uvec3 index = generator_->triangle(id);
@@ -303,7 +301,7 @@ class GeneratorStream final : public TriangleStream {
                             t.material = generator_->material(id);
                             ids[k] = uint32_t(id);
                           }
-                        });
+                        }));
       tsan_join();
       consume(std::span<const Triangle>(triangles.data(), n),
               std::span<const uint32_t>(ids.data(), n));
@@ -426,47 +424,46 @@ Scene generate_scene(const Generator& g, const std::string& uri) {
   mesh.materials.resize(triangles);
   // Each element depends only on its index, so filling in parallel is deterministic.
   tsan_fork();
-  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, vertices, 4096), [&](const auto& r) {
-    const TsanTask task;
-    for (uint64_t v = r.begin(); v < r.end(); ++v) {
-      mesh.positions[v] = g.position(v);
-      mesh.normals[v] = g.normal(v);
-      mesh.uvs[v] = g.uv(v);
-    }
-  });
-  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, triangles, 4096), [&](const auto& r) {
-    const TsanTask task;
-    for (uint64_t t = r.begin(); t < r.end(); ++t) {
-      mesh.indices[t] = g.triangle(t);
-      mesh.materials[t] = g.material(t);
-    }
-  });
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, vertices, 4096), tsan_task([&](const auto& r) {
+                      for (uint64_t v = r.begin(); v < r.end(); ++v) {
+                        mesh.positions[v] = g.position(v);
+                        mesh.normals[v] = g.normal(v);
+                        mesh.uvs[v] = g.uv(v);
+                      }
+                    }));
+  tbb::parallel_for(tbb::blocked_range<uint64_t>(0, triangles, 4096), tsan_task([&](const auto& r) {
+                      for (uint64_t t = r.begin(); t < r.end(); ++t) {
+                        mesh.indices[t] = g.triangle(t);
+                        mesh.materials[t] = g.material(t);
+                      }
+                    }));
   tsan_join();
   scene.parts.push_back({uri, 0, size_t(triangles)});
   return scene;
 }
 
 Bounds generator_bounds(const Generator& g) {
-  // min and max are exact, so the parallel reduction gives the same bounds in any order.
-  // The tasks read these two by reference: made before tsan_fork(), so TSan sees them made.
-  const auto grow = [&](const tbb::blocked_range<uint64_t>& r, Bounds b) {
-    const TsanTask task;
-    for (uint64_t v = r.begin(); v < r.end(); ++v) b.grow(g.position(v));
-    return b;
-  };
-  const auto combine = [](Bounds a, const Bounds& b) {
-    const TsanTask task;
-    tsan_join();  // b is what another task found
-    if (!b.empty()) {
-      a.grow(b.lo);
-      a.grow(b.hi);
-    }
-    return a;
-  };
+  // One box per block of vertices, filled in parallel, then grown into one in block order:
+  // min and max are exact, so the bounds are the same in any order, and each block's box is
+  // written by the one task that owns it.
+  constexpr uint64_t kBlock = 1 << 14;
+  const uint64_t vertices = g.vertex_count();
+  std::vector<Bounds> blocks(size_t((vertices + kBlock - 1) / kBlock));
   tsan_fork();
-  const Bounds bounds = tbb::parallel_reduce(
-      tbb::blocked_range<uint64_t>(0, g.vertex_count(), 1 << 14), Bounds{}, grow, combine);
+  tbb::parallel_for(tbb::blocked_range<size_t>(0, blocks.size()),
+                    tsan_task([&](const tbb::blocked_range<size_t>& r) {
+                      for (size_t b = r.begin(); b != r.end(); ++b) {
+                        const uint64_t end = std::min(vertices, (b + 1) * kBlock);
+                        for (uint64_t v = b * kBlock; v < end; ++v) blocks[b].grow(g.position(v));
+                      }
+                    }));
   tsan_join();
+  Bounds bounds;
+  for (const Bounds& b : blocks) {
+    if (b.empty()) continue;
+    bounds.grow(b.lo);
+    bounds.grow(b.hi);
+  }
   return bounds;
 }
 

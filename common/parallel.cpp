@@ -55,15 +55,14 @@ void for_each_tile(int width, int height, int threads,
   tsan_fork();
   arena.execute([&] {
     tbb::parallel_for(
-        tbb::blocked_range<int>(0, tile_count), [&](const tbb::blocked_range<int>& r) {
-          const TsanTask task;
+        tbb::blocked_range<int>(0, tile_count), tsan_task([&](const tbb::blocked_range<int>& r) {
           const int worker = tbb::this_task_arena::current_thread_index();
           for (int i = r.begin(); i < r.end(); ++i) {
             tile_fn(make_tile(i), worker);
             count_progress(progress, worker, 1);
           }
           streaming_copy_fence();  // once per range: a fence waits for every store in flight
-        });
+        }));
   });
   tsan_join();
 }

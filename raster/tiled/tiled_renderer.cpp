@@ -82,19 +82,16 @@ class TiledFrame {
   void start_clear(tbb::task_group& clearing) {
     clearing_ = &clearing;
     tsan_fork();
-    clearing.run([this] {
-      const TsanTask task;
+    clearing.run(tsan_task([this] {
       tsan_fork();
-      tbb::parallel_for(
-          tbb::blocked_range<size_t>(0, buffers_.clear_slices(), 1),
-          [this](const tbb::blocked_range<size_t>& range) {
-            const TsanTask task;
-            for (size_t slice = range.begin(); slice != range.end(); ++slice)
-              buffers_.clear_slice(slice);
-          },
-          tbb::simple_partitioner());
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, buffers_.clear_slices(), 1),
+                        tsan_task([this](const tbb::blocked_range<size_t>& range) {
+                          for (size_t slice = range.begin(); slice != range.end(); ++slice)
+                            buffers_.clear_slice(slice);
+                        }),
+                        tbb::simple_partitioner());
       tsan_join();
-    });
+    }));
   }
   // The vertex stage once per vertex (each is shared by about six triangles of a closed
   // mesh); the result is the same as per triangle, so the image is too.
@@ -104,11 +101,10 @@ class TiledFrame {
     stats_.memory.add(MemoryCategory::Scratch, projected_bytes());
     tsan_fork();
     tbb::parallel_for(tbb::blocked_range<size_t>(0, projected_.size(), 1 << 14),
-                      [&](const tbb::blocked_range<size_t>& range) {
-                        const TsanTask task;
+                      tsan_task([&](const tbb::blocked_range<size_t>& range) {
                         project_vertices(context_.front_end, mesh.positions.data() + range.begin(),
                                          range.size(), projected_.data() + range.begin());
-                      });
+                      }));
     tsan_join();
   }
 
@@ -124,18 +120,17 @@ class TiledFrame {
         context_.grid.spp == 1 && !books_edges ? &context_.grid : nullptr;
     PhaseTimer timer(stats_, Phase::Build);
     tsan_fork();
-    tbb::parallel_for(
-        tbb::blocked_range<size_t>(0, chunk_count_, 1),
-        [&](const tbb::blocked_range<size_t>& range) {
-          const TsanTask task;
-          std::vector<uint32_t>& counts = counts_[worker_index()];
-          for (size_t c = range.begin(); c != range.end(); ++c)
-            build_chunk(context_.front_end, tiles_, batch,
-                        projected_.empty() ? nullptr : projected_.data(), coverage_grid,
-                        c * kChunkTriangles, std::min(batch.count, (c + 1) * kChunkTriangles),
-                        chunks_[c], counts);
-        },
-        tbb::simple_partitioner());
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, chunk_count_, 1),
+                      tsan_task([&](const tbb::blocked_range<size_t>& range) {
+                        std::vector<uint32_t>& counts = counts_[worker_index()];
+                        for (size_t c = range.begin(); c != range.end(); ++c)
+                          build_chunk(context_.front_end, tiles_, batch,
+                                      projected_.empty() ? nullptr : projected_.data(),
+                                      coverage_grid, c * kChunkTriangles,
+                                      std::min(batch.count, (c + 1) * kChunkTriangles), chunks_[c],
+                                      counts);
+                      }),
+                      tbb::simple_partitioner());
     tsan_join();
     int64_t bytes = 0;
     for (const Chunk& chunk : chunks_) bytes += int64_t(chunk.bytes());
@@ -151,14 +146,13 @@ class TiledFrame {
     tsan_fork();
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles_.count(), 1),
-        [&](const tbb::blocked_range<int>& range) {
-          const TsanTask task;
+        tsan_task([&](const tbb::blocked_range<int>& range) {
           Writer writer(buffers_.targets(), raster_counters_[worker_index()]);
           TileRasterizer rasterizer(context_.grid, context_.options.span_limit, writer);
           for (int t = range.begin(); t != range.end(); ++t)
             draw_tile(t, tile_rect(t), chunks_.data(), chunk_count_, batch, writer, rasterizer);
           writer.flush();
-        },
+        }),
         tbb::simple_partitioner());
     tsan_join();
     for (size_t c = 0; c < chunk_count_; ++c) {

@@ -4,6 +4,7 @@
 
 #include "common/error.h"
 #include "common/parallel.h"
+#include "common/tsan_handoff.h"
 
 namespace rvr::raycast {
 
@@ -12,6 +13,7 @@ namespace {
 // The device's one error callback: records the first error; never throws (it is called from
 // inside Embree, possibly on a build thread).
 void on_embree_error(void* user, RTCError code, const char* message) {
+  const TsanForeignTask task;
   auto* state = static_cast<EmbreeErrorState*>(user);
   std::lock_guard lock(state->mutex);
   if (state->code != RTC_ERROR_NONE) return;
@@ -21,6 +23,7 @@ void on_embree_error(void* user, RTCError code, const char* message) {
 
 // Every allocation (bytes > 0) and release (bytes < 0) of the device, into the ledger.
 bool on_embree_memory(void* user, ssize_t bytes, bool /*post*/) {
+  const TsanForeignTask task;
   if (user) static_cast<MemoryLedger*>(user)->add(MemoryCategory::AccelerationStructure, bytes);
   return true;  // never refuse: the ledger measures, it does not limit
 }
@@ -114,7 +117,12 @@ void EmbreeScene::build(const TriangleMesh& mesh, const std::vector<uint32_t>& t
   }
 
   // Step 4: the BVH build, on exactly `threads` threads.
-  run_with_threads(threads, [&] { rtcCommitScene(scene_); });
+  // (the callbacks above run on Embree's threads, which TSan cannot see start or end)
+  run_with_threads(threads, [&] {
+    tsan_fork();
+    rtcCommitScene(scene_);
+    tsan_join();
+  });
   throw_if_error("building the BVH");
 }
 
