@@ -69,6 +69,11 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   check_gl_settings(lock, settings);
   const Camera camera = make_camera(scene, settings);
   clip_from_world_ = camera.clip_from_world();
+  // far = m 2^e with 1/2 <= m < 1: every view depth (at most far, and a little more where it
+  // is interpolated) times 2^-(e+1) is at most 1/2, inside the depth buffer's [0, 1]
+  int far_exponent = 0;
+  std::frexp(camera.params().far, &far_exponent);
+  depth_scale_ = std::ldexp(1.0f, -(far_exponent + 1));
   // Camera::column_term and row_term at ndc 1: the ray through ndc (sx, sy) is
   // forward + sx * right + sy * up with these (the sample rays of spp > 1).
   {
@@ -211,6 +216,7 @@ void GlFrame::set_uniforms() {
   glProgramUniform3fv(p, at("ray_forward"), 1, &ray_forward_[0]);
   glProgramUniform3fv(p, at("ray_right"), 1, &ray_right_[0]);
   glProgramUniform3fv(p, at("ray_up"), 1, &ray_up_[0]);
+  glProgramUniform1f(p, at("depth_scale"), depth_scale_);
   set_shading_uniforms(p, shading_);
 }
 
@@ -221,7 +227,9 @@ void GlFrame::bind_draw_state() {
   set_uniforms();
   glBindVertexArray(vertex_array_);
   glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);  // the nearest wins; the first drawn of equal depths, as in raster
+  // the nearest view depth wins (the fragment shader writes it); the first drawn of equal
+  // depths, as in raster
+  glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
   glDisable(GL_CULL_FACE);  // culling, when asked, is decided in world space (kept list)
   glDisable(GL_BLEND);

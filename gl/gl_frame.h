@@ -58,6 +58,7 @@ class GlFrame {
   glm::vec3 background_;
   glm::mat4 clip_from_world_;
   glm::vec3 ray_forward_, ray_right_, ray_up_;
+  float depth_scale_;  // 2^-k with far * 2^-k <= 1/2: view depth into the depth buffer, exactly
   ShadingContext shading_;
   size_t triangles_drawn_ = 0;
   uint64_t samples_passed_ = 0;

@@ -128,6 +128,10 @@ in float view_depth;
 uniform vec2 viewport_size;  // width, height
 uniform vec3 ray_forward, ray_right, ray_up;  // Camera: direction = forward + sx right + sy up
 #endif
+// GL's depth test compares the view depth itself, scaled by a power of two (exactly): the
+// float raster:tiled compares. GL's own window depth, z_w = f / (f - n) * (1 - n / d), has
+// steps d / n times coarser in relative view depth, and would tie where raster does not.
+uniform float depth_scale;
 layout(location = 0) out vec4 out_color;
 layout(location = 1) out uint out_triangle;
 layout(location = 2) out float out_depth;
@@ -224,6 +228,7 @@ void main() {
   out_color = vec4(shade(triangle, 1.0 - b1 - b2, b1, b2, depth), 1.0);
   out_triangle = triangle;
   out_depth = depth;
+  gl_FragDepth = depth * depth_scale;
 }
 )";
 

@@ -157,9 +157,9 @@ std::vector<PairContract> renderer_pairs() {
   // agree on at least 99.99% of the covered samples in every view, and where a view covers
   // fewer than 10000 samples (one mismatch is more than 0.01%) on all but one; every
   // mismatch within 1/128 pixel of an edge, and one that llvmpipe's viewport clipping, its
-  // own float rounding next to a half fixed unit, or a depth tie inside both triangles
-  // allows (pipeline_ties.h); colour within 2/255 and depth within 1% where the ids agree:
-  // both interpolate on the unsnapped triangle.
+  // own float rounding next to a half fixed unit, or a depth tie of two triangles that both
+  // reach the sample allows (pipeline_ties.h); colour within 2/255 and depth within 1% where
+  // the ids agree: both interpolate on the unsnapped triangle.
   Thresholds pipelines;
   pipelines.max_mismatch_percent = 0.01;
   pairs.push_back({"raster:tiled",
@@ -171,9 +171,8 @@ std::vector<PairContract> renderer_pairs() {
                    true,
                    "ids agree on at least 99.99% of covered samples in each view the near "
                    "plane does not cut (all but one below 10000 covered samples), every "
-                   "mismatch a pipeline tie and, but for depth-precision ties, within 1/128 "
-                   "pixel of an edge; colour within 2/255 and depth within 1% where the ids "
-                   "agree",
+                   "mismatch a pipeline tie within 1/128 pixel of an edge; colour within "
+                   "2/255 and depth within 1% where the ids agree",
                    {{"bunny.obj", "random 5", 0.011,
                      "2 of 19476 covered samples (0.0103%), both rounding-boundary ties: "
                      "vertices 1 and 2 float steps from a half fixed unit, which GL's own float "

@@ -82,11 +82,11 @@ PipelineTie pipeline_tie(const Camera& camera, const Scene& scene, glm::dvec2 sa
   if (!reaches(a) || !reaches(b)) return PipelineTie::None;
   const auto da = plane_depth_along_sample(camera, a, sample),
              db = plane_depth_along_sample(camera, b, sample);
-  const double n = camera.params().near, f = camera.params().far;
-  auto window_depth = [&](double d) { return f / (f - n) * (1.0 - n / d); };
-  if (da && db && *da > 0.0 && *db > 0.0 &&
-      std::abs(window_depth(*da) - window_depth(*db)) <= kDepthSteps * kDepthStep)
-    return PipelineTie::DepthPrecision;
+  if (da && db && *da > 0.0 && *db > 0.0) {
+    // a float's step at the larger depth: 2^(e - 23) for a depth in [2^e, 2^(e+1))
+    const double step = std::ldexp(1.0, std::ilogb(std::max(*da, *db)) - 23);
+    if (std::abs(*da - *db) <= kDepthSteps * step) return PipelineTie::DepthPrecision;
+  }
   return PipelineTie::None;
 }
 

@@ -16,10 +16,10 @@
 //     position; again only samples within the snap's reach of that edge can change sides.
 //   - DepthPrecision: both triangles reach the sample (it lies inside each exact triangle or
 //     within the snap's reach of it, so either pipeline may cover it with both), and their
-//     planes' window depths there differ by at most kDepthSteps steps of GL's 32-bit float
-//     depth buffer (2^-24 near 1): GL stores z_w = f / (f - n) * (1 - n / d), whose steps are
-//     d / n times coarser in relative view depth than the float depths raster:tiled compares,
-//     and a tie in it goes to the triangle drawn first (GL_LESS). The bunny's folds (two
+//     planes' view depths there differ by at most kDepthSteps float steps of that depth. Both
+//     pipelines' depth tests compare the view depth in float (gl/'s fragment shader writes
+//     it, scaled by a power of two, as the fragment's depth), each interpolated in its own
+//     arithmetic, and a tie goes to the triangle drawn first. The bunny's folds (two
 //     triangles on one side of the edge they share, meeting at one depth along it) tie so.
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -38,11 +38,11 @@ std::string_view to_string(PipelineTie tie);
 // other way. The suite's rounding-boundary mismatches lie 0 to 2 steps from it.
 inline constexpr int kRoundingSlackSteps = 4;
 
-// How many steps of GL's depth buffer apart two depths may still tie: each side rounds its
-// own window depth to a step (one), and llvmpipe interpolates z_w in float from the vertices
-// (a few float steps more).
-inline constexpr double kDepthSteps = 4.0;
-inline constexpr double kDepthStep = 1.0 / 16777216.0;  // 2^-24: a float's step below 1
+// How many float steps of the view depth apart two triangles' depths may still tie: each
+// pipeline interpolates the depth from its own vertices in float, whose plane equation,
+// evaluated hundreds of pixels from where it was set up, loses several steps. Measured, not
+// derived: the suite's two depth-precision ties are 11.6 and 12.8 steps apart.
+inline constexpr double kDepthSteps = 16.0;
 
 // A world point's raster position as raster:tiled computes it in float before snapping
 // (raster/setup.cpp: the camera's float matrix, 1 / w, raster_from_ndc).
@@ -54,8 +54,7 @@ bool near_rounding_boundary(float raster);
 
 // The first rule above that allows raster:tiled to see triangle `ia` and gl:llvmpipe `ib`
 // (either may be kNoTriangle) at raster point `sample`, or None. For views the near plane
-// cuts nothing (GL clips it in clip space, raster:tiled in view space). Only DepthPrecision
-// can explain a mismatch farther than 1/128 pixel from every edge.
+// cuts nothing (GL clips it in clip space, raster:tiled in view space).
 PipelineTie pipeline_tie(const Camera& camera, const Scene& scene, glm::dvec2 sample, uint32_t ia,
                          uint32_t ib);
 

@@ -61,12 +61,9 @@ uint64_t seed_of(const std::string& source) {
 }
 
 // Counts the mismatches of `a` against `b` by pipeline_tie into `ties`, and fails on each
-// that it cannot name; returns how many of them are depth-precision ties farther than 1/128
-// pixel from every edge.
-uint64_t expect_pipeline_ties(const Frame& a, const Frame& b, const Scene& scene,
-                              const Camera& camera, const std::string& where,
-                              std::map<PipelineTie, uint64_t>& ties) {
-  uint64_t off_edge_depth_ties = 0;
+// that it cannot name.
+void expect_pipeline_ties(const Frame& a, const Frame& b, const Scene& scene, const Camera& camera,
+                          const std::string& where, std::map<PipelineTie, uint64_t>& ties) {
   const auto pattern = sample_pattern_sixteenths(a.spp);
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x)
@@ -80,13 +77,7 @@ uint64_t expect_pipeline_ties(const Frame& a, const Frame& b, const Scene& scene
             << where << ": pixel (" << x << ", " << y << ") sample " << s << ", triangle "
             << a.triangle[i] << " vs " << b.triangle[i]
             << ": no viewport clip, rounding boundary or depth tie allows it";
-        if (tie != PipelineTie::DepthPrecision) continue;
-        bool near_edge = false;
-        for (uint32_t id : {a.triangle[i], b.triangle[i]})
-          near_edge |= edge_distance_pixels(camera, scene.mesh.triangle(id), sample) <= 1.0 / 128.0;
-        off_edge_depth_ties += !near_edge;
       }
-  return off_edge_depth_ties;
 }
 
 class Equivalence : public ::testing::TestWithParam<SceneCase> {};
@@ -155,14 +146,12 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
           << (excepted ? "\n(exception: " + exception->why + ")" : "");
       Worst& w = worst[k];
       ++w.views;
-      uint64_t off_edge_allowed = 0;  // depth-precision ties, for a pair of pipelines
       if (pair.pipeline_ties_only && c.id_mismatches > 0)
-        off_edge_allowed = expect_pipeline_ties(frame_of(pair.reference), frame_of(pair.other),
-                                                scene, camera, where, w.ties);
+        expect_pipeline_ties(frame_of(pair.reference), frame_of(pair.other), scene, camera, where,
+                             w.ties);
       if (pair.edge_ties_only) {
-        EXPECT_EQ(c.id_mismatches_off_edge, off_edge_allowed)
+        EXPECT_EQ(c.id_mismatches_off_edge, 0u)
             << where << ": mismatches farther than 1/128 pixel from every edge"
-            << (pair.pipeline_ties_only ? " that are no depth-precision ties" : "")
             << "\n(contract: " << pair.why << ")";
       }
       const VerdictFigures& f = verdict.figures;

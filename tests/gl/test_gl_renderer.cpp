@@ -261,5 +261,46 @@ TEST(GlFillRule, SamplesOnSharedEdgesGoWhereRasterPutsThem) {
   EXPECT_EQ(differ, 0u);
 }
 
+// Two quads over the whole view, parallel to it: the farther drawn first, the nearer 2e-6 of
+// its depth in front (17 float steps of the view depth at 2, but a sixth of a step of GL's
+// window depth z_w = f / (f - n) * (1 - n / d) with near 0.01). Both depth tests compare the
+// view depth, so the nearer quad wins everywhere in both; on z_w, GL would tie and keep the
+// first drawn.
+TEST(GlDepth, TellsApartDepthsItsWindowDepthWouldTie) {
+  Scene scene;
+  scene.camera.width = 64;
+  scene.camera.height = 48;
+  scene.camera.near = 0.01f;
+  const Camera camera(scene.camera);
+  auto add_quad = [&](float depth) {
+    const uint32_t base = uint32_t(scene.mesh.positions.size());
+    for (glm::vec2 p : {glm::vec2(-8.0f, -8.0f), glm::vec2(72.0f, -8.0f), glm::vec2(72.0f, 56.0f),
+                        glm::vec2(-8.0f, 56.0f)}) {
+      scene.mesh.positions.push_back(at_raster(camera, p, depth));
+      scene.mesh.normals.push_back({0.0f, 0.0f, 1.0f});
+    }
+    scene.mesh.indices.push_back({base, base + 1, base + 2});
+    scene.mesh.indices.push_back({base, base + 2, base + 3});
+    scene.mesh.materials.push_back(0);
+    scene.mesh.materials.push_back(0);
+  };
+  add_quad(2.0f * (1.0f + 2e-6f));  // triangles 0 and 1: farther, drawn first
+  add_quad(2.0f);                   // triangles 2 and 3: nearer
+  for (int spp : {1, 4}) {
+    RenderSettings s = small(ShadingMode::TriangleId, spp);
+    Stats stats;
+    const Frame a = gl::make_gl_renderer()->render(scene, s, stats);
+    const Frame b = raster::make_tiled_renderer()->render(scene, s, stats);
+    size_t gl_farther = 0, raster_farther = 0;
+    for (size_t i = 0; i < a.sample_count(); ++i) {
+      gl_farther += a.triangle[i] < 2;
+      raster_farther += b.triangle[i] < 2;
+      EXPECT_NE(a.triangle[i], kNoTriangle);
+    }
+    EXPECT_EQ(gl_farther, 0u) << "spp " << spp << " of " << a.sample_count();
+    EXPECT_EQ(raster_farther, 0u) << "spp " << spp << " of " << b.sample_count();
+  }
+}
+
 }  // namespace
 }  // namespace rvr
