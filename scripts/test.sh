@@ -30,10 +30,8 @@ for a in "$@"; do
 done
 # What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
 # two cores, judged by their CPU time over two cores where the machine was shared (the
-# commit bodies have the figures). Not yet the sanitize leg: no whole run of it from a clean
-# clone has been timed, and its build (every target under ASan at -O1) is the biggest of
-# all. It joins this list once it has passed such a run (issue 16, part 7).
-ci_legs=(release fuzz thread)
+# commit bodies have the figures).
+ci_legs=(release sanitize thread fuzz)
 if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
@@ -84,7 +82,10 @@ for l in "${legs[@]}"; do
         run_ctest build ;;
       sanitize)
         scripts/build.sh --sanitize
+        # scripts/lsan.supp: leaks inside Mesa and OpenImageIO, each with its reason; not
+        # printed, as the CLI tests count the lines rvr writes
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
+          LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
           run_ctest build-sanitize -E "$too_slow_under_asan" ;;
       thread)
         # only the suites that hold threaded tests (CTest lists the others as not built,
