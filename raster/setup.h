@@ -88,6 +88,12 @@ inline int64_t evaluate(const EdgeEquations& e, int i, int64_t px, int64_t py) {
   return e.a[i] * px + e.b[i] * py + e.c[i];
 }
 
+// The coverage test with the top-left rule: a sample is inside where each of its three edge
+// values, after that edge's bias, is >= 0 (a negative weight puts it outside).
+inline bool covered(const EdgeEquations& e, int64_t e0, int64_t e1, int64_t e2) {
+  return e0 + e.bias[0] >= 0 && e1 + e.bias[1] >= 0 && e2 + e.bias[2] >= 0;
+}
+
 // Counters of the front end, per thread (common/stats.h defines each).
 struct FrontEndCounters {
   uint64_t in = 0;              // triangles entering

@@ -33,7 +33,7 @@ inline void test_every_sample(const SetupTriangle& t, const SampleGrid& grid, in
         ++evaluated;
         writer.count_edges(grid_index(grid, x, y, s), 3);
         // a negative weight (after the top-left bias) => the sample is outside the triangle
-        if (e0 + e.bias[0] < 0 || e1 + e.bias[1] < 0 || e2 + e.bias[2] < 0) continue;
+        if (!covered(e, e0, e1, e2)) continue;
         // inside: interpolate, depth test, shade (raster/fragment.h)
         writer.fragment(grid_index(grid, x, y, s), e0, e1, e2);
       }

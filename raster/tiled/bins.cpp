@@ -5,15 +5,14 @@ namespace rvr::raster::tiled {
 namespace {
 
 // Whether a setup of at most kBinCoverageTestPixels pixels covers none of their samples
-// (grid.spp == 1), by the rasterizer's own test: covered where e_i + bias_i >= 0 for all i.
+// (grid.spp == 1), by the rasterizer's own test (covered(), raster/setup.h).
 bool covers_no_sample(const SetupTriangle& t, const SampleGrid& grid, uint64_t& evaluations) {
   const EdgeEquations e = make_edges(t);
   for (int y = t.y_lo; y <= t.y_hi; ++y)
     for (int x = t.x_lo; x <= t.x_hi; ++x) {
       const int64_t px = sample_x(grid, x, 0), py = sample_y(grid, y, 0);
       evaluations += 3;
-      if (evaluate(e, 0, px, py) + e.bias[0] >= 0 && evaluate(e, 1, px, py) + e.bias[1] >= 0 &&
-          evaluate(e, 2, px, py) + e.bias[2] >= 0)
+      if (covered(e, evaluate(e, 0, px, py), evaluate(e, 1, px, py), evaluate(e, 2, px, py)))
         return false;
     }
   return true;
