@@ -110,8 +110,8 @@ nlohmann::json view_contract_json(const Scene& scene, const RenderSettings& sett
         {"clip_from_view", rows(camera.clip_from_view())},
         {"clip_from_world", rows(camera.clip_from_world())}}},
       {"viewport",
-       {{"raster_x", "(ndc_x + 1) * 0.5 * width"},
-        {"raster_y", "(1 - ndc_y) * 0.5 * height"},
+       {{"raster_x", "ndc_x * (0.5 * width) + 0.5 * width, rounded once (a fused multiply-add)"},
+        {"raster_y", "ndc_y * (-0.5 * height) + 0.5 * height, rounded once (a fused multiply-add)"},
         {"raster_from_ndc", {{0.5f * w, 0.0f, 0.5f * w}, {0.0f, -0.5f * h, 0.5f * h}, {0, 0, 1}}},
         {"convention",
          "raster x right, y down, row 0 at the top; pixel (x, y) covers [x, x+1) x [y, y+1); "

@@ -11,6 +11,8 @@
 //    so the ray parameter t equals depth and the near and far PLANES are t = near and t = far.
 //    A triangle crossing the near plane is cut where the rasterizer's clipper cuts it.
 //  Transforms are named destination_from_source; products read right to left.
+#include <cmath>
+#include <cstddef>
 #include <glm/glm.hpp>
 
 namespace rvr {
@@ -103,14 +105,30 @@ class Camera {
             raster_y_from_ndc(ndc.y, float(params_.height))};
   }
   // The viewport's two formulas, for F a float or a vector of floats in SIMD lanes (the
-  // rasterizer's vertex stage), so that every lane gets raster_from_ndc's bits.
+  // rasterizer's vertex stage), so that every lane gets raster_from_ndc's bits. They are
+  // GL's viewport transform, ndc * scale + translate with scale = translate = size / 2 (y's
+  // scale negated), rounded as llvmpipe rounds it where the CPU has FMA: one fused
+  // multiply-add (its llvm.fmuladd), so that gl:llvmpipe, given raster:tiled's clip
+  // positions, snaps every vertex where raster:tiled does (tests/equivalence).
   template <class F>
   static F raster_x_from_ndc(F ndc_x, float width) {
-    return (ndc_x + 1.0f) * 0.5f * width;
+    return fused_multiply_add(ndc_x, 0.5f * width, 0.5f * width);
   }
   template <class F>
   static F raster_y_from_ndc(F ndc_y, float height) {
-    return (1.0f - ndc_y) * 0.5f * height;
+    return fused_multiply_add(ndc_y, -0.5f * height, 0.5f * height);
+  }
+  // a * b + c rounded once, lane by lane for a vector (std::fma: exact wherever it runs, one
+  // instruction with -march=native on a CPU with FMA).
+  template <class F>
+  static F fused_multiply_add(F a, float b, float c) {
+    if constexpr (sizeof(F) == sizeof(float)) {
+      return std::fma(a, b, c);
+    } else {
+      F r;
+      for (size_t l = 0; l < sizeof(F) / sizeof(float); ++l) r[l] = std::fma(a[l], b, c);
+      return r;
+    }
   }
 
  private:

@@ -68,7 +68,6 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
       background_(scene.background) {
   check_gl_settings(lock, settings);
   const Camera camera = make_camera(scene, settings);
-  clip_from_world_ = camera.clip_from_world();
   // far = m 2^e with 1/2 <= m < 1: every view depth (at most far, and a little more where it
   // is interpolated) times 2^-(e+1) is at most 1/2, inside the depth buffer's [0, 1]
   int far_exponent = 0;
@@ -103,7 +102,7 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   if (settings.cull_backfaces) kept = kept_triangles(mesh, camera.eye(), true);
   triangles_drawn_ = settings.cull_backfaces ? kept.size() : mesh.triangle_count();
   try {
-    upload(scene, settings.cull_backfaces ? &kept : nullptr);
+    upload(scene, camera, settings.cull_backfaces ? &kept : nullptr);
     draw_program_ =
         cached_program(draw_program_sources(settings.shading, shading.lights.size(),
                                             settings.cull_backfaces, !mesh.uvs.empty(), spp_ > 1));
@@ -143,10 +142,19 @@ void GlFrame::release() {
   framebuffer_bytes_ = scratch_bytes_ = 0;
 }
 
-void GlFrame::upload(const Scene& scene, const std::vector<uint32_t>* kept) {
+void GlFrame::upload(const Scene& scene, const Camera& camera, const std::vector<uint32_t>* kept) {
   const TriangleMesh& mesh = scene.mesh;
   buffers_.add(unit::kIndices, GL_R32UI, mesh.indices.data(), bytes_of(mesh.indices));
   buffers_.add(unit::kPositions, GL_RGB32F, mesh.positions.data(), bytes_of(mesh.positions));
+  // Each vertex's clip position in raster:tiled's float arithmetic (raster/setup.cpp), not
+  // the shader's: llvmpipe rounds its own matrix product otherwise (its multiplies and adds
+  // in another order, some fused), and a vertex next to a half fixed unit then snaps to the
+  // neighbouring position. GL still clips, divides, maps to the viewport and snaps it.
+  std::vector<glm::vec4> clip(mesh.positions.size());
+  const glm::mat4& clip_from_world = camera.clip_from_world();
+  for (size_t v = 0; v < clip.size(); ++v)
+    clip[v] = clip_from_world * glm::vec4(mesh.positions[v], 1.0f);
+  buffers_.add(unit::kClipPositions, GL_RGBA32F, clip.data(), bytes_of(clip));
   buffers_.add(unit::kNormals, GL_RGB32F, mesh.normals.data(), bytes_of(mesh.normals));
   buffers_.add(unit::kUvs, GL_RG32F, mesh.uvs.data(), bytes_of(mesh.uvs));
   buffers_.add_materials(scene);
@@ -211,7 +219,6 @@ void GlFrame::set_uniforms() {
   const GLuint p = draw_program_;
   auto at = [p](const char* name) { return glGetUniformLocation(p, name); };
   // glm is column-major, as GL.
-  glProgramUniformMatrix4fv(p, at("clip_from_world"), 1, GL_FALSE, &clip_from_world_[0][0]);
   glProgramUniform2f(p, at("viewport_size"), float(width_), float(height_));
   glProgramUniform3fv(p, at("ray_forward"), 1, &ray_forward_[0]);
   glProgramUniform3fv(p, at("ray_right"), 1, &ray_right_[0]);

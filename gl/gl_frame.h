@@ -46,7 +46,7 @@ class GlFrame {
   size_t triangles_drawn() const { return triangles_drawn_; }
 
  private:
-  void upload(const Scene& scene, const std::vector<uint32_t>* kept);
+  void upload(const Scene& scene, const Camera& camera, const std::vector<uint32_t>* kept);
   void make_targets();
   void set_uniforms();  // the program is shared (cached_program): set before every draw
   void bind_draw_state();
@@ -56,7 +56,6 @@ class GlFrame {
   TextureBuffers buffers_;
   int width_, height_, spp_;
   glm::vec3 background_;
-  glm::mat4 clip_from_world_;
   glm::vec3 ray_forward_, ray_right_, ray_up_;
   float depth_scale_;  // 2^-k with far * 2^-k <= 1/2: view depth into the depth buffer, exactly
   ShadingContext shading_;

@@ -46,8 +46,9 @@ class GlRenderer final : public Renderer {
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
     MemoryEstimate e;
-    // Texture buffers: positions, normals, uvs per vertex; indices, material per triangle.
-    e.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
+    // Texture buffers: positions, normals, uvs, clip positions per vertex; indices, material
+    // per triangle.
+    e.scene_bytes = vertices * (12 + 12 + 8 + 16) + triangles * (12 + 4);
     const uint64_t samples = uint64_t(settings.width) * settings.height * settings.spp;
     // GL's attachments (and resolve targets at spp > 1), then the Frame they are read into.
     e.framebuffer_bytes =

@@ -1,6 +1,7 @@
 #pragma once
 // gl:llvmpipe, the witness: the same scene, camera and samples through a real OpenGL pipeline,
-// Mesa's llvmpipe through OSMesa. Camera::clip_from_world() and our viewport (programs.h),
+// Mesa's llvmpipe through OSMesa. Camera::clip_from_world()'s clip positions, computed as
+// raster:tiled computes them and uploaded (gl_frame.cpp), and our viewport (programs.h),
 // samples at pixel centres (spp 1) or at our 4-sample pattern, which is llvmpipe's
 // (sample_positions.h); every shading mode, in GLSL written from common/shading.h.
 //

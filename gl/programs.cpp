@@ -20,7 +20,7 @@ layout(binding = 7) uniform usamplerBuffer kept;
 )";
 
 const char* const kVertexMain = R"(
-uniform mat4 clip_from_world;
+layout(binding = 9) uniform samplerBuffer clip_positions;
 out vec3 barycentric;  // one-hot per corner: interpolated, the hit's (b0, b1, b2)
 out float view_depth;  // w_clip, the view depth (common/camera.h), interpolated
 void main() {
@@ -30,7 +30,7 @@ void main() {
   triangle = int(texelFetch(kept, triangle).r);
 #endif
   int vertex = int(texelFetch(indices, 3 * triangle + corner).r);
-  vec4 clip = clip_from_world * vec4(texelFetch(positions, vertex).xyz, 1.0);
+  vec4 clip = texelFetch(clip_positions, vertex);  // computed as raster:tiled computes it
   barycentric = vec3(corner == 0, corner == 1, corner == 2);
   view_depth = clip.w;
   // Our viewport is y-down: negating clip y makes GL's window row 0 our top row.

@@ -2,21 +2,23 @@
 // The GLSL of gl:llvmpipe, written from common/shading.h's contract, and its compilation.
 //
 //  draw:    glDrawArrays(GL_TRIANGLES, 0, 3 * n) with no vertex arrays: the vertex shader
-//           fetches corner gl_VertexID % 3 of triangle gl_VertexID / 3 from texture buffers,
-//           so gl_PrimitiveID is the triangle's index (through the kept list when culling) and
-//           a one-hot attribute per corner, interpolated perspective-correctly, gives the
-//           hit's barycentrics (b1, b2) at the pixel centre; with several samples per pixel,
-//           the ray through each sample does (see draw_program_sources). The fragment shader
-//           then is shade() in GLSL: it reads the triangle's attributes by id, as shade()
-//           reads a Triangle for a Hit.
+//           fetches corner gl_VertexID % 3 of triangle gl_VertexID / 3 from texture buffers
+//           (its clip position computed on the CPU as raster:tiled computes it: GL's own
+//           matrix product rounds otherwise), so gl_PrimitiveID is the triangle's index (through
+//           the kept list when culling) and a one-hot attribute per corner, interpolated
+//           perspective-correctly, gives the hit's barycentrics (b1, b2) at the pixel centre; with
+//           several samples per pixel, the ray through each sample does (see draw_program_sources).
+//           The fragment shader then is shade() in GLSL: it reads the triangle's attributes by id,
+//           as shade() reads a Triangle for a Hit.
 //  resolve: for spp > 1, one full-screen pass copying sample s of pixel (x, y) of the
 //           multisample attachments to texel (x * spp + s, y), Frame's sample order.
 //
 // Viewport: our raster y points down (row 0 at the top); GL's window y points up. The vertex
-// shader negates clip y after Camera::clip_from_world(), which makes GL's viewport transform
-// ours, y = (1 - ndc_y) / 2 * height: GL's window row 0 is then our top row, so nothing is
-// flipped on readback, and GL's fill rule and sample positions, which GL states in window
-// coordinates, land where ours are (tests/gl/test_gl_renderer.cpp checks both).
+// shader negates clip y, which makes GL's viewport transform ours, y = -ndc_y * height / 2 +
+// height / 2 (llvmpipe's one fused multiply-add where the CPU has FMA, Camera's everywhere):
+// GL's window row 0 is then our top row, so nothing is flipped on readback, and GL's fill
+// rule and sample positions, which GL states in window coordinates, land where ours are
+// (tests/gl/test_gl_renderer.cpp checks both).
 #include <string>
 
 #include "common/scene.h"
@@ -36,7 +38,8 @@ inline constexpr int kMaterials = 5;          // RGBA32F, 2 per material: (kd, n
 inline constexpr int kTextureTable = 6;       // RGBA32I per texture: (first texel, width, height)
 inline constexpr int kKept = 7;               // R32UI: the ids drawn when culling
 inline constexpr int kTexels = 8;             // RGB32F: every texture's texels, one after another
-inline constexpr int kCount = 9;
+inline constexpr int kClipPositions = 9;      // RGBA32F per vertex: clip_position (camera.h)
+inline constexpr int kCount = 10;
 }  // namespace unit
 
 // Colour attachments of the draw framebuffer (and of the resolve pass's output).

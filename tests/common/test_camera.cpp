@@ -1,6 +1,7 @@
 // The camera contract (common/camera.h): ray generation and the matrices agree.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "common/camera.h"
@@ -93,6 +94,29 @@ TEST(Camera, RowZeroIsTheTopAndPixelCentresAreAtHalf) {
   // A point above the target appears in a row nearer 0, one to the right in a larger column.
   EXPECT_LT(camera.project_to_raster({0, 1, 0}).y, centre.y);
   EXPECT_GT(camera.project_to_raster({1, 0, 0}).x, centre.x);
+}
+
+// GL's viewport transform, ndc * size / 2 + size / 2 (y's scale negated), rounded once: the
+// one fused multiply-add llvmpipe computes on a CPU with FMA, so that gl:llvmpipe snaps each
+// vertex where the rasterizers do (tests/equivalence). Neither (ndc + 1) / 2 * size nor the
+// product rounded before the sum gives those bits on every ndc: both differ below.
+TEST(Camera, TheViewportIsOneFusedMultiplyAdd) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> ndc(-1.2f, 1.2f);
+  int halves_first = 0, product_first = 0;
+  for (int i = 0; i < 100000; ++i) {
+    const float nx = ndc(rng), ny = ndc(rng);
+    const float w = float(193 + i % 1000), h = float(97 + i % 500);  // pixels
+    const float x = Camera::raster_x_from_ndc(nx, w), y = Camera::raster_y_from_ndc(ny, h);
+    ASSERT_EQ(x, std::fma(nx, 0.5f * w, 0.5f * w)) << nx;
+    ASSERT_EQ(y, std::fma(-ny, 0.5f * h, 0.5f * h)) << ny;
+    // (all three agree where the size is a power of two: every product is exact then)
+    halves_first += y != (1.0f - ny) * 0.5f * h;
+    const volatile float product = nx * (0.5f * w);  // rounded, whatever the compiler fuses
+    product_first += x != product + 0.5f * w;
+  }
+  EXPECT_GT(halves_first, 0);
+  EXPECT_GT(product_first, 0);
 }
 
 TEST(Camera, NearAndFarAreInTheProjectionToo) {

@@ -155,29 +155,20 @@ std::vector<PairContract> renderer_pairs() {
   // A production pipeline: both snap vertices to 1/256 pixel and give samples on an edge by
   // the top-left rule, so where the near plane cuts nothing (GL clips in clip space) the ids
   // agree on at least 99.99% of the covered samples in every view, and where a view covers
-  // fewer than 10000 samples (one mismatch is more than 0.01%) on all but one; every
-  // mismatch within 1/128 pixel of an edge, and one that llvmpipe's viewport clipping, its
-  // own float rounding next to a half fixed unit, or a depth tie of two triangles that both
-  // reach the sample allows (pipeline_ties.h); colour within 2/255 and depth within 1% where
-  // the ids agree: both interpolate on the unsnapped triangle.
+  // fewer than 10000 samples (one mismatch is more than 0.01%) on all but one (gen:stack's
+  // grazing xz: 1 viewport clip in 4530); every mismatch within 1/128 pixel of an edge, and
+  // one that llvmpipe's viewport clipping or a depth tie of two triangles that both reach the
+  // sample allows (pipeline_ties.h: a vertex next to a half fixed unit only on a CPU without
+  // FMA, since GL maps raster:tiled's own clip positions as raster:tiled does); colour within
+  // 2/255 and depth within 1% where the ids agree: both interpolate on the unsnapped
+  // triangle.
   Thresholds pipelines;
   pipelines.max_mismatch_percent = 0.01;
-  pairs.push_back({"raster:tiled",
-                   "gl:llvmpipe",
-                   pipelines,
-                   true,
-                   1,
-                   true,
-                   true,
+  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, 1, true, true,
                    "ids agree on at least 99.99% of covered samples in each view the near "
                    "plane does not cut (all but one below 10000 covered samples), every "
                    "mismatch a pipeline tie within 1/128 pixel of an edge; colour within "
-                   "2/255 and depth within 1% where the ids agree",
-                   {{"bunny.obj", "random 5", 0.011,
-                     "2 of 19476 covered samples (0.0103%), both rounding-boundary ties: "
-                     "vertices 1 and 2 float steps from a half fixed unit, which GL's own float "
-                     "arithmetic rounds the other way; the bunny at 384x288 has 20 such ties in "
-                     "its 20 views"}}});
+                   "2/255 and depth within 1% where the ids agree"});
 #endif
   return pairs;
 }

@@ -26,6 +26,14 @@ glm::vec2 float_raster(const Camera& camera, glm::vec3 world) {
   return camera.raster_from_ndc(glm::vec2(clip.x * inv_w, clip.y * inv_w));
 }
 
+bool gl_rounds_vertices_alike() {
+#if defined(__x86_64__) || defined(__i386__)
+  return __builtin_cpu_supports("fma");
+#else
+  return false;
+#endif
+}
+
 bool near_rounding_boundary(float raster) {
   const float units = raster::to_fixed_units(raster);
   const double step = double(std::nextafter(std::abs(units), INFINITY) - std::abs(units));

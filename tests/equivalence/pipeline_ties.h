@@ -12,8 +12,12 @@
 //     the exact edge, so they can give a sample to different sides only within that reach.
 //   - RoundingBoundary: an end of the edge lies, in raster:tiled's float arithmetic, within
 //     kRoundingSlackSteps float steps of a half fixed unit, where GL's own float arithmetic
-//     (its shader's matrix product, its divide and viewport) may round it to the neighbouring
-//     position; again only samples within the snap's reach of that edge can change sides.
+//     may round it to the neighbouring position; again only samples within the snap's reach
+//     of that edge can change sides. The witness takes raster:tiled's clip positions
+//     (gl/gl_frame.cpp) and raster:tiled maps them to the viewport as llvmpipe does with FMA
+//     (Camera::raster_x_from_ndc), so where gl_rounds_vertices_alike() the suite allows no
+//     such tie: only a CPU without FMA (llvmpipe's viewport then rounds the product first)
+//     still needs the rule.
 //   - DepthPrecision: both triangles reach the sample (it lies inside each exact triangle or
 //     within the snap's reach of it, so either pipeline may cover it with both), and their
 //     planes' view depths there differ by at most kDepthSteps float steps of that depth. Both
@@ -35,8 +39,15 @@ std::string_view to_string(PipelineTie tie);
 
 // How near a half fixed unit a coordinate must be, in steps of a float of its size (in
 // fixed units: 2^-8 unit from 128 to 256 pixels), for GL's float arithmetic to round it the
-// other way. The suite's rounding-boundary mismatches lie 0 to 2 steps from it.
+// other way. The suite's rounding-boundary mismatches lay 0 to 2 steps from it when the
+// witness multiplied its own clip positions and raster:tiled did not fuse its viewport.
 inline constexpr int kRoundingSlackSteps = 4;
+
+// Whether gl:llvmpipe computes every vertex's window position bit for bit as raster:tiled
+// does: given raster:tiled's clip positions, llvmpipe divides as it does, and its viewport's
+// llvm.fmuladd is one fused multiply-add where LLVM targets a CPU with FMA (checked on x86:
+// elsewhere unverified, so false).
+bool gl_rounds_vertices_alike();
 
 // How many float steps of the view depth apart two triangles' depths may still tie: each
 // pipeline interpolates the depth from its own vertices in float, whose plane equation,

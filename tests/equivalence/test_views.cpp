@@ -77,6 +77,11 @@ void expect_pipeline_ties(const Frame& a, const Frame& b, const Scene& scene, co
             << where << ": pixel (" << x << ", " << y << ") sample " << s << ", triangle "
             << a.triangle[i] << " vs " << b.triangle[i]
             << ": no viewport clip, rounding boundary or depth tie allows it";
+        EXPECT_FALSE(tie == PipelineTie::RoundingBoundary && gl_rounds_vertices_alike())
+            << where << ": pixel (" << x << ", " << y << ") sample " << s << ", triangle "
+            << a.triangle[i] << " vs " << b.triangle[i]
+            << ": a rounding boundary, where both pipelines compute each vertex's window "
+               "position alike (pipeline_ties.h)";
       }
 }
 
@@ -229,6 +234,7 @@ TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
   EXPECT_TRUE(gl->uncut_views_only && gl->edge_ties_only && gl->pipeline_ties_only);
   EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
   EXPECT_EQ(gl->mismatch_count_floor, 1u) << "where 10000 covered samples are not there";
+  EXPECT_TRUE(gl->exceptions.empty()) << "every view at 99.99% (or the floor)";
   EXPECT_EQ(gl->thresholds.max_unexplained, 0u);
   EXPECT_EQ(gl->thresholds.fail, Thresholds{}.fail) << "colour within 2/255, no excuse";
 #else
