@@ -270,8 +270,8 @@ void add_light_terms(const SampleAt& sample_at, glm::vec3 light_color, const flo
 // color = light_point() of shade() for every lane, at `position` with unit normal `normal`
 // (facing the viewer) and diffuse colour `kd`; to_eye_ holds the vector to the eye. One light
 // at a time over all lanes, each loop one straight run of vector instructions (a loop per
-// light type). kSpecular: some lane's material has ks != 0; its powers are raised lane by
-// lane between two vector loops.
+// light type). kSpecular: some lane's material has ks != 0; the powers are raised in a vector
+// loop between the two.
 template <bool kSpecular>
 void ShadeBatch::light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal,
                              const Vec3Lanes& kd, Vec3Lanes& color) {
@@ -291,8 +291,9 @@ void ShadeBatch::light_lanes(const Vec3Lanes& position, const Vec3Lanes& normal,
           has_power_[k] = shiny_[k] != 0 && n_dot_h > 0.0f ? -1 : 0;
           power_[k] = n_dot_h;
         }
-        for (int k = 0; k < count_; ++k)
-          if (has_power_[k]) power_[k] = std::pow(power_[k], ns_[k]);
+        // every lane (the ones without a power get 1^n, which the select drops)
+        for (int k = 0; k < kShadeLanes; ++k)
+          power_[k] = specular_power(has_power_[k] ? power_[k] : 1.0f, ns_[k]);
       }
       add_light_terms<kSpecular>(sample_at, light.color, visible, normal, kd, ks_, power_,
                                  has_power_, color);

@@ -12,6 +12,7 @@
 #include <glm/glm.hpp>
 
 #include "common/scene.h"
+#include "common/specular_power.h"
 
 namespace rvr::shading_steps {
 
@@ -87,15 +88,15 @@ inline glm::vec3 light_term(const LightSample& light, glm::vec3 light_color, flo
 // One light's Blinn-Phong term at a point with unit normal n (already facing the viewer);
 // `view` is the unit vector to the eye, needed only with `specular`. Zero when the light is
 // behind the surface. Written as selects, not early returns, so that a loop over SIMD lanes
-// stays one straight run of vector instructions; ShadeBatch takes the same steps apart, to
-// raise the powers (scalar calls) between two vector loops.
+// stays one straight run of vector instructions; ShadeBatch takes the same steps apart, and
+// raises the powers in a vector loop of their own.
 inline glm::vec3 blinn_phong(const LightSample& light, glm::vec3 light_color, glm::vec3 kd,
                              glm::vec3 ks, float ns, bool specular, glm::vec3 n, glm::vec3 view) {
   const float n_dot_l = glm::dot(n, light.to_light);
   glm::vec3 contribution = kd * n_dot_l;
   if (specular) {
     const float n_dot_h = half_vector_cosine(n, light.to_light, view);
-    if (n_dot_h > 0.0f) contribution += ks * std::pow(n_dot_h, ns);
+    if (n_dot_h > 0.0f) contribution += ks * specular_power(n_dot_h, ns);
   }
   return light_term(light, light_color, n_dot_l, contribution);
 }

@@ -19,6 +19,7 @@ rvr_add_test(rvr_common_tests
     test_scene_files.cpp
     test_shade_batch.cpp
     test_shading.cpp
+    test_specular_power.cpp
     test_stats.cpp
     test_streaming_copy.cpp
     small_filesystem.cpp
