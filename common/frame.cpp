@@ -69,10 +69,6 @@ void Frame::clear_slice(size_t slice, glm::vec3 background) {
   clear(first, std::min(sample_count(), first + kClearSliceSamples), background);
 }
 
-void Frame::clear_pixels(int x0, int y0, int x1, int y1, glm::vec3 background) {
-  for (int y = y0; y < y1; ++y) clear(index(x0, y), index(x1, y), background);
-}
-
 void Frame::clear(size_t first, size_t last, glm::vec3 background) {
   const auto b = std::ptrdiff_t(first), e = std::ptrdiff_t(last);
   std::fill(color.begin() + b, color.begin() + e, background);

@@ -89,9 +89,6 @@ struct Frame {
     return (sample_count() + kClearSliceSamples - 1) / kClearSliceSamples;
   }
   void clear_slice(size_t slice, glm::vec3 background);
-  // The pixels [x0, x1) x [y0, y1), all their samples, so: a renderer that draws in tiles
-  // clears each tile just before drawing it, while the tile's lines are in its cache.
-  void clear_pixels(int x0, int y0, int x1, int y1, glm::vec3 background);
 
   size_t sample_count() const { return color.size(); }
   size_t index(int x, int y, int s = 0) const { return (size_t(y) * width + x) * spp + s; }

@@ -28,11 +28,9 @@ RenderTargets::RenderTargets(const FrameContext& context, const RenderSettings& 
                           context.cost_measure};
 }
 
-void RenderTargets::clear_pixels(int x0, int y0, int x1, int y1) {
-  frame_.clear_pixels(x0, y0, x1, y1, background_);
-}
+size_t RenderTargets::clear_slices() const { return frame_.clear_slice_count(); }
 
-void RenderTargets::clear_all() { frame_.clear_all(background_); }
+void RenderTargets::clear_slice(size_t slice) { frame_.clear_slice(slice, background_); }
 
 Frame RenderTargets::finish(const FrameContext& context, const RenderSettings& settings,
                             const TriangleMesh* mesh, int shade_threads,

@@ -17,15 +17,15 @@
 
 namespace rvr::raster {
 
-// When the frame gets its background: in the constructor, or tile by tile by the renderer,
-// each tile just before its first triangle (raster:tiled: the clear's writes then stay in the
-// tile's cache until the tile is drawn, instead of a pass over the whole frame in memory).
-enum class FrameClear { InConstructor, InTiles };
+// When the frame gets its background: in the constructor, or in slices that the renderer
+// clears itself beside work that does not touch the frame (raster:tiled's vertex stage and
+// binning: the clear is bound by memory bandwidth, the front end by arithmetic).
+enum class FrameClear { InConstructor, InSlices };
 
 class RenderTargets {
  public:
   // `storage`: a frame whose buffers are reused (reset to the settings' size, and cleared
-  // unless `clear` says InTiles: then every pixel must be cleared before the first draw).
+  // unless `clear` says InSlices: then every slice must be cleared before the first draw).
   RenderTargets(const FrameContext& context, const RenderSettings& settings, Stats& stats,
                 Frame&& storage, FrameClear clear = FrameClear::InConstructor);
   RenderTargets(const RenderTargets&) = delete;  // targets() points into the members
@@ -34,10 +34,9 @@ class RenderTargets {
   const FrameTargets& targets() const { return targets_; }
   LineMask* lines() { return lines_.get(); }
 
-  // FrameClear::InTiles: the pixels [x0, x1) x [y0, y1); any order, any threads.
-  void clear_pixels(int x0, int y0, int x1, int y1);
-  // FrameClear::InTiles, for a frame that drew no tile: every pixel, in parallel.
-  void clear_all();
+  // FrameClear::InSlices: slices 0 .. clear_slices() - 1, any order, any threads.
+  size_t clear_slices() const;
+  void clear_slice(size_t slice);
 
   // Shades the visibility buffer (deferred; needs the in-memory mesh) on `shade_threads`
   // threads, paints the wireframe, publishes the counters, and hands the frame over.

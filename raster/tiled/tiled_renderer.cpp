@@ -6,6 +6,9 @@
 //   meshoptimizer src/rasterizer.cpp (zeux): fixed point with sub-pixel bits, top-left rule.
 //
 // One frame, all in one TBB arena of the frame's threads (TiledFrame below):
+//   clear:         the frame's background, in slices, as tasks beside the vertex stage and
+//                  the first build (they do not touch the frame: one is bound by memory
+//                  bandwidth, the others by arithmetic); the first draw waits for it.
 //   project_mesh:  (Build) an in-memory mesh's vertices through the vertex stage once each,
 //                  in parallel (raster/tiled/vertex_stage.h).
 //   build_bins:    (Build) a batch of triangles, chunk by chunk in parallel, through the
@@ -14,13 +17,11 @@
 //                  chunk's bin in order, so every sample sees its triangles in submission
 //                  order whatever the schedule: deterministic, and bit-identical to the
 //                  teaching variants (same front end, same edge values, same fragment code).
-//                  The first batch's tile clears its pixels first: the background goes into
-//                  the tile's cache lines, which its triangles then overwrite there, and the
-//                  frame goes to memory once instead of twice (cleared, then drawn).
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/partitioner.h>
 #include <tbb/task_arena.h>
+#include <tbb/task_group.h>
 
 #include <algorithm>
 #include <vector>
@@ -76,6 +77,22 @@ class TiledFrame {
            (uint64_t(tiles.count()) + 1) * sizeof(uint32_t);
   }
 
+  // `clearing`: the arena's task group for the clear, which its owner waits for on every
+  // way out of the arena (an error from a stream included), so no task outlives the arena.
+  void start_clear(tbb::task_group& clearing) {
+    clearing_ = &clearing;
+    tsan_fork();
+    clearing.run(tsan_task([this] {
+      tsan_fork();
+      tbb::parallel_for(tbb::blocked_range<size_t>(0, buffers_.clear_slices(), 1),
+                        tsan_task([this](const tbb::blocked_range<size_t>& range) {
+                          for (size_t slice = range.begin(); slice != range.end(); ++slice)
+                            buffers_.clear_slice(slice);
+                        }),
+                        tbb::simple_partitioner());
+      tsan_join();
+    }));
+  }
   // The vertex stage once per vertex (each is shared by about six triangles of a closed
   // mesh); the result is the same as per triangle, so the image is too.
   void project_mesh(const TriangleMesh& mesh) {
@@ -124,35 +141,24 @@ class TiledFrame {
   // Frame -> tile -> block: a tile is one task, and writes only its own pixels.
   void draw_tiles(const BatchView& batch) {
     PhaseTimer timer(stats_, Phase::Render);
-    const bool clear = !cleared_;
+    clearing_->wait();
+    tsan_join();  // the clear's
     tsan_fork();
     tbb::parallel_for(
         tbb::blocked_range<int>(0, tiles_.count(), 1),
         tsan_task([&](const tbb::blocked_range<int>& range) {
           Writer writer(buffers_.targets(), raster_counters_[worker_index()]);
           TileRasterizer rasterizer(context_.grid, context_.options.span_limit, writer);
-          for (int t = range.begin(); t != range.end(); ++t) {
-            const Rect rect = tile_rect(t);
-            if (clear) buffers_.clear_pixels(rect.x0, rect.y0, rect.x1, rect.y1);
-            draw_tile(t, rect, chunks_.data(), chunk_count_, batch, writer, rasterizer);
-          }
+          for (int t = range.begin(); t != range.end(); ++t)
+            draw_tile(t, tile_rect(t), chunks_.data(), chunk_count_, batch, writer, rasterizer);
           writer.flush();
         }),
         tbb::simple_partitioner());
     tsan_join();
-    cleared_ = true;
     for (size_t c = 0; c < chunk_count_; ++c) {
       front_counters_.merge(chunks_[c].counters);
       binned_edge_evaluations_ += chunks_[c].edge_evaluations;
     }
-  }
-
-  // After the last batch: a frame that drew no batch (a stream of no triangles) still gets
-  // its background.
-  void clear_if_undrawn() {
-    if (cleared_) return;
-    buffers_.clear_all();
-    cleared_ = true;
   }
 
   // After the last batch: the bins and the projected vertices are given back before the
@@ -230,7 +236,7 @@ class TiledFrame {
   RenderTargets& buffers_;
   const int threads_;
   const TileGrid tiles_;
-  bool cleared_ = false;  // every tile's pixels cleared (by the first batch's draw)
+  tbb::task_group* clearing_ = nullptr;
   std::vector<ProjectedVertex> projected_;
   std::vector<Chunk> chunks_;
   size_t chunk_count_ = 0;                     // of the batch being drawn
@@ -267,19 +273,22 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer<Writer>> {
   template <class ForEachBatch>
   Frame draw(const FrameContext& context, const RenderSettings& settings, Stats& stats,
              const TriangleMesh* mesh, Frame&& storage, ForEachBatch&& for_each_batch) const {
-    RenderTargets buffers(context, settings, stats, std::move(storage), FrameClear::InTiles);
+    RenderTargets buffers(context, settings, stats, std::move(storage), FrameClear::InSlices);
     LineMask* lines = buffers.lines();
     TiledFrame<Writer> frame(context, settings, stats, buffers);
     // One arena of exactly `threads` threads for the whole frame: its workers stay awake
     // from step to step instead of joining a new arena per batch.
     run_with_threads(context.threads, [&] {
+      tbb::task_group clearing;  // its destructor waits, should a batch throw
+      frame.start_clear(clearing);
       if (mesh) frame.project_mesh(*mesh);
       for_each_batch([&](const BatchView& batch) {
         frame.build_bins(batch);
         frame.draw_tiles(batch);
         if (lines) lines->add_edges(context.front_end, settings.wireframe, batch);
       });
-      frame.clear_if_undrawn();
+      clearing.wait();  // a stream of no triangles draws nothing, and still clears
+      tsan_join();
     });
     frame.release_memory();
     RasterCounters raster = frame.raster_counters();
