@@ -73,6 +73,19 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   int far_exponent = 0;
   std::frexp(camera.params().far, &far_exponent);
   depth_scale_ = std::ldexp(1.0f, -(far_exponent + 1));
+  // llvmpipe clips every triangle at the viewport's sides, where raster:tiled draws it whole
+  // (its fixed-point range is its guard band); a cut triangle's new vertices round their own
+  // way, and samples along its cut edges can change sides. A viewport kGuardBand times the
+  // image, with clip x and y divided by as much, keeps GL's window positions bit for bit (a
+  // power of two scales exactly: ndc / g * (g W / 2) + W / 2 is the same sum) and moves
+  // its clipping out of the image.
+  GLint max_viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  constexpr float kGuardBand = 4.0f;
+  for (guard_band_ = kGuardBand; guard_band_ > 1.0f; guard_band_ *= 0.5f)
+    if (guard_band_ * float(width_) <= float(max_viewport[0]) &&
+        guard_band_ * float(height_) <= float(max_viewport[1]))
+      break;
   // Camera::column_term and row_term at ndc 1: the ray through ndc (sx, sy) is
   // forward + sx * right + sy * up with these (the sample rays of spp > 1).
   {
@@ -152,8 +165,12 @@ void GlFrame::upload(const Scene& scene, const Camera& camera, const std::vector
   // neighbouring position. GL still clips, divides, maps to the viewport and snaps it.
   std::vector<glm::vec4> clip(mesh.positions.size());
   const glm::mat4& clip_from_world = camera.clip_from_world();
-  for (size_t v = 0; v < clip.size(); ++v)
+  const float to_guard_band = 1.0f / guard_band_;  // a power of two: exact
+  for (size_t v = 0; v < clip.size(); ++v) {
     clip[v] = clip_from_world * glm::vec4(mesh.positions[v], 1.0f);
+    clip[v].x *= to_guard_band;
+    clip[v].y *= to_guard_band;
+  }
   buffers_.add(unit::kClipPositions, GL_RGBA32F, clip.data(), bytes_of(clip));
   buffers_.add(unit::kNormals, GL_RGB32F, mesh.normals.data(), bytes_of(mesh.normals));
   buffers_.add(unit::kUvs, GL_RG32F, mesh.uvs.data(), bytes_of(mesh.uvs));
@@ -229,7 +246,10 @@ void GlFrame::set_uniforms() {
 
 void GlFrame::bind_draw_state() {
   buffers_.bind();
-  glViewport(0, 0, width_, height_);
+  // g times the image, centred on it: scale g W / 2, translate W / 2 (floats: for an odd
+  // width the corner is not a whole pixel)
+  const float w = float(width_), h = float(height_), g = guard_band_;
+  glViewportIndexedf(0, -0.5f * (g - 1.0f) * w, -0.5f * (g - 1.0f) * h, g * w, g * h);
   glUseProgram(draw_program_);
   set_uniforms();
   glBindVertexArray(vertex_array_);

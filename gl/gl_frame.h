@@ -58,6 +58,10 @@ class GlFrame {
   glm::vec3 background_;
   glm::vec3 ray_forward_, ray_right_, ray_up_;
   float depth_scale_;  // 2^-k with far * 2^-k <= 1/2: view depth into the depth buffer, exactly
+  // A power of two g: the viewport is g times the image's size, centred on it, and clip x and
+  // y are divided by g, so every vertex maps to the same window position, bit for bit, while
+  // GL clips only what reaches g times beyond the image (a guard band, as raster:tiled has).
+  float guard_band_ = 1.0f;
   ShadingContext shading_;
   size_t triangles_drawn_ = 0;
   uint64_t samples_passed_ = 0;

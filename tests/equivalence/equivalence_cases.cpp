@@ -8,6 +8,7 @@
 #include <random>
 
 #include "common/generators.h"
+#include "tests/equivalence/pipeline_ties.h"
 
 namespace rvr::equivalence {
 
@@ -153,22 +154,25 @@ std::vector<PairContract> renderer_pairs() {
                    "within 2/255 and depth within 1% where the ids agree"});
 #ifdef RVR_WITH_GL
   // A production pipeline: both snap vertices to 1/256 pixel and give samples on an edge by
-  // the top-left rule, so where the near plane cuts nothing (GL clips in clip space) the ids
-  // agree on at least 99.99% of the covered samples in every view, and where a view covers
-  // fewer than 10000 samples (one mismatch is more than 0.01%) on all but one (gen:stack's
-  // grazing xz: 1 viewport clip in 4530); every mismatch within 1/128 pixel of an edge, and
-  // one that llvmpipe's viewport clipping or a depth tie of two triangles that both reach the
-  // sample allows (pipeline_ties.h: a vertex next to a half fixed unit only on a CPU without
-  // FMA, since GL maps raster:tiled's own clip positions as raster:tiled does); colour within
-  // 2/255 and depth within 1% where the ids agree: both interpolate on the unsnapped
-  // triangle.
+  // the top-left rule, and GL maps raster:tiled's own clip positions to the window as
+  // raster:tiled does (one fused multiply-add), inside a viewport four times the image, so
+  // that it clips nothing the image shows (gl/gl_frame.h, guard_band_). So where the near
+  // plane cuts nothing (GL clips in clip space) the two agree on the id of every covered
+  // sample of every view. Colour within 2/255 and depth within 1%: both interpolate on the
+  // unsnapped triangle. On a CPU without FMA llvmpipe rounds its viewport product before the
+  // add, and a vertex next to a half fixed unit can snap to the neighbouring position: there
+  // the contract is 99.99% of the covered samples (one mismatch in a view of fewer than
+  // 10000), every mismatch a pipeline tie within 1/128 pixel of an edge (pipeline_ties.h).
   Thresholds pipelines;
-  pipelines.max_mismatch_percent = 0.01;
-  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, 1, true, true,
-                   "ids agree on at least 99.99% of covered samples in each view the near "
-                   "plane does not cut (all but one below 10000 covered samples), every "
-                   "mismatch a pipeline tie within 1/128 pixel of an edge; colour within "
-                   "2/255 and depth within 1% where the ids agree"});
+  const bool alike = gl_rounds_vertices_alike();
+  pipelines.max_mismatch_percent = alike ? 0.0 : 0.01;
+  pairs.push_back({"raster:tiled", "gl:llvmpipe", pipelines, true, alike ? 0u : 1u, true, true,
+                   alike ? "ids identical on every covered sample of each view the near plane "
+                           "does not cut; colour within 2/255 and depth within 1%"
+                         : "ids agree on at least 99.99% of covered samples in each view the "
+                           "near plane does not cut (one mismatch below 10000 covered "
+                           "samples), every mismatch a pipeline tie within 1/128 pixel of an "
+                           "edge; colour within 2/255 and depth within 1% where the ids agree"});
 #endif
   return pairs;
 }

@@ -138,9 +138,10 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
             100.0 * double(c.id_mismatches) / double(c.covered), exception->max_mismatch_percent);
       }
       const double limit = thresholds.max_mismatch_percent;
-      // with a count floor every view is judged, and one within the floor passes
+      // with a count floor, or no mismatch allowed at all, every view is judged, and one
+      // within the floor passes
       const bool percent_judged =
-          pair.mismatch_count_floor > 0 ||
+          pair.mismatch_count_floor > 0 || thresholds.max_mismatch_percent == 0.0 ||
           double(c.covered) >= kMinCoveredShareForPercent * double(c.samples);
       if (!percent_judged || c.id_mismatches <= pair.mismatch_count_floor)
         thresholds.max_mismatch_percent = 100.0;
@@ -232,9 +233,14 @@ TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
 #ifdef RVR_WITH_GL
   ASSERT_NE(gl, pairs.end());
   EXPECT_TRUE(gl->uncut_views_only && gl->edge_ties_only && gl->pipeline_ties_only);
-  EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
-  EXPECT_EQ(gl->mismatch_count_floor, 1u) << "where 10000 covered samples are not there";
-  EXPECT_TRUE(gl->exceptions.empty()) << "every view at 99.99% (or the floor)";
+  if (gl_rounds_vertices_alike()) {
+    EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.0) << "ids identical, every view";
+    EXPECT_EQ(gl->mismatch_count_floor, 0u);
+  } else {
+    EXPECT_EQ(gl->thresholds.max_mismatch_percent, 0.01) << "99.99% of covered samples";
+    EXPECT_EQ(gl->mismatch_count_floor, 1u) << "where 10000 covered samples are not there";
+  }
+  EXPECT_TRUE(gl->exceptions.empty()) << "every view within the contract";
   EXPECT_EQ(gl->thresholds.max_unexplained, 0u);
   EXPECT_EQ(gl->thresholds.fail, Thresholds{}.fail) << "colour within 2/255, no excuse";
 #else
