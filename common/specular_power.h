@@ -1,8 +1,8 @@
 #pragma once
 // x^n for the specular term of Blinn-Phong (x = n.h in (0, 1], n >= 0, the material's Ns),
-// written so that a loop over SIMD lanes vectorises: std::pow is a libm call per lane, which
-// was a third of ShadeBatch's time on the bunny. shade() and ShadeBatch both call it, so the
-// two still get the same bits (common/shading_steps.h).
+// written so that a loop over SIMD lanes vectorises, where std::pow is a libm call per lane.
+// shade() and ShadeBatch both call it, so the two still get the same bits
+// (common/shading_steps.h).
 //
 // x^n = 2^(n log2 x):
 //   log2 x: x = m 2^e with m in [sqrt(1/2), sqrt(2)), log2 m = 2 atanh(s) / ln 2 with
