@@ -15,10 +15,11 @@
 //
 // Viewport: our raster y points down (row 0 at the top); GL's window y points up. The vertex
 // shader negates clip y, which makes GL's viewport transform ours, y = -ndc_y * height / 2 +
-// height / 2 (llvmpipe's one fused multiply-add where the CPU has FMA, Camera's everywhere):
-// GL's window row 0 is then our top row, so nothing is flipped on readback, and GL's fill
-// rule and sample positions, which GL states in window coordinates, land where ours are
-// (tests/gl/test_gl_renderer.cpp checks both).
+// height / 2 (llvmpipe's one fused multiply-add where the CPU has FMA, Camera's everywhere;
+// with the guard band g, clip x and y divided by g and a viewport g times the image, the same
+// sum: GlFrame::guard_band_): GL's window row 0 is then our top row, so nothing is flipped on
+// readback, and GL's fill rule and sample positions, which GL states in window coordinates,
+// land where ours are (tests/gl/test_gl_renderer.cpp checks both).
 #include <string>
 
 #include "common/scene.h"
@@ -38,7 +39,7 @@ inline constexpr int kMaterials = 5;          // RGBA32F, 2 per material: (kd, n
 inline constexpr int kTextureTable = 6;       // RGBA32I per texture: (first texel, width, height)
 inline constexpr int kKept = 7;               // R32UI: the ids drawn when culling
 inline constexpr int kTexels = 8;             // RGB32F: every texture's texels, one after another
-inline constexpr int kClipPositions = 9;      // RGBA32F per vertex: clip_position (camera.h)
+inline constexpr int kClipPositions = 9;      // RGBA32F per vertex: x/g, y/g, z, w of clip
 inline constexpr int kCount = 10;
 }  // namespace unit
 
