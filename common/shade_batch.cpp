@@ -49,32 +49,6 @@ void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)
 #endif
 }
 
-// triangle[k], b1[k], b2[k], depth[k] = hits[k]'s, for all sixteen lanes: a Hit is 16 bytes
-// (the id and three floats), so four hits are one 4x4 transpose.
-void split_hits(const Hit (&hits)[kShadeLanes], uint32_t (&triangle)[kShadeLanes],
-                float (&b1)[kShadeLanes], float (&b2)[kShadeLanes], float (&depth)[kShadeLanes]) {
-  static_assert(sizeof(Hit) == 16 && alignof(Hit) == 4, "an id and three floats");
-#if defined(__SSE2__)
-  for (int k = 0; k < kShadeLanes; k += 4) {
-    const float* h = reinterpret_cast<const float*>(&hits[k]);
-    __m128 r0 = _mm_loadu_ps(h), r1 = _mm_loadu_ps(h + 4), r2 = _mm_loadu_ps(h + 8),
-           r3 = _mm_loadu_ps(h + 12);
-    _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(&triangle[k]), _mm_castps_si128(r0));
-    _mm_storeu_ps(&b1[k], r1);
-    _mm_storeu_ps(&b2[k], r2);
-    _mm_storeu_ps(&depth[k], r3);
-  }
-#else
-  for (int k = 0; k < kShadeLanes; ++k) {
-    triangle[k] = hits[k].triangle;
-    b1[k] = hits[k].b1;
-    b2[k] = hits[k].b2;
-    depth[k] = hits[k].depth;
-  }
-#endif
-}
-
 inline glm::vec3 lane_vec(const float (&v)[3][kShadeLanes], int k) {
   return {v[0][k], v[1][k], v[2][k]};
 }
@@ -123,7 +97,7 @@ void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) 
   assert(count_ < kShadeLanes && !mesh_);  // room, and one way of adding per batch
   by_triangle_ = true;
   const int lane = count_++;
-  hit_[lane] = hit;
+  set_hit(lane, hit);
   if (light_visibility) add_visibility(lane, light_visibility);
   material_[lane] = t.material;
   if (geometry_)
@@ -142,8 +116,12 @@ void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) 
 void ShadeBatch::fetch_from_mesh() {
   const TriangleMesh& mesh = *mesh_;
   mesh_ = nullptr;
-  for (int k = count_; k < kShadeLanes; ++k) hit_[k] = hit_[0];
-  split_hits(hit_, triangle_, b1_, b2_, depth_);
+  for (int k = count_; k < kShadeLanes; ++k) {
+    triangle_[k] = triangle_[0];
+    b1_[k] = b1_[0];
+    b2_[k] = b2_[0];
+    depth_[k] = depth_[0];
+  }
   if (!geometry_) return;
   uint32_t index[3][kShadeLanes];
   // A large triangle's fragments (raster:tiled) or a block of samples on a coarse mesh: often
@@ -425,10 +403,7 @@ void ShadeBatch::shade(glm::vec3* image, const size_t* at) {
 
 void ShadeBatch::shade_lanes_of_hits() {
   uniform_ = false;
-  if (mesh_)
-    fetch_from_mesh();
-  else
-    split_hits(hit_, triangle_, b1_, b2_, depth_);
+  if (mesh_) fetch_from_mesh();
   shade_lanes();
 }
 

@@ -10,6 +10,7 @@
 // vector loops: texture lookups and the specular power. A mode fetches only what it reads:
 // the id, depth and barycentric views no vertex at all. tests/common/test_shade_batch.cpp
 // checks every mode against shade().
+#include <algorithm>
 #include <cassert>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -44,8 +45,21 @@ class ShadeBatch {
     assert(count_ < kShadeLanes && !by_triangle_ && (!mesh_ || mesh_ == &mesh));
     const int lane = count_++;
     mesh_ = &mesh;
-    hit_[lane] = hit;
+    set_hit(lane, hit);
     if (light_visibility) add_visibility(lane, light_visibility);
+  }
+  // n hits on one triangle of the mesh at once (n <= kShadeLanes - size()), all lit: hit i is
+  // {triangle, b1[i], b2[i], depth[i]}. A large triangle's row of fragments (raster:tiled),
+  // copied into the lanes as a block instead of hit by hit.
+  void add_run(const TriangleMesh& mesh, uint32_t triangle, const float* b1, const float* b2,
+               const float* depth, int n) {
+    assert(n >= 0 && count_ + n <= kShadeLanes && !by_triangle_ && (!mesh_ || mesh_ == &mesh));
+    mesh_ = &mesh;
+    std::fill_n(triangle_ + count_, n, triangle);
+    std::copy_n(b1, n, b1_ + count_);
+    std::copy_n(b2, n, b2_ + count_);
+    std::copy_n(depth, n, depth_ + count_);
+    count_ += n;
   }
 
   // colors[i] = shade(context, triangle_i, hit_i, light_visibility_i) for the hits in the
@@ -59,6 +73,12 @@ class ShadeBatch {
   using Lanes = float[kShadeLanes];
   using Vec3Lanes = float[3][kShadeLanes];  // [axis][lane]
 
+  void set_hit(int lane, Hit hit) {
+    triangle_[lane] = hit.triangle;
+    b1_[lane] = hit.b1;
+    b2_[lane] = hit.b2;
+    depth_[lane] = hit.depth;
+  }
   void add_visibility(int lane, const float* light_visibility);
   void fetch_from_mesh();
   void set_materials();
@@ -96,9 +116,8 @@ class ShadeBatch {
   bool uniform_ = false;
   glm::vec3 uniform_p_[3] = {}, uniform_n_[3] = {};
 
-  // Per lane: the hits as added and split, structure of arrays ([vertex][axis][lane] and
-  // [axis][lane]).
-  alignas(64) Hit hit_[kShadeLanes];
+  // Per lane: the hits, split as they are added, and their attributes: structure of arrays
+  // ([vertex][axis][lane] and [axis][lane]).
   alignas(64) uint32_t triangle_[kShadeLanes] = {};
   alignas(64) uint32_t material_[kShadeLanes] = {};
   alignas(64) Lanes b1_ = {}, b2_ = {}, depth_ = {};

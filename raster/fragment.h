@@ -72,6 +72,14 @@ struct Fragment {
   float depth;       // view depth
 };
 
+// Step 1 for n adjacent samples in lanes (raster:tiled's rows of fully covered blocks): lane i
+// is the Fragment of the run's sample i, by the same operations as interpolate_depth.
+template <int n>
+struct FragmentRun {
+  float q0[n], q1[n], q2[n], inv_sum[n], depth[n];
+  Fragment operator[](int i) const { return {q0[i], q1[i], q2[i], inv_sum[i], depth[i]}; }
+};
+
 // Step 1, what the depth test needs.
 inline Fragment interpolate_depth(const UnsnappedWeights& w, int64_t e0, int64_t e1, int64_t e2) {
   const float f0 = float(e0), f1 = float(e1), f2 = float(e2);
@@ -220,6 +228,35 @@ class FragmentWriter {
     ++counters_.shaded;
     if (shaded_cost_) ++shaded_cost_[sample];
     shading_.shade(sample, hit);
+  }
+
+  // fragment() for the n adjacent samples first, first + 1, ... (a row of covered samples,
+  // one per pixel), step 1 done by the caller: the depth test, barycentrics and the shading
+  // policy's shade_run in lane loops over the run, the compiler's vectors. Where something is
+  // kept per sample (a cost view, deferred shading, no depth test) or the triangle is a
+  // clipped piece (its barycentrics come from a table), sample by sample.
+  template <int n>
+  [[gnu::always_inline]] void fragment_run(size_t first, const FragmentRun<n>& f) {
+    if (depth_cost_ || shaded_cost_ || !targets_.depth_test || targets_.deferred ||
+        triangle_->source >= kSourceClipped) {
+      for (int i = 0; i < n; ++i) fragment(first + size_t(i), f[i]);
+      return;
+    }
+    int32_t passed[n];
+    const int count = targets_.zbuffer->test_and_set_run(first, f.depth, passed);
+    counters_.covered += n;
+    counters_.passed += uint64_t(count);
+    counters_.failed += uint64_t(n - count);
+    counters_.shaded += uint64_t(count);
+    if (count == 0) return;
+    // interpolate_barycentrics for the source itself, in order or swapped
+    const bool swapped = triangle_->source == kSourceSwapped;
+    float b1[n], b2[n];
+    for (int i = 0; i < n; ++i) {
+      b1[i] = (swapped ? f.q2[i] : f.q1[i]) * f.inv_sum[i];
+      b2[i] = (swapped ? f.q1[i] : f.q2[i]) * f.inv_sum[i];
+    }
+    shading_.shade_run(first, triangle_->id, passed, count, b1, b2, f.depth);
   }
 
   // Books n edge-function values computed for `sample` (in edge_evaluations' units) to its

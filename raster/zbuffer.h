@@ -9,6 +9,7 @@
 // keeps the sample. Every variant submits in triangle-id order (the tiled one keeps that order
 // inside each tile), so ties go alike.
 #include <cstddef>
+#include <cstdint>
 
 namespace rvr::raster {
 
@@ -21,6 +22,21 @@ class ZBuffer {
     if (!(depth < depth_[sample])) return false;
     depth_[sample] = depth;
     return true;
+  }
+  // The same for the n adjacent samples first, first + 1, ...: passed[i] = -1 where
+  // depth[i] passes at first + i, else 0 (a loop the compiler turns into vector compares and
+  // blends). Returns how many passed.
+  template <int n>
+  int test_and_set_run(size_t first, const float (&depth)[n], int32_t (&passed)[n]) {
+    float* stored = depth_ + first;
+    int count = 0;
+    for (int i = 0; i < n; ++i) {
+      const bool nearer = depth[i] < stored[i];
+      stored[i] = nearer ? depth[i] : stored[i];
+      passed[i] = nearer ? -1 : 0;
+      count += nearer;
+    }
+    return count;
   }
 
  private:

@@ -5,7 +5,9 @@
 // Waiting fragments are stored in the order they passed, so where a later one covers the
 // same sample it is stored last, as it would be one at a time; and nothing reads colours
 // before the flush (the depth test reads the z-buffer, which is written at once).
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 
 #include "common/shade_batch.h"
 #include "raster/batch.h"
@@ -41,6 +43,28 @@ class ShadeInBatches {
     if (batch_shader_.full()) flush();
   }
 
+  // shade() for a run of n adjacent samples first, first + 1, ... of one triangle
+  // (FragmentWriter::fragment_run), lane i where passed[i]. Where all passed and the mesh is
+  // in memory, the ids are stored and the lanes join the batch as blocks.
+  template <int n>
+  void shade_run(size_t first, uint32_t id, const int32_t (&passed)[n], int count,
+                 const float (&b1)[n], const float (&b2)[n], const float (&depth)[n]) {
+    const TriangleMesh* mesh = triangle_.batch().mesh;
+    if (count < n || !mesh) {
+      for (int i = 0; i < n; ++i)
+        if (passed[i]) shade(first + size_t(i), {id, b1[i], b2[i], depth[i]});
+      return;
+    }
+    std::fill_n(&targets_.frame->triangle[first], n, id);  // store_visibility (depth tested)
+    for (int i = 0; i < n;) {
+      const int lane = batch_shader_.size(), take = std::min(kShadeLanes - lane, n - i);
+      for (int j = 0; j < take; ++j) waiting_[lane + j] = first + size_t(i + j);
+      batch_shader_.add_run(*mesh, id, b1 + i, b2 + i, depth + i, take);
+      if (batch_shader_.full()) flush();
+      i += take;
+    }
+  }
+
   // Shades the fragments that wait, into their samples' colours.
   void flush() { batch_shader_.shade(targets_.frame->color.data(), waiting_); }
 
@@ -63,6 +87,17 @@ class StoreWhite {
     store_visibility(targets_, sample, hit);
     targets_.frame->color[sample] = glm::vec3(1.0f);
   }
+  template <int n>
+  void shade_run(size_t first, uint32_t id, const int32_t (&passed)[n], int count,
+                 const float (&b1)[n], const float (&b2)[n], const float (&depth)[n]) {
+    if (count < n) {
+      for (int i = 0; i < n; ++i)
+        if (passed[i]) shade(first + size_t(i), {id, b1[i], b2[i], depth[i]});
+      return;
+    }
+    std::fill_n(&targets_.frame->triangle[first], n, id);  // as ShadeInBatches stores them
+    std::fill_n(&targets_.frame->color[first], n, glm::vec3(1.0f));
+  }
   void flush() {}
 
  private:
@@ -74,6 +109,9 @@ class DropFragments {
   explicit DropFragments(const FrameTargets&) {}
   void begin(const SetupTriangle&, const BatchView&) {}
   void shade(size_t, const Hit&) {}
+  template <int n>
+  void shade_run(size_t, uint32_t, const int32_t (&)[n], int, const float (&)[n],
+                 const float (&)[n], const float (&)[n]) {}
   void flush() {}
 };
 using StoreOnlyWriter = FragmentWriter<StoreWhite>;

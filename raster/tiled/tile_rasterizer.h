@@ -17,6 +17,7 @@
 // Which path is faster where is measured in bench/raster/README.md.
 #include <algorithm>
 #include <cstdint>
+#include <cstring>
 
 #include "raster/fixed_point.h"
 #include "raster/fragment.h"
@@ -138,18 +139,25 @@ class TileRasterizer {
       for (int x = r.x0 & ~(child - 1); x < r.x1; x += child) block(x, y, child, r);
   }
 
-  // Trivially accepted: every sample is covered; edge values step incrementally.
+  // Trivially accepted: every sample is covered. Each row in runs of kLanes samples, their
+  // edge values and step 1 in lanes; with one sample per pixel a run's samples are adjacent
+  // and go to the writer together (FragmentWriter::fragment_run).
   void fill(const Rect& r) {
+    I64x8 step[3];
+    for (int i = 0; i < 3; ++i) step[i] = kLaneIndex * (e_.a[i] * kSubpixelScale);
     for (int s = 0; s < grid_.spp; ++s)
       for (int y = r.y0; y < r.y1; ++y) {
-        const int64_t px = sample_x(grid_, r.x0, s), py = sample_y(grid_, y, s);
-        int64_t e0 = evaluate(e_, 0, px, py), e1 = evaluate(e_, 1, px, py),
-                e2 = evaluate(e_, 2, px, py);
-        for (int x = r.x0; x < r.x1; ++x) {
-          writer_.fragment(grid_index(grid_, x, y, s), e0, e1, e2);
-          e0 += e_.a[0] * kSubpixelScale;
-          e1 += e_.a[1] * kSubpixelScale;
-          e2 += e_.a[2] * kSubpixelScale;
+        const int64_t py = sample_y(grid_, y, s);
+        for (int x = r.x0; x < r.x1; x += kLanes) {
+          I64x8 e[3];
+          for (int i = 0; i < 3; ++i) e[i] = step[i] + evaluate(e_, i, sample_x(grid_, x, s), py);
+          const int lanes = std::min(kLanes, r.x1 - x);
+          if (lanes == kLanes && grid_.spp == 1) {
+            write_run(e, grid_index(grid_, x, y, 0));
+          } else {
+            write_lanes(e, 0xFFu >> (kLanes - lanes),
+                        [&](int l) { return grid_index(grid_, x + l, y, s); });
+          }
         }
       }
   }
@@ -223,12 +231,9 @@ class TileRasterizer {
     return grid_index(grid_, std::min(x, last_x_), std::min(y, last_y_), s);
   }
 
-  // The fragments of the lanes in mask; sample_of(l) is lane l's sample index. Step 1 of the
-  // interpolation is done for all 8 lanes: fragment.h's interpolate_depth, the same IEEE
-  // operations in the same order, so every lane gets the scalar path's bits.
-  template <class SampleOfLane>
-  void write_lanes(const I64x8 (&e)[3], unsigned mask, SampleOfLane sample_of) {
-    if (!mask) return;
+  // Step 1 of the interpolation for all 8 lanes: fragment.h's interpolate_depth, the same
+  // IEEE operations in the same order, so every lane gets the scalar path's bits.
+  void interpolate_lanes(const I64x8 (&e)[3], FragmentRun<kLanes>& run) {
     if (!broadcast_) broadcast_weights();
     const F32x8 f0 = __builtin_convertvector(e[0], F32x8);
     const F32x8 f1 = __builtin_convertvector(e[1], F32x8);
@@ -240,11 +245,31 @@ class TileRasterizer {
     const F32x8 sum_q = q0 + q1 + q2, least = sum_l * min_inv_depth_;
     const F32x8 inv_sum = 1.0f / (sum_q > least ? sum_q : least);
     const F32x8 depth = sum_l * inv_sum;
+    static_assert(sizeof(F32x8) == sizeof run.q0, "one vector per lane array");
+    std::memcpy(run.q0, &q0, sizeof q0);
+    std::memcpy(run.q1, &q1, sizeof q1);
+    std::memcpy(run.q2, &q2, sizeof q2);
+    std::memcpy(run.inv_sum, &inv_sum, sizeof inv_sum);
+    std::memcpy(run.depth, &depth, sizeof depth);
+  }
+
+  // The fragments of the lanes in mask; sample_of(l) is lane l's sample index.
+  template <class SampleOfLane>
+  void write_lanes(const I64x8 (&e)[3], unsigned mask, SampleOfLane sample_of) {
+    if (!mask) return;
+    FragmentRun<kLanes> run;
+    interpolate_lanes(e, run);
     while (mask) {
       const int l = __builtin_ctz(mask);
       mask &= mask - 1;
-      writer_.fragment(sample_of(l), Fragment{q0[l], q1[l], q2[l], inv_sum[l], depth[l]});
+      writer_.fragment(sample_of(l), run[l]);
     }
+  }
+  // All 8 lanes, covering the adjacent samples first, first + 1, ...
+  void write_run(const I64x8 (&e)[3], size_t first) {
+    FragmentRun<kLanes> run;
+    interpolate_lanes(e, run);
+    writer_.fragment_run(first, run);
   }
 
   // The writer's interpolation weights into every lane, once per triangle and tile that

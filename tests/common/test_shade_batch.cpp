@@ -68,12 +68,47 @@ std::vector<size_t> image_samples(size_t lanes, bool one_run) {
   return at;
 }
 
-// Shades `samples` in batches of `lanes` (adding by triangle or from the mesh), every other
+// How a test adds its hits to a batch: by triangle, from the mesh one by one, or from the mesh
+// in runs (ShadeBatch::add_run: each stretch of hits on one triangle that come without light
+// visibility as one block, as raster:tiled adds a row of fragments; the others one by one).
+enum class AddBy { Triangle, Mesh, MeshRuns };
+constexpr AddBy kEveryWay[] = {AddBy::Triangle, AddBy::Mesh, AddBy::MeshRuns};
+const char* to_string(AddBy by) {
+  return by == AddBy::Triangle ? "by triangle" : by == AddBy::Mesh ? "from the mesh" : "in runs";
+}
+
+// Adds samples[begin, end) to the batch in the way `by` names.
+void add_samples(ShadeBatch& batch, const Scene& scene, const std::vector<Sample>& samples,
+                 size_t begin, size_t end, AddBy by) {
+  for (size_t i = begin; i < end;) {
+    const Sample& s = samples[i];
+    const float* lit = s.with_visibility ? s.visibility : nullptr;
+    if (by == AddBy::MeshRuns && !lit) {
+      size_t j = i;
+      float b1[kShadeLanes], b2[kShadeLanes], depth[kShadeLanes];
+      for (; j < end && !samples[j].with_visibility && samples[j].hit.triangle == s.hit.triangle;
+           ++j) {
+        b1[j - i] = samples[j].hit.b1;
+        b2[j - i] = samples[j].hit.b2;
+        depth[j - i] = samples[j].hit.depth;
+      }
+      batch.add_run(scene.mesh, s.hit.triangle, b1, b2, depth, int(j - i));
+      i = j;
+      continue;
+    }
+    if (by == AddBy::Triangle)
+      batch.add(scene.mesh.triangle(s.hit.triangle), s.hit, lit);
+    else
+      batch.add(scene.mesh, s.hit, lit);
+    ++i;
+  }
+}
+
+// Shades `samples` in batches of `lanes` (added in the way `by` names), every other
 // batch into an image (shade(image, at), in one run or several), and compares every colour with
 // shade()'s; the image's samples that no lane names keep their colour.
 void expect_batch_matches_shade(const Scene& scene, const Camera& camera, ShadingMode mode,
-                                int lanes, bool from_mesh, float with_visibility = 0.5f,
-                                size_t run = 1) {
+                                int lanes, AddBy by, float with_visibility = 0.5f, size_t run = 1) {
   const ShadingContext context = make_shading_context(scene, camera, mode);
   const std::vector<Sample> samples =
       random_samples(scene, 7u + uint32_t(lanes), 997, with_visibility, run);
@@ -83,14 +118,7 @@ void expect_batch_matches_shade(const Scene& scene, const Camera& camera, Shadin
   size_t mismatches = 0, first = 0, batches = 0;
   for (size_t begin = 0; begin < samples.size(); begin += size_t(lanes), ++batches) {
     const size_t end = std::min(samples.size(), begin + size_t(lanes));
-    for (size_t i = begin; i < end; ++i) {
-      const Sample& s = samples[i];
-      const float* lit = s.with_visibility ? s.visibility : nullptr;
-      if (from_mesh)
-        batch.add(scene.mesh, s.hit, lit);
-      else
-        batch.add(scene.mesh.triangle(s.hit.triangle), s.hit, lit);
-    }
+    add_samples(batch, scene, samples, begin, end, by);
     ASSERT_EQ(batch.size(), int(end - begin));
     const bool into_image = batches % 2 == 1;
     const std::vector<size_t> at = image_samples(end - begin, batches % 4 == 3);
@@ -119,8 +147,8 @@ void expect_batch_matches_shade(const Scene& scene, const Camera& camera, Shadin
         first = begin;
   }
   EXPECT_EQ(mismatches, 0u) << to_string(mode) << ", " << lanes << " lanes"
-                            << (from_mesh ? ", from the mesh" : ", by triangle") << ", runs of "
-                            << run << "; first mismatch: sample " << first;
+                            << ", " << to_string(by) << ", runs of " << run
+                            << "; first mismatch: sample " << first;
 }
 
 TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
@@ -133,9 +161,9 @@ TEST(ShadeBatch, EveryModeGivesShadesBitsFromOutsideAndInside) {
          {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
           ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
       for (int lanes : {1, 5, kShadeLanes})
-        for (bool from_mesh : {false, true})
+        for (AddBy by : kEveryWay)
           for (size_t run : {size_t(1), size_t(lanes)})
-            expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh, 0.5f, run);
+            expect_batch_matches_shade(scene, Camera(params), mode, lanes, by, 0.5f, run);
 }
 
 // One material on the whole mesh, as most scenes have: the batch's single-material paths.
@@ -197,13 +225,13 @@ TEST(ShadeBatch, EveryModeSurfaceLightAndVisibilityGivesShadesBits) {
                {ShadingMode::Phong, ShadingMode::Flat, ShadingMode::Gouraud, ShadingMode::Normal,
                 ShadingMode::Depth, ShadingMode::TriangleId, ShadingMode::Barycentric})
             for (int lanes : {3, kShadeLanes})
-              for (bool from_mesh : {false, true})
+              for (AddBy by : kEveryWay)
                 for (size_t run : {size_t(1), size_t(lanes)}) {  // one triangle per batch
                   SCOPED_TRACE("surface " + std::to_string(int(surface)) + ", lights " +
                                std::to_string(int(lights)) + ", visibility " +
                                std::to_string(int(visibility)) +
                                (params.eye == inside.eye ? ", inside" : ", outside"));
-                  expect_batch_matches_shade(scene, Camera(params), mode, lanes, from_mesh,
+                  expect_batch_matches_shade(scene, Camera(params), mode, lanes, by,
                                              visibility == Visibility::None     ? 0.0f
                                              : visibility == Visibility::Random ? 0.5f
                                                                                 : 1.0f,
@@ -217,8 +245,8 @@ TEST(ShadeBatch, TheHeadlightScenesOfTheBenchmarksMatchToo) {
   const Scene scene = load_scene("gen:sphere?tris=5000");
   // 3 and 5 lanes: colours written out lane by lane, and four by a transpose plus one.
   for (int lanes : {3, 5, kShadeLanes})
-    for (bool from_mesh : {false, true})
-      expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, from_mesh);
+    for (AddBy by : kEveryWay)
+      expect_batch_matches_shade(scene, Camera(scene.camera), ShadingMode::Phong, lanes, by);
 }
 
 // A batch added from the mesh reads each vertex and index as 16 bytes, 12 of its own and 4 of

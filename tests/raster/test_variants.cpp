@@ -7,6 +7,7 @@
 #include <fstream>
 #include <random>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "common/error.h"
@@ -120,6 +121,38 @@ TEST(RasterVariants, EveryShadingModeOnLargeTrianglesGivesShadesBits) {
         EXPECT_TRUE(frames_identical(reference, test::render("tiled", *scene, settings)))
             << scene->source << ", " << to_string(mode) << ", depth test " << depth_test;
       }
+}
+
+// Two copies of the full-screen plane at the same depth: raster:tiled's runs of adjacent
+// samples (its trivially accepted blocks, FragmentWriter::fragment_run) keep the depth rule's
+// ties as one sample at a time does, the first copy drawn keeps every sample, and the
+// counters are raster:bbox's.
+TEST(RasterTiled, RunsOfCoveredSamplesKeepTiesAndCountAsOneByOne) {
+  Scene scene = load_scene("gen:plane?tris=2&jitter=0");
+  for (glm::vec3& p : scene.mesh.positions) p *= 4.0f;
+  TriangleMesh& mesh = scene.mesh;
+  const size_t copy = mesh.triangle_count();
+  for (size_t i = 0; i < copy; ++i) {
+    mesh.indices.push_back(mesh.indices[i]);
+    mesh.materials.push_back(mesh.materials[i]);
+  }
+  scene.camera.eye = {0, 0, 2};
+  scene.camera.target = {0, 0, 0};
+  scene.camera.up = {0, 1, 0};
+  scene.camera.fov_y_degrees = 90.0f;
+  RenderSettings settings = small(1, ShadingMode::TriangleId);
+  settings.width = 128;  // two tiles' rows
+  Stats bbox_stats, tiled_stats;
+  const Frame reference = test::render("bbox", scene, settings, &bbox_stats);
+  const Frame tiled = test::render("tiled", scene, settings, &tiled_stats);
+  EXPECT_TRUE(frames_identical(reference, tiled));
+  size_t second_copy = 0;
+  for (uint32_t id : tiled.triangle) second_copy += id >= copy;
+  EXPECT_EQ(second_copy, 0u) << "samples the coplanar copy drawn second took";
+  for (std::string_view counter : {counter::kSamplesCovered, counter::kDepthTestsPassed,
+                                   counter::kDepthTestsFailed, counter::kShadedSamples})
+    EXPECT_EQ(tiled_stats.count(counter), bbox_stats.count(counter)) << counter;
+  EXPECT_EQ(tiled_stats.count(counter::kDepthTestsPassed), tiled.triangle.size());
 }
 
 // raster:tiled fills a triangle's part of a tile by spans up to the option's size (a row in
