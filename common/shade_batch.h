@@ -23,6 +23,7 @@
 namespace rvr {
 
 inline constexpr int kShadeLanes = 16;
+inline constexpr int kShadeRunLanes = 8;  // the most hits ShadeBatch::add_run takes
 
 class ShadeBatch {
  public:
@@ -48,17 +49,19 @@ class ShadeBatch {
     set_hit(lane, hit);
     if (light_visibility) add_visibility(lane, light_visibility);
   }
-  // n hits on one triangle of the mesh at once (n <= kShadeLanes - size()), all lit: hit i is
-  // {triangle, b1[i], b2[i], depth[i]}. A large triangle's row of fragments (raster:tiled),
-  // copied into the lanes as a block instead of hit by hit.
-  void add_run(const TriangleMesh& mesh, uint32_t triangle, const float* b1, const float* b2,
-               const float* depth, int n) {
-    assert(n >= 0 && count_ + n <= kShadeLanes && !by_triangle_ && (!mesh_ || mesh_ == &mesh));
+  // n <= kShadeRunLanes hits on one triangle of the mesh at once, all lit: hit i is
+  // {triangle, b1[i], b2[i], depth[i]}, the arrays' lanes from n on unused. A large
+  // triangle's row of fragments (raster:tiled), copied into the lanes as blocks of a fixed
+  // size instead of hit by hit; the batch must have room for kShadeRunLanes.
+  void add_run(const TriangleMesh& mesh, uint32_t triangle, const float (&b1)[kShadeRunLanes],
+               const float (&b2)[kShadeRunLanes], const float (&depth)[kShadeRunLanes], int n) {
+    assert(n >= 0 && n <= kShadeRunLanes && count_ <= kShadeLanes - kShadeRunLanes);
+    assert(!by_triangle_ && (!mesh_ || mesh_ == &mesh));
     mesh_ = &mesh;
-    std::fill_n(triangle_ + count_, n, triangle);
-    std::copy_n(b1, n, b1_ + count_);
-    std::copy_n(b2, n, b2_ + count_);
-    std::copy_n(depth, n, depth_ + count_);
+    std::fill_n(triangle_ + count_, kShadeRunLanes, triangle);
+    std::copy_n(b1, kShadeRunLanes, b1_ + count_);
+    std::copy_n(b2, kShadeRunLanes, b2_ + count_);
+    std::copy_n(depth, kShadeRunLanes, depth_ + count_);
     count_ += n;
   }
 

@@ -56,13 +56,12 @@ class ShadeInBatches {
       return;
     }
     std::fill_n(&targets_.frame->triangle[first], n, id);  // store_visibility (depth tested)
-    for (int i = 0; i < n;) {
-      const int lane = batch_shader_.size(), take = std::min(kShadeLanes - lane, n - i);
-      for (int j = 0; j < take; ++j) waiting_[lane + j] = first + size_t(i + j);
-      batch_shader_.add_run(*mesh, id, b1 + i, b2 + i, depth + i, take);
-      if (batch_shader_.full()) flush();
-      i += take;
-    }
+    static_assert(n == kShadeRunLanes, "a run fills the lanes add_run copies");
+    if (batch_shader_.size() > kShadeLanes - n) flush();  // a batch left partial by a leaf
+    const int lane = batch_shader_.size();
+    for (int i = 0; i < n; ++i) waiting_[lane + i] = first + size_t(i);
+    batch_shader_.add_run(*mesh, id, b1, b2, depth, n);
+    if (batch_shader_.full()) flush();
   }
 
   // Shades the fragments that wait, into their samples' colours.

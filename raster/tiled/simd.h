@@ -15,6 +15,19 @@ inline constexpr int kLanes = 8;
 typedef int64_t I64x8 __attribute__((vector_size(64)));  // edge values (raster/fixed_point.h)
 typedef int32_t I32x8 __attribute__((vector_size(32)));  // snapped coordinates, outcodes
 typedef float F32x8 __attribute__((vector_size(32)));    // clip space, 1 / w, depth
+typedef double F64x8 __attribute__((vector_size(64)));
+
+// float(v[l]) in every lane, rounded as the scalar conversion rounds, for |v[l]| < 2^51 (edge
+// values are below 2^49: raster/fixed_point.h). AVX2 has no vector conversion from int64, so
+// the compiler would convert lane by lane; instead each value becomes a double exactly (added
+// to 1.5 * 2^52 in the integer bits, whose low bits it then is, and 1.5 * 2^52 subtracted
+// back), and the one rounding is the double's to float.
+inline F32x8 exact_float_lanes(const I64x8& v) {
+  constexpr int64_t kMagicBits = 0x4338000000000000;  // the bits of 1.5 * 2^52
+  constexpr double kMagic = 6755399441055744.0;       // 1.5 * 2^52
+  const F64x8 exact = __builtin_bit_cast(F64x8, v + kMagicBits) - kMagic;
+  return __builtin_convertvector(exact, F32x8);
+}
 
 // Bit l set where lane l is negative (its sign bit).
 inline unsigned negative_lanes(const I64x8& v) {

@@ -235,9 +235,9 @@ class TileRasterizer {
   // IEEE operations in the same order, so every lane gets the scalar path's bits.
   void interpolate_lanes(const I64x8 (&e)[3], FragmentRun<kLanes>& run) {
     if (!broadcast_) broadcast_weights();
-    const F32x8 f0 = __builtin_convertvector(e[0], F32x8);
-    const F32x8 f1 = __builtin_convertvector(e[1], F32x8);
-    const F32x8 f2 = __builtin_convertvector(e[2], F32x8);
+    const F32x8 f0 = exact_float_lanes(e[0]);
+    const F32x8 f1 = exact_float_lanes(e[1]);
+    const F32x8 f2 = exact_float_lanes(e[2]);
     F32x8 l[3];
     for (int i = 0; i < 3; ++i) l[i] = (m_[i][0] * f0 + m_[i][1] * f1) + m_[i][2] * f2;
     const F32x8 q0 = l[0] * inv_w_[0], q1 = l[1] * inv_w_[1], q2 = l[2] * inv_w_[2];

@@ -69,8 +69,9 @@ std::vector<size_t> image_samples(size_t lanes, bool one_run) {
 }
 
 // How a test adds its hits to a batch: by triangle, from the mesh one by one, or from the mesh
-// in runs (ShadeBatch::add_run: each stretch of hits on one triangle that come without light
-// visibility as one block, as raster:tiled adds a row of fragments; the others one by one).
+// in runs (ShadeBatch::add_run: each stretch of up to kShadeRunLanes hits on one triangle that
+// come without light visibility as one block, as raster:tiled adds a row of fragments, where
+// the batch has room for it; the others one by one).
 enum class AddBy { Triangle, Mesh, MeshRuns };
 constexpr AddBy kEveryWay[] = {AddBy::Triangle, AddBy::Mesh, AddBy::MeshRuns};
 const char* to_string(AddBy by) {
@@ -83,10 +84,11 @@ void add_samples(ShadeBatch& batch, const Scene& scene, const std::vector<Sample
   for (size_t i = begin; i < end;) {
     const Sample& s = samples[i];
     const float* lit = s.with_visibility ? s.visibility : nullptr;
-    if (by == AddBy::MeshRuns && !lit) {
+    if (by == AddBy::MeshRuns && !lit && batch.size() <= kShadeLanes - kShadeRunLanes) {
       size_t j = i;
-      float b1[kShadeLanes], b2[kShadeLanes], depth[kShadeLanes];
-      for (; j < end && !samples[j].with_visibility && samples[j].hit.triangle == s.hit.triangle;
+      float b1[kShadeRunLanes] = {}, b2[kShadeRunLanes] = {}, depth[kShadeRunLanes] = {};
+      for (; j < end && j < i + kShadeRunLanes && !samples[j].with_visibility &&
+             samples[j].hit.triangle == s.hit.triangle;
            ++j) {
         b1[j - i] = samples[j].hit.b1;
         b2[j - i] = samples[j].hit.b2;
