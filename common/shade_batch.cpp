@@ -126,8 +126,9 @@ void ShadeBatch::fetch_from_mesh() {
   uint32_t index[3][kShadeLanes];
   // A large triangle's fragments (raster:tiled) or a block of samples on a coarse mesh: often
   // one triangle in every lane. Then its vertices are read once and copied to every lane.
-  bool one_triangle = true;
-  for (int k = 1; k < kShadeLanes; ++k) one_triangle &= triangle_[k] == triangle_[0];
+  uint32_t differ = 0;  // (an OR of differences: one vector loop, where &= of compares is not)
+  for (int k = 1; k < kShadeLanes; ++k) differ |= triangle_[k] ^ triangle_[0];
+  const bool one_triangle = differ == 0;
   uniform_ = one_triangle;
   if (one_triangle) {
     // The lane loops read the vertices as loop invariants (orient_lanes<.., true>), so the

@@ -33,7 +33,7 @@ class ShadeInBatches {
 
   void shade(size_t sample, const Hit& hit) {
     store_visibility(targets_, sample, hit);
-    waiting_[batch_shader_.size()] = sample;
+    wait_for(sample, 1);
     if (const TriangleMesh* mesh = triangle_.batch().mesh) {
       // in memory: the batch fetches the attributes of all its lanes at once when it shades
       batch_shader_.add(*mesh, hit);
@@ -58,20 +58,34 @@ class ShadeInBatches {
     std::fill_n(&targets_.frame->triangle[first], n, id);  // store_visibility (depth tested)
     static_assert(n == kShadeRunLanes, "a run fills the lanes add_run copies");
     if (batch_shader_.size() > kShadeLanes - n) flush();  // a batch left partial by a leaf
-    const int lane = batch_shader_.size();
-    for (int i = 0; i < n; ++i) waiting_[lane + i] = first + size_t(i);
+    wait_for(first, n);
     batch_shader_.add_run(*mesh, id, b1, b2, depth, n);
     if (batch_shader_.full()) flush();
   }
 
   // Shades the fragments that wait, into their samples' colours.
-  void flush() { batch_shader_.shade(targets_.frame->color.data(), waiting_); }
+  void flush() {
+    glm::vec3* image = targets_.frame->color.data();
+    if (batch_shader_.size() == 0) return;
+    if (adjacent_)  // one run of samples: the colours are one array
+      batch_shader_.shade(image + waiting_[0]);
+    else
+      batch_shader_.shade(image, waiting_);
+  }
 
  private:
+  // The next n lanes' samples: first, first + 1, ...
+  void wait_for(size_t first, int n) {
+    const int lane = batch_shader_.size();
+    adjacent_ = lane == 0 || (adjacent_ && waiting_[lane - 1] + 1 == first);
+    for (int i = 0; i < n; ++i) waiting_[lane + i] = first + size_t(i);
+  }
+
   const FrameTargets& targets_;
   TriangleAttributes triangle_;
   ShadeBatch batch_shader_;
   size_t waiting_[kShadeLanes];  // the waiting fragments' samples
+  bool adjacent_ = false;        // ... are adjacent, in the order they wait
 };
 
 using BatchedWriter = FragmentWriter<ShadeInBatches>;
