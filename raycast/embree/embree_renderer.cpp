@@ -83,6 +83,9 @@ struct alignas(64) TileScratch {
   std::vector<uint16_t> hit_slots;  // the slots whose camera ray hit, in slot order
   std::unique_ptr<ShadeBatch> batch;
   Frame image;  // kEmbreeTileSize square: the tile being shaded
+  // The image still holds the last tile's hits: every one of its samples was a hit, so they
+  // were left in place, for a next tile that hits everywhere too to store over.
+  bool image_holds_hits = false;
   RayCounters counters;
 };
 
@@ -414,6 +417,13 @@ void count_shaded(const EmbreeFrameJob& job, uint64_t hits, RayCounters& counter
   if (job.shadows) counters.shadow_rays += hits * job.shading.lights.size();
 }
 
+// The tile image as misses everywhere, where the last tile left its hits in it.
+void keep_misses_only(const EmbreeFrameJob& job, TileScratch& scratch) {
+  if (!scratch.image_holds_hits) return;
+  scratch.image.clear(0, scratch.image.sample_count(), job.shading.background);
+  scratch.image_holds_hits = false;
+}
+
 // Tile: pass 1 camera rays, pass 2 shadow rays, pass 3 shade into the tile's image, which then
 // replaces the tile's samples in the frame: the frame is not cleared before a render
 // (Frame::resize_for_overwrite), each tile writes all of its samples, misses too.
@@ -427,10 +437,14 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   counters.rays += uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
   scratch.hit_slots.clear();
 
+  Frame& image = scratch.image;
   // A tile off the scene's projected bounds: every ray misses.
   if (tile.x1 <= job.covered.x || tile.x0 >= job.covered.z || tile.y1 <= job.covered.y ||
       tile.y0 >= job.covered.w) {
-    if constexpr (kStores) copy_tile_image(scratch.image, tile, *frame);
+    if constexpr (kStores) {
+      keep_misses_only(job, scratch);
+      copy_tile_image(image, tile, *frame);
+    }
     return 0;
   }
 
@@ -438,19 +452,25 @@ uint64_t render_tile(const EmbreeFrameJob& job, const Tile& tile, Frame* frame,
   trace_camera_rays(job, tile, slots, scratch);
   const uint64_t hits = scratch.hit_slots.size();
   if constexpr (!kStores) return hits;
+  // Every sample a hit: each is stored over whatever the image holds.
+  const bool all_hit =
+      hits == uint64_t(tile.x1 - tile.x0) * uint64_t(tile.y1 - tile.y0) * uint64_t(spp);
+  if (!all_hit) keep_misses_only(job, scratch);
 
   // Pass 2: one shadow ray per light from every hit.
   if (Work == TileWork::Shade && job.shadows) trace_shadow_rays(job, scratch);
 
   // Pass 3: shade the hits into the tile's image over its misses; copy the image out, and put
-  // its misses back.
-  Frame& image = scratch.image;
+  // its misses back, unless every sample was a hit (the next tile puts them back if it needs
+  // them: most tiles of a surface that fills the view hit everywhere too).
   shade_hits<Work>(job, scratch, image,
                    [&](int j) { return tile_image_index(tile, slot_sample(tile, j), image); });
   copy_tile_image(image, tile, *frame);
-  for (const uint16_t j : scratch.hit_slots)
-    image.store(tile_image_index(tile, slot_sample(tile, j), image), miss_hit(),
-                job.shading.background);
+  scratch.image_holds_hits = all_hit;
+  if (!all_hit)
+    for (const uint16_t j : scratch.hit_slots)
+      image.store(tile_image_index(tile, slot_sample(tile, j), image), miss_hit(),
+                  job.shading.background);
   if constexpr (Work == TileWork::Shade) count_shaded(job, hits, counters);
   return hits;
 }
