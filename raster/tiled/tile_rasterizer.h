@@ -11,7 +11,8 @@
 //     (raster:scanline's loop, raster/spans.h, cut to the tile);
 //   - larger: the tile, then 16x16 blocks, then 4x4 blocks, each tested at its sample-extent
 //     corners: rejected (outside an edge), accepted (inside all three: every sample covered,
-//     no more tests), or split; a 4x4 block left partial is evaluated for all its samples at
+//     no more tests; filled in runs of 8 adjacent samples, each run depth-tested and stored
+//     at once), or split; a 4x4 block left partial is evaluated for all its samples at
 //     once, 8 int64 lanes per vector. Boxes of at most 3x3 leaf blocks (reached with small
 //     spans values) go straight to the leaves, without corner tests.
 // Which path is faster where is measured in bench/raster/README.md.
