@@ -566,8 +566,10 @@ uint64_t run_frame(const EmbreeFrameJob& job, Frame* frame, std::vector<TileScra
     s.stream_slot.reserve(slots);
     s.hit_slots.reserve(slots);
     if (Work == TileWork::Shade) s.batch = std::make_unique<ShadeBatch>(job.shading);  // one frame
-    if (Work != TileWork::Trace)
+    if (Work != TileWork::Trace) {
       s.image.reset(kEmbreeTileSize, kEmbreeTileSize, spp, job.shading.background, false, nullptr);
+      s.image_holds_hits = false;
+    }
   }
   std::vector<uint64_t> hits(size_t(job.threads), 0);
   // One tile or batch on `worker`, timed when the frame collects cost (time per tile).
