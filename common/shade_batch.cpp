@@ -23,26 +23,37 @@ namespace {
 // the batch's structure of arrays. With SSE each item is one unaligned 16-byte load (the
 // item and the first 4 bytes of the next, unused), and four lanes are transposed in registers
 // (_MM_TRANSPOSE4_PS): 4 loads and 8 shuffles where one value at a time takes 12 loads and
-// 12 stores. The last item of an array has no next one to over-read; it is read from a copy.
-// The values are moved, never computed on, so the bits are the items'.
-template <class Item, class Out>
-void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)[3][kShadeLanes]) {
-  static_assert(sizeof(Item) == 12 && sizeof(Out) == 4, "three 4-byte components");
+// 12 stores. The last item of an array has no next one to over-read; it is read from a copy,
+// and only where some lane names it (one vector compare of all lanes decides) do the loads
+// test for it one by one. The values are moved, never computed on, so the bits are the items'.
 #if defined(__SSE2__)
-  const float* data = reinterpret_cast<const float*>(items.data());
-  const size_t last = items.size() - 1;
-  alignas(16) float last_item[4] = {};
-  std::memcpy(last_item, &items[last], sizeof(Item));
-  auto row = [&](int k) {
-    return _mm_loadu_ps(at[k] == last ? last_item : data + 3 * size_t(at[k]));
-  };
+template <class Out, class LoadItem>
+void transpose_rows(LoadItem load, Out (&rows)[3][kShadeLanes]) {
   for (int k = 0; k < kShadeLanes; k += 4) {
-    __m128 r0 = row(k), r1 = row(k + 1), r2 = row(k + 2), r3 = row(k + 3);
+    __m128 r0 = load(k), r1 = load(k + 1), r2 = load(k + 2), r3 = load(k + 3);
     _MM_TRANSPOSE4_PS(r0, r1, r2, r3);
     _mm_storeu_ps(reinterpret_cast<float*>(&rows[0][k]), r0);
     _mm_storeu_ps(reinterpret_cast<float*>(&rows[1][k]), r1);
     _mm_storeu_ps(reinterpret_cast<float*>(&rows[2][k]), r2);
   }
+}
+#endif
+
+template <class Item, class Out>
+void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)[3][kShadeLanes]) {
+  static_assert(sizeof(Item) == 12 && sizeof(Out) == 4, "three 4-byte components");
+#if defined(__SSE2__)
+  const float* data = reinterpret_cast<const float*>(items.data());
+  const uint32_t last = uint32_t(items.size() - 1);  // meshes index items with uint32_t
+  uint32_t names_last = 0;
+  for (int k = 0; k < kShadeLanes; ++k) names_last |= uint32_t(at[k] == last);
+  if (!names_last)
+    return transpose_rows([&](int k) { return _mm_loadu_ps(data + 3 * size_t(at[k])); }, rows);
+  alignas(16) float last_item[4] = {};
+  std::memcpy(last_item, &items[last], sizeof(Item));
+  transpose_rows(
+      [&](int k) { return _mm_loadu_ps(at[k] == last ? last_item : data + 3 * size_t(at[k])); },
+      rows);
 #else
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < kShadeLanes; ++k) rows[a][k] = items[at[k]][a];
@@ -135,7 +146,7 @@ void ShadeBatch::fetch_from_mesh() {
     // face normal is computed once; gouraud reads them per vertex pass from the lanes.
     const glm::uvec3 corners = mesh.indices[triangle_[0]];
     for (int v = 0; v < 3; ++v) {
-      std::fill_n(index[v], kShadeLanes, corners[v]);
+      if (textured_) std::fill_n(index[v], kShadeLanes, corners[v]);  // for the uvs
       uniform_p_[v] = mesh.positions[corners[v]];
       uniform_n_[v] = mesh.normals[corners[v]];
       if (context_.mode == ShadingMode::Gouraud)
