@@ -376,9 +376,10 @@ void ShadeBatch::write_colors(glm::vec3* colors) const {
 // overwritten by that lane's store, which follows), else 8 bytes and 4.
 void ShadeBatch::write_colors(glm::vec3* image, const size_t* at) const {
   // A run of adjacent samples (a row of a large triangle's fragments): written as one array.
-  bool run = true;
-  for (int j = 1; j < count_; ++j) run &= at[j] == at[0] + size_t(j);
-  if (run) return write_colors(image + at[0]);
+  // (Scattered samples, the common case where the run is not known, end the search early.)
+  int adjacent = 1;
+  while (adjacent < count_ && at[adjacent] == at[0] + size_t(adjacent)) ++adjacent;
+  if (adjacent == count_) return write_colors(image + at[0]);
   int k = 0;
 #if defined(__SSE2__)
   for (; k + 4 <= count_; k += 4) {
