@@ -371,15 +371,10 @@ void ShadeBatch::write_colors(glm::vec3* colors) const {
   for (; k < count_; ++k) colors[k] = lane_vec(color_, k);
 }
 
-// image[at[k]] = lane k of color_. Else per four lanes one 4x4 transpose, then per lane a 16-byte
+// image[at[k]] = lane k of color_: per four lanes one 4x4 transpose, then per lane a 16-byte
 // store where the next lane's sample is the next one in the image (its fourth float is
 // overwritten by that lane's store, which follows), else 8 bytes and 4.
 void ShadeBatch::write_colors(glm::vec3* image, const size_t* at) const {
-  // A run of adjacent samples (a row of a large triangle's fragments): written as one array.
-  // (Scattered samples, the common case where the run is not known, end the search early.)
-  int adjacent = 1;
-  while (adjacent < count_ && at[adjacent] == at[0] + size_t(adjacent)) ++adjacent;
-  if (adjacent == count_) return write_colors(image + at[0]);
   int k = 0;
 #if defined(__SSE2__)
   for (; k + 4 <= count_; k += 4) {

@@ -70,6 +70,8 @@ class ShadeBatch {
   void shade(glm::vec3* colors);
   // The same into a frame's colours: image[at[i]] = that colour, written in the order the
   // hits were added (where two share a sample, the later one stays), with no copy between.
+  // Hits on adjacent samples, at[i] = at[0] + i, go faster as shade(image + at[0]); a caller
+  // that adds them knows it (raster:tiled's rows of a large triangle).
   void shade(glm::vec3* image, const size_t* at);
 
  private:

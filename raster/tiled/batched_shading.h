@@ -6,6 +6,7 @@
 // same sample it is stored last, as it would be one at a time; and nothing reads colours
 // before the flush (the depth test reads the z-buffer, which is written at once).
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <cstdint>
 
@@ -22,6 +23,15 @@ namespace rvr::raster::tiled {
 inline void store_visibility(const FrameTargets& targets, size_t sample, const Hit& hit) {
   targets.frame->triangle[sample] = hit.triangle;
   if (!targets.depth_test) targets.frame->depth[sample] = hit.depth;
+}
+
+// A shading policy's shade_run (FragmentWriter::fragment_run) one fragment at a time: shade()
+// for each lane of the run that passed.
+template <class Policy, int n>
+void shade_each_passed(Policy& policy, size_t first, uint32_t id, const int32_t (&passed)[n],
+                       const float (&b1)[n], const float (&b2)[n], const float (&depth)[n]) {
+  for (int i = 0; i < n; ++i)
+    if (passed[i]) policy.shade(first + size_t(i), {id, b1[i], b2[i], depth[i]});
 }
 
 class ShadeInBatches {
@@ -50,12 +60,9 @@ class ShadeInBatches {
   void shade_run(size_t first, uint32_t id, const int32_t (&passed)[n], int count,
                  const float (&b1)[n], const float (&b2)[n], const float (&depth)[n]) {
     const TriangleMesh* mesh = triangle_.batch().mesh;
-    if (count < n || !mesh) {
-      for (int i = 0; i < n; ++i)
-        if (passed[i]) shade(first + size_t(i), {id, b1[i], b2[i], depth[i]});
-      return;
-    }
-    std::fill_n(&targets_.frame->triangle[first], n, id);  // store_visibility (depth tested)
+    if (count < n || !mesh) return shade_each_passed(*this, first, id, passed, b1, b2, depth);
+    assert(targets_.depth_test);  // (fragment_run's condition: the z-buffer holds the depths)
+    std::fill_n(&targets_.frame->triangle[first], n, id);  // store_visibility
     static_assert(n == kShadeRunLanes, "a run fills the lanes add_run copies");
     if (batch_shader_.size() > kShadeLanes - n) flush();  // a batch left partial by a leaf
     wait_for(first, n);
@@ -103,11 +110,8 @@ class StoreWhite {
   template <int n>
   void shade_run(size_t first, uint32_t id, const int32_t (&passed)[n], int count,
                  const float (&b1)[n], const float (&b2)[n], const float (&depth)[n]) {
-    if (count < n) {
-      for (int i = 0; i < n; ++i)
-        if (passed[i]) shade(first + size_t(i), {id, b1[i], b2[i], depth[i]});
-      return;
-    }
+    if (count < n) return shade_each_passed(*this, first, id, passed, b1, b2, depth);
+    assert(targets_.depth_test);
     std::fill_n(&targets_.frame->triangle[first], n, id);  // as ShadeInBatches stores them
     std::fill_n(&targets_.frame->color[first], n, glm::vec3(1.0f));
   }

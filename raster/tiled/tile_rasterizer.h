@@ -79,7 +79,7 @@ class TileRasterizer {
     if (!one_vector_rows && width <= span_limit_ && height <= span_limit_)
       return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
     for (int i = 0; i < 3; ++i) bias_[i] = I64x8{} + e_.bias[i];  // the vector paths' own
-    broadcast_ = false;     // the weights, at the first covered lane (write_lanes)
+    broadcast_ = false;     // the weights, at the first covered lane (interpolate_lanes)
     last_x_ = tile.x1 - 1;  // where the cost view books lanes beyond the tile
     last_y_ = tile.y1 - 1;
     if (one_vector_rows) return narrow(box);

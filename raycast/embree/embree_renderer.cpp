@@ -55,9 +55,10 @@ inline SlotSample slot_sample(const Tile& tile, int slot) {
 
 // A tile's samples are shaded into a small Frame of the tile's size (TileScratch::image), built
 // in cache and copied out whole: every sample of the frame is written once, in full cache
-// lines, with nothing read first (common/streaming_copy.h). Between tiles the image holds only
+// lines, with nothing read first (common/streaming_copy.h). Between tiles the image holds
 // misses: a tile's hits are stored over them, the rows copied out, and the hit samples set back
-// to misses.
+// to misses; or, after a tile whose every sample was a hit, its hits, which the next tile
+// stores over if it too hits everywhere and clears first if not (keep_misses_only).
 size_t tile_image_index(const Tile& tile, const SlotSample& ss, const Frame& image) {
   return image.index(ss.x - tile.x0, ss.y - tile.y0, ss.s);
 }

@@ -123,17 +123,28 @@ TEST(RasterVariants, EveryShadingModeOnLargeTrianglesGivesShadesBits) {
       }
 }
 
-// Two copies of the full-screen plane at the same depth: raster:tiled's runs of adjacent
-// samples (its trivially accepted blocks, FragmentWriter::fragment_run) keep the depth rule's
-// ties as one sample at a time does, the first copy drawn keeps every sample, and the
-// counters are raster:bbox's.
+// The full-screen plane, a copy of it at the same depth, and a tilted copy that crosses it:
+// raster:tiled's runs of adjacent samples (its trivially accepted blocks,
+// FragmentWriter::fragment_run) keep the depth rule's ties as one sample at a time does (the
+// first copy drawn keeps every sample from the second), pass part of a run where the tilted
+// plane crosses, and count as raster:bbox counts.
 TEST(RasterTiled, RunsOfCoveredSamplesKeepTiesAndCountAsOneByOne) {
   Scene scene = load_scene("gen:plane?tris=2&jitter=0");
   for (glm::vec3& p : scene.mesh.positions) p *= 4.0f;
   TriangleMesh& mesh = scene.mesh;
-  const size_t copy = mesh.triangle_count();
-  for (size_t i = 0; i < copy; ++i) {
+  const uint32_t plane = uint32_t(mesh.triangle_count()), vertices = uint32_t(mesh.vertex_count());
+  for (uint32_t i = 0; i < plane; ++i) {  // the coplanar copy: the same vertices
     mesh.indices.push_back(mesh.indices[i]);
+    mesh.materials.push_back(mesh.materials[i]);
+  }
+  for (uint32_t v = 0; v < vertices; ++v) {  // the tilted one: nearer the eye where x > 0.3
+    const glm::vec3 p = mesh.positions[v];
+    mesh.positions.push_back({p.x, p.y, p.z + 0.25f * (p.x - 0.3f)});
+    mesh.normals.push_back(mesh.normals[v]);
+    if (!mesh.uvs.empty()) mesh.uvs.push_back(mesh.uvs[v]);
+  }
+  for (uint32_t i = 0; i < plane; ++i) {
+    mesh.indices.push_back(mesh.indices[i] + vertices);
     mesh.materials.push_back(mesh.materials[i]);
   }
   scene.camera.eye = {0, 0, 2};
@@ -146,13 +157,18 @@ TEST(RasterTiled, RunsOfCoveredSamplesKeepTiesAndCountAsOneByOne) {
   const Frame reference = test::render("bbox", scene, settings, &bbox_stats);
   const Frame tiled = test::render("tiled", scene, settings, &tiled_stats);
   EXPECT_TRUE(frames_identical(reference, tiled));
-  size_t second_copy = 0;
-  for (uint32_t id : tiled.triangle) second_copy += id >= copy;
-  EXPECT_EQ(second_copy, 0u) << "samples the coplanar copy drawn second took";
+  size_t first = 0, coplanar = 0, tilted = 0;
+  for (uint32_t id : tiled.triangle) {
+    first += id < plane;
+    coplanar += id >= plane && id < 2 * plane;
+    tilted += id >= 2 * plane;
+  }
+  EXPECT_EQ(coplanar, 0u) << "samples the coplanar copy drawn second took";
+  EXPECT_GT(first, tiled.triangle.size() / 4) << "the tilted plane should cross the view";
+  EXPECT_GT(tilted, tiled.triangle.size() / 4);
   for (std::string_view counter : {counter::kSamplesCovered, counter::kDepthTestsPassed,
                                    counter::kDepthTestsFailed, counter::kShadedSamples})
     EXPECT_EQ(tiled_stats.count(counter), bbox_stats.count(counter)) << counter;
-  EXPECT_EQ(tiled_stats.count(counter::kDepthTestsPassed), tiled.triangle.size());
 }
 
 // raster:tiled fills a triangle's part of a tile by spans up to the option's size (a row in
