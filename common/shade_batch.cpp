@@ -371,9 +371,9 @@ void ShadeBatch::write_colors(glm::vec3* colors) const {
   for (; k < count_; ++k) colors[k] = lane_vec(color_, k);
 }
 
-// image[at[k]] = lane k of color_: per four lanes one 4x4 transpose, then per lane a 16-byte
-// store where the next lane's sample is the next one in the image (its fourth float is
-// overwritten by that lane's store, which follows), else 8 bytes and 4.
+// image[at[k]] = lane k of color_: per four lanes one 4x4 transpose, then per lane 8 bytes and
+// 4. (A 16-byte store where the next lane's sample follows, whose fourth float that lane then
+// overwrites, saves a store but needs a test and a branch per lane, which cost more.)
 void ShadeBatch::write_colors(glm::vec3* image, const size_t* at) const {
   int k = 0;
 #if defined(__SSE2__)
@@ -383,12 +383,8 @@ void ShadeBatch::write_colors(glm::vec3* image, const size_t* at) const {
     _MM_TRANSPOSE4_PS(r[0], r[1], r[2], r[3]);
     for (int j = 0; j < 4; ++j) {
       float* out = reinterpret_cast<float*>(&image[at[k + j]]);
-      if (k + j + 1 < count_ && at[k + j + 1] == at[k + j] + 1) {
-        _mm_storeu_ps(out, r[j]);
-      } else {
-        _mm_storel_pi(reinterpret_cast<__m64*>(out), r[j]);
-        _mm_store_ss(out + 2, _mm_movehl_ps(r[j], r[j]));
-      }
+      _mm_storel_pi(reinterpret_cast<__m64*>(out), r[j]);
+      _mm_store_ss(out + 2, _mm_movehl_ps(r[j], r[j]));
     }
   }
 #endif
