@@ -99,14 +99,10 @@ inline Fragment interpolate_depth(const UnsnappedWeights& w, int64_t e0, int64_t
 // sum(q_i b_i) / sum(q_i) with b_i the source's barycentrics at the setup's vertex i. For the
 // source itself they are 0 or 1, so the sum is one q, taken directly. `clipped`: the table a
 // clipped piece's source indexes (SetupTriangle::source).
-// The source itself, in order or with vertices 1 and 2 swapped:
-inline glm::vec2 source_barycentrics(bool swapped, float q1, float q2, float inv_sum) {
-  return {(swapped ? q2 : q1) * inv_sum, (swapped ? q1 : q2) * inv_sum};
-}
 inline glm::vec2 interpolate_barycentrics(const SetupTriangle& t, const Fragment& f,
                                           const ClipBarycentrics* clipped) {
-  if (t.source < kSourceClipped)
-    return source_barycentrics(t.source == kSourceSwapped, f.q1, f.q2, f.inv_sum);
+  if (t.source == kSourceInOrder) return {f.q1 * f.inv_sum, f.q2 * f.inv_sum};
+  if (t.source == kSourceSwapped) return {f.q2 * f.inv_sum, f.q1 * f.inv_sum};
   assert(clipped && "a clipped piece comes with its table");
   const ClipBarycentrics& p = clipped[t.source - kSourceClipped];
   return {(f.q0 * p.b1[0] + f.q1 * p.b1[1] + f.q2 * p.b1[2]) * f.inv_sum,
@@ -255,8 +251,9 @@ class FragmentWriter {
     if (count == 0) return;
     const bool swapped = triangle_->source == kSourceSwapped;
     float b1[n], b2[n];
-    // source_barycentrics' expressions, written on the lanes: through its glm::vec2 GCC
-    // leaves this loop scalar (7 M more instructions in the full-screen plane's frame)
+    // interpolate_barycentrics' two cases of the source itself, as selects on the lanes (a
+    // glm::vec2 per lane left this loop scalar: 7 M more instructions in the full-screen
+    // plane's store-only frame)
     for (int i = 0; i < n; ++i) {
       b1[i] = (swapped ? f.q2[i] : f.q1[i]) * f.inv_sum[i];
       b2[i] = (swapped ? f.q1[i] : f.q2[i]) * f.inv_sum[i];

@@ -72,8 +72,8 @@ class ShadeInBatches {
 
   // Shades the fragments that wait, into their samples' colours.
   void flush() {
-    glm::vec3* image = targets_.frame->color.data();
     if (batch_shader_.size() == 0) return;
+    glm::vec3* image = targets_.frame->color.data();
     if (adjacent_)  // one run of samples: the colours are one array
       batch_shader_.shade(image + waiting_[0]);
     else
