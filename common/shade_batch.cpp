@@ -24,8 +24,15 @@ namespace {
 // item and the first 4 bytes of the next, unused), and four lanes are transposed in registers
 // (_MM_TRANSPOSE4_PS): 4 loads and 8 shuffles where one value at a time takes 12 loads and
 // 12 stores. The last item of an array has no next one to over-read; it is read from a copy,
-// and only where some lane names it (one vector compare of all lanes decides) do the loads
-// test for it one by one. The values are moved, never computed on, so the bits are the items'.
+// and only where some lane names it (names_last, one vector compare of all lanes, decides)
+// do the loads test for it one by one. The values are moved, never computed on, so the bits
+// are the items'.
+bool names_item(const uint32_t (&at)[kShadeLanes], uint32_t item) {
+  uint32_t names = 0;  // (an OR: one vector loop, where || of compares is not)
+  for (int k = 0; k < kShadeLanes; ++k) names |= uint32_t(at[k] == item);
+  return names != 0;
+}
+
 #if defined(__SSE2__)
 template <class Out, class LoadItem>
 void transpose_rows(LoadItem load, Out (&rows)[3][kShadeLanes]) {
@@ -40,21 +47,21 @@ void transpose_rows(LoadItem load, Out (&rows)[3][kShadeLanes]) {
 #endif
 
 template <class Item, class Out>
-void gather_rows(const std::vector<Item>& items, const uint32_t* at, Out (&rows)[3][kShadeLanes]) {
+void gather_rows(const std::vector<Item>& items, const uint32_t* at, bool names_last,
+                 Out (&rows)[3][kShadeLanes]) {
   static_assert(sizeof(Item) == 12 && sizeof(Out) == 4, "three 4-byte components");
 #if defined(__SSE2__)
   const float* data = reinterpret_cast<const float*>(items.data());
-  const uint32_t last = uint32_t(items.size() - 1);  // meshes index items with uint32_t
-  uint32_t names_last = 0;
-  for (int k = 0; k < kShadeLanes; ++k) names_last |= uint32_t(at[k] == last);
   if (!names_last)
     return transpose_rows([&](int k) { return _mm_loadu_ps(data + 3 * size_t(at[k])); }, rows);
+  const uint32_t last = uint32_t(items.size() - 1);  // meshes index items with uint32_t
   alignas(16) float last_item[4] = {};
   std::memcpy(last_item, &items[last], sizeof(Item));
   transpose_rows(
       [&](int k) { return _mm_loadu_ps(at[k] == last ? last_item : data + 3 * size_t(at[k])); },
       rows);
 #else
+  (void)names_last;
   for (int a = 0; a < 3; ++a)
     for (int k = 0; k < kShadeLanes; ++k) rows[a][k] = items[at[k]][a];
 #endif
@@ -87,6 +94,8 @@ ShadeBatch::ShadeBatch(const ShadingContext& context)
     textured_ |= lit_ && m.kd_texture >= 0;
     specular_ |= lit_ && shiny;
   }
+  keep_point_ = specular_;
+  for (const Light& light : context.lights) keep_point_ |= lit_ && light.type == Light::Type::Point;
   single_material_ = context.materials.size() == 1;
   fixed_material_ = lit_ && single_material_ && !textured_;
   if (fixed_material_)
@@ -156,10 +165,16 @@ void ShadeBatch::fetch_from_mesh() {
         }
     }
   } else {
-    gather_rows(mesh.indices, triangle_, index);
+    const uint32_t last_triangle = uint32_t(mesh.indices.size() - 1);
+    gather_rows(mesh.indices, triangle_, names_item(triangle_, last_triangle), index);
+    // positions and normals have one size (a mesh's invariant): one test for both
+    assert(mesh.normals.size() == mesh.positions.size());
+    const uint32_t last_vertex = uint32_t(mesh.positions.size() - 1);
+    const bool names_last = names_item(index[0], last_vertex) | names_item(index[1], last_vertex) |
+                            names_item(index[2], last_vertex);
     for (int v = 0; v < 3; ++v) {
-      gather_rows(mesh.positions, index[v], p_[v]);
-      gather_rows(mesh.normals, index[v], n_[v]);
+      gather_rows(mesh.positions, index[v], names_last, p_[v]);
+      gather_rows(mesh.normals, index[v], names_last, n_[v]);
     }
   }
   if (!lit_ || fixed_material_) return;
@@ -203,7 +218,8 @@ void ShadeBatch::set_materials() {
 
 // As shade(), for every lane: the point, the vector to the eye, the side seen and the normal
 // facing the viewer (the face's for flat, the interpolated one for phong and normal; gouraud
-// orients its vertex normals itself).
+// orients its vertex normals itself). The point and the vector to the eye are kept only
+// where a light reads them (keep_point_).
 // kUniform: every lane holds one triangle, whose vertices are loop invariants (the face
 // normal, the same operations on the same values, is then computed once, not per lane).
 template <bool kFlat, bool kUniform>
@@ -224,8 +240,10 @@ void ShadeBatch::orient_lanes() {
     const glm::vec3 n2 = kUniform ? un2 : lane_vec(n_[2], k);
     const glm::vec3 n =
         kFlat ? safe_normalize(face) : safe_normalize(interpolate(b1_[k], b2_[k], n0, n1, n2));
-    set_lane(position_, k, position);
-    set_lane(to_eye_, k, to_eye);
+    if (keep_point_) {  // only for what reads them (loop-invariant: unswitched)
+      set_lane(position_, k, position);
+      set_lane(to_eye_, k, to_eye);
+    }
     set_lane(normal_, k, select(flip, -n, n));
     flip_[k] = flip ? -1 : 0;
   }

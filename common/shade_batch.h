@@ -104,6 +104,7 @@ class ShadeBatch {
   bool lit_;              // materials and lights (flat, gouraud, phong)
   bool textured_;         // lit, and some material has a texture
   bool specular_;         // lit, and some material has a specular term
+  bool keep_point_;       // lit, and a light reads position_ or to_eye_ (point, specular)
   bool single_material_;  // the mesh's material ids are all 0
   // Single untextured material: kd_, ks_, ns_, shiny_ hold it in every lane for good.
   bool fixed_material_;
