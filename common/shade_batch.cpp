@@ -18,7 +18,7 @@ using namespace shading_steps;
 
 namespace {
 
-// rows[a][k] = items[at[k]][a] for all sixteen lanes, for arrays of 3-component, 12-byte items
+// rows[a][k] = items[at[k]][a] for all the lanes, for arrays of 3-component, 12-byte items
 // (glm::vec3, glm::uvec3): the step from the mesh's structure of arrays... of structures, to
 // the batch's structure of arrays. With SSE each item is one unaligned 16-byte load (the
 // item and the first 4 bytes of the next, unused), and four lanes are transposed in registers
@@ -130,8 +130,8 @@ void ShadeBatch::add(const Triangle& t, Hit hit, const float* light_visibility) 
     for (int v = 0; v < 3; ++v) uv_[lane][v] = t.uv[v];
 }
 
-// The attributes of every lane, fetched from the mesh one attribute at a time for all sixteen
-// lanes: sixteen independent loads whose cache misses overlap, not a chain of dependent loads
+// The attributes of every lane, fetched from the mesh one attribute at a time for all the
+// lanes: independent loads whose cache misses overlap, not a chain of dependent loads
 // per hit. Unused lanes repeat lane 0's hit. Only what the mode reads.
 void ShadeBatch::fetch_from_mesh() {
   const TriangleMesh& mesh = *mesh_;

@@ -4,7 +4,7 @@
 // A renderer adds up to kShadeLanes hits with their triangles' attributes, then shades them
 // together. The attributes go into structure-of-arrays form and every mode runs as loops over
 // all lanes at once, which the compiler turns into SIMD: one vector square root and one vector
-// division for sixteen hits instead of sixteen dependent chains. Each lane goes through
+// division for many hits instead of as many dependent chains. Each lane goes through
 // shade()'s own inline steps (common/shading_steps.h) in shade()'s order, so the bits are
 // shade()'s. What has no vector form stays a loop over the lanes that need it, between the
 // vector loops: texture lookups and the specular power. A mode fetches only what it reads:
@@ -22,7 +22,10 @@
 
 namespace rvr {
 
-inline constexpr int kShadeLanes = 16;
+// 32: what a batch costs beyond its lanes' arithmetic (the mode's dispatch, the fetch's tests,
+// each loop's set-up) is then shared by twice as many hits as at 16. At 64 the bunny's frame
+// costs more than at 32: its part-filled batches shade more unused lanes.
+inline constexpr int kShadeLanes = 32;
 inline constexpr int kShadeRunLanes = 8;  // the most hits ShadeBatch::add_run takes
 
 class ShadeBatch {

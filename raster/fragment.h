@@ -124,7 +124,7 @@ struct FrameTargets {
 // What a writer does with a fragment that passed the depth test, under forward shading: a
 // policy with begin(triangle, batch), shade(sample, hit) and flush().
 //   ShadeEachFragment (below): shade() now and store the colour; the teaching variants.
-//   tiled::ShadeInBatches (raster/tiled/batched_shading.h): sixteen at a time through
+//   tiled::ShadeInBatches (raster/tiled/batched_shading.h): kShadeLanes at a time through
 //     common/shade_batch.h; raster:tiled. Both give shade()'s bits.
 // The current triangle's attributes, fetched from its batch when a fragment first needs them.
 class TriangleAttributes {

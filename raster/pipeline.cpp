@@ -116,7 +116,7 @@ void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics, const 
   for (int t = 0; t < threads; ++t) batches.push_back(std::make_unique<ShadeBatch>(shading));
   for_each_tile(frame.width, frame.height, threads, [&](const Tile& tile, int worker) {
     RasterCounters& c = per_worker[size_t(worker)];
-    // The covered samples of the tile, sixteen at a time through the SIMD batch shader.
+    // The covered samples of the tile, kShadeLanes at a time through the SIMD batch shader.
     ShadeBatch& batch = *batches[size_t(worker)];
     size_t samples[kShadeLanes];
     glm::vec3 colors[kShadeLanes];

@@ -387,7 +387,7 @@ enum class TileWork {
 inline Hit miss_hit() { return {kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()}; }
 
 // Pass 3: the hits stored into `target` at index_of(slot) in hit_slots' order: their depths
-// and ids, and their colours shaded sixteen at a time in SIMD lanes (common/shade_batch.h),
+// and ids, and their colours shaded kShadeLanes at a time in SIMD lanes (common/shade_batch.h),
 // written by the batch straight into the target's colours, or white (Store).
 template <TileWork Work, class IndexOf>
 void shade_hits(const EmbreeFrameJob& job, TileScratch& scratch, Frame& target, IndexOf index_of) {
