@@ -240,7 +240,7 @@ void ShadeBatch::orient_lanes() {
     const glm::vec3 n2 = kUniform ? un2 : lane_vec(n_[2], k);
     const glm::vec3 n =
         kFlat ? safe_normalize(face) : safe_normalize(interpolate(b1_[k], b2_[k], n0, n1, n2));
-    if (keep_point_) {  // only for what reads them (loop-invariant: unswitched)
+    if (keep_point_) {  // only for what reads them (the same way in every lane: predicted)
       set_lane(position_, k, position);
       set_lane(to_eye_, k, to_eye);
     }

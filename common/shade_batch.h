@@ -24,7 +24,7 @@ namespace rvr {
 
 // 32: what a batch costs beyond its lanes' arithmetic (the mode's dispatch, the fetch's tests,
 // each loop's set-up) is then shared by twice as many hits as at 16. At 64 the bunny's frame
-// costs more than at 32: its part-filled batches shade more unused lanes.
+// cost more than at 32 (bench/raster/README.md, fourth round).
 inline constexpr int kShadeLanes = 32;
 inline constexpr int kShadeRunLanes = 8;  // the most hits ShadeBatch::add_run takes
 
