@@ -180,7 +180,6 @@ class TiledFrame {
   }
 
  private:
-  // The triangles of tile t, chunk by chunk and each chunk's bin in order.
   // The pixels of tile t.
   Rect tile_rect(int t) const {
     const int tx = t % tiles_.columns, ty = t / tiles_.columns;
