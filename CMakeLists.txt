@@ -30,7 +30,7 @@ add_compile_options(-Wall -Wextra)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
   add_compile_options(-Wno-restrict)
 endif()
-# Clang before 19 leaves C++14's sized deallocation off by default (common/frame.h's
+# Clang before 19 leaves C++14's sized deallocation off by default (common/frame/frame.h's
 # allocator calls it).
 if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   add_compile_options(-fsized-deallocation)
@@ -39,7 +39,7 @@ endif()
 # every raster variant gives bit-identical output.
 add_compile_options(-ffp-contract=off)
 # sqrt sets no errno, so the compiler may turn lane loops of square roots into vector ones
-# (common/shade_batch.cpp); results are unchanged: IEEE square roots round alike either way.
+# (common/shading/shade_batch.cpp); results are unchanged: IEEE square roots round alike either way.
 add_compile_options(-fno-math-errno)
 if(RVR_NATIVE)
   add_compile_options(-march=native)

@@ -6,10 +6,10 @@
 #include <string_view>
 
 #include "app/renderers.h"
-#include "common/error.h"
-#include "common/frame.h"
-#include "common/options.h"
-#include "common/shading.h"
+#include "common/frame/frame.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
+#include "common/util/options.h"
 
 namespace rvr {
 

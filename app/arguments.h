@@ -4,8 +4,8 @@
 #include <string>
 #include <utility>
 
-#include "common/error.h"
-#include "common/renderer.h"
+#include "common/render/renderer.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

@@ -1,7 +1,7 @@
 #include "app/bench_cli.h"
 
 #include "app/arguments.h"
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

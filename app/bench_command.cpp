@@ -17,7 +17,7 @@
 #include "app/child_process.h"
 #include "app/crossover.h"
 #include "app/renderers.h"
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

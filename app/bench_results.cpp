@@ -12,8 +12,8 @@
 #include <sstream>
 #include <thread>
 
-#include "common/error.h"
-#include "common/output_file.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 
 namespace rvr {
 

@@ -38,7 +38,7 @@ nlohmann::json results_document(const nlohmann::json& context, const nlohmann::j
 // first file's (context.rvr_build.id) or one that is not a results file.
 nlohmann::json merge_result_files(const std::vector<std::string>& paths);
 
-// Writes text to path whole or not at all (common/output_file.h), making its folder.
+// Writes text to path whole or not at all (common/util/output_file.h), making its folder.
 void write_text_file(const std::string& path, const std::string& text);
 
 }  // namespace rvr

@@ -12,8 +12,8 @@
 #include <filesystem>
 #include <thread>
 
-#include "common/error.h"
-#include "common/stats.h"
+#include "common/render/stats.h"
+#include "common/util/error.h"
 
 extern char** environ;
 

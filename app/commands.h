@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "app/progress_line.h"
-#include "common/load_warnings.h"
-#include "common/renderer.h"
-#include "common/verdict.h"
+#include "common/compare/verdict.h"
+#include "common/render/renderer.h"
+#include "common/scene/load_warnings.h"
 
 namespace rvr {
 
@@ -51,7 +51,7 @@ struct CompareCommand {
   std::string out_dir = "out";
   Thresholds thresholds;  // each renderer against the first
   // An image rendered elsewhere, checked against one reference renderer instead of rendering
-  // several; its ids and depths when given (encodings: common/image_io.h write_id_exr).
+  // several; its ids and depths when given (encodings: common/image/image_file.h write_id_exr).
   std::string image, id_image, depth_image;
   LoadOptions load;
   ProgressMode progress = ProgressMode::Auto;  // each renderer's, on stderr

@@ -1,8 +1,8 @@
 // rvr compare: one scene through several renderers, their images, the pictures of where and
-// why each disagrees with the first, a verdict on each (common/verdict.h), and the report
+// why each disagrees with the first, a verdict on each (common/compare/verdict.h), and the report
 // (app/report.h). With --image, the second "renderer" is an image made elsewhere (with its
 // ids and depths when given), checked against one reference in the same way.
-#include "common/compare.h"
+#include "common/compare/compare.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -14,11 +14,11 @@
 #include "app/renderers.h"
 #include "app/report.h"
 #include "app/shared.h"
-#include "common/error.h"
-#include "common/image_io.h"
-#include "common/output_file.h"
-#include "common/scene_loader.h"
-#include "common/verdict.h"
+#include "common/compare/verdict.h"
+#include "common/frame/frame_files.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 
 namespace rvr {
 

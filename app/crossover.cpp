@@ -4,7 +4,7 @@
 #include <tuple>
 
 #include "app/arguments.h"
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

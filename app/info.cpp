@@ -8,9 +8,9 @@
 #include "app/commands.h"
 #include "app/renderers.h"
 #include "app/shared.h"
-#include "common/samples.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
+#include "common/view/samples.h"
 
 namespace rvr {
 
@@ -61,7 +61,7 @@ nlohmann::json shading_json(const Scene& scene, const ShadingContext& shading) {
          {"kd_texture", m.kd_texture >= 0 ? nlohmann::json(scene.textures[m.kd_texture].path)
                                           : nlohmann::json(nullptr)}});
   return {
-      {"contract", "common/shading.h"},
+      {"contract", "common/shading/shading.h"},
       {"mode", std::string(to_string(shading.mode))},
       {"modes", shading_mode_names()},
       {"colour_space", "linear RGB; PNG files hold 8-bit sRGB, EXR files linear float"},
@@ -78,7 +78,7 @@ nlohmann::json shading_json(const Scene& scene, const ShadingContext& shading) {
        "bilinearly"},
       {"depth_view", {{"white_at", shading.depth_lo}, {"black_at", shading.depth_hi}}},
       {"normal_view", "0.5 * (n + 1), n the interpolated normal facing the viewer"},
-      {"id_view", "common/shading.cpp id_color: a hash of the triangle id"},
+      {"id_view", "common/shading/shading.cpp id_color: a hash of the triangle id"},
   };
 }
 
@@ -119,7 +119,7 @@ nlohmann::json view_contract_json(const Scene& scene, const RenderSettings& sett
       {"samples",
        {{"positions",
          "sample s of pixel (x, y) lies at (x + offsets[s][0], y + offsets[s][1]) in raster "
-         "space; one pattern per sample count (common/samples.h)"},
+         "space; one pattern per sample count (common/view/samples.h)"},
         {"offsets", sample_patterns()},
         {"resolve", "a pixel's colour is the mean of its samples' linear colours"}}},
       {"visibility",

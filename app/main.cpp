@@ -15,11 +15,11 @@
 #include "app/commands.h"
 #include "app/renderers.h"
 #include "app/viz/viz_cli.h"
-#include "common/error.h"
-#include "common/generators.h"
-#include "common/memory_budget.h"
-#include "common/shading.h"
-#include "common/verdict.h"
+#include "common/compare/verdict.h"
+#include "common/render/memory_budget.h"
+#include "common/scene/generators.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
 
 namespace {
 
@@ -126,8 +126,8 @@ CLI::Validator whole_number() {
       "N >= 0");
 }
 
-// The thresholds of a comparison's verdict (common/verdict.h), with idiff's names and meaning
-// for colour.
+// The thresholds of a comparison's verdict (common/compare/verdict.h), with idiff's names and
+// meaning for colour.
 void add_threshold_options(CLI::App& app, rvr::Thresholds& t) {
   const double inf = std::numeric_limits<double>::infinity();
   // One threshold: its option, the field it sets, its help, the values it takes.

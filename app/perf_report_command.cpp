@@ -7,7 +7,7 @@
 #include "app/bench_commands.h"
 #include "app/bench_results.h"
 #include "app/child_process.h"
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

@@ -8,12 +8,12 @@
 #include "app/commands.h"
 #include "app/renderers.h"
 #include "app/shared.h"
-#include "common/error.h"
-#include "common/image_io.h"
-#include "common/memory_budget.h"
-#include "common/output_file.h"
-#include "common/process_memory.h"
-#include "common/scene_loader.h"
+#include "common/frame/frame_files.h"
+#include "common/render/memory_budget.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
+#include "common/util/process_memory.h"
 
 namespace rvr {
 

@@ -2,7 +2,7 @@
 // What `rvr render` and `rvr compare` show on stderr while they render, when show_progress()
 // (app/progress_line.h) says so: nothing for the first second (a short run prints nothing
 // extra), then one line redrawn in place at most ten times a second, with the frame, the
-// tiles or triangles of it done (as the renderer counts them, common/render_progress.h), the
+// tiles or triangles of it done (as the renderer counts them, common/render/render_progress.h), the
 // time so far and an estimate of the time left; cleared when the stage ends, so that the
 // command's own output reads as without it:
 //
@@ -20,7 +20,7 @@
 #include <thread>
 
 #include "app/progress_line.h"
-#include "common/render_progress.h"
+#include "common/render/render_progress.h"
 
 namespace rvr {
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "common/registry.h"
+#include "common/render/registry.h"
 
 namespace rvr {
 // Every renderer the toolkit has: raycast:*, raster:*, and gl:llvmpipe where OSMesa is built.

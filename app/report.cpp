@@ -5,8 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
-#include "common/error.h"
-#include "common/shading.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

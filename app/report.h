@@ -10,10 +10,10 @@
 #include <string>
 
 #include "app/shared.h"
-#include "common/compare.h"
-#include "common/output_file.h"
-#include "common/renderer.h"
-#include "common/verdict.h"
+#include "common/compare/compare.h"
+#include "common/compare/verdict.h"
+#include "common/render/renderer.h"
+#include "common/util/output_file.h"
 
 namespace rvr {
 

@@ -4,9 +4,9 @@
 #include <iomanip>
 #include <sstream>
 
-#include "common/memory_budget.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/render/memory_budget.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
 
 namespace rvr {
 

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "app/render_progress_display.h"
-#include "common/frame.h"
-#include "common/keep_heap.h"
-#include "common/load_warnings.h"
-#include "common/renderer.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/scene/load_warnings.h"
+#include "common/util/keep_heap.h"
 
 namespace rvr {
 
@@ -67,7 +67,7 @@ RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_b
 }
 
 // load_scene(source), refused before any work when a renderer's memory estimate exceeds the
-// budget (settings.max_memory_bytes, common/memory_budget.h): a generator's from its name,
+// budget (settings.max_memory_bytes, common/render/memory_budget.h): a generator's from its name,
 // before generating; a file's once loaded, before rendering. Every command that renders a
 // scene in memory loads it through this.
 Scene load_scene_within_budget(const std::string& source,

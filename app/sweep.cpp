@@ -5,8 +5,8 @@
 #include <set>
 
 #include "app/arguments.h"
-#include "common/error.h"
-#include "common/generators.h"
+#include "common/scene/generators.h"
+#include "common/util/error.h"
 
 namespace rvr {
 

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/error.h"
-#include "common/shading.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
+#include "common/view/camera.h"
 #include "gl/gl_frame.h"
 #include "gl/programs.h"
 

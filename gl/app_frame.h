@@ -10,9 +10,9 @@
 // `--id-out` could not use it. tests/gl checks its colour against the witness's.
 #include <cstdint>
 
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
 #include "gl/context.h"
 #include "gl/gl_api.h"
 #include "gl/texture_buffers.h"

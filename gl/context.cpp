@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "common/error.h"
+#include "common/util/error.h"
 #include "gl/gl_api.h"
 
 namespace rvr::gl {

@@ -5,9 +5,9 @@
 #include <limits>
 #include <string>
 
-#include "common/culling.h"
-#include "common/error.h"
-#include "common/shading.h"
+#include "common/render/culling.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
 #include "gl/programs.h"
 #include "gl/sample_positions.h"
 

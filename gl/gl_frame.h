@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/shading.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/shading/shading.h"
 #include "gl/context.h"
 #include "gl/gl_api.h"
 #include "gl/texture_buffers.h"

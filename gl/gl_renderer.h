@@ -3,7 +3,7 @@
 // Mesa's llvmpipe through OSMesa. Camera::clip_from_world()'s clip positions, computed as
 // raster:tiled computes them and uploaded (gl_frame.cpp), and our viewport (programs.h),
 // samples at pixel centres (spp 1) or at our 4-sample pattern, which is llvmpipe's
-// (sample_positions.h); every shading mode, in GLSL written from common/shading.h.
+// (sample_positions.h); every shading mode, in GLSL written from common/shading/shading.h.
 //
 // Refuses with InputError: shadows, deferred shading, the cost view, wireframes, spp 16 (and
 // any count whose positions GL does not share), streams.
@@ -20,7 +20,7 @@
 // process's count, whatever they ask; stats' lp_num_threads says which.
 #include <memory>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 
 namespace rvr::gl {
 

@@ -4,7 +4,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr::gl {
 
@@ -22,7 +22,7 @@ layout(binding = 7) uniform usamplerBuffer kept;
 const char* const kVertexMain = R"(
 layout(binding = 9) uniform samplerBuffer clip_positions;
 out vec3 barycentric;  // one-hot per corner: interpolated, the hit's (b0, b1, b2)
-out float view_depth;  // w_clip, the view depth (common/camera.h), interpolated
+out float view_depth;  // w_clip, the view depth (common/view/camera.h), interpolated
 void main() {
   int corner = gl_VertexID % 3;
   int triangle = gl_VertexID / 3;
@@ -38,7 +38,7 @@ void main() {
 }
 )";
 
-// common/shading.cpp and common/shading_steps.h, step for step, in GLSL: what both
+// common/shading/shading.cpp and common/shading/shading_steps.h, step for step, in GLSL: what both
 // programs' fragment shaders share (materials, textures, lights, Blinn-Phong).
 const char* const kShadingFunctions = R"(
 layout(binding = 4) uniform usamplerBuffer triangle_materials;
@@ -70,7 +70,7 @@ vec3 id_color(uint triangle) {
   return vec3(float(h & 0xFFu), float((h >> 8) & 0xFFu), float((h >> 16) & 0xFFu)) / 255.0;
 }
 
-// common/texture.cpp's sample_bilinear: texel centres at half-integers, wrap-around, v = 0
+// common/scene/texture.cpp's sample_bilinear: texel centres at half-integers, wrap-around, v = 0
 // at the image's bottom row.
 vec3 texel_at(ivec4 texture, int x, int y) {
   return texelFetch(texels, texture.x + y * texture.y + x).rgb;

@@ -1,5 +1,5 @@
 #pragma once
-// The GLSL of gl:llvmpipe, written from common/shading.h's contract, and its compilation.
+// The GLSL of gl:llvmpipe, written from common/shading/shading.h's contract, and its compilation.
 //
 //  draw:    glDrawArrays(GL_TRIANGLES, 0, 3 * n) with no vertex arrays: the vertex shader
 //           fetches corner gl_VertexID % 3 of triangle gl_VertexID / 3 from texture buffers
@@ -22,8 +22,8 @@
 // land where ours are (tests/gl/test_gl_renderer.cpp checks both).
 #include <string>
 
-#include "common/scene.h"
-#include "common/shading.h"
+#include "common/scene/scene.h"
+#include "common/shading/shading.h"
 #include "gl/gl_api.h"
 
 namespace rvr::gl {

@@ -1,5 +1,5 @@
 #pragma once
-#include "common/registry.h"
+#include "common/render/registry.h"
 
 namespace rvr::gl {
 // Adds this folder's renderer ("gl:llvmpipe") to the registry.

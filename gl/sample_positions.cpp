@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "common/samples.h"
+#include "common/view/samples.h"
 #include "gl/gl_api.h"
 
 namespace rvr::gl {

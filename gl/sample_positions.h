@@ -1,6 +1,6 @@
 #pragma once
 // Where llvmpipe puts the samples of a multisample framebuffer, and whether that is our
-// pattern (common/samples.h). GL fixes the positions per driver; a count whose positions are
+// pattern (common/view/samples.h). GL fixes the positions per driver; a count whose positions are
 // not ours cannot be drawn with our sample contract, so the renderer refuses it.
 //
 // Orientation: this renderer draws with GL's window y pointing down our image (gl/programs.h

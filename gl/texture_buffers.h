@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/scene.h"
-#include "common/stats.h"
+#include "common/render/stats.h"
+#include "common/scene/scene.h"
 #include "gl/gl_api.h"
 
 namespace rvr::gl {

@@ -4,7 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace rvr::raster {
 

@@ -16,7 +16,7 @@
 //     (< 2^32), so incremental evaluation stays exact in int64 as well.
 //   - A 32-bit fast path (llvmpipe's) would need |e| < 2^31, i.e. triangles and tiles within
 //     about 2^7 pixels; we keep one 64-bit path so that all variants share one code path.
-// Sample offsets are multiples of 1/16 pixel (common/samples.h): 16 fixed units, exact.
+// Sample offsets are multiples of 1/16 pixel (common/view/samples.h): 16 fixed units, exact.
 #include <cmath>
 #include <cstdint>
 

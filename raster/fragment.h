@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 
-#include "common/cost_measure.h"
-#include "common/frame.h"
-#include "common/scene.h"
-#include "common/shading.h"
+#include "common/frame/frame.h"
+#include "common/render/cost_measure.h"
+#include "common/scene/scene.h"
+#include "common/shading/shading.h"
 #include "raster/batch.h"
 #include "raster/fixed_point.h"
 #include "raster/setup.h"
@@ -35,7 +35,7 @@ inline int64_t sample_x(const SampleGrid& g, int x, int s) {
 inline int64_t sample_y(const SampleGrid& g, int y, int s) {
   return int64_t(y) * kSubpixelScale + g.offset_y[s];
 }
-// Index of sample s of pixel (x, y) in the Frame (pixel-major, common/frame.h).
+// Index of sample s of pixel (x, y) in the Frame (pixel-major, common/frame/frame.h).
 inline size_t grid_index(const SampleGrid& g, int x, int y, int s) {
   return (size_t(y) * size_t(g.width) + size_t(x)) * size_t(g.spp) + size_t(s);
 }
@@ -125,7 +125,7 @@ struct FrameTargets {
 // policy with begin(triangle, batch), shade(sample, hit) and flush().
 //   ShadeEachFragment (below): shade() now and store the colour; the teaching variants.
 //   tiled::ShadeInBatches (raster/tiled/batched_shading.h): kShadeLanes at a time through
-//     common/shade_batch.h; raster:tiled. Both give shade()'s bits.
+//     common/shading/shade_batch.h; raster:tiled. Both give shade()'s bits.
 // The current triangle's attributes, fetched from its batch when a fragment first needs them.
 class TriangleAttributes {
  public:

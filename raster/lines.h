@@ -15,7 +15,7 @@
 #include <utility>
 #include <vector>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 
 namespace rvr::raster {
 

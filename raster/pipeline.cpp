@@ -5,10 +5,11 @@
 #include <string>
 #include <utility>
 
-#include "common/error.h"
-#include "common/parallel.h"
-#include "common/samples.h"
-#include "common/shade_batch.h"
+#include "common/render/tiles.h"
+#include "common/shading/shade_batch.h"
+#include "common/util/error.h"
+#include "common/util/parallel.h"
+#include "common/view/samples.h"
 
 namespace rvr::raster {
 

@@ -8,13 +8,13 @@
 #include <string_view>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/scene.h"
-#include "common/shading.h"
-#include "common/stats.h"
-#include "common/triangle_stream.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/scene/scene.h"
+#include "common/scene/triangle_stream.h"
+#include "common/shading/shading.h"
+#include "common/view/camera.h"
 #include "raster/batch.h"
 #include "raster/fragment.h"
 #include "raster/setup.h"

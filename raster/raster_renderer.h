@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <cstddef>
 
-#include "common/render_progress.h"
-#include "common/renderer.h"
+#include "common/render/render_progress.h"
+#include "common/render/renderer.h"
 #include "raster/batch.h"
 #include "raster/pipeline.h"
 

@@ -1,5 +1,5 @@
 #pragma once
-#include "common/registry.h"
+#include "common/render/registry.h"
 
 namespace rvr::raster {
 // Adds this folder's renderers ("raster:...") to the registry.

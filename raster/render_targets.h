@@ -7,9 +7,9 @@
 #include <memory>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
 #include "raster/fragment.h"
 #include "raster/pipeline.h"
 #include "raster/wireframe.h"

@@ -2,7 +2,7 @@
 // The raster renderers behind the common Renderer interface (registered in register.cpp).
 #include <memory>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 #include "raster/traverse.h"
 
 namespace rvr::raster {

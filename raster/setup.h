@@ -12,9 +12,9 @@
 #include <utility>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/culling.h"
-#include "common/frame.h"  // kMaxImageSide
+#include "common/frame/frame.h"  // kMaxImageSide
+#include "common/render/culling.h"
+#include "common/view/camera.h"
 #include "raster/clip.h"
 #include "raster/fixed_point.h"
 
@@ -94,7 +94,7 @@ inline bool covered(const EdgeEquations& e, int64_t e0, int64_t e1, int64_t e2) 
   return e0 + e.bias[0] >= 0 && e1 + e.bias[1] >= 0 && e2 + e.bias[2] >= 0;
 }
 
-// Counters of the front end, per thread (common/stats.h defines each).
+// Counters of the front end, per thread (common/render/stats.h defines each).
 struct FrontEndCounters {
   uint64_t in = 0;              // triangles entering
   uint64_t culled = 0;          // back-facing (only when culling is asked)
@@ -126,7 +126,7 @@ struct FrontEnd {
 
 FrontEnd make_front_end(const Camera& camera, bool cull_backfaces);
 
-// Back-facing as every renderer defines it (common/culling.h), for a world-space triangle.
+// Back-facing as every renderer defines it (common/render/culling.h), for a world-space triangle.
 inline bool is_back_facing(const glm::vec3 p[3], glm::vec3 eye) {
   return rvr::is_back_facing(p[0], p[1], p[2], eye);
 }

@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
 #include "raster/batch.h"
 #include "raster/setup.h"
 

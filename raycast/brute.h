@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 #include "raycast/cast_frame.h"
 #include "raycast/watertight.h"
 

@@ -1,4 +1,4 @@
-#include "common/culling.h"
+#include "common/render/culling.h"
 #include "raycast/brute.h"
 #include "raycast/memory_estimate.h"
 #include "raycast/renderers.h"

@@ -1,7 +1,7 @@
 #pragma once
 // The ray caster's outer loops, shared by raycast:brute and raycast:grid:
 //
-//   frame:  for each tile of the image (in parallel, common/parallel.h)
+//   frame:  for each tile of the image (in parallel, common/util/parallel.h)
 //   tile:     for each pixel of the tile
 //   pixel:      for each sample: the camera ray, the closest hit, shadow rays, shade(), store
 //
@@ -17,15 +17,16 @@
 #include <span>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/hit.h"
-#include "common/parallel.h"
-#include "common/renderer.h"
-#include "common/samples.h"
-#include "common/scene.h"
-#include "common/shading.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/render/tiles.h"
+#include "common/scene/scene.h"
+#include "common/shading/hit.h"
+#include "common/shading/shading.h"
+#include "common/util/parallel.h"
+#include "common/view/camera.h"
+#include "common/view/samples.h"
 #include "raycast/shadow_ray.h"
 
 namespace rvr::raycast {

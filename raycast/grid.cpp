@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr::raycast {
 

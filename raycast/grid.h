@@ -22,7 +22,7 @@
 #include <limits>
 #include <vector>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 #include "raycast/cast_frame.h"
 #include "raycast/watertight.h"
 

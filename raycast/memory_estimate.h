@@ -2,7 +2,7 @@
 // Byte counts the ray casters' estimate_memory() share.
 #include <cstdint>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 
 namespace rvr::raycast {
 

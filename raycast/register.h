@@ -1,5 +1,5 @@
 #pragma once
-#include "common/registry.h"
+#include "common/render/registry.h"
 
 namespace rvr::raycast {
 // Adds this folder's renderers ("raycast:...") to the registry.

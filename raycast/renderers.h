@@ -2,7 +2,7 @@
 // The ray casters behind the common Renderer interface (registered in register.cpp).
 #include <memory>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 
 namespace rvr::raycast {
 

@@ -1,7 +1,7 @@
 #include "raycast/settings_check.h"
 
-#include "common/error.h"
-#include "common/frame.h"
+#include "common/frame/frame.h"
+#include "common/util/error.h"
 
 namespace rvr::raycast {
 

@@ -3,7 +3,7 @@
 // grid test it with their own loops, Embree with rtcOccluded), so all three agree on shadows.
 #include <glm/glm.hpp>
 
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace rvr::raycast {
 

@@ -64,7 +64,7 @@ struct TriangleHit {
 };
 
 // True when the ray meets triangle (p0, p1, p2) at a t in [t_near, t_far]. Both sides of the
-// triangle count; culling is the caller's business (common/culling.h).
+// triangle count; culling is the caller's business (common/render/culling.h).
 inline bool intersect_watertight(const WatertightRay& ray, glm::vec3 p0, glm::vec3 p1, glm::vec3 p2,
                                  float t_near, float t_far, TriangleHit& out) {
   // Step 1: vertices relative to the ray origin.

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "common/error.h"
-#include "common/frame.h"
+#include "common/frame/frame.h"
+#include "common/util/error.h"
 #include "raster/lines.h"
 
 namespace rvr::viz {

@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "common/image_io.h"
+#include "common/image/image_file.h"
 
 namespace rvr::viz {
 

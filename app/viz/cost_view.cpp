@@ -1,5 +1,5 @@
 // rvr viz cost: the work each pixel cost one renderer, as a heat map with a colour bar, a
-// title and the totals. Frame::cost holds it per sample (common/cost_measure.h); a pixel is
+// title and the totals. Frame::cost holds it per sample (common/render/cost_measure.h); a pixel is
 // the sum of its samples.
 #include <algorithm>
 #include <ostream>
@@ -8,9 +8,9 @@
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
-#include "common/error.h"
-#include "common/output_file.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 
 namespace rvr::viz {
 

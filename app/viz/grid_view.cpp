@@ -11,11 +11,11 @@
 #include "app/viz/colormap.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
-#include "common/error.h"
-#include "common/output_file.h"
-#include "common/registry.h"
-#include "common/samples.h"
-#include "common/scene_loader.h"
+#include "common/render/registry.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
+#include "common/view/samples.h"
 #include "raycast/grid.h"
 
 namespace rvr::viz {

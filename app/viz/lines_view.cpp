@@ -11,8 +11,8 @@
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
-#include "common/error.h"
-#include "common/output_file.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 #include "raster/lines.h"
 
 namespace rvr::viz {

@@ -16,10 +16,10 @@
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
-#include "common/error.h"
-#include "common/frame.h"
-#include "common/output_file.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/stats.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 
 extern char** environ;
 
@@ -175,7 +175,7 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
   for (const auto& [renderer, stream] : std::vector<std::pair<std::string, bool>>{
            {"raycast:embree", false}, {"raster:tiled", false}, {"raster:tiled", true}}) {
     if (stream && !c.stream) continue;
-    // only an OBJ or a generator streams (common/scene_loader.h); the sweep still runs
+    // only an OBJ or a generator streams (common/scene/scene_loader.h); the sweep still runs
     if (stream && !c.scene.starts_with("gen:") && !c.scene.ends_with(".obj")) {
       log << c.scene << " cannot be streamed (only .obj and gen: scenes): no stream row\n";
       continue;

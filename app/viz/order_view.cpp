@@ -17,9 +17,9 @@
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
-#include "common/error.h"
-#include "common/output_file.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
+#include "common/util/output_file.h"
 
 namespace rvr::viz {
 

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/renderer.h"
+#include "common/render/renderer.h"
+#include "common/view/camera.h"
 #include "raycast/grid.h"
 
 namespace rvr::viz {
@@ -58,7 +58,7 @@ struct MemoryCommand {
 };
 // The lecture's frame: 64-bit colour and 32-bit depth per sample.
 uint64_t lecture_frame_bytes(int width, int height, int spp);
-// rvr's Frame (common/frame.h) per sample: colour, depth, triangle id.
+// rvr's Frame (common/frame/frame.h) per sample: colour, depth, triangle id.
 uint64_t rvr_frame_bytes(int width, int height, int spp);
 int run_memory(const MemoryCommand& command, std::ostream& log);
 

@@ -6,7 +6,7 @@
 
 #include "app/arguments.h"
 #include "app/viz/views.h"
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr::viz {
 

@@ -15,10 +15,10 @@
 #include <fstream>
 #include <string>
 
-#include "common/frame.h"
-#include "common/parallel.h"
-#include "common/scene.h"
-#include "common/scene_loader.h"
+#include "common/frame/frame.h"
+#include "common/scene/scene.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/parallel.h"
 
 namespace rvr::bench {
 

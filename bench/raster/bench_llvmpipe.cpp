@@ -15,8 +15,8 @@
 // The same work as gl:llvmpipe's `rvr render` (gl/gl_frame.h), the build phase (upload,
 // compile, framebuffers, warm-up draw) done once outside the timing, as bench_raster's
 // Render/tiled draws into one kept Frame: Camera::clip_from_world(), 1 sample per pixel,
-// Phong by common/shading.h's contract in GLSL, colour (RGBA32F), triangle id (R32UI) and view
-// depth (R32F) per sample and a 32-bit float depth test, as raster:tiled keeps float RGB,
+// Phong by common/shading/shading.h's contract in GLSL, colour (RGBA32F), triangle id (R32UI) and
+// view depth (R32F) per sample and a 32-bit float depth test, as raster:tiled keeps float RGB,
 // depth and id per sample.
 //
 // Threads: llvmpipe reads LP_NUM_THREADS once, when the first context creates its screen, so
@@ -37,10 +37,10 @@
 #include <thread>
 #include <vector>
 
-#include "common/image_io.h"
-#include "common/keep_heap.h"
-#include "common/renderer.h"
-#include "common/scene_loader.h"
+#include "common/frame/frame_files.h"
+#include "common/render/renderer.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/keep_heap.h"
 #include "gl/app_frame.h"
 #include "gl/context.h"
 #include "gl/gl_frame.h"

@@ -37,9 +37,9 @@
 
 #include "bench/common/frame_benches.h"
 #include "bench/common/timed.h"
-#include "common/keep_heap.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
+#include "common/util/keep_heap.h"
 #include "raster/renderers.h"
 #include "raster/tiled/frame_work.h"
 

@@ -1,7 +1,7 @@
 #pragma once
 // raster:tiled's shading policy for FragmentWriter (raster/fragment.h): passing fragments
 // wait, up to kShadeLanes of them, of one triangle or several, and are shaded together by
-// common/shade_batch.h, built from the same steps as shade() and tested to give its bits.
+// common/shading/shade_batch.h, built from the same steps as shade() and tested to give its bits.
 // Waiting fragments are stored in the order they passed, so where a later one covers the
 // same sample it is stored last, as it would be one at a time; and nothing reads colours
 // before the flush (the depth test reads the z-buffer, which is written at once).
@@ -10,7 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "common/shade_batch.h"
+#include "common/shading/shade_batch.h"
 #include "raster/batch.h"
 #include "raster/fragment.h"
 

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/frame.h"
+#include "common/frame/frame.h"
 #include "raster/batch.h"
 #include "raster/fragment.h"
 #include "raster/setup.h"
@@ -27,7 +27,7 @@ static_assert(sizeof(SetupTriangle) == 64, "a setup triangle is one cache line i
 // One chunk's front-end output and bins; cache-line aligned, since neighbouring chunks are
 // written by different threads.
 struct alignas(64) Chunk {
-  // In submission order. Uninitialised when grown (common/frame.h's allocator): the front end
+  // In submission order. Uninitialised when grown (common/frame/frame.h's allocator): the front end
   // writes each setup straight into its slot, with no copy from a scratch triangle.
   std::vector<SetupTriangle, UninitializedAllocator<SetupTriangle>> setups;
   std::vector<uint32_t> tile_start;  // per tile: first entry; tile_count + 1 values

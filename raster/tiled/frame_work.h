@@ -7,7 +7,7 @@
 // what shading costs.
 #include <memory>
 
-#include "common/renderer.h"
+#include "common/render/renderer.h"
 
 namespace rvr::raster {
 

@@ -26,9 +26,9 @@
 #include <algorithm>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/parallel.h"
-#include "common/tsan_handoff.h"
+#include "common/frame/frame.h"
+#include "common/util/parallel.h"
+#include "common/util/tsan_handoff.h"
 #include "raster/pipeline.h"
 #include "raster/raster_renderer.h"
 #include "raster/render_targets.h"

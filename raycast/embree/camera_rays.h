@@ -1,14 +1,14 @@
 #pragma once
 // Camera rays for raycast:embree's packets, by table: a direction is a column's term plus a
-// row's, with no division per ray. The terms are Camera's own (common/camera.h), added as
+// row's, with no division per ray. The terms are Camera's own (common/view/camera.h), added as
 // Camera::ray_through adds them, so the rays are bit-identical to ray_through's;
 // tests/raycast/test_camera_rays.cpp checks that they stay so.
 #include <glm/glm.hpp>
 #include <span>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/samples.h"
+#include "common/view/camera.h"
+#include "common/view/samples.h"
 
 namespace rvr::raycast {
 

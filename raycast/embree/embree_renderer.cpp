@@ -11,13 +11,14 @@
 #include <string>
 #include <vector>
 
-#include "common/culling.h"
-#include "common/error.h"
-#include "common/frame.h"
-#include "common/parallel.h"
-#include "common/samples.h"
-#include "common/shade_batch.h"
-#include "common/streaming_copy.h"
+#include "common/frame/frame.h"
+#include "common/render/culling.h"
+#include "common/render/tiles.h"
+#include "common/shading/shade_batch.h"
+#include "common/util/error.h"
+#include "common/util/parallel.h"
+#include "common/util/streaming_copy.h"
+#include "common/view/samples.h"
 #include "raycast/cast_frame.h"
 #include "raycast/embree/pixel_order.h"
 #include "raycast/memory_estimate.h"
@@ -55,7 +56,7 @@ inline SlotSample slot_sample(const Tile& tile, int slot) {
 
 // A tile's samples are shaded into a small Frame of the tile's size (TileScratch::image), built
 // in cache and copied out whole: every sample of the frame is written once, in full cache
-// lines, with nothing read first (common/streaming_copy.h). Between tiles the image holds
+// lines, with nothing read first (common/util/streaming_copy.h). Between tiles the image holds
 // misses: a tile's hits are stored over them, the rows copied out, and the hit samples set back
 // to misses; or, after a tile whose every sample was a hit, its hits, which the next tile
 // stores over if it too hits everywhere and clears first if not (keep_misses_only).
@@ -191,7 +192,7 @@ void trace_camera_packets(const EmbreeFrameJob& job, const Tile& tile, int slots
     intersect_packet(valid, job.accel.handle(), &context, packet);
     for (int k = 0; k < W; ++k) {
       if (!valid[k] || packet.hit.geomID[k] == RTC_INVALID_GEOMETRY_ID) continue;
-      // t is the view depth: camera rays have dot(direction, forward) == 1 (common/camera.h).
+      // t is the view depth: camera rays have dot(direction, forward) == 1 (common/view/camera.h).
       scratch.hits[size_t(base + k)] = Hit{job.accel.triangle_id(packet.hit.primID[k]),
                                            packet.hit.u[k], packet.hit.v[k], packet.ray.tfar[k]};
       scratch.hit_slots.push_back(uint16_t(base + k));
@@ -387,8 +388,9 @@ enum class TileWork {
 inline Hit miss_hit() { return {kNoTriangle, 0.0f, 0.0f, std::numeric_limits<float>::infinity()}; }
 
 // Pass 3: the hits stored into `target` at index_of(slot) in hit_slots' order: their depths
-// and ids, and their colours shaded kShadeLanes at a time in SIMD lanes (common/shade_batch.h),
-// written by the batch straight into the target's colours, or white (Store).
+// and ids, and their colours shaded kShadeLanes at a time in SIMD lanes
+// (common/shading/shade_batch.h), written by the batch straight into the target's colours, or white
+// (Store).
 template <TileWork Work, class IndexOf>
 void shade_hits(const EmbreeFrameJob& job, TileScratch& scratch, Frame& target, IndexOf index_of) {
   const size_t lights = job.shading.lights.size();
@@ -642,7 +644,7 @@ namespace {
 
 // The pixels the box of everything Embree holds can reach: the bounding rectangle of its eight
 // projected corners, widened by kCoverMargin pixels for the rounding of the projection
-// (common/camera.h: 1e-3 pixel). The whole image when a corner is not in front of the eye.
+// (common/view/camera.h: 1e-3 pixel). The whole image when a corner is not in front of the eye.
 constexpr int kCoverMargin = 2;
 
 glm::ivec4 covered_pixels(const EmbreeScene& accel, const Camera& camera) {
@@ -739,7 +741,7 @@ class EmbreeRenderer final : public Renderer {
     // Step 1: settings and options.
     const OptionValues option_values = check_settings(settings, *this);
     // Embree does not report how many triangles a ray was tested against: its cost is time,
-    // per tile (common/cost_measure.h).
+    // per tile (common/render/cost_measure.h).
     resolve_cost_measure(name(), settings.cost_measure, {CostMeasure::TileTime});
     const RTCBuildQuality quality = parse_build_quality(option_values.choice("quality"));
     const EmbreeMode mode = parse_embree_mode(option_values.choice("mode"));

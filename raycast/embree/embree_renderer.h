@@ -2,13 +2,13 @@
 // raycast:embree: the same pixels-then-triangles loop, with Embree's BVH in place of "every
 // triangle" and with rays traced in groups.
 //
-//   frame:  tiles of 16x16 pixels in parallel (common/parallel.h)
+//   frame:  tiles of 16x16 pixels in parallel (common/util/parallel.h)
 //   tile:   skipped when it lies outside the scene's projected bounding box (all its rays would
 //           miss: the box test at the BVH's root, done once per tile instead of per ray);
 //           else its 256 x spp samples in a fixed slot order (4x4-pixel blocks, sample by
 //           sample): pass 1 traces them all, pass 2 the shadow rays, pass 3 shades them into
 //           the tile's image in cache, which goes to the frame row by row with non-temporal
-//           stores (common/streaming_copy.h), misses included
+//           stores (common/util/streaming_copy.h), misses included
 //   trace:  by mode (options["mode"], EmbreeMode below): packets of the device's native width
 //           (the default), packets of 4, 8 or 16, a stream over the tile, or single rays;
 //           bench/raycast/README.md says what each costs
@@ -25,9 +25,9 @@
 #include <string_view>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/renderer.h"
-#include "common/shading.h"
+#include "common/render/renderer.h"
+#include "common/shading/shading.h"
+#include "common/view/camera.h"
 #include "raycast/embree/camera_rays.h"
 #include "raycast/embree/embree_scene.h"
 

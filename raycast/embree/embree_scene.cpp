@@ -2,9 +2,9 @@
 
 #include <cstring>
 
-#include "common/error.h"
-#include "common/parallel.h"
-#include "common/tsan_handoff.h"
+#include "common/util/error.h"
+#include "common/util/parallel.h"
+#include "common/util/tsan_handoff.h"
 
 namespace rvr::raycast {
 

@@ -9,7 +9,7 @@
 //    ever unwinds through Embree's C interface.
 //  - A memory monitor (rtcSetDeviceMemoryMonitorFunction) books every byte Embree allocates
 //    under MemoryCategory::AccelerationStructure of the given ledger.
-//  - The BVH build runs inside a TBB arena of exactly `threads` threads (common/parallel.h).
+//  - The BVH build runs inside a TBB arena of exactly `threads` threads (common/util/parallel.h).
 #include <embree3/rtcore.h>
 
 #include <cstdint>
@@ -19,8 +19,8 @@
 #include <string_view>
 #include <vector>
 
-#include "common/scene.h"
-#include "common/stats.h"
+#include "common/render/stats.h"
+#include "common/scene/scene.h"
 
 namespace rvr::raycast {
 

@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "app/renderers.h"
-#include "common/image_io.h"
-#include "common/memory_budget.h"
+#include "common/frame/frame_files.h"
+#include "common/render/memory_budget.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"
@@ -167,7 +167,7 @@ TEST(Cli, ARepeatedOptionOrParameterIsBadInput) {
 }
 
 TEST(Cli, HelpListsEveryRendererOptionAndGeneratorParameter) {
-  // Written from the same tables that parse them (common/options.h).
+  // Written from the same tables that parse them (common/util/options.h).
   const CommandResult r = run("--help");
   EXPECT_EQ(r.exit_code, 0);
   for (const char* s :

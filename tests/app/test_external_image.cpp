@@ -1,17 +1,17 @@
 // Any renderer against rvr, as its author meets it: `rvr info --json` gives the view, the
 // image is drawn elsewhere (here: by `rvr render`, whose files use the same encodings), and
-// `rvr compare --image` judges it with the verdict of common/verdict.h: exit 0 for a
+// `rvr compare --image` judges it with the verdict of common/compare/verdict.h: exit 0 for a
 // faithful image, 3 for a perturbed colour, id or depth, 1 for a file it cannot use.
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "common/image_io.h"
-#include "common/renderer.h"
-#include "common/samples.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/frame/frame_files.h"
+#include "common/render/renderer.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
+#include "common/view/samples.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
 

@@ -1,4 +1,4 @@
-// The memory budget (common/memory_budget.h): sizes as a user writes them, a render refused
+// The memory budget (common/render/memory_budget.h): sizes as a user writes them, a render refused
 // before it allocates when its estimate exceeds the budget, and estimates that are honest:
 // not far below what the ledger books in a real render, for every renderer.
 #include <gtest/gtest.h>
@@ -8,9 +8,9 @@
 
 #include "app/renderers.h"
 #include "app/shared.h"
-#include "common/memory_budget.h"
-#include "common/process_memory.h"
-#include "common/scene_loader.h"
+#include "common/render/memory_budget.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/process_memory.h"
 #include "tests/common/expect_error.h"
 
 namespace rvr {

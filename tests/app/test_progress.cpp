@@ -12,8 +12,8 @@
 #include "app/progress_line.h"
 #include "app/render_progress_display.h"
 #include "app/renderers.h"
-#include "common/render_progress.h"
-#include "common/scene_loader.h"
+#include "common/render/render_progress.h"
+#include "common/scene/scene_loader.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
 

@@ -7,9 +7,9 @@
 #include <set>
 
 #include "app/renderers.h"
-#include "common/image_io.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/frame/frame_files.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {

@@ -6,8 +6,8 @@
 #include <glm/glm.hpp>
 #include <string>
 
-#include "common/scene.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene.h"
+#include "common/scene/scene_loader.h"
 
 namespace rvr::test {
 

@@ -4,9 +4,9 @@
 // another renderer's rounding.
 #include <optional>
 
-#include "common/camera.h"
-#include "common/hit.h"
-#include "common/scene.h"
+#include "common/scene/scene.h"
+#include "common/shading/hit.h"
+#include "common/view/camera.h"
 
 namespace rvr::testing {
 

@@ -4,7 +4,7 @@
 #include <initializer_list>
 #include <string>
 
-#include "common/error.h"
+#include "common/util/error.h"
 
 namespace rvr::testing {
 

@@ -1,11 +1,11 @@
-// The camera contract (common/camera.h): ray generation and the matrices agree.
+// The camera contract (common/view/camera.h): ray generation and the matrices agree.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "common/camera.h"
-#include "common/error.h"
+#include "common/util/error.h"
+#include "common/view/camera.h"
 
 namespace rvr {
 namespace {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <limits>
 
-#include "common/compare.h"
-#include "common/image_io.h"
-#include "common/samples.h"
+#include "common/compare/compare.h"
+#include "common/frame/frame_files.h"
+#include "common/view/samples.h"
 
 namespace rvr {
 namespace {

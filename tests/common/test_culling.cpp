@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "common/culling.h"
+#include "common/render/culling.h"
 
 namespace rvr {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "common/frame.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/stats.h"
 #include "tests/common/expect_error.h"
 
 namespace rvr {

@@ -6,8 +6,8 @@
 #include <map>
 #include <sstream>
 
-#include "common/generators.h"
-#include "common/scene_loader.h"
+#include "common/scene/generators.h"
+#include "common/scene/scene_loader.h"
 #include "tests/common/expect_error.h"
 
 namespace rvr {
@@ -213,9 +213,9 @@ TEST(Generators, TheDocsListEveryParameterWithItsRangeAndDefault) {
 }
 
 TEST(Generators, TheHeaderListsEveryParameterWithItsRangeAndDefault) {
-  // common/generators.h's comment: a line "//   NAME  ..." per generator, then one line
+  // common/scene/generators.h's comment: a line "//   NAME  ..." per generator, then one line
   // "//              KEY  [RANGE] (DEFAULT)" per parameter.
-  const std::string header = read_source_file("common/generators.h");
+  const std::string header = read_source_file("common/scene/generators.h");
   ASSERT_FALSE(header.empty());
   std::map<std::string, std::vector<std::string>> listed;  // generator -> its parameter lines
   std::string current;
@@ -235,8 +235,8 @@ TEST(Generators, TheHeaderListsEveryParameterWithItsRangeAndDefault) {
       const bool found = std::any_of(entries.begin(), entries.end(), [&](const std::string& e) {
         return e.starts_with(spec.key + " ") && e.find(expected) != std::string::npos;
       });
-      EXPECT_TRUE(found) << "common/generators.h lacks " << kind.name << ": " << spec.key << "  "
-                         << expected;
+      EXPECT_TRUE(found) << "common/scene/generators.h lacks " << kind.name << ": " << spec.key
+                         << "  " << expected;
     }
   }
 }

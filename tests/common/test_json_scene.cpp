@@ -1,7 +1,7 @@
 // JSON scene files: every field of docs/scene-format.md, and every error.
 #include <gtest/gtest.h>
 
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "common/keep_heap.h"
+#include "common/util/keep_heap.h"
 
 namespace rvr {
 namespace {

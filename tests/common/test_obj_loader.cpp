@@ -3,11 +3,11 @@
 
 #include <cmath>
 
-#include "common/error.h"
-#include "common/image_io.h"
-#include "common/obj_loader.h"
-#include "common/obj_text.h"
-#include "common/scene_loader.h"
+#include "common/image/image_file.h"
+#include "common/scene/obj_loader.h"
+#include "common/scene/obj_text.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
 

@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "common/image_io.h"
-#include "common/scene_loader.h"
+#include "common/image/image_file.h"
+#include "common/scene/scene_loader.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
 

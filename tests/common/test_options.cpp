@@ -1,9 +1,9 @@
-// The one KEY=VALUE parser (common/options.h): typed values, ranges, the one message format,
+// The one KEY=VALUE parser (common/util/options.h): typed values, ranges, the one message format,
 // unknown and repeated keys, wherever the text comes from.
 #include <gtest/gtest.h>
 
-#include "common/generators.h"
-#include "common/options.h"
+#include "common/scene/generators.h"
+#include "common/util/options.h"
 #include "tests/common/expect_error.h"
 
 namespace rvr {

@@ -1,4 +1,4 @@
-// Outputs are whole or absent (common/output_file.h): a temporary beside the target, renamed
+// Outputs are whole or absent (common/util/output_file.h): a temporary beside the target, renamed
 // when closed; on an error or a signal, nothing is left behind.
 #include <gtest/gtest.h>
 
@@ -7,7 +7,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "common/output_file.h"
+#include "common/util/output_file.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/small_filesystem.h"
 #include "tests/common/temp_files.h"

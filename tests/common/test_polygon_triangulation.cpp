@@ -1,11 +1,11 @@
-// Ear clipping (common/polygon_triangulation.h): every polygon gets n - 2 triangles with its
+// Ear clipping (common/scene/polygon_triangulation.h): every polygon gets n - 2 triangles with its
 // winding that cover it exactly, concave ones included.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
 
-#include "common/polygon_triangulation.h"
+#include "common/scene/polygon_triangulation.h"
 
 namespace rvr {
 namespace {

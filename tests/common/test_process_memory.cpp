@@ -8,7 +8,7 @@
 #include <cstring>
 #include <thread>
 
-#include "common/process_memory.h"
+#include "common/util/process_memory.h"
 
 namespace rvr {
 namespace {

@@ -1,7 +1,7 @@
 #include <gtest/gtest.h>
 
-#include "common/registry.h"
-#include "common/triangle_stream.h"
+#include "common/render/registry.h"
+#include "common/scene/triangle_stream.h"
 #include "tests/common/expect_error.h"
 
 namespace rvr {

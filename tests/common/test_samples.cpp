@@ -2,7 +2,7 @@
 
 #include <set>
 
-#include "common/samples.h"
+#include "common/view/samples.h"
 
 namespace rvr {
 namespace {

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {

@@ -8,9 +8,9 @@
 #include <cstring>
 #include <random>
 
-#include "common/scene_loader.h"
-#include "common/shade_batch.h"
-#include "common/shading.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shade_batch.h"
+#include "common/shading/shading.h"
 #include "tests/common/every_surface_scene.h"
 
 namespace rvr {

@@ -1,8 +1,8 @@
 // One shading function: each mode's defining property, on hand-made hits.
 #include <gtest/gtest.h>
 
-#include "common/shading.h"
-#include "common/texture.h"
+#include "common/scene/texture.h"
+#include "common/shading/shading.h"
 
 namespace rvr {
 namespace {

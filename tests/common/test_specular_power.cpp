@@ -1,10 +1,10 @@
-// specular_power (common/specular_power.h) against std::pow in double, over the cosines and
+// specular_power (common/shading/specular_power.h) against std::pow in double, over the cosines and
 // exponents Blinn-Phong uses.
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "common/specular_power.h"
+#include "common/shading/specular_power.h"
 
 namespace rvr {
 namespace {

@@ -4,7 +4,7 @@
 #include <thread>
 #include <vector>
 
-#include "common/stats.h"
+#include "common/render/stats.h"
 
 namespace rvr {
 namespace {

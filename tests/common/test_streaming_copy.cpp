@@ -5,8 +5,8 @@
 #include <numeric>
 #include <vector>
 
-#include "common/frame.h"
-#include "common/streaming_copy.h"
+#include "common/frame/frame.h"
+#include "common/util/streaming_copy.h"
 
 namespace rvr {
 namespace {

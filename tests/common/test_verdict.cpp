@@ -4,8 +4,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "common/compare.h"
-#include "common/verdict.h"
+#include "common/compare/compare.h"
+#include "common/compare/verdict.h"
 
 namespace rvr {
 namespace {

@@ -7,7 +7,7 @@
 #include <map>
 #include <random>
 
-#include "common/generators.h"
+#include "common/scene/generators.h"
 #include "tests/equivalence/pipeline_ties.h"
 
 namespace rvr::equivalence {

@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/frame.h"
-#include "common/scene.h"
-#include "common/verdict.h"
+#include "common/compare/verdict.h"
+#include "common/frame/frame.h"
+#include "common/scene/scene.h"
+#include "common/view/camera.h"
 
 namespace rvr::equivalence {
 

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common/compare.h"
-#include "common/frame.h"
+#include "common/compare/compare.h"
+#include "common/frame/frame.h"
 #include "raster/fixed_point.h"
 #include "tests/equivalence/equivalence_cases.h"
 

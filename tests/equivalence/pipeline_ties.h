@@ -29,8 +29,8 @@
 #include <glm/glm.hpp>
 #include <string_view>
 
-#include "common/camera.h"
-#include "common/scene.h"
+#include "common/scene/scene.h"
+#include "common/view/camera.h"
 
 namespace rvr::equivalence {
 

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "app/renderers.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
 
 namespace rvr {
 namespace {

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "app/renderers.h"
-#include "common/compare.h"
-#include "common/scene_loader.h"
+#include "common/compare/compare.h"
+#include "common/scene/scene_loader.h"
 
 namespace rvr {
 namespace {

@@ -16,9 +16,9 @@
 #include <thread>
 
 #include "app/renderers.h"
-#include "common/generators.h"
-#include "common/scene_loader.h"
-#include "common/triangle_stream.h"
+#include "common/scene/generators.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/triangle_stream.h"
 
 namespace rvr {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <vector>
 
-#include "common/compare.h"
-#include "common/frame.h"
+#include "common/compare/compare.h"
+#include "common/frame/frame.h"
 #include "tests/equivalence/equivalence_cases.h"
 #include "tests/equivalence/pipeline_ties.h"
 

@@ -1,6 +1,6 @@
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
 // (tests/equivalence/equivalence_cases.h), judged per view by the verdict `rvr compare`
-// gives (common/verdict.h), with the pair's count floor and its edge-ties-only and
+// gives (common/compare/verdict.h), with the pair's count floor and its edge-ties-only and
 // pipeline-ties-only rules. Each scene is its own test; each prints, per pair, its worst
 // view by the share of covered samples that see another triangle, and the largest colour
 // and depth differences where the ids agree; a pair judged on pipeline ties prints how many
@@ -14,10 +14,10 @@
 #include <memory>
 
 #include "app/renderers.h"
-#include "common/compare.h"
-#include "common/samples.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/compare/compare.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
+#include "common/view/samples.h"
 #include "tests/equivalence/equivalence_cases.h"
 #include "tests/equivalence/pipeline_ties.h"
 

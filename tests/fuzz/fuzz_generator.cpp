@@ -9,8 +9,8 @@
 #include <glm/glm.hpp>
 #include <string>
 
-#include "common/error.h"
-#include "common/generators.h"
+#include "common/scene/generators.h"
+#include "common/util/error.h"
 #include "tests/fuzz/fuzz_folder.h"
 
 namespace {

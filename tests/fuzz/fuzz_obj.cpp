@@ -7,8 +7,8 @@
 #include <cstdint>
 #include <string>
 
-#include "common/error.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
 #include "tests/fuzz/fuzz_folder.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

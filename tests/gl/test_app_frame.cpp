@@ -7,7 +7,7 @@
 #include <cmath>
 #include <string>
 
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
 #include "gl/app_frame.h"
 #include "gl/context.h"
 #include "gl/gl_renderer.h"

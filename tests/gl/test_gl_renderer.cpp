@@ -10,10 +10,10 @@
 #include <string>
 #include <vector>
 
-#include "common/camera.h"
-#include "common/samples.h"
-#include "common/scene_loader.h"
-#include "common/shading.h"
+#include "common/scene/scene_loader.h"
+#include "common/shading/shading.h"
+#include "common/view/camera.h"
+#include "common/view/samples.h"
 #include "gl/context.h"
 #include "gl/gl_renderer.h"
 #include "gl/sample_positions.h"
@@ -36,7 +36,7 @@ RenderSettings small(ShadingMode mode, int spp = 1) {
 }
 
 // Every covered sample against shade() of the exact hit at that sample on the triangle GL
-// names: the GLSL is common/shading.h's contract, and GL's barycentrics and depth are the
+// names: the GLSL is common/shading/shading.h's contract, and GL's barycentrics and depth are the
 // sample's (at its own position when there are 4).
 const std::vector<ShadingMode> kEveryMode = {
     ShadingMode::Flat,  ShadingMode::Gouraud,    ShadingMode::Phong,      ShadingMode::Normal,

@@ -1,7 +1,7 @@
 #pragma once
 // A scene with map_Kd, specular and two lights, one a point light, which the built-in scenes
 // do not have: a tilted quad with a 5x3 texture wrapped twice over it.
-#include "common/scene.h"
+#include "common/scene/scene.h"
 
 namespace rvr::testing {
 

@@ -7,10 +7,10 @@
 #include <memory>
 #include <string>
 
-#include "common/frame.h"
-#include "common/renderer.h"
-#include "common/scene.h"
-#include "common/stats.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/scene/scene.h"
 #include "raster/renderers.h"
 
 namespace rvr::raster::test {

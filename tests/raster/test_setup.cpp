@@ -10,9 +10,9 @@
 #include <random>
 #include <vector>
 
-#include "common/compare.h"
-#include "common/error.h"
-#include "common/shading.h"
+#include "common/compare/compare.h"
+#include "common/shading/shading.h"
+#include "common/util/error.h"
 #include "raster/fragment.h"
 #include "raster/setup.h"
 #include "raster/tiled/vertex_stage.h"

@@ -10,9 +10,9 @@
 #include <string_view>
 #include <vector>
 
-#include "common/error.h"
-#include "common/scene_loader.h"
-#include "common/triangle_stream.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/triangle_stream.h"
+#include "common/util/error.h"
 #include "raster/pipeline.h"
 #include "raster_test_util.h"
 #include "tests/common/every_surface_scene.h"
@@ -79,7 +79,7 @@ TEST(RasterVariants, BitIdenticalOnSeededRandomViews) {
   EXPECT_GT(clipped, 0u) << "the random views never exercised the clipper";
 }
 
-// raster:tiled shades in batches (common/shade_batch.h), the teaching variants with shade()
+// raster:tiled shades in batches (common/shading/shade_batch.h), the teaching variants with shade()
 // itself: every shading mode on every kind of surface, forward and deferred, gives the same
 // bits.
 TEST(RasterVariants, EveryShadingModeOnEverySurfaceGivesShadesBits) {

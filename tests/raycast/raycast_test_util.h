@@ -1,7 +1,7 @@
 #pragma once
 // Helpers shared by the raycast tests: rendering by name and inline scenes. Comparing two
 // frames (ties on edges and at equal depths told apart from real disagreements) is
-// common/compare.h's compare_frames.
+// common/compare/compare.h's compare_frames.
 #include <cmath>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -10,13 +10,13 @@
 #include <string>
 #include <vector>
 
-#include "common/compare.h"
-#include "common/frame.h"
-#include "common/registry.h"
-#include "common/renderer.h"
-#include "common/samples.h"
-#include "common/scene.h"
-#include "common/stats.h"
+#include "common/compare/compare.h"
+#include "common/frame/frame.h"
+#include "common/render/registry.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/scene/scene.h"
+#include "common/view/samples.h"
 #include "raycast/register.h"
 
 namespace rvr::raycast::testing {

@@ -4,8 +4,8 @@
 // brute and grid run the same watertight test with the same tie-break, so they must agree
 // exactly, ids and depths. Embree runs its own robust test: a sample where it disagrees with
 // brute force counts as a tie when it lies within 1/128 pixel of an edge of either candidate
-// (common/compare.h edge_distance_pixels, double precision) or when both candidates are at the
-// same distance along the ray within 1e-5 (re-tested in double precision); any other
+// (common/compare/compare.h edge_distance_pixels, double precision) or when both candidates are at
+// the same distance along the ray within 1e-5 (re-tested in double precision); any other
 // disagreement fails the test, and the ties must stay rare: at most 2% of samples (gen:stack
 // puts its quads' shared diagonals straight through a row of sample positions: about 1% ties;
 // every other scene has next to none).
@@ -15,8 +15,8 @@
 #include <iostream>
 #include <random>
 
-#include "common/generators.h"
-#include "common/scene_loader.h"
+#include "common/scene/generators.h"
+#include "common/scene/scene_loader.h"
 #include "raycast_test_util.h"
 
 namespace rvr::raycast {
@@ -114,7 +114,7 @@ TEST(RaycastAgreement, SeededRandomViewsSameTriangleIds) {
 }
 
 // raycast:embree works in 16x16 tiles whose rows go to the frame in whole cache lines where
-// they can (common/streaming_copy.h): widths that are not a multiple of 16 give tiles cut at
+// they can (common/util/streaming_copy.h): widths that are not a multiple of 16 give tiles cut at
 // the right edge and rows that fall back to memcpy, at every sample count.
 TEST(RaycastAgreement, PartialTilesAtOddSizesSameTriangleIds) {
   const Scene scene = load_scene("gen:sphere?tris=2000");

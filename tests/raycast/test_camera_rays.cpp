@@ -5,7 +5,7 @@
 #include <cstring>
 #include <random>
 
-#include "common/samples.h"
+#include "common/view/samples.h"
 #include "raycast/embree/camera_rays.h"
 
 namespace rvr::raycast {

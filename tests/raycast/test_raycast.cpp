@@ -5,9 +5,9 @@
 #include <cstring>
 #include <string>
 
-#include "common/culling.h"
-#include "common/error.h"
-#include "common/scene_loader.h"
+#include "common/render/culling.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
 #include "raycast/embree/embree_renderer.h"
 #include "raycast/embree/embree_scene.h"
 #include "raycast_test_util.h"
@@ -451,7 +451,7 @@ size_t expect_embree_colours_are_shades(const Scene& scene, const RenderSettings
   return darkened;
 }
 
-// raycast:embree shades in batches (common/shade_batch.h): every mode on a sphere of every
+// raycast:embree shades in batches (common/shading/shade_batch.h): every mode on a sphere of every
 // kind of surface, and on issue 18's full-screen plane (bench/common/frame_benches.h), whose
 // two triangles put one triangle in every lane of most batches.
 TEST(RaycastEmbree, EveryShadingModeOnEverySurfaceGivesShadesBits) {
@@ -534,7 +534,7 @@ TEST(RaycastOptions, UnknownKeysAndValuesAreRefusedByName) {
   EXPECT_THROW(render("raycast:brute", scene, s), InputError);
 }
 
-// triangles_culled counts the back faces and nothing else (common/stats.h), in every ray
+// triangles_culled counts the back faces and nothing else (common/render/stats.h), in every ray
 // caster alike.
 TEST(RaycastCulling, NoBackFacingTriangleIsSeen) {
   const Scene scene = load_scene("gen:soup?tris=400&seed=11");

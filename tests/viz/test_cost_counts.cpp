@@ -1,12 +1,12 @@
-// What Frame::cost counts per sample (common/cost_measure.h), on cases counted by hand and,
+// What Frame::cost counts per sample (common/render/cost_measure.h), on cases counted by hand and,
 // on whole scenes, summing to the counter of the same name for every renderer and measure.
 #include <gtest/gtest.h>
 
 #include <numeric>
 
 #include "app/renderers.h"
-#include "common/error.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
+#include "common/util/error.h"
 #include "raster/fixed_point.h"
 #include "raster/fragment.h"
 #include "raster/setup.h"

@@ -9,7 +9,7 @@
 #include "app/viz/chart.h"
 #include "app/viz/colormap.h"
 #include "app/viz/font.h"
-#include "common/error.h"
+#include "common/util/error.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr::viz {

@@ -4,7 +4,7 @@
 
 #include "app/renderers.h"
 #include "app/viz/views.h"
-#include "common/scene_loader.h"
+#include "common/scene/scene_loader.h"
 
 namespace rvr::viz {
 namespace {

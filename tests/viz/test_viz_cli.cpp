@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/viz/views.h"
-#include "common/image_io.h"
+#include "common/frame/frame_files.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
 

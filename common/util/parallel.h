@@ -1,0 +1,14 @@
+#pragma once
+// Work on an exact number of threads, with TBB: the renderers' thread count is a setting, and
+// determinism is checked across thread counts, so no code may leave it to TBB's default.
+#include <functional>
+
+namespace rvr {
+
+int resolve_thread_count(int requested);  // 0 -> every core
+
+// Runs fn inside a TBB arena of exactly `threads` threads (for code that uses TBB itself,
+// such as Embree's BVH build).
+void run_with_threads(int threads, const std::function<void()>& fn);
+
+}  // namespace rvr
