@@ -13,8 +13,11 @@ add_library(rvr_raycast
   shadow_ray.cpp
   embree/embree_renderer.cpp
   embree/embree_scene.cpp
+  embree/frame_job.cpp
   embree/pixel_order.cpp
+  embree/tile_driver.cpp
+  embree/trace_modes.cpp
 )
-# Embree stays private: only raycast/embree/embree_scene.h names its types, and the benchmarks
-# that include it link embree themselves.
+# Embree stays private: only the headers of raycast/embree/ name its types, and the benchmarks
+# that include them link embree themselves.
 target_link_libraries(rvr_raycast PUBLIC rvr_common PRIVATE embree TBB::tbb)

@@ -33,7 +33,7 @@
 
 namespace rvr::raycast {
 
-// The trace modes. Their one list is the table in embree_renderer.cpp: option mode's values
+// The trace modes. Their one list is the table in trace_modes.cpp: option mode's values
 // (parse_embree_mode), the help text's list (embree_mode_names), the benchmark's modes
 // (embree_modes) and the dispatch to each mode's passes all read it.
 enum class EmbreeMode {
