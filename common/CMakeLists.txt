@@ -68,7 +68,8 @@ rvr_room(frame
   PRIVATE_LIBS OpenImageIO::OpenImageIO)
 
 rvr_room(render
-  SOURCES cost_measure.cpp memory_budget.cpp registry.cpp renderer.cpp stats.cpp tiles.cpp
+  SOURCES cost_measure.cpp memory_budget.cpp memory_estimate.cpp registry.cpp renderer.cpp stats.cpp
+          tiles.cpp
   USES util view scene frame)
 
 rvr_room(compare

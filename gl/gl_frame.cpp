@@ -15,11 +15,6 @@ namespace rvr::gl {
 
 namespace {
 
-// Bytes per sample of the draw framebuffer's attachments (RGBA32F, R32UI, R32F, 32-bit depth)
-// and of the resolve pass's targets (the same less the depth buffer).
-constexpr int64_t kDrawBytesPerSample = 16 + 4 + 4 + 4;
-constexpr int64_t kResolveBytesPerSample = 16 + 4 + 4;
-
 template <class T>
 size_t bytes_of(const std::vector<T>& v) {
   return v.size() * sizeof(T);

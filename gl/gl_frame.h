@@ -19,6 +19,12 @@
 
 namespace rvr::gl {
 
+// Bytes per sample of the draw framebuffer's attachments (RGBA32F, R32UI, R32F, 32-bit depth)
+// and of the resolve pass's targets at spp > 1 (the same less the depth buffer): what GlFrame
+// books, and what gl:llvmpipe's memory estimate counts.
+inline constexpr int64_t kDrawBytesPerSample = 16 + 4 + 4 + 4;
+inline constexpr int64_t kResolveBytesPerSample = 16 + 4 + 4;
+
 // Throws InputError for settings gl:llvmpipe cannot honour (shadows, per-sample cost,
 // wireframes, a sample count whose positions GL does not share, sizes beyond GL's limits);
 // the first words of each message name the renderer and the setting. Needs `lock` held.

@@ -45,14 +45,14 @@ class GlRenderer final : public Renderer {
 
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e;
-    // Texture buffers: positions, normals, uvs, clip positions per vertex; indices, material
-    // per triangle.
-    e.scene_bytes = vertices * (12 + 12 + 8 + 16) + triangles * (12 + 4);
-    const uint64_t samples = uint64_t(settings.width) * settings.height * settings.spp;
-    // GL's attachments (and resolve targets at spp > 1), then the Frame they are read into.
-    e.framebuffer_bytes =
-        samples * ((16 + 4 + 4 + 4) + (settings.spp > 1 ? 16 + 4 + 4 : 0) + (12 + 4 + 4));
+    // The mesh and the Frame the attachments are read into.
+    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
+    // The texture buffers hold the mesh's arrays and a clip position (vec4) per vertex.
+    e.scene_bytes += uint64_t(vertices) * sizeof(glm::vec4);
+    // GL's attachments, and the resolve pass's targets at spp > 1.
+    e.framebuffer_bytes +=
+        render_samples(settings) *
+        uint64_t(kDrawBytesPerSample + (settings.spp > 1 ? kResolveBytesPerSample : 0));
     return e;
   }
 };

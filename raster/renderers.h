@@ -14,8 +14,8 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal);
 std::unique_ptr<Renderer> make_tiled_renderer();
 
 // Bytes a teaching render holds: the mesh it reads (in memory; a stream holds none of it),
-// the frame (whose depth channel is the z-buffer), the visibility buffer, and one batch of
-// setup triangles. raster:tiled adds its bins and projected vertices.
+// the frame (whose depth channel is the z-buffer), the visibility buffer, the wireframe's mask,
+// and one batch of setup triangles. raster:tiled adds its bins and projected vertices.
 MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
                                       const RenderSettings& settings);
 

@@ -110,15 +110,12 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal) {
 
 MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
                                       const RenderSettings& settings) {
-  MemoryEstimate m;
-  // The mesh as common/ holds it: positions, normals, uvs; indices and material ids.
-  m.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
-  const uint64_t samples =
-      uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
-  // Frame: colour, depth (= the z-buffer), id (+ cost); the visibility buffer's barycentrics.
-  m.framebuffer_bytes = samples * (sizeof(glm::vec3) + sizeof(float) + sizeof(uint32_t)) +
-                        (settings.deferred ? samples * sizeof(glm::vec2) : 0) +
-                        (settings.collect_cost ? samples * sizeof(uint32_t) : 0);
+  // The mesh, and the frame, whose depth channel is the z-buffer.
+  MemoryEstimate m = mesh_and_frame_estimate(triangles, vertices, settings);
+  // Beside the frame: the visibility buffer's barycentrics, and the wireframe's pixel mask.
+  if (settings.deferred) m.framebuffer_bytes += render_samples(settings) * sizeof(glm::vec2);
+  if (settings.wireframe != LineAlgorithm::None)
+    m.framebuffer_bytes += uint64_t(settings.width) * uint64_t(settings.height) * sizeof(uint8_t);
   // One batch of setups, in a vector grown by doubling (the ledger books its capacity).
   m.acceleration_bytes =
       std::bit_ceil(std::min<uint64_t>(triangles, kStreamBatchTriangles)) * sizeof(SetupTriangle);

@@ -1,6 +1,6 @@
 #include "common/render/culling.h"
+#include "common/render/memory_estimate.h"
 #include "raycast/brute.h"
-#include "raycast/memory_estimate.h"
 #include "raycast/renderers.h"
 #include "raycast/settings_check.h"
 
@@ -32,10 +32,8 @@ class BruteRenderer final : public Renderer {
 
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e;
-    e.scene_bytes = mesh_bytes(triangles, vertices);
+    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
     e.acceleration_bytes = uint64_t(triangles) * sizeof(uint32_t);  // the kept-triangle list
-    e.framebuffer_bytes = frame_bytes(settings);
     return e;
   }
 };

@@ -1,6 +1,6 @@
 #include "common/render/culling.h"
+#include "common/render/memory_estimate.h"
 #include "raycast/grid.h"
-#include "raycast/memory_estimate.h"
 #include "raycast/renderers.h"
 #include "raycast/settings_check.h"
 
@@ -40,13 +40,11 @@ class GridRenderer final : public Renderer {
 
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e;
-    e.scene_bytes = mesh_bytes(triangles, vertices);
+    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
     // lambda * N cell offsets, and about 4 references per triangle (a small triangle's box
     // overlaps a few cells at lambda = 2), 4 bytes each.
     e.acceleration_bytes =
         uint64_t(double(kDefaultGridDensity) * double(triangles)) * 4 + uint64_t(triangles) * 4 * 4;
-    e.framebuffer_bytes = frame_bytes(settings);
     return e;
   }
 };

@@ -17,6 +17,7 @@
 #include "app/viz/font.h"
 #include "app/viz/views.h"
 #include "common/frame/frame.h"
+#include "common/render/memory_estimate.h"
 #include "common/render/stats.h"
 #include "common/util/error.h"
 #include "common/util/output_file.h"
@@ -154,10 +155,7 @@ uint64_t lecture_frame_bytes(int width, int height, int spp) {
 }
 
 uint64_t rvr_frame_bytes(int width, int height, int spp) {
-  const Frame none;
-  return uint64_t(width) * uint64_t(height) * uint64_t(spp) *
-         (sizeof(decltype(none.color)::value_type) + sizeof(decltype(none.depth)::value_type) +
-          sizeof(decltype(none.triangle)::value_type));
+  return frame_bytes(width, height, spp, false);
 }
 
 int run_memory(const MemoryCommand& c, std::ostream& log) {

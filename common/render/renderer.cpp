@@ -37,12 +37,7 @@ Frame Renderer::render_stream(const Scene&, TriangleStream&, const RenderSetting
 
 MemoryEstimate Renderer::estimate_memory(size_t triangles, size_t vertices,
                                          const RenderSettings& settings) const {
-  MemoryEstimate e;
-  // Positions, normals, uvs per vertex; index triple and material per triangle.
-  e.scene_bytes = vertices * (12 + 12 + 8) + triangles * (12 + 4);
-  const uint64_t samples = uint64_t(settings.width) * settings.height * settings.spp;
-  e.framebuffer_bytes = samples * (12 + 4 + 4);
-  return e;
+  return mesh_and_frame_estimate(triangles, vertices, settings);
 }
 
 }  // namespace rvr

@@ -7,6 +7,7 @@
 
 #include "common/frame/frame.h"
 #include "common/render/cost_measure.h"
+#include "common/render/memory_estimate.h"
 #include "common/render/stats.h"
 #include "common/scene/scene.h"
 #include "common/util/options.h"
@@ -52,14 +53,6 @@ Camera make_camera(const Scene& scene, const RenderSettings& settings);
 // Why a ray caster refuses a stream; the one wording for every renderer that cannot.
 std::string cannot_stream_message(std::string_view renderer);
 
-// What `rvr info` prints for a renderer, before rendering.
-struct MemoryEstimate {
-  uint64_t scene_bytes = 0;         // geometry the renderer keeps
-  uint64_t acceleration_bytes = 0;  // BVH, grid, bins
-  uint64_t framebuffer_bytes = 0;
-  uint64_t total() const { return scene_bytes + acceleration_bytes + framebuffer_bytes; }
-};
-
 class Renderer {
  public:
   virtual ~Renderer() = default;
@@ -87,6 +80,8 @@ class Renderer {
   virtual Frame render_stream(const Scene& environment, TriangleStream& triangles,
                               const RenderSettings& settings, Stats& stats) const;
 
+  // What it expects to hold for a render of a mesh this size (common/render/memory_estimate.h).
+  // Default: the mesh and the frame.
   virtual MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                          const RenderSettings& settings) const;
 };

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "common/render/culling.h"
+#include "common/render/memory_estimate.h"
 #include "common/util/parallel.h"
-#include "raycast/memory_estimate.h"
 #include "raycast/renderers.h"
 #include "raycast/settings_check.h"
 
@@ -71,15 +71,13 @@ class EmbreeRenderer final : public Renderer {
 
   MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e;
-    e.scene_bytes = mesh_bytes(triangles, vertices);
+    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
     // Embree's copies of vertices (12 bytes each) and indices (12), plus the BVH and its leaves,
     // per triangle between what the memory monitor reports on the bunny and on the 1M-triangle
     // sphere (bench_raycast's embree_build/*: bvh_MiB; bench/raycast/README.md).
     constexpr uint64_t kEmbreeBytesPerTriangle = 110;
     e.acceleration_bytes =
         uint64_t(vertices) * 12 + uint64_t(triangles) * (12 + kEmbreeBytesPerTriangle);
-    e.framebuffer_bytes = frame_bytes(settings);
     // mode=shuffled holds its pixel order beside the frame: 4 bytes a pixel.
     const auto mode = settings.options.find("mode");
     if (mode != settings.options.end() && mode->second == to_string(EmbreeMode::Shuffled))

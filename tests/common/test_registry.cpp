@@ -39,5 +39,33 @@ TEST(Renderer, ThoseThatCannotStreamSayWhy) {
                               {"test:null", "cannot render a stream", "acceleration structure"});
 }
 
+// The default estimate holds the mesh's arrays and the frame as the ledger books it, the cost
+// buffer included when the settings collect it.
+TEST(Renderer, DefaultEstimateIsTheMeshAndTheFrame) {
+  TriangleMesh mesh;
+  mesh.positions.resize(30);
+  mesh.normals.resize(30);
+  mesh.uvs.resize(30);
+  mesh.indices.resize(10);
+  mesh.materials.resize(10);
+  const uint64_t mesh_arrays =
+      mesh.positions.size() * sizeof(glm::vec3) + mesh.normals.size() * sizeof(glm::vec3) +
+      mesh.uvs.size() * sizeof(glm::vec2) + mesh.indices.size() * sizeof(glm::uvec3) +
+      mesh.materials.size() * sizeof(uint32_t);
+  for (const bool collect_cost : {false, true}) {
+    RenderSettings s;
+    s.width = 33;
+    s.height = 17;
+    s.spp = 4;
+    s.collect_cost = collect_cost;
+    const Frame frame =
+        Frame::allocate(s.width, s.height, s.spp, glm::vec3(0), collect_cost, nullptr);
+    const MemoryEstimate e = NullRenderer().estimate_memory(10, 30, s);
+    EXPECT_EQ(e.scene_bytes, mesh_arrays);
+    EXPECT_EQ(e.acceleration_bytes, 0u);
+    EXPECT_EQ(e.framebuffer_bytes, frame.bytes()) << (collect_cost ? "with cost" : "without");
+  }
+}
+
 }  // namespace
 }  // namespace rvr

@@ -20,6 +20,7 @@
 #include "raster/renderers.h"
 #include "tests/common/exact_hit.h"
 #include "tests/common/expect_error.h"
+#include "tests/common/framebuffer_estimate.h"
 #include "tests/gl/textured_quad.h"
 
 namespace rvr {
@@ -167,6 +168,18 @@ TEST(GlSamples, FourSamplesFallWhereRasterPutsThem) {
   }
   EXPECT_GT(mixed_pixels, 100u) << "edges cross pixels: their samples must differ";
   EXPECT_LE(double(differ), 1e-3 * double(covered));
+}
+
+// The framebuffer estimate holds the attachments and the Frame (booked under Framebuffers) and
+// the resolve pass's targets at spp > 1 (under Scratch).
+TEST(GlRenderer, FramebufferEstimateIsNotBelowWhatTheRenderBooks) {
+  const Scene scene = load_scene("gen:sphere?tris=500");
+  const auto gl = gl::make_gl_renderer();
+  for (const int spp : {1, 4}) {
+    SCOPED_TRACE("spp " + std::to_string(spp));
+    testing::expect_framebuffers_estimated(*gl, scene, small(ShadingMode::Phong, spp),
+                                           {MemoryCategory::Framebuffers, MemoryCategory::Scratch});
+  }
 }
 
 TEST(GlRenderer, RefusesWhatItCannotDrawByName) {

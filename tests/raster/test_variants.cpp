@@ -16,6 +16,7 @@
 #include "raster/pipeline.h"
 #include "raster_test_util.h"
 #include "tests/common/every_surface_scene.h"
+#include "tests/common/framebuffer_estimate.h"
 
 namespace rvr::raster {
 namespace {
@@ -214,6 +215,25 @@ TEST(RasterVariants, DeferredGivesTheForwardImage) {
     for (uint32_t id : deferred.triangle) covered += id != kNoTriangle;
     EXPECT_EQ(stats.count(counter::kShadedSamples), covered) << v;
   }
+}
+
+// Every buffer beside the frame counts, in each variant's estimate: the cost, the visibility
+// buffer, the wireframe's mask, whichever of them the settings ask for.
+TEST(RasterVariants, FramebufferEstimateIsNotBelowWhatTheRenderBooks) {
+  const Scene scene = load_scene("gen:sphere?tris=500");
+  for (const char* v : kVariants)
+    for (const bool deferred : {false, true})
+      for (const bool collect_cost : {false, true})
+        for (const LineAlgorithm lines : {LineAlgorithm::None, LineAlgorithm::Dda}) {
+          SCOPED_TRACE(std::string(v) + (deferred ? " deferred" : "") +
+                       (collect_cost ? " with cost" : "") +
+                       (lines != LineAlgorithm::None ? " wireframe" : ""));
+          RenderSettings settings = small(4);
+          settings.deferred = deferred;
+          settings.collect_cost = collect_cost;
+          settings.wireframe = lines;
+          rvr::testing::expect_framebuffers_estimated(*test::make(v), scene, settings);
+        }
 }
 
 TEST(RasterTiled, OneAndTwoThreadsGiveTheSameBits) {

@@ -12,6 +12,7 @@
 #include "raycast/embree/embree_scene.h"
 #include "raycast_test_util.h"
 #include "tests/common/every_surface_scene.h"
+#include "tests/common/framebuffer_estimate.h"
 
 namespace rvr::raycast {
 namespace {
@@ -350,6 +351,25 @@ TEST(RaycastEmbree, ShuffledOrderExpectsItsPixelOrder) {
   EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles + 640 * 480 * 4);
   s.options["mode"] = "single";
   EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles);
+}
+
+// Every buffer beside the frame counts, in each ray caster's estimate, with the cost collected
+// and without.
+TEST(RaycastMemoryEstimate, FramebuffersAreNotBelowWhatTheRenderBooks) {
+  const Scene scene = load_scene("gen:sphere?tris=500");
+  for (const char* name : kRenderers) {
+    for (const bool collect_cost : {false, true}) {
+      for (const char* mode : {"packet", "shuffled"}) {
+        if (std::string_view(mode) == "shuffled" && std::string_view(name) != "raycast:embree")
+          continue;
+        SCOPED_TRACE(std::string(name) + (collect_cost ? " with cost, " : ", ") + mode);
+        RenderSettings s = small_settings(48, 40, 4);
+        s.collect_cost = collect_cost;
+        if (std::string_view(name) == "raycast:embree") s.options["mode"] = mode;
+        rvr::testing::expect_framebuffers_estimated(*testing::registry().create(name), scene, s);
+      }
+    }
+  }
 }
 
 TEST(RaycastEmbree, MemoryAndBuildTimeAreBooked) {
