@@ -4,6 +4,7 @@
 // (raster/unsnapped.h), the depth test, then forward shading
 // (default) or a write to the visibility buffer (deferred). Traversal variants only decide
 // WHICH samples are covered; they all end here, which keeps their output bit-identical.
+#include <array>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -11,6 +12,7 @@
 
 #include "common/frame/frame.h"
 #include "common/render/cost_measure.h"
+#include "common/render/counter_fields.h"
 #include "common/scene/scene.h"
 #include "common/shading/shading.h"
 #include "raster/batch.h"
@@ -47,12 +49,13 @@ struct alignas(64) RasterCounters {
   uint64_t passed = 0;            // depth tests passed
   uint64_t failed = 0;            // depth tests failed
   uint64_t shaded = 0;            // samples shaded
-  void merge(const RasterCounters& o) {
-    edge_evaluations += o.edge_evaluations;
-    covered += o.covered;
-    passed += o.passed;
-    failed += o.failed;
-    shaded += o.shaded;
+  static constexpr auto fields() {
+    using F = CounterField<RasterCounters>;
+    return std::array{F{&RasterCounters::edge_evaluations, counter::kEdgeFunctionEvaluations},
+                      F{&RasterCounters::covered, counter::kSamplesCovered},
+                      F{&RasterCounters::passed, counter::kDepthTestsPassed},
+                      F{&RasterCounters::failed, counter::kDepthTestsFailed},
+                      F{&RasterCounters::shaded, counter::kShadedSamples}};
   }
 };
 

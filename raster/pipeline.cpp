@@ -93,21 +93,8 @@ void publish(Stats& stats, const FrameContext& context, const FrontEndCounters& 
              const RasterCounters& r) {
   stats.add(counter::kSamples, uint64_t(context.grid.width) * uint64_t(context.grid.height) *
                                    uint64_t(context.grid.spp));
-  const std::pair<std::string_view, uint64_t> counts[] = {
-      {counter::kTrianglesIn, f.in},
-      {counter::kTrianglesCulled, f.culled},
-      {counter::kTrianglesRejected, f.rejected},
-      {counter::kTrianglesClipped, f.clipped},
-      {counter::kTrianglesClippedAway, f.clipped_away},
-      {counter::kTrianglesAfterClipping, f.after_clipping},
-      {counter::kTrianglesDegenerate, f.degenerate},
-      {counter::kEdgeFunctionEvaluations, r.edge_evaluations},
-      {counter::kSamplesCovered, r.covered},
-      {counter::kDepthTestsPassed, r.passed},
-      {counter::kDepthTestsFailed, r.failed},
-      {counter::kShadedSamples, r.shaded},
-  };
-  for (const auto& [name, n] : counts) stats.add(name, n);
+  publish_counters(stats, f);
+  publish_counters(stats, r);
 }
 
 void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics, const TriangleMesh& mesh,
@@ -139,7 +126,7 @@ void shade_visibility_buffer(Frame& frame, const glm::vec2* barycentrics, const 
         }
     flush();
   });
-  for (const RasterCounters& c : per_worker) counters.merge(c);
+  for (const RasterCounters& c : per_worker) merge_counters(counters, c);
 }
 
 }  // namespace rvr::raster

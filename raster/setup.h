@@ -6,6 +6,7 @@
 // visit the samples of a SetupTriangle; everything here is common to them, which is why
 // their images are bit-identical.
 #include <algorithm>
+#include <array>
 #include <cassert>
 #include <cstdint>
 #include <glm/glm.hpp>
@@ -13,6 +14,7 @@
 #include <vector>
 
 #include "common/frame/frame.h"  // kMaxImageSide
+#include "common/render/counter_fields.h"
 #include "common/render/culling.h"
 #include "common/view/camera.h"
 #include "raster/clip.h"
@@ -103,14 +105,15 @@ struct FrontEndCounters {
   uint64_t clipped_away = 0;    // went through the clipper and nothing was left
   uint64_t after_clipping = 0;  // triangles leaving the clipper (fans included)
   uint64_t degenerate = 0;      // of those, zero area after snapping: dropped
-  void merge(const FrontEndCounters& o) {
-    in += o.in;
-    culled += o.culled;
-    rejected += o.rejected;
-    clipped += o.clipped;
-    clipped_away += o.clipped_away;
-    after_clipping += o.after_clipping;
-    degenerate += o.degenerate;
+  static constexpr auto fields() {
+    using F = CounterField<FrontEndCounters>;
+    return std::array{F{&FrontEndCounters::in, counter::kTrianglesIn},
+                      F{&FrontEndCounters::culled, counter::kTrianglesCulled},
+                      F{&FrontEndCounters::rejected, counter::kTrianglesRejected},
+                      F{&FrontEndCounters::clipped, counter::kTrianglesClipped},
+                      F{&FrontEndCounters::clipped_away, counter::kTrianglesClippedAway},
+                      F{&FrontEndCounters::after_clipping, counter::kTrianglesAfterClipping},
+                      F{&FrontEndCounters::degenerate, counter::kTrianglesDegenerate}};
   }
 };
 

@@ -156,7 +156,7 @@ class TiledFrame {
         tbb::simple_partitioner());
     tsan_join();
     for (size_t c = 0; c < chunk_count_; ++c) {
-      front_counters_.merge(chunks_[c].counters);
+      merge_counters(front_counters_, chunks_[c].counters);
       binned_edge_evaluations_ += chunks_[c].edge_evaluations;
     }
   }
@@ -174,7 +174,7 @@ class TiledFrame {
   const FrontEndCounters& front_end_counters() const { return front_counters_; }
   RasterCounters raster_counters() const {
     RasterCounters total;
-    for (const RasterCounters& c : raster_counters_) total.merge(c);
+    for (const RasterCounters& c : raster_counters_) merge_counters(total, c);
     total.edge_evaluations += binned_edge_evaluations_;
     return total;
   }
