@@ -18,6 +18,28 @@ FrontEnd make_front_end(const Camera& camera, bool cull_backfaces) {
   return f;
 }
 
+namespace {
+
+// Vertices through the perspective divide and the viewport, snapped to fixed point: 1 / w,
+// the snapped position and what each coordinate's snap left (raster/unsnapped.h).
+struct SnappedVertices {
+  int32_t x[kMaxClipVertices], y[kMaxClipVertices];
+  int8_t rx[kMaxClipVertices], ry[kMaxClipVertices];
+  float inv_w[kMaxClipVertices];
+
+  void snap_vertex(int k, const Camera& camera, const glm::vec4& clip) {
+    inv_w[k] = 1.0f / clip.w;
+    const glm::vec2 raster =
+        camera.raster_from_ndc(glm::vec2(clip.x * inv_w[k], clip.y * inv_w[k]));
+    x[k] = snap(raster.x);
+    y[k] = snap(raster.y);
+    rx[k] = snap_residual(raster.x, x[k]);
+    ry[k] = snap_residual(raster.y, y[k]);
+  }
+};
+
+}  // namespace
+
 int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, uint32_t local,
                      SetupTriangle out[kMaxClipTriangles],
                      ClipBarycentrics pieces[kMaxClipTriangles], FrontEndCounters& counters) {
@@ -40,19 +62,10 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
   }
   if (((c0 | c1 | c2) & kClipPlaneBits) == 0) {
     ++counters.after_clipping;
-    int32_t x[3], y[3];
-    int8_t rx[3], ry[3];
-    float inv_w[3];
-    for (int k = 0; k < 3; ++k) {
-      inv_w[k] = 1.0f / clip[k].w;
-      const glm::vec2 raster =
-          f.camera->raster_from_ndc(glm::vec2(clip[k].x * inv_w[k], clip[k].y * inv_w[k]));
-      x[k] = snap(raster.x);
-      y[k] = snap(raster.y);
-      rx[k] = snap_residual(raster.x, x[k]);
-      ry[k] = snap_residual(raster.y, y[k]);
-    }
-    if (setup_triangle(x, y, inv_w, nullptr, f.width, f.height, id, local, out[0], rx, ry))
+    SnappedVertices v;
+    for (int k = 0; k < 3; ++k) v.snap_vertex(k, *f.camera, clip[k]);
+    if (setup_triangle(v.x, v.y, v.inv_w, nullptr, f.width, f.height, id, local, out[0], v.rx,
+                       v.ry))
       return 1;
     ++counters.degenerate;
     return 0;
@@ -66,17 +79,10 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
   }
   if (result == ClipResult::Clipped) ++counters.clipped;
   // Step 4: perspective divide, viewport, snap. Every vertex now has w >= near > 0.
-  int32_t x[kMaxClipVertices], y[kMaxClipVertices];
-  int8_t rx[kMaxClipVertices], ry[kMaxClipVertices];
-  float inv_w[kMaxClipVertices], b1[kMaxClipVertices], b2[kMaxClipVertices];
+  SnappedVertices v;
+  float b1[kMaxClipVertices], b2[kMaxClipVertices];
   for (int k = 0; k < n; ++k) {
-    const glm::vec4& c = polygon[k].clip;
-    inv_w[k] = 1.0f / c.w;
-    const glm::vec2 raster = f.camera->raster_from_ndc(glm::vec2(c.x * inv_w[k], c.y * inv_w[k]));
-    x[k] = snap(raster.x);
-    y[k] = snap(raster.y);
-    rx[k] = snap_residual(raster.x, x[k]);
-    ry[k] = snap_residual(raster.y, y[k]);
+    v.snap_vertex(k, *f.camera, polygon[k].clip);
     b1[k] = polygon[k].bary.x;
     b2[k] = polygon[k].bary.y;
   }
@@ -84,9 +90,10 @@ int process_triangle(const FrontEnd& f, const glm::vec3 world[3], uint32_t id, u
   int produced = 0;
   for (int k = 1; k + 1 < n; ++k) {
     ++counters.after_clipping;
-    const int32_t tx[3] = {x[0], x[k], x[k + 1]}, ty[3] = {y[0], y[k], y[k + 1]};
-    const float tw[3] = {inv_w[0], inv_w[k], inv_w[k + 1]};
-    const int8_t piece_rx[3] = {rx[0], rx[k], rx[k + 1]}, piece_ry[3] = {ry[0], ry[k], ry[k + 1]};
+    const int32_t tx[3] = {v.x[0], v.x[k], v.x[k + 1]}, ty[3] = {v.y[0], v.y[k], v.y[k + 1]};
+    const float tw[3] = {v.inv_w[0], v.inv_w[k], v.inv_w[k + 1]};
+    const int8_t piece_rx[3] = {v.rx[0], v.rx[k], v.rx[k + 1]},
+                 piece_ry[3] = {v.ry[0], v.ry[k], v.ry[k + 1]};
     ClipBarycentrics& piece = pieces[produced];
     piece = {{b1[0], b1[k], b1[k + 1]}, {b2[0], b2[k], b2[k + 1]}};
     if (!setup_triangle(tx, ty, tw, &piece, f.width, f.height, id, local, out[produced], piece_rx,
