@@ -40,85 +40,65 @@ AppFrame::AppFrame(const ContextLock& lock, const Scene& scene, const RenderSett
         std::to_string(lock.info().max_texture_buffer_size));
   const TriangleMesh& mesh = scene.mesh;
   triangles_ = mesh.triangle_count();
-  try {
-    materials_.add_materials(scene);
-    glGenVertexArrays(1, &vertex_array_);
-    glBindVertexArray(vertex_array_);
-    glGenBuffers(4, vertex_buffers_);
-    auto array = [&](int location, int components, GLuint buffer, const void* data, size_t bytes) {
-      glBindBuffer(GL_ARRAY_BUFFER, buffer);
-      glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-      glVertexAttribPointer(GLuint(location), components, GL_FLOAT, GL_FALSE, 0, nullptr);
-      glEnableVertexAttribArray(GLuint(location));
-      scene_bytes_ += int64_t(bytes);
-    };
-    array(0, 3, vertex_buffers_[0], mesh.positions.data(), mesh.positions.size() * 12);
-    array(1, 3, vertex_buffers_[1], mesh.normals.data(), mesh.normals.size() * 12);
-    if (!mesh.uvs.empty()) {
-      array(2, 2, vertex_buffers_[2], mesh.uvs.data(), mesh.uvs.size() * 8);
-    } else {
-      glDisableVertexAttribArray(2);
-      glVertexAttrib2f(2, 0.0f, 0.0f);  // a Triangle's uvs when the mesh has none
-    }
-    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, vertex_buffers_[3]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 12), mesh.indices.data(),
-                 GL_STATIC_DRAW);
-    scene_bytes_ += int64_t(mesh.indices.size() * 12);
-    stats_.memory.add(MemoryCategory::SceneGeometry, scene_bytes_);
-
-    program_ =
-        cached_program(application_program_sources(shading.lights.size(), !mesh.uvs.empty()));
-    const glm::mat4 clip_from_world = camera.clip_from_world();
-    glProgramUniformMatrix4fv(program_, glGetUniformLocation(program_, "clip_from_world"), 1,
-                              GL_FALSE, &clip_from_world[0][0]);
-    set_shading_uniforms(program_, shading);
-
-    glGenRenderbuffers(2, renderbuffers_);
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[0]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
-    glBindRenderbuffer(GL_RENDERBUFFER, renderbuffers_[1]);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
-    glGenFramebuffers(1, &framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
-                              renderbuffers_[0]);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
-                              renderbuffers_[1]);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw_input_error("gl:llvmpipe: llvmpipe cannot make an RGBA8 + 24-bit depth framebuffer");
-    framebuffer_bytes_ = int64_t(width_) * height_ * kBytesPerSample;
-    stats_.memory.add(MemoryCategory::Framebuffers, framebuffer_bytes_);
-    check_gl("setting up the application draw");
-    draw();  // warm-up: llvmpipe compiles its shader variants at the first draw
-  } catch (...) {
-    release();
-    throw;
+  materials_.add_materials(scene);
+  vertex_array_ = GlVertexArray::make();
+  glBindVertexArray(vertex_array_.get());
+  int64_t scene_bytes = 0;
+  auto array = [&](int location, int components, GlBuffer& buffer, const void* data, size_t bytes) {
+    buffer = GlBuffer::make();
+    glBindBuffer(GL_ARRAY_BUFFER, buffer.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
+    glVertexAttribPointer(GLuint(location), components, GL_FLOAT, GL_FALSE, 0, nullptr);
+    glEnableVertexAttribArray(GLuint(location));
+    scene_bytes += int64_t(bytes);
+  };
+  array(0, 3, positions_, mesh.positions.data(), mesh.positions.size() * 12);
+  array(1, 3, normals_, mesh.normals.data(), mesh.normals.size() * 12);
+  if (!mesh.uvs.empty()) {
+    array(2, 2, uvs_, mesh.uvs.data(), mesh.uvs.size() * 8);
+  } else {
+    glDisableVertexAttribArray(2);
+    glVertexAttrib2f(2, 0.0f, 0.0f);  // a Triangle's uvs when the mesh has none
   }
-}
+  indices_ = GlBuffer::make();
+  glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, indices_.get());
+  glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 12), mesh.indices.data(),
+               GL_STATIC_DRAW);
+  scene_bytes += int64_t(mesh.indices.size() * 12);
+  scene_bytes_ = MemoryBooking(stats_.memory, MemoryCategory::SceneGeometry, scene_bytes);
 
-AppFrame::~AppFrame() { release(); }
+  program_ = cached_program(application_program_sources(shading.lights.size(), !mesh.uvs.empty()));
+  const glm::mat4 clip_from_world = camera.clip_from_world();
+  glProgramUniformMatrix4fv(program_, glGetUniformLocation(program_, "clip_from_world"), 1,
+                            GL_FALSE, &clip_from_world[0][0]);
+  set_shading_uniforms(program_, shading);
 
-void AppFrame::release() {
-  materials_.release();
-  glDeleteFramebuffers(1, &framebuffer_);
-  glDeleteRenderbuffers(2, renderbuffers_);
-  glDeleteBuffers(4, vertex_buffers_);
-  glDeleteVertexArrays(1, &vertex_array_);
-  framebuffer_ = vertex_array_ = 0;
-  renderbuffers_[0] = renderbuffers_[1] = 0;
-  for (GLuint& b : vertex_buffers_) b = 0;
-  program_ = 0;  // kept in cached_program's cache
-  stats_.memory.release(MemoryCategory::SceneGeometry, scene_bytes_);
-  stats_.memory.release(MemoryCategory::Framebuffers, framebuffer_bytes_);
-  scene_bytes_ = framebuffer_bytes_ = 0;
+  colour_buffer_ = GlRenderbuffer::make();
+  glBindRenderbuffer(GL_RENDERBUFFER, colour_buffer_.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width_, height_);
+  depth_buffer_ = GlRenderbuffer::make();
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_.get());
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width_, height_);
+  framebuffer_ = GlFramebuffer::make();
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                            colour_buffer_.get());
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            depth_buffer_.get());
+  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+    throw_input_error("gl:llvmpipe: llvmpipe cannot make an RGBA8 + 24-bit depth framebuffer");
+  framebuffer_bytes_ = MemoryBooking(stats_.memory, MemoryCategory::Framebuffers,
+                                     int64_t(width_) * height_ * kBytesPerSample);
+  check_gl("setting up the application draw");
+  draw();  // warm-up: llvmpipe compiles its shader variants at the first draw
 }
 
 void AppFrame::draw() {
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_.get());
   materials_.bind();
   glViewport(0, 0, width_, height_);
   glUseProgram(program_);
-  glBindVertexArray(vertex_array_);
+  glBindVertexArray(vertex_array_.get());
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glDepthMask(GL_TRUE);
@@ -138,7 +118,7 @@ void AppFrame::draw() {
 void AppFrame::read_colour(Frame& frame) {
   frame.resize_for_overwrite(width_, height_, 1, false, &stats_.memory);
   std::vector<uint8_t> rgba(size_t(width_) * height_ * 4);
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, framebuffer_.get());
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
   glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());

@@ -13,8 +13,10 @@
 #include "common/frame/frame.h"
 #include "common/render/renderer.h"
 #include "common/render/stats.h"
+#include "common/util/memory_booking.h"
 #include "gl/context.h"
 #include "gl/gl_api.h"
+#include "gl/gl_objects.h"
 #include "gl/texture_buffers.h"
 
 namespace rvr::gl {
@@ -23,11 +25,9 @@ class AppFrame {
  public:
   // Uploads, compiles, allocates and draws once (the warm-up); throws InputError for what it
   // does not draw: anything but Phong at 1 sample per pixel, and what the witness refuses.
+  // Its GL objects and ledger entries are released with it.
   AppFrame(const ContextLock& lock, const Scene& scene, const RenderSettings& settings,
            Stats& stats);
-  ~AppFrame();
-  AppFrame(const AppFrame&) = delete;
-  AppFrame& operator=(const AppFrame&) = delete;
 
   void draw();  // clear + glDrawElements + glFinish
   // The last draw's colour into `frame` (8-bit values as linear floats); its triangle ids
@@ -36,17 +36,17 @@ class AppFrame {
   size_t triangles_drawn() const { return triangles_; }
 
  private:
-  void release();
-
   Stats& stats_;
   TextureBuffers materials_;
   int width_, height_;
   glm::vec3 background_;
   size_t triangles_ = 0;
-  GLuint program_ = 0, vertex_array_ = 0, framebuffer_ = 0;
-  GLuint vertex_buffers_[4] = {};  // positions, normals, uvs, indices
-  GLuint renderbuffers_[2] = {};   // colour, depth
-  int64_t scene_bytes_ = 0, framebuffer_bytes_ = 0;
+  GLuint program_ = 0;  // kept in cached_program's cache
+  GlVertexArray vertex_array_;
+  GlFramebuffer framebuffer_;
+  GlBuffer positions_, normals_, uvs_, indices_;
+  GlRenderbuffer colour_buffer_, depth_buffer_;
+  MemoryBooking scene_bytes_, framebuffer_bytes_;
 };
 
 }  // namespace rvr::gl

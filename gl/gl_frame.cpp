@@ -114,45 +114,21 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
   std::vector<uint32_t> kept;
   if (settings.cull_backfaces) kept = kept_triangles(mesh, camera.eye(), true);
   triangles_drawn_ = settings.cull_backfaces ? kept.size() : mesh.triangle_count();
-  try {
-    upload(scene, camera, settings.cull_backfaces ? &kept : nullptr);
-    draw_program_ =
-        cached_program(draw_program_sources(settings.shading, shading.lights.size(),
-                                            settings.cull_backfaces, !mesh.uvs.empty(), spp_ > 1));
-    if (spp_ > 1) resolve_program_ = cached_program(resolve_program_sources());
-    glGenVertexArrays(1, &vertex_array_);  // empty: the vertex shader fetches what it needs
-    glGenQueries(1, &query_);
-    make_targets();
-    check_gl("setting up the scene and framebuffers");
-    // Warm-up: llvmpipe compiles its shader variants at the first draw that needs them.
-    glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);
-    bind_draw_state();
-    glDrawArrays(GL_TRIANGLES, 0, triangles_drawn_ ? 3 : 0);
-    glFinish();
-    check_gl("compiling the shaders");
-  } catch (...) {
-    release();
-    throw;
-  }
-}
-
-GlFrame::~GlFrame() { release(); }
-
-void GlFrame::release() {
-  buffers_.release();
-  if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
-  textures_.clear();
-  glDeleteRenderbuffers(1, &depth_buffer_);
-  glDeleteFramebuffers(1, &draw_framebuffer_);
-  glDeleteFramebuffers(1, &resolve_framebuffer_);
-  glDeleteQueries(1, &query_);
-  glDeleteVertexArrays(1, &vertex_array_);
-  // The programs stay in cached_program's cache.
-  depth_buffer_ = draw_framebuffer_ = resolve_framebuffer_ = query_ = vertex_array_ = 0;
-  draw_program_ = resolve_program_ = 0;
-  stats_.memory.release(MemoryCategory::Framebuffers, framebuffer_bytes_);
-  stats_.memory.release(MemoryCategory::Scratch, scratch_bytes_);
-  framebuffer_bytes_ = scratch_bytes_ = 0;
+  upload(scene, camera, settings.cull_backfaces ? &kept : nullptr);
+  draw_program_ =
+      cached_program(draw_program_sources(settings.shading, shading.lights.size(),
+                                          settings.cull_backfaces, !mesh.uvs.empty(), spp_ > 1));
+  if (spp_ > 1) resolve_program_ = cached_program(resolve_program_sources());
+  vertex_array_ = GlVertexArray::make();  // empty: the vertex shader fetches what it needs
+  query_ = GlQuery::make();
+  make_targets();
+  check_gl("setting up the scene and framebuffers");
+  // Warm-up: llvmpipe compiles its shader variants at the first draw that needs them.
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_.get());
+  bind_draw_state();
+  glDrawArrays(GL_TRIANGLES, 0, triangles_drawn_ ? 3 : 0);
+  glFinish();
+  check_gl("compiling the shaders");
 }
 
 void GlFrame::upload(const Scene& scene, const Camera& camera, const std::vector<uint32_t>* kept) {
@@ -187,9 +163,8 @@ void GlFrame::make_targets() {
                                   GL_COLOR_ATTACHMENT0 + kDepthAttachment};
   auto attach = [&](GLenum target, int w, int h, int samples_per_pixel) {
     for (int a = 0; a < 3; ++a) {
-      GLuint texture = 0;
-      glGenTextures(1, &texture);
-      textures_.push_back(texture);
+      textures_.push_back(GlTexture::make());
+      const GLuint texture = textures_.back().get();
       glBindTexture(target, texture);
       if (target == GL_TEXTURE_2D_MULTISAMPLE) {
         // Fixed locations: every pixel uses the pattern sample_pattern_mismatch checked.
@@ -203,31 +178,32 @@ void GlFrame::make_targets() {
   };
 
   // The framebuffer the scene is drawn into: spp samples per pixel.
-  glGenFramebuffers(1, &draw_framebuffer_);
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);
+  draw_framebuffer_ = GlFramebuffer::make();
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_.get());
   attach(spp_ > 1 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D, width_, height_, spp_);
-  glGenRenderbuffers(1, &depth_buffer_);
-  glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_);
+  depth_buffer_ = GlRenderbuffer::make();
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_buffer_.get());
   if (spp_ > 1)
     glRenderbufferStorageMultisample(GL_RENDERBUFFER, spp_, GL_DEPTH_COMPONENT32F, width_, height_);
   else
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT32F, width_, height_);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_buffer_);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER,
+                            depth_buffer_.get());
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw_input_error("gl:llvmpipe: llvmpipe cannot make the " + std::to_string(spp_) +
                       "-sample framebuffer");
-  framebuffer_bytes_ = samples * kDrawBytesPerSample;
-  stats_.memory.add(MemoryCategory::Framebuffers, framebuffer_bytes_);
+  framebuffer_bytes_ =
+      MemoryBooking(stats_.memory, MemoryCategory::Framebuffers, samples * kDrawBytesPerSample);
 
   // The resolve pass's targets: one texel per sample, (x * spp + s, y).
   if (spp_ > 1) {
-    glGenFramebuffers(1, &resolve_framebuffer_);
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer_);
+    resolve_framebuffer_ = GlFramebuffer::make();
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer_.get());
     attach(GL_TEXTURE_2D, width_ * spp_, height_, 1);
     if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
       throw_input_error("gl:llvmpipe: llvmpipe cannot make the resolve pass's framebuffer");
-    scratch_bytes_ = samples * kResolveBytesPerSample;
-    stats_.memory.add(MemoryCategory::Scratch, scratch_bytes_);
+    scratch_bytes_ =
+        MemoryBooking(stats_.memory, MemoryCategory::Scratch, samples * kResolveBytesPerSample);
   }
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
 }
@@ -252,7 +228,7 @@ void GlFrame::bind_draw_state() {
   glViewportIndexedf(0, -0.5f * (g - 1.0f) * w, -0.5f * (g - 1.0f) * h, g * w, g * h);
   glUseProgram(draw_program_);
   set_uniforms();
-  glBindVertexArray(vertex_array_);
+  glBindVertexArray(vertex_array_.get());
   glEnable(GL_DEPTH_TEST);
   // the nearest view depth wins (the fragment shader writes it); the first drawn of equal
   // depths, as in raster
@@ -273,7 +249,7 @@ void GlFrame::bind_draw_state() {
 }
 
 void GlFrame::draw() {
-  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_);
+  glBindFramebuffer(GL_FRAMEBUFFER, draw_framebuffer_.get());
   bind_draw_state();
   const float color[4] = {background_.x, background_.y, background_.z, 1.0f};
   const GLuint none[4] = {kNoTriangle, kNoTriangle, kNoTriangle, kNoTriangle};
@@ -284,33 +260,33 @@ void GlFrame::draw() {
   glClearBufferuiv(GL_COLOR, kTriangleAttachment, none);
   glClearBufferfv(GL_COLOR, kDepthAttachment, far);
   glClearBufferfv(GL_DEPTH, 0, &depth_one);
-  glBeginQuery(GL_SAMPLES_PASSED, query_);
+  glBeginQuery(GL_SAMPLES_PASSED, query_.get());
   glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * triangles_drawn_));
   glEndQuery(GL_SAMPLES_PASSED);
   glFinish();
   GLuint passed = 0;  // libOSMesa exports no glGetQueryObjectui64v; 2^32 samples is plenty
-  glGetQueryObjectuiv(query_, GL_QUERY_RESULT, &passed);
+  glGetQueryObjectuiv(query_.get(), GL_QUERY_RESULT, &passed);
   samples_passed_ = passed;
   check_gl("drawing");
 }
 
 void GlFrame::read(Frame& frame) {
   frame.resize_for_overwrite(width_, height_, spp_, false, &stats_.memory);
-  GLuint source = draw_framebuffer_;
+  GLuint source = draw_framebuffer_.get();
   if (spp_ > 1) {
-    glBindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer_);
+    glBindFramebuffer(GL_FRAMEBUFFER, resolve_framebuffer_.get());
     glViewport(0, 0, width_ * spp_, height_);
     glUseProgram(resolve_program_);
     glProgramUniform1i(resolve_program_, glGetUniformLocation(resolve_program_, "spp"), spp_);
     for (int a = 0; a < 3; ++a) {
       glActiveTexture(GLenum(GL_TEXTURE0 + a));
-      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, textures_[size_t(a)]);
+      glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, textures_[size_t(a)].get());
     }
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_SAMPLE_SHADING);
-    glBindVertexArray(vertex_array_);
+    glBindVertexArray(vertex_array_.get());
     glDrawArrays(GL_TRIANGLES, 0, 3);
-    source = resolve_framebuffer_;
+    source = resolve_framebuffer_.get();
   }
   // GL's window row 0 is our top row (programs.h), so rows come back in Frame's order.
   const int w = width_ * spp_;

@@ -13,8 +13,10 @@
 #include "common/render/renderer.h"
 #include "common/render/stats.h"
 #include "common/shading/shading.h"
+#include "common/util/memory_booking.h"
 #include "gl/context.h"
 #include "gl/gl_api.h"
+#include "gl/gl_objects.h"
 #include "gl/texture_buffers.h"
 
 namespace rvr::gl {
@@ -28,10 +30,9 @@ class GlFrame {
  public:
   // Checks the settings, then builds; the GL bytes go to stats.memory (scene buffers and
   // textures under SceneGeometry, attachments under Framebuffers, the resolve pass's targets
-  // under Scratch) and are released by the destructor.
+  // under Scratch) and are released with the frame.
   GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettings& settings,
           Stats& stats);
-  ~GlFrame();
   GlFrame(const GlFrame&) = delete;
   GlFrame& operator=(const GlFrame&) = delete;
 
@@ -50,7 +51,6 @@ class GlFrame {
   void make_targets();
   void set_uniforms();  // the program is shared (cached_program): set before every draw
   void bind_draw_state();
-  void release();  // every GL object and ledger entry; safe on a half-built frame
 
   Stats& stats_;
   TextureBuffers buffers_;
@@ -65,11 +65,13 @@ class GlFrame {
   ShadingContext shading_;
   size_t triangles_drawn_ = 0;
   uint64_t samples_passed_ = 0;
-  GLuint draw_program_ = 0, resolve_program_ = 0, vertex_array_ = 0, query_ = 0;
-  GLuint draw_framebuffer_ = 0, resolve_framebuffer_ = 0;
-  std::vector<GLuint> textures_;  // attachments of both framebuffers
-  GLuint depth_buffer_ = 0;
-  int64_t framebuffer_bytes_ = 0, scratch_bytes_ = 0;
+  GLuint draw_program_ = 0, resolve_program_ = 0;  // kept in cached_program's cache
+  GlVertexArray vertex_array_;
+  GlQuery query_;
+  GlFramebuffer draw_framebuffer_, resolve_framebuffer_;
+  std::vector<GlTexture> textures_;  // attachments of both framebuffers
+  GlRenderbuffer depth_buffer_;
+  MemoryBooking framebuffer_bytes_, scratch_bytes_;
 };
 
 }  // namespace rvr::gl

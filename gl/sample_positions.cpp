@@ -4,31 +4,31 @@
 
 #include "common/view/samples.h"
 #include "gl/gl_api.h"
+#include "gl/gl_objects.h"
 
 namespace rvr::gl {
 
 std::vector<glm::vec2> query_sample_positions(int samples) {
   std::vector<glm::vec2> positions;
-  GLuint texture = 0, framebuffer = 0;
-  glGenTextures(1, &texture);
-  glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture);
-  glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, 1, 1, GL_TRUE);
-  glGenFramebuffers(1, &framebuffer);
-  glBindFramebuffer(GL_FRAMEBUFFER, framebuffer);
-  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE, texture,
-                         0);
-  if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
-    GLint count = 0;
-    glGetIntegerv(GL_SAMPLES, &count);
-    for (GLint i = 0; i < count; ++i) {
-      float p[2] = {0.0f, 0.0f};
-      glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), p);
-      positions.push_back({p[0], p[1]});
+  {
+    const GlTexture texture = GlTexture::make();
+    glBindTexture(GL_TEXTURE_2D_MULTISAMPLE, texture.get());
+    glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, samples, GL_RGBA8, 1, 1, GL_TRUE);
+    const GlFramebuffer framebuffer = GlFramebuffer::make();
+    glBindFramebuffer(GL_FRAMEBUFFER, framebuffer.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D_MULTISAMPLE,
+                           texture.get(), 0);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE) {
+      GLint count = 0;
+      glGetIntegerv(GL_SAMPLES, &count);
+      for (GLint i = 0; i < count; ++i) {
+        float p[2] = {0.0f, 0.0f};
+        glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), p);
+        positions.push_back({p[0], p[1]});
+      }
     }
-  }
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &framebuffer);
-  glDeleteTextures(1, &texture);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  }              // the framebuffer and the texture deleted, in that order
   glGetError();  // an incomplete framebuffer is an answer here, not an error to keep
   return positions;
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 
 #include "gl/programs.h"
 
@@ -22,16 +23,15 @@ void TextureBuffers::add(int unit, GLenum format, const void* data, size_t bytes
   }
   Buffer b;
   b.unit = unit;
-  glGenBuffers(1, &b.buffer);
-  glBindBuffer(GL_TEXTURE_BUFFER, b.buffer);
+  b.buffer = GlBuffer::make();
+  glBindBuffer(GL_TEXTURE_BUFFER, b.buffer.get());
   glBufferData(GL_TEXTURE_BUFFER, GLsizeiptr(bytes), data, GL_STATIC_DRAW);
-  glGenTextures(1, &b.texture);
+  b.texture = GlTexture::make();
   glActiveTexture(GLenum(GL_TEXTURE0 + unit));
-  glBindTexture(GL_TEXTURE_BUFFER, b.texture);
-  glTexBuffer(GL_TEXTURE_BUFFER, format, b.buffer);
-  buffers_.push_back(b);
-  bytes_ += int64_t(bytes);
-  stats_.memory.add(MemoryCategory::SceneGeometry, int64_t(bytes));
+  glBindTexture(GL_TEXTURE_BUFFER, b.texture.get());
+  glTexBuffer(GL_TEXTURE_BUFFER, format, b.buffer.get());
+  b.booking = MemoryBooking(stats_.memory, MemoryCategory::SceneGeometry, int64_t(bytes));
+  buffers_.push_back(std::move(b));
 }
 
 void TextureBuffers::add_materials(const Scene& scene) {
@@ -56,18 +56,8 @@ void TextureBuffers::add_materials(const Scene& scene) {
 void TextureBuffers::bind() const {
   for (const Buffer& b : buffers_) {
     glActiveTexture(GLenum(GL_TEXTURE0 + b.unit));
-    glBindTexture(GL_TEXTURE_BUFFER, b.texture);
+    glBindTexture(GL_TEXTURE_BUFFER, b.texture.get());
   }
-}
-
-void TextureBuffers::release() {
-  for (const Buffer& b : buffers_) {
-    glDeleteTextures(1, &b.texture);
-    glDeleteBuffers(1, &b.buffer);
-  }
-  buffers_.clear();
-  stats_.memory.release(MemoryCategory::SceneGeometry, bytes_);
-  bytes_ = 0;
 }
 
 uint64_t largest_texture_buffer(const Scene& scene) {

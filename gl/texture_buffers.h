@@ -8,16 +8,16 @@
 
 #include "common/render/stats.h"
 #include "common/scene/scene.h"
+#include "common/util/memory_booking.h"
 #include "gl/gl_api.h"
+#include "gl/gl_objects.h"
 
 namespace rvr::gl {
 
 class TextureBuffers {
  public:
+  // Each buffer's GL objects and booking go with it.
   explicit TextureBuffers(Stats& stats) : stats_(stats) {}
-  ~TextureBuffers() { release(); }
-  TextureBuffers(const TextureBuffers&) = delete;
-  TextureBuffers& operator=(const TextureBuffers&) = delete;
 
   // `bytes` of `data` as texture buffer `unit` in `format` (one zero texel when empty: GL has
   // no empty texture buffer to bind, and nothing reads it).
@@ -26,17 +26,16 @@ class TextureBuffers {
   // (first texel, width, height); every texture's texels.
   void add_materials(const Scene& scene);
   void bind() const;  // every unit added, each to its texture unit
-  void release();     // the GL objects and their ledger entry; safe when empty
-  int64_t bytes() const { return bytes_; }
 
  private:
   struct Buffer {
     int unit = 0;
-    GLuint buffer = 0, texture = 0;
+    GlBuffer buffer;
+    GlTexture texture;
+    MemoryBooking booking;  // under SceneGeometry
   };
   Stats& stats_;
   std::vector<Buffer> buffers_;
-  int64_t bytes_ = 0;
 };
 
 // The most texels any of the scene's arrays needs in one texture buffer, for the
