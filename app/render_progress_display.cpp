@@ -1,8 +1,11 @@
 #include "app/render_progress_display.h"
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 
 namespace rvr {
 
@@ -30,6 +33,17 @@ const char* unit_name(ProgressUnit unit) {
 }
 
 }  // namespace
+
+ProgressTiming ProgressTiming::from_environment() {
+  ProgressTiming timing;
+  const char* text = std::getenv("RVR_PROGRESS_DELAY_MS");
+  if (!text) return timing;
+  const char* end = text + std::strlen(text);
+  unsigned milliseconds = 0;
+  const auto [stop, error] = std::from_chars(text, end, milliseconds);
+  if (error == std::errc() && stop == end) timing.delay = 1e-3 * milliseconds;
+  return timing;
+}
 
 double RenderProgressDisplay::steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();

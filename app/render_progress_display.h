@@ -12,6 +12,9 @@
 //
 // A stage is one renderer's frames, and the time left is the stage's: rvr compare's
 // renderers differ too much in speed for one to predict the next.
+//
+// RVR_PROGRESS_DELAY_MS in the environment sets the wait before the first line, in
+// milliseconds (0: at once), so that a test sees the line whatever the machine's speed.
 #include <condition_variable>
 #include <functional>
 #include <iosfwd>
@@ -30,6 +33,9 @@ inline constexpr const char* kLoadingStage = "loading the scene";
 struct ProgressTiming {
   double delay = 1.0;     // seconds from the display's construction before its first line
   double interval = 0.1;  // seconds at least between two lines
+  // The defaults, with the delay RVR_PROGRESS_DELAY_MS gives when it holds a count of
+  // milliseconds (anything else is ignored).
+  static ProgressTiming from_environment();
 };
 
 class RenderProgressDisplay {
@@ -39,7 +45,7 @@ class RenderProgressDisplay {
 
   // `enabled` false: a display that shows and counts nothing (counter() is null).
   RenderProgressDisplay(std::ostream& out, bool enabled, Clock clock = steady_seconds,
-                        ProgressTiming timing = ProgressTiming());
+                        ProgressTiming timing = ProgressTiming::from_environment());
   ~RenderProgressDisplay();  // clears the line
   RenderProgressDisplay(const RenderProgressDisplay&) = delete;
   RenderProgressDisplay& operator=(const RenderProgressDisplay&) = delete;

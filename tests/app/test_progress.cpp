@@ -1,10 +1,12 @@
-// Progress on a terminal (issue 16): the display's lines, driven by an injected clock and
-// "terminal" flag; what each renderer counts; and the rvr binary in a pipe, where it stays
-// quiet unless --progress asks.
+// Progress on a terminal: the display's lines, driven by an injected clock and "terminal"
+// flag; what each renderer counts; and the rvr binary in a pipe, where it stays quiet unless
+// --progress asks, with the display's delay set through RVR_PROGRESS_DELAY_MS so that what
+// it shows does not depend on the machine's speed.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <memory>
 #include <sstream>
 #include <thread>
@@ -55,7 +57,9 @@ TEST(ProgressLine, RedrawsInPlaceAndClearsOnlyWhatItDrew) {
 
 // A display writing into a string, on a clock the test sets.
 struct Watched {
-  explicit Watched(bool enabled = true) : display(out, enabled, [this] { return now; }) {}
+  explicit Watched(bool enabled = true)
+      : display(
+            out, enabled, [this] { return now; }, ProgressTiming()) {}
   std::string text() const { return out.str(); }
   double now = 0;
   std::ostringstream out;
@@ -130,7 +134,8 @@ TEST(RenderProgressDisplay, ShowsAStageWithoutFramesByItsLabelAndTime) {
 TEST(RenderProgressDisplay, ClearsItsLineOnTheWayOutOfAnError) {
   std::ostringstream out;
   double now = 0;
-  auto display = std::make_unique<RenderProgressDisplay>(out, true, [&] { return now; });
+  auto display = std::make_unique<RenderProgressDisplay>(
+      out, true, [&] { return now; }, ProgressTiming());
   display->begin_stage("", 1);
   now = 2;
   display->update();
@@ -225,34 +230,57 @@ TEST(RenderProgress, AStreamCountsItsTrianglesBatchByBatch) {
   EXPECT_GE(s.done, 200000u);
 }
 
+TEST(ProgressTiming, TheEnvironmentSetsTheDelayInMilliseconds) {
+  const char* kName = "RVR_PROGRESS_DELAY_MS";
+  const std::string saved = std::getenv(kName) ? std::getenv(kName) : "";
+  const bool had = std::getenv(kName) != nullptr;
+  ::unsetenv(kName);
+  EXPECT_EQ(ProgressTiming::from_environment().delay, 1.0) << "the default";
+  ::setenv(kName, "0", 1);
+  EXPECT_EQ(ProgressTiming::from_environment().delay, 0.0);
+  ::setenv(kName, "250", 1);
+  EXPECT_EQ(ProgressTiming::from_environment().delay, 0.25);
+  EXPECT_EQ(ProgressTiming::from_environment().interval, ProgressTiming().interval);
+  for (const char* ignored : {"", "-5", "soon", "10ms"}) {
+    ::setenv(kName, ignored, 1);
+    EXPECT_EQ(ProgressTiming::from_environment().delay, 1.0) << "'" << ignored << "'";
+  }
+  if (had)
+    ::setenv(kName, saved.c_str(), 1);
+  else
+    ::unsetenv(kName);
+}
+
 // The binary in a pipe, as CI and scripts run it (run_rvr reads its output through one).
 using testing::CommandResult;
 using testing::TempFolder;
 CommandResult run(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
+// The same with the display's delay 0: its line, when shown, comes at the first frame.
+CommandResult run_without_delay(const std::string& arguments) {
+  return testing::run_rvr(std::string("RVR_PROGRESS_DELAY_MS=0 ") + RVR_BINARY, arguments);
+}
 
-// A render of a few seconds on one thread: long enough to show progress.
-const std::string kSlowRender =
-    "render 'gen:sphere?tris=1000' --renderer raycast:brute --size 96x72 --threads 1 "
+// A render of several frames: the line is redrawn after each.
+const std::string kRender =
+    "render 'gen:sphere?tris=1000' --renderer raycast:brute --size 48x36 --threads 1 "
     "--repeat 12 ";
 
 TEST(ProgressOnTheCommandLine, APipedRunPrintsNothingExtra) {
   TempFolder dir;
-  const auto start = std::chrono::steady_clock::now();
-  const CommandResult quiet = run(kSlowRender + "--out " + dir.path("a.png"));
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  // Not even with no delay: a pipe is not a terminal.
+  const CommandResult quiet = run_without_delay(kRender + "--out " + dir.path("a.png"));
   ASSERT_EQ(quiet.exit_code, 0) << quiet.output;
   EXPECT_EQ(quiet.output.find('\r'), std::string::npos) << quiet.output;
   EXPECT_EQ(quiet.output.find('\033'), std::string::npos) << quiet.output;
   EXPECT_EQ(count_of(quiet.output, "\n"), 2u) << "the summary and the file written";
 
   // The same with --progress, which shows it even in a pipe: the test can tell.
-  const CommandResult forced = run(kSlowRender + "--out " + dir.path("b.png") + " --progress");
+  const CommandResult forced =
+      run_without_delay(kRender + "--out " + dir.path("b.png") + " --progress");
   ASSERT_EQ(forced.exit_code, 0) << forced.output;
-  if (seconds < 1.5) GTEST_SKIP() << "the render took " << seconds << " s, too short to show";
   EXPECT_EQ(forced.output.find(kRedraw), 0u) << "progress first, on stderr";
-  EXPECT_NE(forced.output.find("frame "), std::string::npos) << forced.output;
-  EXPECT_NE(forced.output.find("/12, tiles "), std::string::npos) << forced.output;
+  EXPECT_NE(forced.output.find("] frame "), std::string::npos) << forced.output;
+  EXPECT_NE(forced.output.find("/12, "), std::string::npos) << forced.output;
   EXPECT_NE(forced.output.find(" left"), std::string::npos) << forced.output;
   // Cleared before the summary: what follows the last redraw is the normal output.
   const std::string after = forced.output.substr(forced.output.rfind(kRedraw) + kRedraw.size());
@@ -260,23 +288,31 @@ TEST(ProgressOnTheCommandLine, APipedRunPrintsNothingExtra) {
   EXPECT_EQ(count_of(after, "\n"), 2u) << after;
 }
 
-TEST(ProgressOnTheCommandLine, CompareNamesEachRenderer) {
+TEST(ProgressOnTheCommandLine, ALongDelayShowsNothingEvenWhenForced) {
   TempFolder dir;
   const CommandResult forced =
-      // raycast:brute tests 30000 rays against 4000 triangles: about 2 s on a quiet machine,
-      // past the 1 s the display waits (at 3000 and 160x120 it finished first and skipped)
-      run("compare 'gen:sphere?tris=4000' --renderers raycast:brute,raster:bbox --size 200x150 "
-          "--threads 1 --progress --out " +
-          dir.path("c"));
+      testing::run_rvr(std::string("RVR_PROGRESS_DELAY_MS=3600000 ") + RVR_BINARY,
+                       kRender + "--out " + dir.path("d.png") + " --progress");
   ASSERT_EQ(forced.exit_code, 0) << forced.output;
-  const size_t first = forced.output.find(kRedraw);
-  if (first == std::string::npos) GTEST_SKIP() << "the comparison was too quick to show";
+  EXPECT_EQ(forced.output.find('\r'), std::string::npos) << forced.output;
+  EXPECT_EQ(count_of(forced.output, "\n"), 2u) << forced.output;
+}
+
+TEST(ProgressOnTheCommandLine, CompareNamesEachRenderer) {
+  TempFolder dir;
+  const CommandResult forced = run_without_delay(
+      "compare 'gen:sphere?tris=1000' --renderers raycast:brute,raster:bbox --size 64x48 "
+      "--threads 1 --progress --out " +
+      dir.path("c"));
+  ASSERT_EQ(forced.exit_code, 0) << forced.output;
+  EXPECT_EQ(forced.output.find(kRedraw), 0u) << forced.output;
   EXPECT_NE(forced.output.find("raycast:brute 1/2 ["), std::string::npos) << forced.output;
+  EXPECT_NE(forced.output.find("raster:bbox 2/2 ["), std::string::npos) << forced.output;
   EXPECT_NE(forced.output.find("PASS"), std::string::npos) << forced.output;
 }
 
 TEST(ProgressOnTheCommandLine, IsForcedOnOrOffNotBoth) {
-  EXPECT_EQ(run(kSlowRender + "--progress --no-progress").exit_code, 2);
+  EXPECT_EQ(run(kRender + "--progress --no-progress").exit_code, 2);
   for (const char* command : {"render --help", "compare --help"}) {
     const std::string help = run(command).output;
     EXPECT_NE(help.find("--progress"), std::string::npos) << command;
