@@ -1,14 +1,19 @@
 #!/usr/bin/env bash
 # Installs the dependencies, checks the sources' format, then runs the test legs, each in a
-# build folder of its own (scripts/build.sh):
+# build folder of its own (scripts/build.sh). Each leg chooses its tests by their CTest
+# labels (tests/CMakeLists.txt, rvr_add_test: fast or slow, threads, asan-heavy, the suite's):
 #   release    Release build, every test (CTest)
-#   sanitize   every test under AddressSanitizer + UndefinedBehaviorSanitizer (Debug -O1)
-#   thread     the threaded renderers' tests under ThreadSanitizer (Debug -O1)
+#   sanitize   every test under AddressSanitizer + UndefinedBehaviorSanitizer (Debug -O1),
+#              less those labelled asan-heavy
+#   thread     the tests labelled threads under ThreadSanitizer (Debug -O1)
 #   fuzz       each libFuzzer target for RVR_FUZZ_SECONDS (default 60) from its corpus
 #              in tests/fuzz/ (scripts/fuzz.sh)
+#   fast       Release build, the tests labelled fast: the inner loop while you work (not a
+#              CI leg: the release leg runs them all); by hand, `ctest --test-dir build -L fast`
 #   scripts/test.sh                  on a developer's machine: the release leg (minutes);
 #                                    with CI=true (what .ci/run gets): the legs in ci_legs
-#   scripts/test.sh all              every leg, in that order
+#   scripts/test.sh fast             the fast tests only
+#   scripts/test.sh all              every CI leg, in that order
 #   scripts/test.sh release fuzz     only the legs named
 #   scripts/test.sh --sanitize       the sanitize leg (the same as `scripts/test.sh sanitize`)
 # A leg that fails does not stop the ones after it (so that one CI run shows every leg's
@@ -23,9 +28,9 @@ legs=()
 for a in "$@"; do
   case "$a" in
     --sanitize) legs+=(sanitize) ;;
-    release | sanitize | thread | fuzz) legs+=("$a") ;;
+    release | sanitize | thread | fuzz | fast) legs+=("$a") ;;
     all) legs+=("${all_legs[@]}") ;;
-    *) echo "test: unknown leg '$a' (known: ${all_legs[*]})" >&2; exit 2 ;;
+    *) echo "test: unknown leg '$a' (known: ${all_legs[*]} fast)" >&2; exit 2 ;;
   esac
 done
 # What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
@@ -36,17 +41,15 @@ if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
 
-# The tests that run renderers on several threads (raycast:embree, raster:tiled, the shared
-# memory ledger, raster:tiled's cost view, whose tiles once raced on their neighbours'
-# samples), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
-threaded_tests='Determinism|RaycastEmbree|RasterTiled|OneAndTwoThreads|LoopOrders|FrameReuse|IsSafeFromManyThreads|RasterStreaming|CostCounts'
-
-# Left out of the sanitize leg: raycast:brute's pixels x triangles loops over every built-in
-# scene (the bunny included) and over 20 random views; under ASan at -O1 on a loaded machine
-# the first ran past CTest's 1800 s limit and the second took 659 s. The same renderers and loaders run under ASan in
-# the smaller agreement tests (odd tile sizes, 4 samples, culling) and their own suites;
+# The labels are regular expressions to CTest: anchored, so that one matches only itself.
+# asan-heavy: raycast:brute's pixels x triangles loops over every built-in scene (the bunny
+# included) and over random views; under ASan at -O1 on a loaded machine the first ran past
+# CTest's limit and the second came near it. The same renderers and loaders run under ASan
+# in the smaller agreement tests (odd tile sizes, 4 samples, culling) and their own suites;
 # the release leg runs these two in full.
-too_slow_under_asan='^RaycastAgreement\.(EveryBuiltInScene|SeededRandomViews)SameTriangleIds$'
+# threads: the tests that run renderers on several threads (raycast:embree, raster:tiled, the
+# shared memory ledger, raster:tiled's cost view, whose tiles once raced on their
+# neighbours' samples), for ThreadSanitizer; the rest are single-threaded and covered by ASan.
 
 counts=$(mktemp)
 trap 'rm -f "$counts"' EXIT
@@ -86,16 +89,19 @@ for l in "${legs[@]}"; do
         # printed, as the CLI tests count the lines rvr writes
         ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1 \
           LSAN_OPTIONS="suppressions=$PWD/scripts/lsan.supp:print_suppressions=0" \
-          run_ctest build-sanitize -E "$too_slow_under_asan" ;;
+          run_ctest build-sanitize -LE '^asan-heavy$' ;;
       thread)
         # only the suites that hold threaded tests (CTest lists the others as not built,
-        # which the filter leaves out)
+        # unlabelled, which the filter leaves out)
         scripts/build.sh --thread rvr_common_tests rvr_raycast_tests rvr_raster_tests \
           rvr_equivalence_tests rvr_viz_tests
         # history_size=7: the longest history TSan keeps, so that it can still show where an
         # old write was (scripts/tsan.supp matches TBB's own frames on either side of a race)
         TSAN_OPTIONS="halt_on_error=1 history_size=7 second_deadlock_stack=1 suppressions=$PWD/scripts/tsan.supp" \
-          run_ctest build-thread -R "$threaded_tests" ;;
+          run_ctest build-thread -L '^threads$' ;;
+      fast)
+        scripts/build.sh
+        run_ctest build -L '^fast$' ;;
       fuzz)
         for target in $(scripts/fuzz.sh --list); do
           scripts/fuzz.sh "$target" "${RVR_FUZZ_SECONDS:-60}"

@@ -25,4 +25,5 @@ rvr_add_test(rvr_common_tests
     small_filesystem.cpp
     test_verdict.cpp
     temp_files.cpp
-  LIBS rvr_common OpenImageIO::OpenImageIO)
+  LIBS rvr_common OpenImageIO::OpenImageIO
+  THREADED MemoryLedger.IsSafeFromManyThreads)

@@ -3,5 +3,6 @@
 # Built with gl/, where OSMesa is found.
 rvr_add_test(rvr_gl_tests
   SOURCES test_app_frame.cpp test_gl_renderer.cpp
-  LIBS rvr_gl rvr_app rvr_common)
+  LIBS rvr_gl rvr_app rvr_common
+  LABELS gl)
 target_include_directories(rvr_gl_tests PRIVATE ${PROJECT_SOURCE_DIR})

@@ -2,4 +2,5 @@
 # variants against each other.
 rvr_add_test(rvr_raster_tests
   SOURCES test_lines.cpp test_setup.cpp test_simd.cpp test_variants.cpp raster_test_util.cpp
-  LIBS rvr_raster rvr_common)
+  LIBS rvr_raster rvr_common
+  THREADED RasterTiled.* RasterStreaming.*)
