@@ -1,5 +1,5 @@
 # app/viz/: `rvr viz`, the teaching views, and the small drawing layer they share (canvas,
-# font, colour map, charts). The CLI (viz_cli.cpp) is compiled into the rvr command.
+# font, colour map, charts); viz_cli.cpp is its command line.
 add_library(rvr_viz
   canvas.cpp
   chart.cpp
@@ -11,6 +11,7 @@ add_library(rvr_viz
   lines_view.cpp
   memory_view.cpp
   order_view.cpp
+  viz_cli.cpp
 )
-target_link_libraries(rvr_viz PUBLIC rvr_app rvr_common rvr_raster rvr_raycast
+target_link_libraries(rvr_viz PUBLIC rvr_app_cli rvr_common rvr_raster rvr_raycast
   PRIVATE nlohmann_json::nlohmann_json)

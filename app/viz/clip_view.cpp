@@ -9,7 +9,8 @@
 #include <limits>
 #include <ostream>
 
-#include "app/renderers.h"
+#include "app/cli/exit_codes.h"
+#include "app/cli/renderers.h"
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
@@ -207,7 +208,7 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   log << "wrote " << c.out << ": near " << planes.near << ", " << counts.crossing
       << " triangles cross it (" << counts.pieces << " pieces), " << counts.in_front
       << " in front of it\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

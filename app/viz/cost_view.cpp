@@ -4,7 +4,8 @@
 #include <algorithm>
 #include <ostream>
 
-#include "app/renderers.h"
+#include "app/cli/exit_codes.h"
+#include "app/cli/renderers.h"
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
@@ -75,7 +76,7 @@ int run_cost(const CostCommand& c, std::ostream& log) {
   if (!counter_of(measure).empty())
     log << " (" << counter_of(measure) << " = " << stats.count(counter_of(measure)) << ")";
   log << "\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

@@ -6,7 +6,8 @@
 #include <memory>
 #include <ostream>
 
-#include "app/renderers.h"
+#include "app/cli/exit_codes.h"
+#include "app/cli/renderers.h"
 #include "app/viz/chart.h"
 #include "app/viz/colormap.h"
 #include "app/viz/font.h"
@@ -151,7 +152,7 @@ int run_grid(const GridCommand& c, std::ostream& log) {
   log << "wrote " << c.out << ": grid " << r.x << "x" << r.y << "x" << r.z << ", the ray through "
       << px << "," << py << " visits " << m.cells.size() << " cells, the frame " << visited.sum()
       << "\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

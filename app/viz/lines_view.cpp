@@ -8,6 +8,7 @@
 #include <numbers>
 #include <ostream>
 
+#include "app/cli/exit_codes.h"
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
@@ -151,7 +152,7 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
   }
   canvas.write(c.out);
   log << "wrote " << c.out << "\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

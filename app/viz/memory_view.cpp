@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <ostream>
 
+#include "app/cli/exit_codes.h"
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
@@ -247,7 +248,7 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
   draw_text(canvas, x + 14, y + 1, "process RSS", kWhite);
   canvas.write(c.out);
   log << "wrote " << c.out << "\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

@@ -13,7 +13,8 @@
 #include <limits>
 #include <ostream>
 
-#include "app/renderers.h"
+#include "app/cli/exit_codes.h"
+#include "app/cli/renderers.h"
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
@@ -178,7 +179,7 @@ int run_order(const OrderCommand& c, std::ostream& log) {
   log << "wrote " << c.out << " and " << c.frames << " frames (" << order_frame_path(c.out, 0)
       << " ...): " << tiles << " tiles, " << triangles << " triangles, " << overwritten_total
       << " samples overwritten by nearer triangles\n";
-  return 0;
+  return kExitSuccess;
 }
 
 }  // namespace rvr::viz

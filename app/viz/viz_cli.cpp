@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/arguments.h"
+#include "app/cli/arguments.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 

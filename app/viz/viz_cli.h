@@ -1,19 +1,21 @@
 #pragma once
-// `rvr viz VIEW ...`: the teaching views' command line, added to the rvr command by main.cpp
-// with two lines (construct, then run when chosen); each view's logic is in app/viz/views.h.
+// `rvr viz VIEW ...`: the teaching views' command line, added to the rvr command by main.cpp;
+// each view's logic is in app/viz/views.h.
 #include <CLI/CLI.hpp>
 #include <iosfwd>
 #include <memory>
 
+#include "app/cli/subcommand.h"
+
 namespace rvr::viz {
 
-class VizSubcommands {
+class VizSubcommands : public Subcommand {
  public:
   explicit VizSubcommands(CLI::App& app);
-  ~VizSubcommands();
-  bool chosen() const;
+  ~VizSubcommands() override;
+  bool chosen() const override;
   // Runs the chosen view; throws InputError on bad input.
-  int run(std::ostream& log);
+  int run(std::ostream& log) override;
 
  private:
   struct Parsed;

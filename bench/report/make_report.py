@@ -4,7 +4,8 @@
     /usr/bin/python3 bench/report/make_report.py RESULTS.json OUT_DIR
 
 RESULTS.json is Google Benchmark JSON as `rvr bench` writes it (and `rvr report` merges); each
-entry carries its configuration in "rvr_config" (app/sweep.h). `rvr report` runs this script.
+entry carries its configuration in "rvr_config" (app/bench/bench_config.h). `rvr report` runs
+this script.
 Plots come from matplotlib (Debian's python3-matplotlib), embedded in the page as inline SVG.
 What each figure means: bench/README.md.
 """

@@ -11,11 +11,11 @@
 #include <set>
 #include <sstream>
 
-#include "app/bench_progress.h"
-#include "app/bench_results.h"
-#include "app/child_process.h"
-#include "app/renderers.h"
-#include "app/sweep.h"
+#include "app/bench/bench_progress.h"
+#include "app/bench/bench_results.h"
+#include "app/bench/child_process.h"
+#include "app/bench/sweep.h"
+#include "app/cli/renderers.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
 
@@ -213,14 +213,7 @@ TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
       {"process_startup_seconds", 0.07}};
   ChildResult child;
   child.wall_seconds = 1.0;
-  BenchConfig c;
-  c.group = "g";
-  c.axis = "triangles";
-  c.renderer = "raycast:embree";
-  c.scene = "gen:sphere?tris=100";
-  c.width = 64;
-  c.height = 48;
-  c.repeat = 2;
+  BenchConfig c({"g", "triangles", "gen:sphere?tris={n}", 2}, "raycast:embree", 100, 64, 48, 1);
   const nlohmann::json ray = bench_entry(c, stats, child);
   EXPECT_NEAR(ray["real_time"].get<double>(), 5.0, 1e-9);
   EXPECT_NEAR(ray["build_ms"].get<double>(), 10.0, 1e-9);

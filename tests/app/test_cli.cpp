@@ -9,7 +9,7 @@
 #include <iterator>
 #include <nlohmann/json.hpp>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/frame/frame_files.h"
 #include "common/render/memory_budget.h"
 #include "tests/common/run_rvr.h"

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/crossover.h"
+#include "app/bench/crossover.h"
 
 namespace rvr {
 namespace {

@@ -6,8 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "app/renderers.h"
-#include "app/shared.h"
+#include "app/cli/renderers.h"
+#include "app/commands/render_repeated.h"
+#include "app/commands/scene_within_budget.h"
 #include "common/render/memory_budget.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/process_memory.h"

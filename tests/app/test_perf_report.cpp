@@ -7,8 +7,8 @@
 #include <nlohmann/json.hpp>
 #include <regex>
 
-#include "app/bench_results.h"
-#include "app/child_process.h"
+#include "app/bench/bench_results.h"
+#include "app/bench/child_process.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {
@@ -20,17 +20,7 @@ using testing::TempFolder;
 nlohmann::json entry(const std::string& group, const std::string& axis, const std::string& family,
                      const std::string& renderer, uint64_t n, int width, int height, int spp,
                      double frame_ms, double build_ms, bool stream = false) {
-  BenchConfig c;
-  c.group = group;
-  c.axis = axis;
-  c.family = family;
-  c.set_renderer_label(renderer);
-  c.n = n;
-  c.scene = expand_scene(family, n);
-  c.width = width;
-  c.height = height;
-  c.spp = spp;
-  c.stream = stream;
+  const BenchConfig c({group, axis, family, 1, stream}, renderer, n, width, height, spp);
   const bool ray = renderer.starts_with("raycast:");
   const double mib = 1024.0 * 1024.0;
   const double framebuffers = double(width) * height * spp * 16.0;

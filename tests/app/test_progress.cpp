@@ -9,9 +9,9 @@
 #include <sstream>
 #include <thread>
 
-#include "app/progress_line.h"
-#include "app/render_progress_display.h"
-#include "app/renderers.h"
+#include "app/cli/progress_line.h"
+#include "app/cli/render_progress_display.h"
+#include "app/cli/renderers.h"
 #include "common/render/render_progress.h"
 #include "common/scene/scene_loader.h"
 #include "tests/common/run_rvr.h"

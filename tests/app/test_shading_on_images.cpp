@@ -6,7 +6,7 @@
 #include <map>
 #include <set>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/frame/frame_files.h"
 #include "common/scene/scene_loader.h"
 #include "common/shading/shading.h"

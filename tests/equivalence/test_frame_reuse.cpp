@@ -6,7 +6,7 @@
 #include <cstring>
 #include <string>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/scene/scene_loader.h"
 
 namespace rvr {

@@ -12,7 +12,7 @@
 #include <utility>
 #include <vector>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/compare/compare.h"
 #include "common/scene/scene_loader.h"
 

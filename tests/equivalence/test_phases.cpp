@@ -15,7 +15,7 @@
 #include <string>
 #include <thread>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/scene/generators.h"
 #include "common/scene/scene_loader.h"
 #include "common/scene/triangle_stream.h"

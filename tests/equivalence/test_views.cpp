@@ -13,7 +13,7 @@
 #include <map>
 #include <memory>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/compare/compare.h"
 #include "common/scene/scene_loader.h"
 #include "common/shading/shading.h"

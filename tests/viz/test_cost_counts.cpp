@@ -4,7 +4,7 @@
 
 #include <numeric>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "raster/fixed_point.h"

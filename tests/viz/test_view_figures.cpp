@@ -2,7 +2,7 @@
 // near-plane clipper's pieces, one ray's march through the grid.
 #include <gtest/gtest.h>
 
-#include "app/renderers.h"
+#include "app/cli/renderers.h"
 #include "app/viz/views.h"
 #include "common/scene/scene_loader.h"
 

@@ -1,0 +1,41 @@
+#pragma once
+// `rvr bench` and `rvr bench-one` as library functions (bench_command.cpp), so tests drive them
+// without a shell; their command line is bench_cli.h.
+//
+//   rvr bench [--quick] [--only PATTERN] [--sweep FILE] --out DIR   every configuration, here
+//   rvr bench --list ... --out DIR         one self-contained command per configuration
+//   rvr bench-one CONFIGURATION --out DIR  what each listed command runs: one configuration
+#include <iosfwd>
+#include <string>
+
+#include "app/bench/bench_config.h"
+
+namespace rvr {
+
+struct BenchCommand {
+  std::string sweep;  // the sweep file (bench/sweep.json)
+  bool quick = false;
+  std::string only;  // a regular expression over configuration names
+  std::string out_dir = "bench-results";
+  bool list = false;
+  double timeout_seconds = 900;  // per configuration
+};
+// Runs each configuration in a child process; writes DIR/GROUP.json per group and
+// DIR/results.json with them all. Returns kExitSuccess, or kExitFailure when a configuration
+// failed (each failed one is an entry with error_occurred, and the others are written all the
+// same).
+int run_bench(const BenchCommand& command, std::ostream& log);
+
+struct BenchOneCommand {
+  BenchConfig config;
+  std::string out_dir = "bench-results";
+  double timeout_seconds = 900;
+};
+// Writes DIR/<config.file_stem()>.json, a results file of one entry.
+int run_bench_one(const BenchOneCommand& command, std::ostream& log);
+
+// Where the source tree's bench/ folder was at build time (the default sweep, peers.sh and the
+// report's script).
+std::string bench_source_dir();
+
+}  // namespace rvr

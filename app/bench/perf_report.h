@@ -1,0 +1,23 @@
+#pragma once
+// `rvr report` as a library function (perf_report.cpp): the sweep's result files merged into
+// one performance report. Its command line is bench_cli.h.
+//
+//   rvr report RESULTS... --out DIR        merged results, report.md and report.html
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace rvr {
+
+struct PerfReportCommand {
+  std::vector<std::string> results;  // result files, merged
+  std::string out_dir = "bench-report";
+  std::string script;                       // the report's writer (bench/report/make_report.py)
+  std::string python = "/usr/bin/python3";  // Debian's, where python3-matplotlib lives
+};
+// Merges the results (refusing duplicates and other builds), writes DIR/results.json, then
+// runs the script for report.md and report.html. Returns kExitSuccess (a failed script is an
+// InputError naming its log).
+int run_perf_report(const PerfReportCommand& command, std::ostream& log);
+
+}  // namespace rvr

@@ -1,0 +1,62 @@
+#pragma once
+// Rendering a scene N times and keeping each phase's median, as `rvr render --repeat` and
+// `rvr compare` do: the last run's frame, counters and memory beside the medians.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "app/cli/render_progress_display.h"
+#include "common/frame/frame.h"
+#include "common/render/renderer.h"
+#include "common/render/stats.h"
+#include "common/util/keep_heap.h"
+
+namespace rvr {
+
+// The middle value (the mean of the two middle ones for an even count); 0 for none.
+double median(std::vector<double> v);
+
+struct RenderResult {
+  Frame frame;
+  Stats stats;  // the last run's counters and memory
+  std::array<double, kPhaseCount> median_seconds{};
+};
+
+// Calls render_once(stats, frame) `repeat` times, each with fresh Stats holding
+// `resident_bytes` of scene geometry (loaded once, outside the render, but held all the while)
+// and the same frame (so repeats after the first reuse its buffers, as frame after frame of a
+// real-time renderer would; a streamed render makes a new frame each time), and keeps each
+// phase's median and the last run's frame, counters and memory. `progress` (when given) is
+// told of each frame done; the renderer counts within the frame through settings.progress.
+template <class RenderOnce>
+RenderResult render_repeated(int repeat, double load_seconds, int64_t resident_bytes,
+                             RenderOnce&& render_once, RenderProgressDisplay* progress = nullptr) {
+  RenderResult result;
+  std::array<std::vector<double>, kPhaseCount> seconds;
+  if (repeat > 1)
+    keep_freed_memory_in_heap();  // time the frames, not page faults (the header says why)
+  for (int r = 0; r < repeat; ++r) {
+    Stats stats;
+    stats.memory.add(MemoryCategory::SceneGeometry, resident_bytes);
+    render_once(stats, result.frame);
+    if (progress) progress->frame_done();
+    for (int p = 0; p < kPhaseCount; ++p) seconds[p].push_back(stats.seconds[p]);
+    if (r + 1 == repeat) {
+      result.stats.counters = stats.counters;
+      result.stats.text = stats.text;
+      result.stats.seconds = stats.seconds;
+      result.stats.memory.merge_peaks_from(stats.memory);
+    }
+  }
+  for (int p = 0; p < kPhaseCount; ++p) result.median_seconds[p] = median(seconds[p]);
+  // Opening the scene, once, and what a stream spends producing its triangles, every frame.
+  result.median_seconds[int(Phase::Load)] += load_seconds;
+  return result;
+}
+
+// render_repeated for an in-memory scene, rendered by `renderer`.
+RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
+                             const RenderSettings& settings, int repeat, double load_seconds,
+                             RenderProgressDisplay* progress = nullptr);
+
+}  // namespace rvr

@@ -1,0 +1,23 @@
+#include "app/commands/scene_within_budget.h"
+
+#include <optional>
+
+#include "common/render/memory_budget.h"
+#include "common/scene/scene_loader.h"
+#include "common/scene/scene_size.h"
+
+namespace rvr {
+
+Scene load_scene_within_budget(const std::string& source,
+                               const std::vector<const Renderer*>& renderers,
+                               const RenderSettings& settings, const LoadOptions& load) {
+  auto check = [&](const SceneSize& size) {
+    for (const Renderer* r : renderers) check_memory_budget(*r, size, settings);
+  };
+  if (const std::optional<SceneSize> size = scene_size_from_name(source)) check(*size);
+  Scene scene = load_scene(source, load);
+  check({scene.mesh.triangle_count(), scene.mesh.vertex_count()});
+  return scene;
+}
+
+}  // namespace rvr
