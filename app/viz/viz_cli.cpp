@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "app/cli/arguments.h"
+#include "app/cli/settings_options.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 
@@ -12,20 +12,20 @@ namespace rvr::viz {
 
 namespace {
 
-// The settings a view renders with: size, samples, options and deferred shading.
-struct ViewSettings {
-  std::string size;
-  std::vector<std::string> options;
-  void add_to(CLI::App& app, RenderSettings& s, const std::string& default_size) {
-    size = default_size;
-    app.add_option("--size", size, "image size in pixels, WIDTHxHEIGHT")->capture_default_str();
-    app.add_option("--spp", s.spp, "samples per pixel: 1, 4 or 16")->capture_default_str();
-    app.add_option("--threads", s.threads, "worker threads; 0 = every core")->capture_default_str();
-    app.add_option("--option", options, "renderer-specific KEY=VALUE, repeatable");
+// A view's size, and its samples per pixel where it takes them, through the render settings'
+// options that every subcommand shares.
+struct ViewSize {
+  RenderSettings settings;
+  SettingsOptions options;
+  void add_to(CLI::App& app, bool spp, const std::string& default_size) {
+    options.add_to(app, settings, {.spp = spp}, default_size);
   }
-  void apply(RenderSettings& s) const {
-    std::tie(s.width, s.height) = parse_size(size);
-    for (const std::string& o : options) parse_option(o, s);
+  // After parsing: checks the values (UsageError) and sets the view's width and height.
+  template <class View>
+  void apply_to(View& view) {
+    options.apply(settings);
+    view.width = settings.width;
+    view.height = settings.height;
   }
 };
 
@@ -35,22 +35,22 @@ struct VizSubcommands::Parsed {
   CLI::App* viz = nullptr;
   CLI::App* cost_cmd = nullptr;
   CostCommand cost;
-  ViewSettings cost_settings;
+  SettingsOptions cost_settings;
   std::string measure;
   CLI::App* lines_cmd = nullptr;
   LinesCommand lines;
   CLI::App* order_cmd = nullptr;
   OrderCommand order;
-  std::string order_size = "160x120";
+  ViewSize order_size;
   CLI::App* memory_cmd = nullptr;
   MemoryCommand memory;
-  std::string memory_size = "1920x1080";
+  ViewSize memory_size;
   CLI::App* clip_cmd = nullptr;
   ClipCommand clip;
-  std::string clip_size = "320x240";
+  ViewSize clip_size;
   CLI::App* grid_cmd = nullptr;
   GridCommand grid;
-  std::string grid_size = "240x180";
+  ViewSize grid_size;
   std::vector<int> grid_pixel;
 };
 
@@ -68,7 +68,8 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.cost_cmd->add_flag("--deferred", p.cost.settings.deferred,
                        "raster: shade once per sample after visibility");
   p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")->capture_default_str();
-  p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, "400x300");
+  p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, {.threads = true, .renderer_options = true},
+                         "400x300");
 
   p.lines_cmd = p.viz->add_subcommand(
       "lines", "naive, DDA and Bresenham side by side on a star of lines, with operation counts");
@@ -84,8 +85,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.order_cmd->add_option("--out,-o", p.order.out, "the animation (.gif); frames beside it")
       ->capture_default_str();
   p.order_cmd->add_option("--frames", p.order.frames, "frames, 2 to 240")->capture_default_str();
-  p.order_cmd->add_option("--size", p.order_size, "image size, WIDTHxHEIGHT")
-      ->capture_default_str();
+  p.order_size.add_to(*p.order_cmd, false, "160x120");
   p.order_cmd->add_option("--raycaster", p.order.raycaster, "the ray caster")
       ->capture_default_str();
   p.order_cmd->add_option("--rasterizer", p.order.rasterizer, "the rasterizer")
@@ -95,10 +95,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       "memory", "both renderers' memory by ledger category and process RSS, beside the lecture's");
   p.memory_cmd->add_option("scene", p.memory.scene, "the scene: .obj, .json or gen:...")
       ->required();
-  p.memory_cmd->add_option("--size", p.memory_size, "image size, WIDTHxHEIGHT")
-      ->capture_default_str();
-  p.memory_cmd->add_option("--spp", p.memory.spp, "samples per pixel: 1, 4 or 16")
-      ->capture_default_str();
+  p.memory_size.add_to(*p.memory_cmd, true, "1920x1080");
   p.memory_cmd->add_flag("--stream", p.memory.stream,
                          "also raster:tiled streaming, and spheres of 1k to 300k triangles");
   p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png)")->capture_default_str();
@@ -108,7 +105,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.clip_cmd->add_option("scene", p.clip.scene, "the scene: .obj, .json or gen:...")->required();
   p.clip_cmd->add_option("--near", p.clip.near,
                          "the near plane's distance (default: the middle of the scene's depth)");
-  p.clip_cmd->add_option("--size", p.clip_size, "image size, WIDTHxHEIGHT")->capture_default_str();
+  p.clip_size.add_to(*p.clip_cmd, false, "320x240");
   p.clip_cmd->add_option("--out,-o", p.clip.out, "the picture (.png)")->capture_default_str();
 
   p.grid_cmd = p.viz->add_subcommand(
@@ -118,7 +115,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->add_option("--pixel", p.grid_pixel, "the ray's pixel X,Y (default: the longest march)")
       ->delimiter(',')
       ->expected(2);
-  p.grid_cmd->add_option("--size", p.grid_size, "image size, WIDTHxHEIGHT")->capture_default_str();
+  p.grid_size.add_to(*p.grid_cmd, false, "240x180");
   p.grid_cmd->add_option("--out,-o", p.grid.out, "the picture (.png)")->capture_default_str();
 }
 
@@ -134,19 +131,20 @@ int VizSubcommands::run(std::ostream& log) {
     return run_cost(p.cost, log);
   }
   if (*p.order_cmd) {
-    std::tie(p.order.width, p.order.height) = parse_size(p.order_size);
+    p.order_size.apply_to(p.order);
     return run_order(p.order, log);
   }
   if (*p.memory_cmd) {
-    std::tie(p.memory.width, p.memory.height) = parse_size(p.memory_size);
+    p.memory_size.apply_to(p.memory);
+    p.memory.spp = p.memory_size.settings.spp;
     return run_memory(p.memory, log);
   }
   if (*p.clip_cmd) {
-    std::tie(p.clip.width, p.clip.height) = parse_size(p.clip_size);
+    p.clip_size.apply_to(p.clip);
     return run_clip(p.clip, log);
   }
   if (*p.grid_cmd) {
-    std::tie(p.grid.width, p.grid.height) = parse_size(p.grid_size);
+    p.grid_size.apply_to(p.grid);
     if (p.grid_pixel.size() == 2) {
       p.grid.pixel_x = p.grid_pixel[0];
       p.grid.pixel_y = p.grid_pixel[1];

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <tuple>
 
 #include "app/cli/renderers.h"
 #include "common/frame/frame_files.h"
@@ -22,14 +23,15 @@ namespace {
 using testing::CommandResult;
 CommandResult run(const std::string& arguments) { return testing::run_rvr(RVR_BINARY, arguments); }
 
-// One line on stderr that names the culprit, and the exit code.
-void expect_error(const std::string& arguments, int exit_code, const std::string& named) {
+// One line on stderr that names the culprit, and the exit code; returns what it printed.
+CommandResult expect_error(const std::string& arguments, int exit_code, const std::string& named) {
   const CommandResult r = run(arguments);
   EXPECT_EQ(r.exit_code, exit_code) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos)
       << "expected '" << named << "' in: " << r.output;
   EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << r.output;
+  return r;
 }
 
 // Bad input: exit 1.
@@ -153,6 +155,33 @@ TEST(Cli, OutOfRangeAndInapplicableOptionsAreUsageErrors) {
                 dir.path("x.png"))
                 .exit_code,
             0);
+}
+
+// Every subcommand that takes the render settings reads them through one parser: the same bad
+// value is a misused command line (exit 2) with the same one-line message under each, before
+// the scene is looked for or anything written.
+TEST(Cli, ABadSettingIsTheSameUsageErrorUnderEverySubcommand) {
+  testing::TempFolder dir;
+  const std::string scene = " /nonexistent.obj", image = " --out " + dir.path("x.png");
+  // The first five take --spp as well as --size.
+  const std::vector<std::string> commands = {"render" + scene + image,
+                                             "compare" + scene + " --out " + dir.path("out"),
+                                             "info" + scene,
+                                             "viz cost" + scene + image,
+                                             "viz memory" + scene + image,
+                                             "viz order" + scene + " --out " + dir.path("x.gif"),
+                                             "viz clip" + scene + image,
+                                             "viz grid" + scene + image};
+  for (const auto& [bad, value, taken_by] :
+       {std::tuple{" --size wide", "wide", 8}, std::tuple{" --spp 3", "3", 5}}) {
+    const CommandResult first = expect_error(commands.front() + bad, 2, value);
+    for (int i = 1; i < taken_by; ++i) {
+      const CommandResult r = run(commands[i] + bad);
+      EXPECT_EQ(r.exit_code, 2) << commands[i] << bad << "\n" << r.output;
+      EXPECT_EQ(r.output, first.output) << commands[i] << bad;
+    }
+  }
+  EXPECT_EQ(dir.files(), std::vector<std::string>{});
 }
 
 TEST(Cli, ARepeatedOptionOrParameterIsBadInput) {
