@@ -102,6 +102,16 @@ endif()
 
 enable_testing()
 
+# rvr_declare_room(FOLDER TARGET [USES folder...]): FOLDER (common/scene, app/cli) is a room
+# built as TARGET that uses only the rooms of its own top folder named in USES (and the rooms
+# those use). Kept in the global property RVR_ROOMS as "FOLDER=TARGET:used,used" for
+# tests/layering, which checks includes and symbols against it.
+function(rvr_declare_room folder target)
+  cmake_parse_arguments(ARG "" "" "USES" ${ARGN})
+  list(JOIN ARG_USES "," _uses)
+  set_property(GLOBAL APPEND PROPERTY RVR_ROOMS "${folder}=${target}:${_uses}")
+endfunction()
+
 add_subdirectory(common)
 add_subdirectory(raycast)
 add_subdirectory(raster)

@@ -14,8 +14,8 @@
 # room that reaches above itself fails the build's tests, not a reader's eye.
 
 # rvr_room(NAME SOURCES... USES rooms... PUBLIC_LIBS ... PRIVATE_LIBS ...): the library
-# rvr_NAME from common/NAME/, linked to the rooms it uses; the graph is kept in the global
-# property RVR_ROOMS as "NAME:used,used" entries for the layering test.
+# rvr_NAME from common/NAME/, linked to the rooms it uses and declared for the layering test
+# (rvr_declare_room, in the top CMakeLists.txt).
 function(rvr_room name)
   cmake_parse_arguments(ARG "" "" "SOURCES;USES;PUBLIC_LIBS;PRIVATE_LIBS" ${ARGN})
   list(TRANSFORM ARG_SOURCES PREPEND "${name}/")
@@ -26,8 +26,8 @@ function(rvr_room name)
     list(APPEND _rooms rvr_${_used})
   endforeach()
   target_link_libraries(rvr_${name} PUBLIC ${_rooms} ${ARG_PUBLIC_LIBS} PRIVATE ${ARG_PRIVATE_LIBS})
-  list(JOIN ARG_USES "," _uses)
-  set_property(GLOBAL APPEND PROPERTY RVR_ROOMS "${name}:${_uses}")
+  list(TRANSFORM ARG_USES PREPEND "common/")
+  rvr_declare_room(common/${name} rvr_${name} USES ${ARG_USES})
 endfunction()
 
 rvr_room(util

@@ -16,3 +16,4 @@ add_library(rvr_app_commands
   scene_within_budget.cpp
 )
 target_link_libraries(rvr_app_commands PUBLIC rvr_app_cli nlohmann_json::nlohmann_json)
+rvr_declare_room(app/commands rvr_app_commands USES app/cli)

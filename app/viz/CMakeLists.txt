@@ -15,3 +15,4 @@ add_library(rvr_viz
 )
 target_link_libraries(rvr_viz PUBLIC rvr_app_cli rvr_common rvr_raster rvr_raycast
   PRIVATE nlohmann_json::nlohmann_json)
+rvr_declare_room(app/viz rvr_viz USES app/cli)

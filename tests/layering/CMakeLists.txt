@@ -1,10 +1,12 @@
-# The layering of common/'s rooms and the renderer folders (common/CMakeLists.txt), checked on
-# the sources and on each room's library.
-get_property(_rooms GLOBAL PROPERTY RVR_ROOMS)
+# The layering of the rooms of common/ and app/ and of the renderer folders (rvr_declare_room
+# in the top CMakeLists.txt), checked on the sources and on each room's library.
+get_property(_declared GLOBAL PROPERTY RVR_ROOMS)
+set(_rooms "")
 set(_libraries "")
-foreach(_entry IN LISTS _rooms)
-  string(REGEX REPLACE ":.*" "" _room "${_entry}")
-  list(APPEND _libraries "${_room}=$<TARGET_FILE:rvr_${_room}>")
+foreach(_entry IN LISTS _declared)
+  string(REGEX MATCH "^([^=]+)=([^:]+):(.*)$" _ "${_entry}")
+  list(APPEND _rooms "${CMAKE_MATCH_1}:${CMAKE_MATCH_3}")
+  list(APPEND _libraries "${CMAKE_MATCH_1}=$<TARGET_FILE:${CMAKE_MATCH_2}>")
 endforeach()
 list(JOIN _rooms "\;" _rooms_text)
 list(JOIN _libraries "\;" _libraries_text)

@@ -34,16 +34,18 @@ std::set<std::string> reachable(const RoomGraph& graph, const std::string& room)
 
 namespace {
 
-// The folder a path starts with ("raster" for "raster/tiled/bins.cpp"), and for common/ the
-// room ("common/scene" for "common/scene/scene.h").
+// The folder a path starts with ("raster" for "raster/tiled/bins.cpp"), and for the folders
+// that hold rooms, the room ("common/scene" for "common/scene/scene.h").
 std::string owner(const std::string& path) {
   const size_t first = path.find('/');
   if (first == std::string::npos) return "";
   const std::string top = path.substr(0, first);
-  if (top != "common") return top;
+  if (top != "common" && top != "app") return top;
   const size_t second = path.find('/', first + 1);
   return second == std::string::npos ? top : path.substr(0, second);
 }
+
+std::string top_of(const std::string& folder) { return folder.substr(0, folder.find('/')); }
 
 const std::set<std::string> kRendererFolders = {"raycast", "raster", "gl"};
 
@@ -62,17 +64,13 @@ std::vector<std::string> include_violations(const RoomGraph& graph,
       const std::string included = m[1];
       const std::string to = owner(included);
       std::string why;
-      if (from.starts_with("common/")) {
-        const std::string room = from.substr(7);
-        if (to.starts_with("common/")) {
-          const std::string target = to.substr(7);
-          if (!graph.count(target))
-            why = "common/ has no room " + target;
-          else if (!reachable(graph, room).count(target))
-            why = room + " does not use " + target;
-        } else if (!to.empty() && to != "common") {
-          why = "common/ uses nothing outside it";
-        }
+      if (graph.count(from) && top_of(to) == top_of(from)) {
+        if (!graph.count(to))
+          why = top_of(from) + "/ has no room " + to;
+        else if (!reachable(graph, from).count(to))
+          why = from + " does not use " + to;
+      } else if (from.starts_with("common/") && !to.empty() && top_of(to) != "common") {
+        why = "common/ uses nothing outside it";
       } else if (kRendererFolders.count(from) && kRendererFolders.count(to) && to != from) {
         why = "no renderer folder includes another";
       }
@@ -92,7 +90,8 @@ std::vector<std::string> symbol_violations(const RoomGraph& graph,
     const std::set<std::string> allowed = reachable(graph, room);
     for (const std::string& symbol : table.undefined) {
       const auto it = definer.find(symbol);
-      if (it == definer.end() || allowed.count(it->second)) continue;
+      if (it == definer.end() || allowed.count(it->second) || top_of(it->second) != top_of(room))
+        continue;
       found.push_back(room + " needs " + symbol + ", which only " + it->second +
                       " defines: " + room + " does not use " + it->second);
     }

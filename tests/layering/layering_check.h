@@ -1,6 +1,7 @@
 #pragma once
-// The layering rule of common/ (common/CMakeLists.txt): a room uses only the rooms it names,
-// and through them the rooms below; the renderer folders use common/ and never each other.
+// The layering rule of the rooms (rvr_declare_room in the top CMakeLists.txt): a room of
+// common/ or app/ uses only the rooms of its folder that it names, and through them the rooms
+// below; common/ uses nothing outside it; the renderer folders use common/, never each other.
 // Checked two ways, on what the compiler and the linker see: the includes of every source
 // file, and the symbols each room's library needs from the others.
 #include <map>
@@ -10,10 +11,10 @@
 
 namespace rvr::layering {
 
-// Room -> the rooms it names in USES.
+// Room -> the rooms it names in USES, each by its folder ("common/scene", "app/cli").
 using RoomGraph = std::map<std::string, std::set<std::string>>;
 
-// "util:" "image:util" "scene:util,image,view" (common/CMakeLists.txt's RVR_ROOMS entries).
+// "common/util:" "common/image:common/util" "app/commands:app/cli" (RVR_ROOMS's rooms).
 RoomGraph parse_room_graph(const std::vector<std::string>& entries);
 // The room itself and every room it reaches through USES.
 std::set<std::string> reachable(const RoomGraph& graph, const std::string& room);
@@ -31,7 +32,8 @@ std::vector<std::string> include_violations(const RoomGraph& graph,
 struct RoomSymbols {
   std::set<std::string> defined, undefined;
 };
-// One line per room that needs a symbol only a room outside its reach defines.
+// One line per room that needs a symbol that only a room of its own top folder, outside its
+// reach, defines.
 std::vector<std::string> symbol_violations(const RoomGraph& graph,
                                            const std::map<std::string, RoomSymbols>& symbols);
 

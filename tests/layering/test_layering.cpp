@@ -32,7 +32,7 @@ std::vector<SourceFile> project_sources() {
   namespace fs = std::filesystem;
   const fs::path root = RVR_SOURCE_DIR;
   std::vector<SourceFile> files;
-  for (const char* folder : {"common", "raycast", "raster", "gl"}) {
+  for (const char* folder : {"common", "app", "raycast", "raster", "gl"}) {
     for (const auto& entry : fs::recursive_directory_iterator(root / folder)) {
       const std::string ext = entry.path().extension().string();
       if (!entry.is_regular_file() || (ext != ".h" && ext != ".cpp")) continue;
@@ -99,28 +99,39 @@ TEST(Layering, EachRoomLibraryNeedsOnlySymbolsOfTheRoomsItUses) {
 
 // The checks can fail: each finds a break of the rule made on purpose.
 TEST(Layering, AnUpwardIncludeIsFound) {
-  const RoomGraph graph = parse_room_graph({"util:", "scene:util", "render:scene"});
+  const RoomGraph graph =
+      parse_room_graph({"common/util:", "common/scene:common/util", "common/render:common/scene",
+                        "app/cli:", "app/commands:app/cli"});
   const std::vector<std::string> found = include_violations(
       graph,
       {{"common/scene/a.cpp", "#include \"common/util/e.h\"\n#include \"common/render/r.h\"\n"},
        {"common/render/b.cpp", "#include \"common/util/e.h\"\n"},
        {"common/util/c.cpp", "  #  include \"raster/x.h\"\n"},
-       {"raster/d.cpp", "#include \"raycast/y.h\"\n#include \"common/render/r.h\"\n"}});
-  ASSERT_EQ(found.size(), 3u) << joined(found);
-  EXPECT_EQ(found[0], "common/scene/a.cpp includes common/render/r.h: scene does not use render");
+       {"raster/d.cpp", "#include \"raycast/y.h\"\n#include \"common/render/r.h\"\n"},
+       {"app/cli/e.cpp", "#include \"common/render/r.h\"\n#include \"app/commands/f.h\"\n"},
+       {"app/commands/f.cpp", "#include \"app/cli/e.h\"\n#include \"raster/x.h\"\n"}});
+  ASSERT_EQ(found.size(), 4u) << joined(found);
+  EXPECT_EQ(found[0],
+            "common/scene/a.cpp includes common/render/r.h: common/scene does not use "
+            "common/render");
   EXPECT_EQ(found[1], "common/util/c.cpp includes raster/x.h: common/ uses nothing outside it");
   EXPECT_EQ(found[2], "raster/d.cpp includes raycast/y.h: no renderer folder includes another");
+  EXPECT_EQ(found[3], "app/cli/e.cpp includes app/commands/f.h: app/cli does not use app/commands");
 }
 
 TEST(Layering, AnUpwardSymbolIsFound) {
-  const RoomGraph graph = parse_room_graph({"util:", "scene:util", "render:scene"});
+  const RoomGraph graph = parse_room_graph(
+      {"common/util:", "common/scene:common/util", "common/render:common/scene", "app/cli:"});
   std::map<std::string, RoomSymbols> symbols;
-  symbols["util"] = {{"_Z4failv"}, {"_Z6renderv", "memcpy"}};
-  symbols["scene"] = {{"_Z4loadv"}, {"_Z4failv"}};
-  symbols["render"] = {{"_Z6renderv"}, {"_Z4loadv", "_Z4failv"}};
+  symbols["common/util"] = {{"_Z4failv"}, {"_Z6renderv", "memcpy"}};
+  symbols["common/scene"] = {{"_Z4loadv"}, {"_Z4failv"}};
+  symbols["common/render"] = {{"_Z6renderv"}, {"_Z4loadv", "_Z4failv"}};
+  symbols["app/cli"] = {{"_Z4mainv"}, {"_Z6renderv"}};  // app/ may use all of common/
   const std::vector<std::string> found = symbol_violations(graph, symbols);
   ASSERT_EQ(found.size(), 1u) << joined(found);
-  EXPECT_EQ(found[0], "util needs _Z6renderv, which only render defines: util does not use render");
+  EXPECT_EQ(found[0],
+            "common/util needs _Z6renderv, which only common/render defines: "
+            "common/util does not use common/render");
 }
 
 }  // namespace
