@@ -126,7 +126,11 @@ std::string first_line(const std::string& text) { return text.substr(0, text.fin
 
 Image read_image(const std::string& path) {
   const StderrCapture quiet;  // libpng prints its own line on a corrupt file; the error says it
-  auto in = OIIO::ImageInput::open(path);
+  // Colour as the file stores it: OpenImageIO would multiply it by alpha (associate it), which
+  // turns a texel or pixel of alpha 0 black. rvr draws no transparency, so alpha is ignored.
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  auto in = OIIO::ImageInput::open(path, &config);
   if (!in) throw_input_error(path, 0, "cannot read image: " + first_line(OIIO::geterror()));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide ||

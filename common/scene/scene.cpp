@@ -49,6 +49,15 @@ void generate_smooth_normals(TriangleMesh& mesh) {
   mesh.normals = smooth_normals(mesh.positions, mesh.indices);
 }
 
+int view_axis(glm::vec3 extent) {
+  // z unless another axis is less than half as deep: a near-cube keeps the usual view, and
+  // a flat scene (a polygon in the plane x = const) is seen face-on, not edge-on.
+  int axis = 2;
+  for (int a : {1, 0})
+    if (extent[a] < 0.5f * extent[2] && extent[a] < extent[axis]) axis = a;
+  return axis;
+}
+
 CameraParams frame_bounds(const Bounds& bounds) {
   CameraParams camera;
   if (bounds.empty()) return camera;
@@ -56,9 +65,13 @@ CameraParams frame_bounds(const Bounds& bounds) {
   const float radius = std::max(0.5f * glm::length(bounds.extent()), 1e-6f);
   // Far enough that the bounding sphere fits the vertical field of view, with a margin.
   const float distance = radius / std::sin(glm::radians(camera.fov_y_degrees) * 0.5f) * 1.1f;
+  const int axis = view_axis(bounds.extent());
+  glm::vec3 toward_eye(0.0f);
+  toward_eye[axis] = 1.0f;
   camera.target = center;
-  camera.eye = center + glm::vec3(0.0f, 0.0f, distance);
-  camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+  camera.eye = center + distance * toward_eye;
+  // Looking down y, -z is up in the image (a map's north); otherwise y is up.
+  camera.up = axis == 1 ? glm::vec3(0.0f, 0.0f, -1.0f) : glm::vec3(0.0f, 1.0f, 0.0f);
   camera.near = std::max({distance - 2.0f * radius, distance * 1e-3f, float(kMinNear)});
   camera.far = std::max(distance + 2.0f * radius, 2.0f * camera.near);
   return camera;

@@ -111,8 +111,11 @@ std::vector<glm::vec3> smooth_normals(const std::vector<glm::vec3>& positions,
                                       const std::vector<glm::uvec3>& triangles);
 void generate_smooth_normals(TriangleMesh& mesh);
 
-// A camera that frames `bounds` from the +z side, looking at its centre, with near and far
-// planes that enclose it.
+// The axis a scene's automatic camera looks along (0 x, 1 y, 2 z): z, unless the bounds are
+// less than half as deep along another axis, then the thinnest one.
+int view_axis(glm::vec3 extent);
+// A camera that frames `bounds` from the positive side of view_axis, looking at its centre
+// (y up, or -z up when looking down y), with near and far planes that enclose it.
 CameraParams frame_bounds(const Bounds& bounds);
 
 // Throws InputError naming the first non-finite position, out-of-range index or material.

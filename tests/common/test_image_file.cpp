@@ -50,6 +50,42 @@ TEST(ImageIo, PngWritesSrgbAndReadsBackToTheSameBytes) {
   EXPECT_EQ(linear_to_srgb8(back.pixels[0].y), 0);
 }
 
+// An RGBA file written with OpenImageIO itself: colour `rgb` (8-bit sRGB values, or linear
+// floats for EXR) at every pixel, with the alpha of each column from `alphas`.
+void write_rgba(const std::string& path, const float rgb[3], const std::vector<float>& alphas,
+                bool floats) {
+  const int w = int(alphas.size());
+  OIIO::ImageSpec spec(w, 1, 4, floats ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+  spec.alpha_channel = 3;
+  spec.attribute("oiio:UnassociatedAlpha", 1);  // the colour is written as given
+  std::vector<float> data;
+  for (float a : alphas) data.insert(data.end(), {rgb[0], rgb[1], rgb[2], a});
+  auto out = OIIO::ImageOutput::create(path);
+  ASSERT_TRUE(out && out->open(path, spec)) << OIIO::geterror();
+  out->write_image(OIIO::TypeDesc::FLOAT, data.data());
+  out->close();
+}
+
+TEST(ImageIo, AlphaNeitherDarkensNorChangesTheColourRead) {
+  TempFolder dir;
+  const std::vector<float> alphas = {0.0f, 0.5f, 1.0f};
+  const float srgb[3] = {200.0f / 255.0f, 100.0f / 255.0f, 50.0f / 255.0f};
+  write_rgba(dir.path("a.png"), srgb, alphas, false);
+  const Image png = read_image(dir.path("a.png"));
+  ASSERT_EQ(png.width, 3);
+  for (int x = 0; x < 3; ++x) {
+    EXPECT_EQ(linear_to_srgb8(png.pixels[x].x), 200) << "alpha " << alphas[x];
+    EXPECT_EQ(linear_to_srgb8(png.pixels[x].y), 100) << "alpha " << alphas[x];
+    EXPECT_EQ(linear_to_srgb8(png.pixels[x].z), 50) << "alpha " << alphas[x];
+  }
+  const float linear[3] = {0.75f, 0.25f, 2.0f};
+  write_rgba(dir.path("a.exr"), linear, alphas, true);
+  const Image exr = read_image(dir.path("a.exr"));
+  ASSERT_EQ(exr.width, 3);
+  for (int x = 0; x < 3; ++x)
+    EXPECT_EQ(exr.pixels[x], glm::vec3(0.75f, 0.25f, 2.0f)) << "alpha " << alphas[x];
+}
+
 TEST(ImageIo, ExrKeepsLinearFloatsExactly) {
   TempFolder dir;
   Image image = gradient(5, 4);

@@ -8,6 +8,7 @@
 #include "common/scene/obj_text.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
+#include "common/view/camera.h"
 #include "tests/common/expect_error.h"
 #include "tests/common/temp_files.h"
 
@@ -44,6 +45,39 @@ TEST(ObjLoader, QuadsAndNgonsAreFanTriangulated) {
   for (size_t t = 0; t < scene.mesh.triangle_count(); ++t) {
     const Triangle tri = scene.mesh.triangle(t);
     EXPECT_GT(glm::cross(tri.p[1] - tri.p[0], tri.p[2] - tri.p[0]).z, 0.0f) << t;
+  }
+}
+
+// A flat model seen by the automatic camera: face-on along the axis it is flat in, so that
+// its polygon covers the middle of the image instead of standing edge-on.
+TEST(ObjLoader, TheAutomaticCameraSeesAFlatModelFaceOn) {
+  TempFolder dir;
+  const struct {
+    const char* name;
+    const char* obj;
+    glm::vec3 toward_eye;
+  } cases[] = {
+      {"x.obj", "v 3 0 0\nv 3 2 0\nv 3 2 1\nv 3 0 1\nf 1 2 3 4\n", {1, 0, 0}},
+      {"y.obj", "v 0 -1 0\nv 2 -1 0\nv 2 -1 1\nv 0 -1 1\nf 1 2 3 4\n", {0, 1, 0}},
+      {"z.obj", "v 0 0 5\nv 2 0 5\nv 2 1 5\nv 0 1 5\nf 1 2 3 4\n", {0, 0, 1}},
+      // A near-cube (the bunny's proportions) keeps the view along z.
+      {"box.obj", "v -1 -1 -0.78\nv 1 1 0.78\nv 1 -1 0\nf 1 2 3\n", {0, 0, 1}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.name);
+    Scene scene = load_scene(dir.write(c.name, c.obj));
+    scene.camera.width = 64;
+    scene.camera.height = 64;
+    const glm::vec3 view = glm::normalize(scene.camera.eye - scene.camera.target);
+    EXPECT_NEAR(glm::dot(view, c.toward_eye), 1.0f, 1e-6f);
+    const Camera camera(scene.camera);
+    // The middle of the model projects to the middle of the image, its corners apart.
+    const glm::vec2 centre = camera.project_to_raster(scene.bounds().center());
+    EXPECT_NEAR(centre.x, 32.0f, 1e-3f);
+    EXPECT_NEAR(centre.y, 32.0f, 1e-3f);
+    const glm::vec2 lo = camera.project_to_raster(scene.bounds().lo);
+    const glm::vec2 hi = camera.project_to_raster(scene.bounds().hi);
+    EXPECT_GT(std::abs(hi.x - lo.x) * std::abs(hi.y - lo.y), 1.0f) << "seen edge-on";
   }
 }
 
