@@ -196,6 +196,10 @@ Scene load_json_scene(const std::string& path, LoadWarnings& warnings) {
         Material override_material;
         override_material.name = f.string("name", "meshes[" + std::to_string(i) + "]");
         override_material.kd = f.vec3("kd", override_material.kd, 0.0, 1e6);
+        if (glm::any(glm::greaterThan(override_material.kd, glm::vec3(1.0f))))
+          warnings.add(path, 0,
+                       f.path("kd") + ": a diffuse reflectance above 1 reflects more light " +
+                           "than reaches it; drawn as given, brighter than any real surface");
         override_material.ks = f.vec3("ks", override_material.ks, 0.0, 1e6);
         override_material.ns = f.number("ns", override_material.ns, 1e-3, 1e6);
         part.materials.assign(1, override_material);
@@ -236,6 +240,8 @@ Scene load_json_scene(const std::string& path, LoadWarnings& warnings) {
           const glm::vec3 d = l.vec3("direction", light.direction);
           if (!(glm::length(d) > 0.0f)) l.fail("must not be zero", "direction");
           light.direction = glm::normalize(d);
+        } else if (type.empty()) {
+          l.fail("a light needs a type: \"point\" or \"directional\"", "type");
         } else {
           l.fail("expected \"point\" or \"directional\", got \"" + type + "\"", "type");
         }

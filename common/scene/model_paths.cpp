@@ -57,4 +57,17 @@ std::optional<std::filesystem::path> find_model_file(const std::filesystem::path
   return std::nullopt;
 }
 
+std::optional<std::filesystem::path> find_foreign_model_file(const std::filesystem::path& folder,
+                                                             const std::string& name) {
+  std::string slashed = name;
+  std::replace(slashed.begin(), slashed.end(), '\\', '/');
+  // "C:/..." is a Windows absolute path; on this system it reads as relative.
+  const bool drive = slashed.size() > 2 && std::isalpha(static_cast<unsigned char>(slashed[0])) &&
+                     slashed[1] == ':' && slashed[2] == '/';
+  if (!drive && !std::filesystem::path(slashed).is_absolute()) return std::nullopt;
+  const std::string file = std::filesystem::path(slashed).filename().string();
+  if (file.empty()) return std::nullopt;
+  return find_model_file(folder, file);
+}
+
 }  // namespace rvr

@@ -14,4 +14,10 @@ namespace rvr {
 std::optional<std::filesystem::path> find_model_file(const std::filesystem::path& folder,
                                                      const std::string& name);
 
+// A path written on another machine ("C:\Users\me\wood.png", "/home/me/wood.png") that is
+// not here: its file name alone, found beside the naming file as Blender's importer and
+// others do; nullopt for a relative name or one that is not found there either.
+std::optional<std::filesystem::path> find_foreign_model_file(const std::filesystem::path& folder,
+                                                             const std::string& name);
+
 }  // namespace rvr

@@ -41,7 +41,8 @@ struct MtlMaterial {
 // Every material of every `mtllib`, in order. A library name may hold spaces ("mtllib my
 // materials.mtl"); only when no file has the whole name is it read as several names.
 std::vector<MtlMaterial> read_material_libraries(const std::string& obj_path,
-                                                 const ObjTextFacts& facts) {
+                                                 const ObjTextFacts& facts,
+                                                 LoadWarnings& warnings) {
   std::vector<MtlMaterial> out;
   std::vector<std::string> read;  // each library once
   for (const ObjTextFacts::Statement& library : facts.material_libraries) {
@@ -63,7 +64,8 @@ std::vector<MtlMaterial> read_material_libraries(const std::string& obj_path,
     for (const std::filesystem::path& file : files) {
       if (std::find(read.begin(), read.end(), file.string()) != read.end()) continue;
       read.push_back(file.string());
-      validate_mtl_text(file.string());
+      for (const ObjTextFacts::Statement& w : validate_mtl_text(file.string()))
+        warnings.add(file.string(), w.line, w.argument);
       const std::unique_ptr<std::istream> in = open_model_text(file.string());
       std::vector<tinyobj::material_t> materials;
       std::map<std::string, int> index;
@@ -95,6 +97,22 @@ std::map<std::string, uint32_t> append_materials(const std::vector<MtlMaterial>&
       auto texture = find_model_file(folder_of(mtl_path), src.diffuse_texname);
       if (!texture) texture = find_model_file(folder_of(obj_path), src.diffuse_texname);
       if (!texture) {
+        texture = find_foreign_model_file(folder_of(mtl_path), src.diffuse_texname);
+        if (!texture) texture = find_foreign_model_file(folder_of(obj_path), src.diffuse_texname);
+        if (texture)
+          warnings.add(mtl_path, 0,
+                       "material '" + src.name + "': texture path '" + src.diffuse_texname +
+                           "' is not on this machine; using " + texture->string() +
+                           ", the file of that name beside the model");
+      }
+      const tinyobj::texture_option_t& option = src.diffuse_texopt;
+      if (option.scale[0] != 1 || option.scale[1] != 1 || option.scale[2] != 1 ||
+          option.origin_offset[0] != 0 || option.origin_offset[1] != 0 ||
+          option.origin_offset[2] != 0)
+        warnings.add(mtl_path, 0,
+                     "material '" + src.name + "': map_Kd's -s and -o (texture scale and " +
+                         "offset) are not applied; the texture is drawn unscaled");
+      if (!texture) {
         warnings.add(mtl_path, 0,
                      "material '" + src.name + "': texture '" + src.diffuse_texname +
                          "' not found; its Kd is used");
@@ -123,12 +141,13 @@ std::map<std::string, uint32_t> load_materials(const std::string& path, const Ob
         "has no faces (" + std::to_string(facts.positions) + " vertices): nothing to render");
   if (facts.triangles >= kNoTriangle)
     throw_input_error(path, 0, "too many triangles for 32-bit ids");
+  for (const ObjTextFacts::Statement& w : facts.warnings) warnings.add(path, w.line, w.argument);
   if (facts.lines_and_points > 0)
     warnings.add(
         path, 0,
         std::to_string(facts.lines_and_points) + " line and point statements (l, p) are not drawn");
   const std::map<std::string, uint32_t> index_of =
-      append_materials(read_material_libraries(path, facts), path, scene, warnings);
+      append_materials(read_material_libraries(path, facts, warnings), path, scene, warnings);
   // A material the libraries lack would be a silently wrong image; with no library at all,
   // the file was exported without one, and the default material is what it can have.
   for (const ObjTextFacts::Statement& used : facts.materials_used) {

@@ -1,10 +1,12 @@
 #include "common/scene/obj_text.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <sstream>
 #include <string_view>
 #include <vector>
@@ -42,6 +44,7 @@ std::string_view without_plus(std::string_view word) {
 
 struct Checker {
   const std::string& path;
+  const char* kind;  // "OBJ" or "MTL", for the message about bytes that are not text
   int line = 0;
   long long positions = 0, normals = 0, uvs = 0;
 
@@ -75,6 +78,9 @@ struct Checker {
   ObjCorner vertex_reference(std::string_view ref) const {
     // v, v/vt, v//vn or v/vt/vn
     ObjCorner corner;
+    if (std::count(ref.begin(), ref.end(), '/') > 2)
+      fail("face corner '" + std::string(ref) +
+           "' has more than three parts: a corner is v, v/vt, v//vn or v/vt/vn");
     const size_t a = ref.find('/');
     corner.position = index(ref.substr(0, a), positions, "vertex");
     if (a == std::string_view::npos) return corner;
@@ -93,7 +99,7 @@ struct Checker {
       if (u < 0x20 && u != '\t' && u != '\r' && u != '\v' && u != '\f') {
         char hex[8];
         std::snprintf(hex, sizeof hex, "0x%02x", u);
-        fail(std::string("byte ") + hex + " is not text: this is not an OBJ file");
+        fail(std::string("byte ") + hex + " is not text: this is not an " + kind + " file");
       }
     }
   }
@@ -146,6 +152,24 @@ std::string utf8_from_utf16(const std::string& bytes, size_t begin, bool big_end
   return out;
 }
 
+// The lines of one '\n'-ended piece of text: split again at each CR, so that a file with
+// CR-only line ends (classic Mac OS) reads line by line; a CR before the end (CRLF) ends the
+// line without making another.
+template <class Line>
+void for_each_line(const std::string& text, Line&& line) {
+  size_t start = 0;
+  while (true) {
+    const size_t cr = text.find('\r', start);
+    if (cr == std::string::npos) {
+      line(std::string_view(text).substr(start));
+      return;
+    }
+    line(std::string_view(text).substr(start, cr - start));
+    start = cr + 1;
+    if (start == text.size()) return;
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<std::istream> open_model_text(const std::string& path) {
@@ -174,25 +198,29 @@ std::unique_ptr<std::istream> open_model_text(const std::string& path) {
 
 ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
   const std::unique_ptr<std::istream> in = open_model_text(path);
-  Checker check{path};
+  Checker check{path, "OBJ"};
   ObjTextFacts facts;
   std::string text;
   std::vector<ObjCorner> corners;
   bool any_byte = false;
+  uint64_t coloured_vertices = 0;
+  int first_coloured_line = 0;
   auto vec3 = [&](const std::vector<std::string_view>& words) {
     return glm::vec3(float(check.number(words[1])), float(check.number(words[2])),
                      float(check.number(words[3])));
   };
-  while (std::getline(*in, text)) {
+  auto statement = [&](std::string_view line) {
     ++check.line;
-    any_byte = true;
-    check.text_only(text);
-    const std::string_view code = std::string_view(text).substr(0, text.find('#'));
+    check.text_only(line);
+    const std::string_view code = line.substr(0, line.find('#'));
     const auto words = split_words(code);
-    if (words.empty()) continue;
+    if (words.empty()) return;
     const std::string_view key = words[0];
     if (key == "v") {
-      if (words.size() < 4 || words.size() > 7) check.fail("a vertex needs x y z");
+      if (words.size() != 4 && words.size() != 5 && words.size() != 7)
+        check.fail("a vertex is 'v x y z', 'v x y z w' or 'v x y z r g b'; this one has " +
+                   std::to_string(words.size() - 1) + " numbers");
+      if (words.size() == 7 && coloured_vertices++ == 0) first_coloured_line = check.line;
       glm::dvec3 p;
       for (int k = 1; k <= 3; ++k)
         if (std::abs(p[k - 1] = check.number(words[k])) > kMaxCoordinate)
@@ -234,9 +262,19 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
     } else if (key == "l" || key == "p") {
       ++facts.lines_and_points;
     }
+  };
+  while (std::getline(*in, text)) {
+    any_byte = true;
+    for_each_line(text, statement);
   }
   if (in->bad()) throw_input_error(path, 0, "read error");
   if (!any_byte) throw_input_error(path, 0, "is empty: no faces to render");
+  if (coloured_vertices > 0)
+    facts.warnings.push_back(
+        {std::to_string(coloured_vertices) +
+             " vertices carry colours (v x y z r g b), which rvr does not draw: their "
+             "material's colour is used",
+         first_coloured_line});
   facts.positions = uint64_t(check.positions);
   return facts;
 }
@@ -246,26 +284,47 @@ ObjTextFacts validate_obj_text(const std::string& path) {
   return read_obj_text(path, none);
 }
 
-void validate_mtl_text(const std::string& path) {
+std::vector<ObjTextFacts::Statement> validate_mtl_text(const std::string& path) {
   const std::unique_ptr<std::istream> in = open_model_text(path);
-  Checker check{path};
+  Checker check{path, "MTL"};
+  std::vector<ObjTextFacts::Statement> warnings;
+  std::map<std::string, int, std::less<>> defined_at;  // material name -> its newmtl line
   std::string text;
-  while (std::getline(*in, text)) {
+  auto statement = [&](std::string_view line) {
     ++check.line;
-    check.text_only(text);
-    const auto words = split_words(std::string_view(text).substr(0, text.find('#')));
-    if (words.empty()) continue;
+    check.text_only(line);
+    const std::string_view code = line.substr(0, line.find('#'));
+    const auto words = split_words(code);
+    if (words.empty()) return;
     const std::string_view key = words[0];
+    if (key == "newmtl") {
+      const std::string name(trimmed(code.substr(code.find(key) + key.size())));
+      const auto [it, first] = defined_at.emplace(name, check.line);
+      if (!first)
+        warnings.push_back({"material '" + name + "' is defined again (first at line " +
+                                std::to_string(it->second) + "); the first definition is used",
+                            check.line});
+      return;
+    }
     const bool colour = key == "Ka" || key == "Kd" || key == "Ks" || key == "Ke" || key == "Tf";
     const bool scalar = key == "Ns" || key == "Ni" || key == "d" || key == "Tr" || key == "illum";
-    if (!colour && !scalar) continue;
+    if (!colour && !scalar) return;
     if (words.size() < 2 || words.size() > (colour ? 4u : 2u))
       check.fail(std::string(key) + (colour ? " needs r [g b]" : " needs one number"));
     for (size_t k = 1; k < words.size(); ++k)
       if (check.number(words[k]) < 0.0)
         check.fail(std::string(key) + " " + std::string(words[k]) + " is negative");
-  }
+    // A colour is "r g b", or "r" for grey; of two numbers, tinyobjloader reads blue as 0.
+    if (colour && words.size() == 3)
+      warnings.push_back({std::string(key) + " " + std::string(words[1]) + " " +
+                              std::string(words[2]) + " has two numbers; read as " +
+                              std::string(words[1]) + " " + std::string(words[2]) +
+                              " 0 (a colour is r g b, or r for grey)",
+                          check.line});
+  };
+  while (std::getline(*in, text)) for_each_line(text, statement);
   if (in->bad()) throw_input_error(path, 0, "read error");
+  return warnings;
 }
 
 }  // namespace rvr

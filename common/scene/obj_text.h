@@ -49,6 +49,8 @@ struct ObjTextFacts {
   uint64_t faces = 0;
   uint64_t triangles = 0;         // a face of n vertices makes n - 2
   uint64_t lines_and_points = 0;  // l and p statements, which are not drawn
+  // What the file holds that rvr does not draw, as a message and the line it starts at.
+  std::vector<Statement> warnings;
 };
 
 // Reads an OBJ file's v, vn, vt, f, usemtl and mtllib statements (others are skipped),
@@ -62,8 +64,10 @@ ObjTextFacts validate_obj_text(const std::string& path);  // the same with no vi
 
 // Checks an MTL file's numbers (Ka, Kd, Ks, Ke, Tf, Ns, Ni, d, Tr, illum) before
 // tinyobjloader reads it: each must be finite and not negative, else an InputError naming
-// the file and line (a Kd of nan would draw black).
-void validate_mtl_text(const std::string& path);
+// the file and line (a Kd of nan would draw black). Returns what loads with a warning: a
+// colour of two numbers ("Kd 1 0", read with blue 0), a material defined twice (the first
+// definition is used).
+std::vector<ObjTextFacts::Statement> validate_mtl_text(const std::string& path);
 
 // An OBJ or MTL file's text as UTF-8 without a byte-order mark: the file itself when it is
 // UTF-8, else its decoded text in memory. UTF-16 is recognised by its byte-order mark, or

@@ -37,7 +37,10 @@ CameraParams frame_scene(const Bounds& bounds, const std::string& source) {
     throw_input_error(source, 0,
                       "every vertex lies at one point (" + number_text(p.x) + ", " +
                           number_text(p.y) + ", " + number_text(p.z) +
-                          "): the scene has no extent to frame");
+                          ") as 32-bit floats: the scene has no extent to frame (vertices "
+                          "that differ by less than a float's precision, about 1 part in 1e7 "
+                          "of their distance from the origin, become one point; move the model "
+                          "nearer the origin)");
   }
   const CameraParams camera = frame_bounds(bounds);
   try {

@@ -1,6 +1,9 @@
 #include "common/util/error.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace rvr {
 
@@ -23,6 +26,14 @@ std::string number_text(double value) {
   char buffer[32];
   std::snprintf(buffer, sizeof buffer, "%g", value);
   return buffer;
+}
+
+std::string float_text(float value) {
+  const std::string text = number_text(value);
+  if (std::strtof(text.c_str(), nullptr) == value || !std::isfinite(value)) return text;
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
 }
 
 }  // namespace rvr

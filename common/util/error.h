@@ -29,5 +29,8 @@ std::string located_message(std::string_view file, int line, std::string_view me
 
 // A number as a message shows it: 1e-30 stays 1e-30 (std::to_string would print 0.000000).
 std::string number_text(double value);
+// The same for a float, with as many digits as it takes to name that float alone: a value
+// compared with a limit (near 9.9999997e-07 against 1e-06) never prints as the limit.
+std::string float_text(float value);
 
 }  // namespace rvr

@@ -30,13 +30,20 @@ Camera::Camera(const CameraParams& p) : params_(p) {
   if (!(p.near > 0.0f && p.far > p.near && std::isfinite(p.far)))
     throw_input_error("camera: need 0 < near < far, got near " + number_text(p.near) + ", far " +
                       number_text(p.far));
-  if (p.near < kMinNear || double(p.far) / double(p.near) > kMaxDepthRatio)
-    throw_input_error("camera: near " + number_text(p.near) + " and far " + number_text(p.far) +
-                      " span too much depth: need near >= 1e-6 and far / near <= 1e8");
+  // In float, as near is held: the float nearest 1e-6 lies just below it, and a near of
+  // 1e-6 (the automatic camera's floor for the smallest scenes) must pass.
+  if (p.near < float(kMinNear) || double(p.far) / double(p.near) > kMaxDepthRatio)
+    throw_input_error("camera: near " + float_text(p.near) + " and far " + float_text(p.far) +
+                      " span too much depth: need near >= " + number_text(kMinNear) +
+                      " and far / near <= " + number_text(kMaxDepthRatio));
   if (p.width < 1 || p.height < 1)
     throw_input_error("camera: image size must be at least 1x1, got " + std::to_string(p.width) +
                       "x" + std::to_string(p.height));
 
+  if (!(glm::length(p.up) > 0.0f))
+    throw_input_error(
+        "camera: up is (0, 0, 0); it must be a direction, the one that points up "
+        "in the image");
   forward_d_ = glm::normalize(glm::dvec3(p.target) - glm::dvec3(p.eye));
   const glm::dvec3 side = glm::cross(forward_d_, glm::dvec3(p.up));
   if (!(glm::length(side) > 1e-6 * glm::length(glm::dvec3(p.up))))

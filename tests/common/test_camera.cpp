@@ -4,6 +4,7 @@
 #include <cmath>
 #include <random>
 
+#include "common/scene/scene.h"
 #include "common/util/error.h"
 #include "common/view/camera.h"
 
@@ -128,6 +129,30 @@ TEST(Camera, NearAndFarAreInTheProjectionToo) {
   };
   EXPECT_NEAR(ndc_z(0.5f), -1.0f, 1e-5f);
   EXPECT_NEAR(ndc_z(10.0f), 1.0f, 1e-5f);
+}
+
+// The depth-range rule holds as written for the floats a camera holds: a near of 1e-6 (whose
+// float lies just below 1e-6) passes, and a scene small enough that the automatic camera's
+// near reaches that floor can be framed.
+TEST(Camera, ANearOfExactlyTheMinimumIsAccepted) {
+  CameraParams p;
+  p.near = 1e-6f;
+  p.far = 1.0f;
+  EXPECT_NO_THROW((void)Camera(p));
+  Bounds tiny;
+  tiny.grow(glm::vec3(0.0f));
+  tiny.grow(glm::vec3(1e-7f, 1e-7f, 1e-7f));
+  EXPECT_NO_THROW((void)Camera(frame_bounds(tiny)));
+  p.near = 9.99e-7f;
+  try {
+    (void)Camera(p);
+    ADD_FAILURE() << "near 9.99e-7 passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("near 9.99e-07 and far 1 span too much depth: need "
+                                         "near >= 1e-06"),
+              std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(Camera, DegenerateCamerasAreInputErrors) {

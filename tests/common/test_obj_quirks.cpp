@@ -150,6 +150,59 @@ TEST(ObjQuirks, WindowsSeparatorsAndOtherCaseFindTheTexture) {
   EXPECT_TRUE(scene.warnings.empty());
 }
 
+TEST(ObjQuirks, AbsoluteTexturePathsFromAnotherMachineFallBackToTheFileBesideIt) {
+  TempFolder dir;
+  write_image(dir.path("wood.png"), Image{1, 1, {glm::vec3(1, 0, 0)}});
+  for (const char* written : {"C:\\Users\\me\\Desktop\\wood.png", "/home/me/models/wood.png"}) {
+    SCOPED_TRACE(written);
+    dir.write("a.mtl", std::string("newmtl wood\nmap_Kd ") + written + "\n");
+    const std::string obj =
+        dir.write("a.obj", std::string("mtllib a.mtl\nusemtl wood\n") + kTexturedTriangle);
+    const Scene scene = load_scene(obj);
+    ASSERT_EQ(scene.textures.size(), 1u);
+    EXPECT_EQ(scene.textures[0].texels[0], glm::vec3(1, 0, 0));
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("is not on this machine; using "), std::string::npos)
+        << scene.warnings[0];
+    expect_input_error([&] { load_scene(obj, LoadOptions{true}); }, {"not on this machine"});
+  }
+  // A relative name that is not there stays a missing texture.
+  dir.write("b.mtl", "newmtl wood\nmap_Kd textures/nowhere/wood.png\n");
+  const Scene missing = load_scene(
+      dir.write("b.obj", std::string("mtllib b.mtl\nusemtl wood\n") + kTexturedTriangle));
+  EXPECT_TRUE(missing.textures.empty());
+}
+
+TEST(ObjQuirks, CrOnlyLineEndsReadLineByLine) {
+  TempFolder dir;
+  const Scene scene =
+      load_scene(dir.write("cr.obj", "v 0 0 0\rv 1 0 0\rv 0 1 0\rv 1 1 0\rf 1 2 3\rf 2 4 3\r"));
+  EXPECT_EQ(scene.mesh.triangle_count(), 2u);
+  // CRLF ends one line each, not two.
+  expect_input_error(
+      [&] { load_scene(dir.write("crlf.obj", "v 0 0 0\r\nv 1 0 0\r\nv 0 1 x\r\nf 1 2 3\r\n")); },
+      {"crlf.obj:3:"});
+}
+
+TEST(ObjQuirks, WhatIsNotDrawnIsAWarningNamingTheLine) {
+  TempFolder dir;
+  dir.write("m.mtl", "newmtl a\nKd 1 0\nnewmtl a\nKd 0 1 0\n");
+  const std::string obj =
+      dir.write("m.obj", std::string("mtllib m.mtl\nusemtl a\nv 0 0 0 1 0 0\nv 1 0 0 1 0 0\n") +
+                             "v 0 1 0\nf 1 2 3\n");
+  const Scene scene = load_scene(obj);
+  // The first definition of 'a' is used, with blue read as 0.
+  EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd, glm::vec3(1, 0, 0));
+  ASSERT_EQ(scene.warnings.size(), 3u);
+  std::string all;
+  for (const std::string& w : scene.warnings) all += w + "\n";
+  EXPECT_NE(all.find("m.obj:3: 2 vertices carry colours"), std::string::npos) << all;
+  EXPECT_NE(all.find("m.mtl:2: Kd 1 0 has two numbers; read as 1 0 0"), std::string::npos) << all;
+  EXPECT_NE(all.find("m.mtl:3: material 'a' is defined again (first at line 1)"), std::string::npos)
+      << all;
+  expect_input_error([&] { load_scene(obj, LoadOptions{true}); }, {"--strict"});
+}
+
 TEST(ObjQuirks, NamesWithSpacesLoad) {
   TempFolder dir;
   write_image(dir.path("my wood.png"), Image{1, 1, {glm::vec3(0, 1, 0)}});
