@@ -6,6 +6,7 @@
 #include <atomic>
 #include <cassert>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -78,6 +79,44 @@ void untrack(int slot) {
 
 std::string system_reason(int errno_value) { return std::strerror(errno_value); }
 
+// The file a symbolic link leads to, through every link on the way (relative links from their
+// own folder); `path` itself when it is no link.
+fs::path through_links(fs::path path) {
+  std::error_code ec;
+  for (int hop = 0; hop < 40 && fs::is_symlink(fs::symlink_status(path, ec)); ++hop) {
+    const fs::path next = fs::read_symlink(path, ec);
+    if (ec) break;
+    path = next.is_absolute() ? next : path.parent_path() / next;
+  }
+  return path;
+}
+
+// ".NAME.tmp-PID-N" temporaries of `destination` whose process is gone: left by a SIGKILL or
+// a crash. One written in the last minute is kept, as its writer may run on another machine
+// that shares the folder.
+void remove_stale_temporaries(const fs::path& destination) {
+  const std::string prefix = "." + destination.filename().string() + ".tmp-";
+  const fs::path folder = destination.parent_path().empty() ? "." : destination.parent_path();
+  std::error_code ec;
+  for (const fs::directory_entry& entry : fs::directory_iterator(folder, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (!name.starts_with(prefix)) continue;
+    const std::string rest = name.substr(prefix.size());  // "PID-N"
+    const size_t dash = rest.find('-');
+    if (dash == 0 || dash == std::string::npos) continue;
+    pid_t pid = 0;
+    try {
+      pid = pid_t(std::stol(rest.substr(0, dash)));
+    } catch (const std::exception&) {
+      continue;
+    }
+    if (pid <= 0 || pid == ::getpid() || ::kill(pid, 0) == 0 || errno != ESRCH) continue;
+    const auto written = fs::last_write_time(entry.path(), ec);
+    if (ec || fs::file_time_type::clock::now() - written < std::chrono::minutes(1)) continue;
+    fs::remove(entry.path(), ec);
+  }
+}
+
 }  // namespace
 
 // Step 2: what can be refused before any work.
@@ -134,23 +173,36 @@ OutputFile::OutputFile(std::string target) : target_(std::move(target)) {
   if (ec)
     throw_input_error(target_, 0,
                       "cannot make folder " + path.parent_path().string() + ": " + ec.message());
-  static std::atomic<unsigned> counter{0};
-  temporary_ = (path.parent_path() / ("." + path.filename().string() + ".tmp-" +
-                                      std::to_string(::getpid()) + "-" + std::to_string(counter++)))
-                   .string();
+  const fs::path destination = through_links(path);
+  destination_ = destination.string();
+  remove_stale_temporaries(destination);
   install_signal_handlers();
-  // Tracked before it exists, so that no moment has it on disk and unknown to the handler.
-  slot_ = track(fs::absolute(temporary_, ec).string());
-  if (slot_ < 0)
-    throw_input_error(target_, 0,
-                      "too many outputs at once, or a path over " + std::to_string(kMaxPathBytes) +
-                          " bytes, for the signal handler's table");
-  const int fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
-  if (fd < 0) {
+  static std::atomic<unsigned> counter{0};
+  int fd = -1;
+  // A name taken already (a temporary of an earlier process that had this one's id) is
+  // skipped for the next.
+  for (int attempt = 0; fd < 0 && attempt < 100; ++attempt) {
+    temporary_ =
+        (destination.parent_path() / ("." + destination.filename().string() + ".tmp-" +
+                                      std::to_string(::getpid()) + "-" + std::to_string(counter++)))
+            .string();
+    // Tracked before it exists, so that no moment has it on disk and unknown to the handler.
+    slot_ = track(fs::absolute(temporary_, ec).string());
+    if (slot_ < 0)
+      throw_input_error(target_, 0,
+                        "too many outputs at once, or a path over " +
+                            std::to_string(kMaxPathBytes) +
+                            " bytes, for the signal handler's table");
+    fd = ::open(temporary_.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0666);
+    if (fd >= 0) break;
     const int error = errno;
     untrack(slot_);
-    throw_input_error(target_, 0, "cannot create " + temporary_ + ": " + system_reason(error));
+    slot_ = -1;
+    if (error != EEXIST)
+      throw_input_error(target_, 0, "cannot create " + temporary_ + ": " + system_reason(error));
   }
+  if (fd < 0)
+    throw_input_error(target_, 0, "cannot create a temporary beside it: every name is taken");
   created_ = true;
   stream_ = ::fdopen(fd, "wb");
   if (!stream_) {
@@ -193,7 +245,7 @@ void OutputFile::close() {
 
 void OutputFile::commit() {
   close();
-  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+  if (::rename(temporary_.c_str(), destination_.c_str()) != 0) {
     const int error = errno;
     fail("cannot rename " + temporary_ + " onto it: " + system_reason(error));
   }

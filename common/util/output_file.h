@@ -8,6 +8,11 @@
 //
 // A command with several outputs writes them all as temporaries and renames them only when
 // the last one is closed (OutputBatch), so an error before the renames leaves none of them.
+//
+// A target that is a symbolic link is written through: the file it points to is replaced,
+// and the link stays. A process killed beyond any handler (SIGKILL, a power cut) leaves its
+// temporary behind; the next output to the same target removes the temporaries of processes
+// that no longer run.
 #include <cstdio>
 #include <memory>
 #include <span>
@@ -54,6 +59,7 @@ class OutputFile {
   void discard() noexcept;
 
   std::string target_, temporary_;
+  std::string destination_;  // what the rename replaces: the target, or the file it links to
   std::FILE* stream_ = nullptr;
   int slot_ = -1;        // in the signal handler's table of temporaries
   int first_errno_ = 0;  // the first failed write's, reported by close()

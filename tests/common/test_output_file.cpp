@@ -1,8 +1,12 @@
 // Outputs are whole or absent (common/util/output_file.h): a temporary beside the target, renamed
 // when closed; on an error or a signal, nothing is left behind.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
 #include <filesystem>
@@ -44,6 +48,55 @@ TEST(OutputFile, TheTemporaryIsBesideTheTargetAndGoneWithoutCommit) {
   }
   EXPECT_EQ(read_file(dir.path("a.txt")), "old");
   EXPECT_EQ(dir.files(), Names{"a.txt"});
+}
+
+// A process id that no process has now: a child that has already ended.
+pid_t ended_process() {
+  const pid_t child = ::fork();
+  if (child == 0) ::_exit(0);
+  ::waitpid(child, nullptr, 0);
+  return child;
+}
+
+TEST(OutputFile, TemporariesOfEndedProcessesAreRemovedByTheNextWrite) {
+  TempFolder dir;
+  namespace fs = std::filesystem;
+  const std::string dead = std::to_string(ended_process());
+  const std::string mine = std::to_string(::getpid());
+  const auto make = [&](const std::string& name, bool old) {
+    write_file(dir.path(name + ".keep"), "x");  // written whole, then renamed to the name
+    fs::rename(dir.path(name + ".keep"), dir.path(name));
+    if (old)
+      fs::last_write_time(dir.path(name),
+                          fs::file_time_type::clock::now() - std::chrono::minutes(5));
+  };
+  make(".a.txt.tmp-" + dead + "-0", true);   // a SIGKILLed writer's: removed
+  make(".a.txt.tmp-" + dead + "-1", false);  // just written: maybe another machine's, kept
+  make(".a.txt.tmp-" + mine + "-9", true);   // this process's own: kept, and skipped
+
+  make(".a.txt.tmp-1-0", true);             // pid 1 runs: kept
+  make(".b.txt.tmp-" + dead + "-0", true);  // another target's: kept
+  write_file(dir.path("a.txt"), "new");
+  Names kept{".a.txt.tmp-" + dead + "-1", ".a.txt.tmp-1-0", ".a.txt.tmp-" + mine + "-9",
+             ".b.txt.tmp-" + dead + "-0", "a.txt"};
+  std::sort(kept.begin(), kept.end());
+  EXPECT_EQ(dir.files(), kept);
+}
+
+TEST(OutputFile, ASymbolicLinkIsWrittenThrough) {
+  TempFolder dir;
+  namespace fs = std::filesystem;
+  fs::create_directories(dir.path("real"));
+  write_file(dir.path("real/a.txt"), "old");
+  fs::create_symlink("real/a.txt", dir.path("link.txt"));
+  write_file(dir.path("link.txt"), "new");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir.path("link.txt"))));
+  EXPECT_EQ(read_file(dir.path("real/a.txt")), "new");
+  // A link to a file not made yet makes that file.
+  fs::create_symlink("real/b.txt", dir.path("dangling.txt"));
+  write_file(dir.path("dangling.txt"), "made");
+  EXPECT_EQ(read_file(dir.path("real/b.txt")), "made");
+  EXPECT_TRUE(fs::is_symlink(fs::symlink_status(dir.path("dangling.txt"))));
 }
 
 TEST(OutputFile, AFullFilesystemFailsNamingTheTargetAndLeavesNothing) {
