@@ -13,15 +13,6 @@
 
 namespace rvr::gl {
 
-namespace {
-
-template <class T>
-size_t bytes_of(const std::vector<T>& v) {
-  return v.size() * sizeof(T);
-}
-
-}  // namespace
-
 void check_gl_settings(const ContextLock& lock, const RenderSettings& settings) {
   check_render_settings(settings);  // size, spp, threads
   if (settings.shadows)
@@ -128,8 +119,8 @@ GlFrame::GlFrame(const ContextLock& lock, const Scene& scene, const RenderSettin
 
 void GlFrame::upload(const Scene& scene, const Camera& camera, const std::vector<uint32_t>* kept) {
   const TriangleMesh& mesh = scene.mesh;
-  buffers_.add(unit::kIndices, GL_R32UI, mesh.indices.data(), bytes_of(mesh.indices));
-  buffers_.add(unit::kPositions, GL_RGB32F, mesh.positions.data(), bytes_of(mesh.positions));
+  buffers_.add(unit::kIndices, GL_R32UI, mesh.indices);
+  buffers_.add(unit::kPositions, GL_RGB32F, mesh.positions);
   // Each vertex's clip position in raster:tiled's float arithmetic (raster/setup.cpp), not
   // the shader's: llvmpipe rounds its own matrix product otherwise (its multiplies and adds
   // in another order, some fused), and a vertex next to a half fixed unit then snaps to the
@@ -142,11 +133,14 @@ void GlFrame::upload(const Scene& scene, const Camera& camera, const std::vector
     clip[v].x *= to_guard_band;
     clip[v].y *= to_guard_band;
   }
-  buffers_.add(unit::kClipPositions, GL_RGBA32F, clip.data(), bytes_of(clip));
-  buffers_.add(unit::kNormals, GL_RGB32F, mesh.normals.data(), bytes_of(mesh.normals));
-  buffers_.add(unit::kUvs, GL_RG32F, mesh.uvs.data(), bytes_of(mesh.uvs));
+  buffers_.add(unit::kClipPositions, GL_RGBA32F, clip);
+  buffers_.add(unit::kNormals, GL_RGB32F, mesh.normals);
+  buffers_.add(unit::kUvs, GL_RG32F, mesh.uvs);
   buffers_.add_materials(scene);
-  buffers_.add(unit::kKept, GL_R32UI, kept ? kept->data() : nullptr, kept ? bytes_of(*kept) : 0);
+  if (kept)
+    buffers_.add(unit::kKept, GL_R32UI, *kept);
+  else
+    buffers_.add(unit::kKept, GL_R32UI, nullptr, 0);
   check_gl("uploading the scene");
 }
 

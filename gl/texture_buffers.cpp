@@ -8,13 +8,6 @@
 
 namespace rvr::gl {
 
-namespace {
-template <class T>
-size_t bytes_of(const std::vector<T>& v) {
-  return v.size() * sizeof(T);
-}
-}  // namespace
-
 void TextureBuffers::add(int unit, GLenum format, const void* data, size_t bytes) {
   static const std::array<uint32_t, 4> kZero{};
   if (bytes == 0) {
@@ -35,22 +28,21 @@ void TextureBuffers::add(int unit, GLenum format, const void* data, size_t bytes
 }
 
 void TextureBuffers::add_materials(const Scene& scene) {
-  add(unit::kTriangleMaterials, GL_R32UI, scene.mesh.materials.data(),
-      bytes_of(scene.mesh.materials));
+  add(unit::kTriangleMaterials, GL_R32UI, scene.mesh.materials);
   std::vector<glm::vec4> materials;  // (kd, ns), (ks, texture index)
   for (const Material& m : scene.materials) {
     materials.emplace_back(m.kd, m.ns);
     materials.emplace_back(m.ks, float(m.kd_texture));
   }
-  add(unit::kMaterials, GL_RGBA32F, materials.data(), bytes_of(materials));
+  add(unit::kMaterials, GL_RGBA32F, materials);
   std::vector<glm::ivec4> table;  // (first texel, width, height, 0)
   std::vector<glm::vec3> texels;
   for (const Texture& t : scene.textures) {
     table.emplace_back(int(texels.size()), t.width, t.height, 0);
     texels.insert(texels.end(), t.texels.begin(), t.texels.end());
   }
-  add(unit::kTextureTable, GL_RGBA32I, table.data(), bytes_of(table));
-  add(unit::kTexels, GL_RGB32F, texels.data(), bytes_of(texels));
+  add(unit::kTextureTable, GL_RGBA32I, table);
+  add(unit::kTexels, GL_RGB32F, texels);
 }
 
 void TextureBuffers::bind() const {

@@ -22,6 +22,11 @@ class TextureBuffers {
   // `bytes` of `data` as texture buffer `unit` in `format` (one zero texel when empty: GL has
   // no empty texture buffer to bind, and nothing reads it).
   void add(int unit, GLenum format, const void* data, size_t bytes);
+  // The whole of `values` so.
+  template <class T, class Allocator>
+  void add(int unit, GLenum format, const std::vector<T, Allocator>& values) {
+    add(unit, format, values.data(), values.size() * sizeof(T));
+  }
   // Per triangle its material; per material (kd, ns), (ks, texture index); per texture
   // (first texel, width, height); every texture's texels.
   void add_materials(const Scene& scene);

@@ -105,6 +105,19 @@ struct Checker {
   }
 };
 
+// One line of an OBJ or MTL file: counted, checked to be text, and split into words without
+// its comment (`code` keeps the rest of the line whole, for names that hold spaces).
+struct StatementWords {
+  std::string_view code;
+  std::vector<std::string_view> words;
+};
+StatementWords statement_words(Checker& check, std::string_view line) {
+  ++check.line;
+  check.text_only(line);
+  const std::string_view code = line.substr(0, line.find('#'));
+  return {code, split_words(code)};
+}
+
 void append_utf8(std::string& out, uint32_t c) {
   if (c < 0x80) {
     out += char(c);
@@ -210,10 +223,7 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
                      float(check.number(words[3])));
   };
   auto statement = [&](std::string_view line) {
-    ++check.line;
-    check.text_only(line);
-    const std::string_view code = line.substr(0, line.find('#'));
-    const auto words = split_words(code);
+    const auto [code, words] = statement_words(check, line);
     if (words.empty()) return;
     const std::string_view key = words[0];
     if (key == "v") {
@@ -291,10 +301,7 @@ std::vector<ObjTextFacts::Statement> validate_mtl_text(const std::string& path) 
   std::map<std::string, int, std::less<>> defined_at;  // material name -> its newmtl line
   std::string text;
   auto statement = [&](std::string_view line) {
-    ++check.line;
-    check.text_only(line);
-    const std::string_view code = line.substr(0, line.find('#'));
-    const auto words = split_words(code);
+    const auto [code, words] = statement_words(check, line);
     if (words.empty()) return;
     const std::string_view key = words[0];
     if (key == "newmtl") {
