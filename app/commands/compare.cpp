@@ -104,8 +104,8 @@ RenderResult external_result(const ExternalImages& images, const Frame& referenc
 std::string reference_for_image(const CompareCommand& c, const RendererRegistry& registry,
                                 std::ostream& log) {
   if (c.renderers.size() > 1)
-    throw_input_error("--image is checked against one reference renderer; --renderers names " +
-                      std::to_string(c.renderers.size()));
+    throw UsageError("--image is checked against one reference renderer; --renderers names " +
+                     std::to_string(c.renderers.size()));
   if (!c.renderers.empty()) return c.renderers.front();
   return registry.contains(kDefaultReference) ? kDefaultReference
                                               : default_pair(registry, log).front();
@@ -120,6 +120,11 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   std::vector<std::string> names = external ? std::vector{reference_for_image(c, registry, log)}
                                    : c.renderers.empty() ? default_pair(registry, log)
                                                          : c.renderers;
+  // One renderer compares nothing: a stray comma in a CI script ("--renderers A,") must not
+  // pass.
+  if (names.size() < 2 && !external)
+    throw UsageError("--renderers " + (names.empty() ? std::string() : names[0]) +
+                     ": a comparison needs two renderers or more (A,B), or one and --image");
   std::vector<std::unique_ptr<Renderer>> renderers;
   for (const std::string& n : names)
     renderers.push_back(registry.create(n));  // unknown names fail early
@@ -195,10 +200,6 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   write_report(report, dir, outputs);
   outputs.commit();
   log << "wrote " << (dir / "report.md").string() << " and images in " << c.out_dir << "/\n";
-  if (verdicts.empty()) {
-    log << "PASS: one renderer only, nothing to compare\n";
-    return kExitSuccess;
-  }
   const size_t worst = worst_verdict(verdicts);
   const Verdict& verdict = verdicts[worst];
   if (verdicts.size() == 1)

@@ -334,6 +334,17 @@ const std::vector<ErrorCase>& cases() {
        "render 'gen:sphere?tris=10&tris=20'" + out,
        1,
        "parameter tris is given twice"},
+      {"a comparison of one renderer (a stray comma)",
+       {},
+       "compare gen:sphere --renderers raycast:embree, --size 16x16 --out DIR/c",
+       2,
+       "--renderers raycast:embree: a comparison needs two renderers or more"},
+      {"an image checked against two renderers",
+       {},
+       "compare gen:sphere --image DIR/none.png --renderers raycast:embree,raster:tiled "
+       "--size 16x16 --out DIR/c",
+       2,
+       "--image is checked against one reference renderer; --renderers names 2"},
   };
   return all;
 }
