@@ -13,6 +13,7 @@
 #include "app/viz/viz_cli.h"
 #include "common/scene/generators.h"
 
+// NOLINTNEXTLINE(bugprone-exception-escape): what throws past run_chosen is a bug, not input
 int main(int argc, char** argv) {
   CLI::App app{
       "rvr: one triangle scene, rendered by ray casting and by rasterization, compared.\n"

@@ -24,7 +24,7 @@ std::vector<glm::vec2> query_sample_positions(int samples) {
       for (GLint i = 0; i < count; ++i) {
         float p[2] = {0.0f, 0.0f};
         glGetMultisamplefv(GL_SAMPLE_POSITION, GLuint(i), p);
-        positions.push_back({p[0], p[1]});
+        positions.emplace_back(p[0], p[1]);
       }
     }
     glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -4,7 +4,7 @@ namespace rvr::raster {
 
 std::vector<glm::ivec2> line_pixels(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b) {
   std::vector<glm::ivec2> pixels;
-  draw_line(algorithm, a, b, [&](int x, int y) { pixels.push_back({x, y}); });
+  draw_line(algorithm, a, b, [&](int x, int y) { pixels.emplace_back(x, y); });
   return pixels;
 }
 

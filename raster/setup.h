@@ -194,7 +194,7 @@ inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const f
   const int64_t max_x = std::max({t.x[0], t.x[1], t.x[2]});
   const int64_t min_y = std::min({t.y[0], t.y[1], t.y[2]});
   const int64_t max_y = std::max({t.y[0], t.y[1], t.y[2]});
-  const int64_t last_offset = 15 * (kSubpixelScale / 16);
+  const int64_t last_offset = int64_t{15} * (kSubpixelScale / 16);
   // (arithmetic shifts: floor division by 256 for negative values too; ceil = -floor(-a));
   // an empty box stays empty within [-1, width] x [-1, height]
   t.x_lo = int16_t(std::clamp<int64_t>(-((last_offset - min_x) >> kSubpixelBits), 0, width));

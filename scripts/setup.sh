@@ -14,7 +14,7 @@
 set -euo pipefail
 
 packages=(
-  cmake g++ make pkg-config clang-format
+  cmake g++ make pkg-config clang-format clang-tidy
   libembree-dev libglm-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev
   libbenchmark-dev libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev

@@ -8,6 +8,8 @@
 #   thread     the tests labelled threads under ThreadSanitizer (Debug -O1)
 #   fuzz       each libFuzzer target for RVR_FUZZ_SECONDS (default 60) from its corpus
 #              in tests/fuzz/ (scripts/fuzz.sh)
+#   tidy       clang-tidy with .clang-tidy's checks over every source the build compiles
+#              (scripts/tidy.sh --check: any finding fails it; needs only a configured build/)
 #   fast       Release build, the tests labelled fast: the inner loop while you work (not a
 #              CI leg: the release leg runs them all); by hand, `ctest --test-dir build -L fast`
 #   scripts/test.sh                  on a developer's machine: the release leg (minutes);
@@ -23,12 +25,12 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-all_legs=(release sanitize thread fuzz)
+all_legs=(release sanitize thread fuzz tidy)
 legs=()
 for a in "$@"; do
   case "$a" in
     --sanitize) legs+=(sanitize) ;;
-    release | sanitize | thread | fuzz | fast) legs+=("$a") ;;
+    release | sanitize | thread | fuzz | tidy | fast) legs+=("$a") ;;
     all) legs+=("${all_legs[@]}") ;;
     *) echo "test: unknown leg '$a' (known: ${all_legs[*]} fast)" >&2; exit 2 ;;
   esac
@@ -36,7 +38,7 @@ done
 # What CI runs: the legs known to pass from a fresh build folder inside CI's 90 minutes on
 # two cores, judged by their CPU time over two cores where the machine was shared (the
 # commit bodies have the figures).
-ci_legs=(release sanitize thread fuzz)
+ci_legs=(release sanitize thread fuzz tidy)
 if [ ${#legs[@]} -eq 0 ]; then
   if [ "${CI:-}" = true ]; then legs=("${ci_legs[@]}"); else legs=(release); fi
 fi
@@ -106,6 +108,8 @@ for l in "${legs[@]}"; do
         for target in $(scripts/fuzz.sh --list); do
           scripts/fuzz.sh "$target" "${RVR_FUZZ_SECONDS:-60}"
         done ;;
+      tidy)
+        scripts/tidy.sh --check ;;
     esac
   )
   leg_status=$?

@@ -41,8 +41,8 @@ std::string bench_one_line(const std::string& exe, const BenchConfig& c, const s
 // Runs the sweep's entries and its crossovers' bisections, reusing what was measured.
 class SweepRunner {
  public:
-  SweepRunner(const std::string& exe, double timeout, BenchProgress& progress)
-      : exe_(exe), timeout_(timeout), progress_(progress) {}
+  SweepRunner(std::string exe, double timeout, BenchProgress& progress)
+      : exe_(std::move(exe)), timeout_(timeout), progress_(progress) {}
 
   const nlohmann::json& run(const BenchConfig& c) {
     progress_.start(c.name(), estimate_seconds(c));
@@ -174,7 +174,7 @@ int run_bench(const BenchCommand& command, std::ostream& log) {
     // and writes their entries, which join the sweep's.
     nlohmann::json peers = measure_peers(exe, out_dir, sweep.peers, log);
     if (!peers.empty()) {
-      groups.push_back(std::string(kPeersGroup));
+      groups.emplace_back(kPeersGroup);
       for (nlohmann::json& e : peers) {
         by_group[std::string(kPeersGroup)].push_back(e);
         all.push_back(std::move(e));

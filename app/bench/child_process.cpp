@@ -1,7 +1,7 @@
 #include "app/bench/child_process.h"
 
 #include <fcntl.h>
-#include <signal.h>
+#include <signal.h>  // NOLINT(modernize-deprecated-headers): POSIX kill(), not only C's
 #include <spawn.h>
 #include <sys/resource.h>
 #include <sys/wait.h>

@@ -33,8 +33,8 @@ std::vector<std::string> render_arguments(const std::string& exe, const BenchCon
                                    "--out",
                                    scratch + "/image.png",
                                    "--no-progress"};  // measured as no one watches
-  if (c.deferred) args.push_back("--deferred");
-  if (c.stream) args.push_back("--stream");
+  if (c.deferred) args.emplace_back("--deferred");
+  if (c.stream) args.emplace_back("--stream");
   return args;
 }
 

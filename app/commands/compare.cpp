@@ -165,7 +165,7 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   }
 
   if (external) {
-    names.push_back("image");
+    names.emplace_back("image");
     results.push_back(external_result(images, results[0].frame, scene, c.id_image));
     write_image(outputs.add((dir / "image.png").string()), images.color);
     log << "image: " << c.image << (c.id_image.empty() ? "" : ", ids " + c.id_image)

@@ -40,9 +40,8 @@ GridMarch march_through_pixel(const raycast::UniformGrid& grid, const Camera& ca
   const Ray ray = camera.ray_through(sample_position(x, y, sample_pattern_sixteenths(1)[0]));
   Hit hit;
   raycast::RayCounters counters;
-  grid.closest_hit(ray, hit, counters, [&](int cx, int cy, int cz) {
-    m.cells.push_back({cx, cy, cz});
-  });
+  grid.closest_hit(ray, hit, counters,
+                   [&](int cx, int cy, int cz) { m.cells.emplace_back(cx, cy, cz); });
   m.hit = hit.valid();
   return m;
 }

@@ -69,7 +69,7 @@ Measured measure(const MemoryCommand& c, const std::string& scene, const std::st
                                    (folder / "image.png").string(),
                                    "--stats",
                                    stats};
-  if (stream) args.push_back("--stream");
+  if (stream) args.emplace_back("--stream");
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);

@@ -121,7 +121,7 @@ void set_rates(benchmark::State& state, size_t triangles) {
 
 // The application draw (gl/app_frame.h): what an application drawing for speed gets from
 // llvmpipe, the report's peer.
-void bench_app_frame(benchmark::State& state, Session* session, std::string source) {
+void bench_app_frame(benchmark::State& state, Session* session, const std::string& source) {
   try {
     gl::AppFrame& g = session->app_frame(source);
     for (auto _ : state) g.draw();
@@ -137,7 +137,7 @@ uint64_t covered_pixels(const Frame& frame) {
   return covered;
 }
 
-void bench_frame(benchmark::State& state, Session* session, std::string source) {
+void bench_frame(benchmark::State& state, Session* session, const std::string& source) {
   try {
     gl::GlFrame& g = session->frame(source);
     g.draw();

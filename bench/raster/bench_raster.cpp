@@ -99,8 +99,9 @@ void run_render(benchmark::State& state, const Renderer& renderer, const Scene& 
 }
 
 // spans: raster:tiled's option (raster/pipeline.h), or empty for its default.
-void bench_variant(benchmark::State& state, std::string variant, std::string source, int width,
-                   int height, int threads, bool deferred, std::string spans, ShadingMode shading) {
+void bench_variant(benchmark::State& state, const std::string& variant, const std::string& source,
+                   int width, int height, int threads, bool deferred, const std::string& spans,
+                   ShadingMode shading) {
   const Scene& scene = cached_scene(source);
   RenderSettings settings;
   settings.width = width;
@@ -135,16 +136,16 @@ Scene fillrate_scene(int size, int width, int height, size_t count) {
     for (const glm::vec2 c : corners) {
       const Ray ray = camera.ray_through(c);
       scene.mesh.positions.push_back(ray.origin + d * ray.direction);  // depth d exactly
-      scene.mesh.normals.push_back({0, 0, 1});
+      scene.mesh.normals.emplace_back(0, 0, 1);
     }
     const uint32_t b = uint32_t(3 * i);
-    scene.mesh.indices.push_back({b, b + 1, b + 2});
+    scene.mesh.indices.emplace_back(b, b + 1, b + 2);
     scene.mesh.materials.push_back(0);
   }
   return scene;
 }
 
-void bench_fillrate(benchmark::State& state, int size, int threads, std::string spans) {
+void bench_fillrate(benchmark::State& state, int size, int threads, const std::string& spans) {
   const int width = 1920, height = 1080;
   const double area = 0.5 * size * size;
   const size_t count = size_t(std::clamp(40e6 / area, 2000.0, 400000.0));
@@ -189,7 +190,7 @@ double child_peak_rss_mib(const std::string& source, bool stream, const char* si
                                    "--size",  size,        "--spp", "1",          "--threads",
                                    "2",       "--shading", "flat",  "--out",      out,
                                    "--stats", stats};
-  if (stream) args.push_back("--stream");
+  if (stream) args.emplace_back("--stream");
   const pid_t pid = fork();
   if (pid == 0) {
     std::vector<char*> argv;

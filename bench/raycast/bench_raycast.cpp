@@ -118,8 +118,8 @@ const EmbreeScene& embree_scene_named(std::string_view name, RTCBuildQuality qua
 
 // shaded: the renderer's frame (render_embree_frame); else its stores alone, every hit white
 // (store_embree_frame).
-void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads,
-                     RTCBuildQuality quality, bool shaded, ShadingMode shading) {
+void bm_embree_frame(benchmark::State& state, const std::string& scene_name, EmbreeMode mode,
+                     int threads, RTCBuildQuality quality, bool shaded, ShadingMode shading) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, threads, shading);
   const EmbreeFrameJob job(embree_scene_named(scene_name, quality), scene, settings, mode);
@@ -138,7 +138,8 @@ void bm_embree_frame(benchmark::State& state, std::string scene_name, EmbreeMode
   set_rate_counters(state, frame.sample_count());
 }
 
-void bm_embree_bare(benchmark::State& state, std::string scene_name, EmbreeMode mode, int threads) {
+void bm_embree_bare(benchmark::State& state, const std::string& scene_name, EmbreeMode mode,
+                    int threads) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, threads);
   const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene,
@@ -152,7 +153,8 @@ void bm_embree_bare(benchmark::State& state, std::string scene_name, EmbreeMode 
   set_rate_counters(state, uint64_t(settings.width) * uint64_t(settings.height));
 }
 
-void bm_embree_build(benchmark::State& state, std::string scene_name, RTCBuildQuality quality) {
+void bm_embree_build(benchmark::State& state, const std::string& scene_name,
+                     RTCBuildQuality quality) {
   const Scene& scene = scene_named(scene_name);
   const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
   MemoryLedger ledger;
@@ -172,7 +174,7 @@ void bm_embree_build(benchmark::State& state, std::string scene_name, RTCBuildQu
 // shaded at its triangle's centre.)
 enum class ShadePath { Prefetched, FetchAndShade, Batch };
 
-void bm_shade(benchmark::State& state, std::string scene_name, ShadePath path) {
+void bm_shade(benchmark::State& state, const std::string& scene_name, ShadePath path) {
   const Scene& scene = scene_named(scene_name);
   const RenderSettings settings = frame_settings(1920, 1080, 2);
   const EmbreeFrameJob job(embree_scene_named(scene_name, RTC_BUILD_QUALITY_MEDIUM), scene,
@@ -238,7 +240,8 @@ void run_cast_frames(benchmark::State& state, const Scene& scene, const RenderSe
   set_rate_counters(state, rays);
 }
 
-void bm_grid(benchmark::State& state, std::string scene_name, int width, int height, int threads) {
+void bm_grid(benchmark::State& state, const std::string& scene_name, int width, int height,
+             int threads) {
   const Scene& scene = scene_named(scene_name);
   const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
   const UniformGrid grid(scene.mesh, triangles, kDefaultGridDensity);
@@ -247,7 +250,7 @@ void bm_grid(benchmark::State& state, std::string scene_name, int width, int hei
   run_cast_frames(state, scene, frame_settings(width, height, threads), grid);
 }
 
-void bm_grid_build(benchmark::State& state, std::string scene_name) {
+void bm_grid_build(benchmark::State& state, const std::string& scene_name) {
   const Scene& scene = scene_named(scene_name);
   const auto triangles = kept_triangles(scene.mesh, scene.camera.eye, false);
   size_t bytes = 0;
@@ -259,7 +262,8 @@ void bm_grid_build(benchmark::State& state, std::string scene_name) {
   state.counters["grid_MiB"] = double(bytes) / (1 << 20);
 }
 
-void bm_brute(benchmark::State& state, std::string scene_name, int width, int height, int threads) {
+void bm_brute(benchmark::State& state, const std::string& scene_name, int width, int height,
+              int threads) {
   const Scene& scene = scene_named(scene_name);
   const BruteTracer tracer(scene.mesh, kept_triangles(scene.mesh, scene.camera.eye, false));
   run_cast_frames(state, scene, frame_settings(width, height, threads), tracer);

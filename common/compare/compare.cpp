@@ -257,21 +257,22 @@ Image mismatch_image(const Frame& reference, const FrameComparison& c) {
 }
 
 nlohmann::json FrameComparison::to_json() const {
-  return {{"samples", samples},
-          {"covered_samples", covered},
-          {"id_mismatches", id_mismatches},
-          {"id_mismatches_off_edge", id_mismatches_off_edge},
-          {"depth_ties", depth_ties},
-          {"unexplained_mismatches", unexplained},
-          {"depth_compared_samples", depth_compared},
-          {"max_depth_difference_relative", std::isfinite(max_depth_difference)
-                                                ? nlohmann::json(max_depth_difference)
-                                                : nlohmann::json("inf")},
-          {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / covered : 0.0},
-          {"pixels_differing", pixels_differing},
-          {"max_channel_difference_8bit", max_channel_difference},
-          {"rmse_linear", rmse},
-          {"psnr_db", std::isfinite(psnr_db) ? nlohmann::json(psnr_db) : nlohmann::json("inf")}};
+  return {
+      {"samples", samples},
+      {"covered_samples", covered},
+      {"id_mismatches", id_mismatches},
+      {"id_mismatches_off_edge", id_mismatches_off_edge},
+      {"depth_ties", depth_ties},
+      {"unexplained_mismatches", unexplained},
+      {"depth_compared_samples", depth_compared},
+      {"max_depth_difference_relative", std::isfinite(max_depth_difference)
+                                            ? nlohmann::json(max_depth_difference)
+                                            : nlohmann::json("inf")},
+      {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / double(covered) : 0.0},
+      {"pixels_differing", pixels_differing},
+      {"max_channel_difference_8bit", max_channel_difference},
+      {"rmse_linear", rmse},
+      {"psnr_db", std::isfinite(psnr_db) ? nlohmann::json(psnr_db) : nlohmann::json("inf")}};
 }
 
 }  // namespace rvr

@@ -62,7 +62,7 @@ std::vector<std::string> sample_channel_names(const std::string& base, int spp) 
 // One channel per sample, the frame's buffer as it is (it is sample-major per pixel already).
 template <class T>
 void write_sample_exr(OutputFile& file, const Frame& frame, const FrameBuffer<T>& samples,
-                      OIIO::TypeDesc type, const std::string& base) {
+                      const OIIO::TypeDesc& type, const std::string& base) {
   OIIO::ImageSpec spec(frame.width, frame.height, frame.spp, type);
   spec.channelnames = sample_channel_names(base, frame.spp);
   write_through_oiio(file, spec,

@@ -257,7 +257,8 @@ class PlaneGenerator final : public Generator {
   }
   glm::vec3 normal(uint64_t) const override { return {0.0f, 0.0f, 1.0f}; }
   glm::vec2 uv(uint64_t v) const override {
-    return {float(v % (n_ + 1)) / float(n_), float(v / (n_ + 1)) / float(n_)};
+    const uint64_t column = v % (n_ + 1), row = v / (n_ + 1);
+    return {float(column) / float(n_), float(row) / float(n_)};
   }
   glm::uvec3 triangle(uint64_t t) const override {
     const uint64_t cell = t / 2, i = cell % n_, j = cell / n_;

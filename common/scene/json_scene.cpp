@@ -27,7 +27,7 @@ class Fields {
       : file_(file), where_(std::move(where)), object_(object) {
     if (!object_.is_object()) fail("expected an object");
   }
-  ~Fields() noexcept(false) {
+  ~Fields() noexcept(false) {  // NOLINT(bugprone-exception-escape): throws on an unknown key
     if (std::uncaught_exceptions()) return;
     for (const auto& [key, value] : object_.items())
       if (std::find(known_.begin(), known_.end(), key) == known_.end())

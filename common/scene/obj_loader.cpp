@@ -127,7 +127,7 @@ std::map<std::string, uint32_t> load_materials(const std::string& path, const Ob
     warnings.add(
         path, 0,
         std::to_string(facts.lines_and_points) + " line and point statements (l, p) are not drawn");
-  const std::map<std::string, uint32_t> index_of =
+  std::map<std::string, uint32_t> index_of =
       append_materials(read_material_libraries(path, facts), path, scene, warnings);
   // A material the libraries lack would be a silently wrong image; with no library at all,
   // the file was exported without one, and the default material is what it can have.
@@ -226,7 +226,7 @@ class MeshBuilder final : public ObjVisitor {
     } else {
       mesh_.normals.emplace_back(0.0f);
     }
-    needs_normal_.push_back(c.normal < 0);
+    needs_normal_.push_back(char(c.normal < 0));
     position_of_.push_back(uint32_t(c.position));
     mesh_.uvs.push_back(c.uv >= 0 ? uvs_[size_t(c.uv)] : glm::vec2(0.0f));
     return it->second;

@@ -29,7 +29,7 @@ namespace {
 // are the items'.
 bool names_item(const uint32_t (&at)[kShadeLanes], uint32_t item) {
   uint32_t names = 0;  // (an OR: one vector loop, where || of compares is not)
-  for (int k = 0; k < kShadeLanes; ++k) names |= uint32_t(at[k] == item);
+  for (const uint32_t a : at) names |= uint32_t(a == item);
   return names != 0;
 }
 

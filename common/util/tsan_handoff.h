@@ -68,8 +68,9 @@ class TsanForeignTask {
 #ifdef RVR_THREAD_SANITIZER
   TsanForeignTask() = default;
 #else
-  TsanForeignTask() {}  // not trivial, so that `const TsanForeignTask task;` is no unused variable
-  ~TsanForeignTask() {}
+  // Not trivial, so that `const TsanForeignTask task;` is no unused variable.
+  TsanForeignTask() {}   // NOLINT(modernize-use-equals-default): must not be trivial
+  ~TsanForeignTask() {}  // NOLINT(modernize-use-equals-default): must not be trivial
 #endif
   TsanForeignTask(const TsanForeignTask&) = delete;
   TsanForeignTask& operator=(const TsanForeignTask&) = delete;

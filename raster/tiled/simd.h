@@ -12,10 +12,10 @@ namespace rvr::raster::tiled {
 
 inline constexpr int kLanes = 8;
 
-typedef int64_t I64x8 __attribute__((vector_size(64)));  // edge values (raster/fixed_point.h)
-typedef int32_t I32x8 __attribute__((vector_size(32)));  // snapped coordinates, outcodes
-typedef float F32x8 __attribute__((vector_size(32)));    // clip space, 1 / w, depth
-typedef double F64x8 __attribute__((vector_size(64)));
+using I64x8 = int64_t __attribute__((vector_size(64)));  // edge values (raster/fixed_point.h)
+using I32x8 = int32_t __attribute__((vector_size(32)));  // snapped coordinates, outcodes
+using F32x8 = float __attribute__((vector_size(32)));    // clip space, 1 / w, depth
+using F64x8 = double __attribute__((vector_size(64)));
 
 // float(v[l]) in every lane, rounded as the scalar conversion rounds, for |v[l]| < 2^51 (edge
 // values are below 2^49: raster/fixed_point.h). AVX2 has no vector conversion from int64, so

@@ -398,7 +398,8 @@ TEST(Cli, AMirroredMeshIsLitAndCulledLikeTheOriginal) {
     SCOPED_TRACE(flags);
     const Look original = render("1", flags), mirrored = render("[-1, 1, 1]", flags);
     EXPECT_GT(original.covered, 200);
-    EXPECT_NEAR(mirrored.covered, original.covered, original.covered / 20);
+    const int tolerance = original.covered / 20;  // a twentieth, in whole pixels
+    EXPECT_NEAR(mirrored.covered, original.covered, tolerance);
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(mirrored.mean[c], original.mean[c], 2.0f / 255.0f);
   }
 }
