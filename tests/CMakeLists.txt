@@ -1,5 +1,4 @@
-# One GoogleTest executable per library, discovered by CTest.
-include(GoogleTest)
+# One GoogleTest executable per library, registered with CTest suite by suite.
 
 # Each test's limit in seconds. Under a sanitizer the brute-force loops run several times
 # slower even at -O1, and RaycastAgreement.EveryBuiltInSceneSameTriangleIds comes too near
@@ -25,47 +24,48 @@ endfunction()
 
 # rvr_add_test(NAME SOURCES... LIBS... [LABELS label...] [SLOW test...] [THREADED test...]
 #              [ASAN_HEAVY test...])
-# Each discovered test gets CTest labels, by which scripts/test.sh's legs choose their tests:
-#   the suite's name (NAME less rvr_ and _tests: common, raycast, ...) and LABELS;
+# Registers the executable's tests with CTest, one CTest test per GoogleTest suite (named as
+# the suite), after each build (tests/cmake/add_suites.cmake): a process per test would spend
+# most of the run mapping shared libraries. Each gets CTest labels, by which scripts/test.sh's
+# legs choose their tests:
+#   the executable's name (NAME less rvr_ and _tests: common, raycast, ...) and LABELS;
 #   slow for the tests SLOW names, fast for every other one (`ctest -L fast`: the inner loop);
 #   threads for the tests THREADED names, those that render on several threads (the
 #     ThreadSanitizer leg runs them);
 #   asan-heavy for the tests ASAN_HEAVY names, too slow under AddressSanitizer (the sanitize
 #     leg leaves them out, the release leg runs them).
-# Tests are named as GoogleTest filters name them (Suite.Name, * for any run of characters).
-# The labels are set when CTest reads the tests that discovery listed, in a file this writes.
+# A test that SLOW, THREADED or ASAN_HEAVY names is registered alone, as Suite.Name, and left
+# out of its suite's entry. Tests are named as GoogleTest filters name them (Suite.Name, * for
+# any run of characters).
 function(rvr_add_test name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;LABELS;SLOW;THREADED;ASAN_HEAVY" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE RVR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT ${RVR_TEST_TIMEOUT})
 
   string(REGEX REPLACE "^rvr_(.*)_tests$" "\\1" suite "${name}")
-  # Every test is fast or slow; the other labels are added to those they name.
-  set(rules "  list(APPEND _labels fast)\n")
-  if(ARG_SLOW)
-    rvr_test_name_regex(regex ${ARG_SLOW})
-    string(CONCAT rules "  if(_test MATCHES [=[${regex}]=])\n    list(APPEND _labels slow)\n"
-           "  else()\n    list(APPEND _labels fast)\n  endif()\n")
-  endif()
-  foreach(keyword_label IN ITEMS THREADED:threads ASAN_HEAVY:asan-heavy)
-    string(REPLACE ":" ";" keyword_label "${keyword_label}")
-    list(GET keyword_label 0 keyword)
-    list(GET keyword_label 1 label)
+  set(labels ${suite} ${ARG_LABELS})
+  list(JOIN labels "|" labels)
+  set(regexes "")
+  foreach(keyword IN ITEMS SLOW THREADED ASAN_HEAVY)
+    set(regex "")
     if(ARG_${keyword})
       rvr_test_name_regex(regex ${ARG_${keyword}})
-      string(APPEND rules "  if(_test MATCHES [=[${regex}]=])\n    list(APPEND _labels ${label})\n"
-             "  endif()\n")
     endif()
+    list(APPEND regexes "-D${keyword}=${regex}")
   endforeach()
-  set(labels_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
-  file(WRITE "${labels_file}"
-       "# CTest labels of ${name}'s tests (tests/CMakeLists.txt, rvr_add_test)\n"
-       "foreach(_test IN LISTS ${name}_TESTS)\n  set(_labels ${suite} ${ARG_LABELS})\n${rules}"
-       "  set_tests_properties(\"\${_test}\" PROPERTIES LABELS \"\${_labels}\")\nendforeach()\n")
-  # after gtest_discover_tests' own file, which adds the tests and lists them in NAME_TESTS
-  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${labels_file}")
+  set(ctest_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_suites.cmake")
+  add_custom_command(
+    TARGET ${name} POST_BUILD
+    COMMAND "${CMAKE_COMMAND}" "-DEXECUTABLE=$<TARGET_FILE:${name}>" "-DCTEST_FILE=${ctest_file}"
+            "-DWORKING_DIRECTORY=${CMAKE_CURRENT_BINARY_DIR}" "-DTIMEOUT=${RVR_TEST_TIMEOUT}"
+            "-DLABELS=${labels}" ${regexes} -P "${PROJECT_SOURCE_DIR}/tests/cmake/add_suites.cmake"
+    VERBATIM)
+  # Read by CTest; an executable not built (a leg that builds only some) adds no tests.
+  set(include_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_include.cmake")
+  file(WRITE "${include_file}" "if(EXISTS [==[${ctest_file}]==])\n"
+                               "  include([==[${ctest_file}]==])\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${include_file}")
 endfunction()
 
 add_subdirectory(common)

@@ -4,7 +4,7 @@ rvr_add_test(rvr_equivalence_tests
   SOURCES test_loop_orders.cpp test_frame_reuse.cpp test_phases.cpp test_views.cpp
     equivalence_cases.cpp pipeline_ties.cpp test_pipeline_ties.cpp
   LIBS rvr_app rvr_common
-  SLOW Scenes/Equivalence.EveryPairKeepsItsContractOnEveryView/bunny*
+  SLOW Scenes/Equivalence.*
   THREADED FrameReuse.* LoopOrders.*)
 if(RVR_WITH_GL)
   target_compile_definitions(rvr_equivalence_tests PRIVATE RVR_WITH_GL=1)

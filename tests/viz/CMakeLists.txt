@@ -4,7 +4,7 @@ rvr_add_test(rvr_viz_tests
   SOURCES test_drawing.cpp test_cost_counts.cpp test_view_figures.cpp test_viz_cli.cpp
           ../common/temp_files.cpp ../common/run_rvr.cpp
   LIBS rvr_viz
-  SLOW VizCli.MemoryDrawsBothRenderersAndTheStreamStaysFlat
+  SLOW VizCli.*  # each runs the rvr binary
   THREADED CostCounts.*)
 target_compile_definitions(rvr_viz_tests PRIVATE RVR_BINARY="$<TARGET_FILE:rvr>")
 add_dependencies(rvr_viz_tests rvr)
