@@ -29,7 +29,7 @@ std::string number_text(double value) {
 }
 
 std::string float_text(float value) {
-  const std::string text = number_text(value);
+  std::string text = number_text(value);
   if (std::strtof(text.c_str(), nullptr) == value || !std::isfinite(value)) return text;
   char buffer[32];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
