@@ -208,10 +208,10 @@ TEST(CompareImage, UnusableFilesAreBadInput) {
   ids.triangle[0] = 999999;
   write_id_exr(dir.path("i.exr"), ids);
   expect_bad(compare_image(dir, 1, " --id-image " + dir.path("i.exr")), "triangle id 999999");
-  // more than one reference
-  expect_bad(compare_image(dir, 1, " --renderers raycast:embree,raster:tiled"),
-             "one reference renderer");
-  // depths need ids (a misused command line)
+  // misused command lines: more than one reference; depths without ids
+  const CommandResult two = compare_image(dir, 1, " --renderers raycast:embree,raster:tiled");
+  EXPECT_EQ(two.exit_code, 2) << two.output;
+  EXPECT_NE(two.output.find("one reference renderer"), std::string::npos) << two.output;
   EXPECT_EQ(compare_image(dir, 1, " --depth-image " + dir.path("d.exr")).exit_code, 2);
 }
 
