@@ -61,17 +61,18 @@ struct alignas(64) RasterCounters {
 
 // Interpolated values at a sample: the unsnapped triangle's plane equations at it. Its
 // barycentrics, in units of the snapped area, are l_i = sum_j m_ij e_j (raster/unsnapped.h);
-// with q_i = l_i / w_i an attribute u interpolates perspective-correctly as
-// sum(q_i u_i) / sum(q_i), and the view depth is sum(l_i) / sum(q_i). A covered sample may
-// lie just outside the unsnapped triangle (by less than the snap): there the planes
-// extrapolate, as a pipeline's do (llvmpipe's, and the ray through the sample meets the
-// triangle's plane there too), with 1 / depth kept >= UnsnappedWeights::min_inv_depth, so
-// that a sliver seen edge-on cannot extrapolate past its plane's horizon. One expression, in
-// float, for every variant: the e_j are exact integers, so every variant computes the same
-// bits (raster:tiled's SIMD lanes too, TileRasterizer::interpolate_lanes).
+// with q_i = l_i / w_i (taken directly: q_i = sum_j q_ij e_j) an attribute u interpolates
+// perspective-correctly as sum(q_i u_i) / sum(q_i), and the view depth is
+// sum(l_i) / sum(q_i) = area / sum(q_i). A covered sample may lie just outside the unsnapped
+// triangle (by less than the snap): there the planes extrapolate, as a pipeline's do
+// (llvmpipe's, and the ray through the sample meets the triangle's plane there too), with
+// sum(q_i) kept >= UnsnappedWeights::least_sum_q, so that a sliver seen edge-on cannot
+// extrapolate past its plane's horizon. One expression, in float, for every variant: the e_j
+// are exact integers, so every variant computes the same bits (raster:tiled's SIMD lanes
+// too, TileRasterizer::interpolate_lanes).
 struct Fragment {
   float q0, q1, q2;  // l_i / w_i
-  float inv_sum;     // 1 / sum(q_i), or 1 / (sum(l_i) * min_inv_depth) where that is more
+  float inv_sum;     // 1 / sum(q_i), or 1 / least_sum_q where that is more
   float depth;       // view depth
 };
 
@@ -86,16 +87,13 @@ struct FragmentRun {
 // Step 1, what the depth test needs.
 inline Fragment interpolate_depth(const UnsnappedWeights& w, int64_t e0, int64_t e1, int64_t e2) {
   const float f0 = float(e0), f1 = float(e1), f2 = float(e2);
-  float l[3];
-  for (int i = 0; i < 3; ++i) l[i] = (w.m[i][0] * f0 + w.m[i][1] * f1) + w.m[i][2] * f2;
   Fragment f;
-  f.q0 = l[0] * w.inv_w[0];
-  f.q1 = l[1] * w.inv_w[1];
-  f.q2 = l[2] * w.inv_w[2];
-  const float sum_l = l[0] + l[1] + l[2];  // > 0: the snapped area, to rounding
-  const float sum_q = f.q0 + f.q1 + f.q2, least = sum_l * w.min_inv_depth;
-  f.inv_sum = 1.0f / (sum_q > least ? sum_q : least);
-  f.depth = sum_l * f.inv_sum;
+  f.q0 = (w.q[0][0] * f0 + w.q[0][1] * f1) + w.q[0][2] * f2;
+  f.q1 = (w.q[1][0] * f0 + w.q[1][1] * f1) + w.q[1][2] * f2;
+  f.q2 = (w.q[2][0] * f0 + w.q[2][1] * f1) + w.q[2][2] * f2;
+  const float sum_q = f.q0 + f.q1 + f.q2;
+  f.inv_sum = 1.0f / (sum_q > w.least_sum_q ? sum_q : w.least_sum_q);
+  f.depth = w.area * f.inv_sum;
   return f;
 }
 // Step 2, only for fragments that pass: the source triangle's barycentrics b1, b2, as

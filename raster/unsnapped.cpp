@@ -1,40 +1,59 @@
 #include "raster/unsnapped.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace rvr::raster {
 
+namespace {
+
+// The snapped area in fixed units squared, e_0 + e_1 + e_2 at any point (make_edges): exact.
+int64_t snapped_area(const SetupTriangle& t) {
+  return (int64_t(t.x[2]) - t.x[1]) * (int64_t(t.y[0]) - t.y[1]) -
+         (int64_t(t.y[2]) - t.y[1]) * (int64_t(t.x[0]) - t.x[1]);
+}
+
+}  // namespace
+
 UnsnappedWeights unsnapped_weights(const SetupTriangle& t) {
-  UnsnappedWeights w;
-  for (int i = 0; i < 3; ++i) {
-    w.inv_w[i] = t.inv_w[i];
-    for (int j = 0; j < 3; ++j) w.m[i][j] = i == j ? 1.0f : 0.0f;
-  }
-  const float least = t.inv_w[0] < t.inv_w[1] ? t.inv_w[0] : t.inv_w[1];
-  w.min_inv_depth = 0.5f * (least < t.inv_w[2] ? least : t.inv_w[2]);
-  // the unsnapped vertices U and the snapped ones V, in fixed units, in double: exact
-  double ux[3], uy[3];
+  // d_k = U_k - V_k, what the snap took off vertex k, in fixed units
+  constexpr double kFixedPerResidual = 1.0 / double(kResidualScale);
+  double dx[3], dy[3];
   for (int k = 0; k < 3; ++k) {
-    ux[k] = double(t.x[k]) + double(t.residual_x[k]) / kResidualScale;
-    uy[k] = double(t.y[k]) + double(t.residual_y[k]) / kResidualScale;
+    dx[k] = double(t.residual_x[k]) * kFixedPerResidual;
+    dy[k] = double(t.residual_y[k]) * kFixedPerResidual;
   }
-  // U's edge function opposite vertex i (make_edges' orientation), at point (px, py)
-  auto edge = [&](int i, double px, double py) {
+  // U's edge opposite vertex i, from U_j to U_k (make_edges' orientation): the snapped edge,
+  // exact in integers, plus what the snap took off its ends
+  double ex[3], ey[3];
+  for (int i = 0; i < 3; ++i) {
     const int j = (i + 1) % 3, k = (i + 2) % 3;
-    return (ux[k] - ux[j]) * (py - uy[j]) - (uy[k] - uy[j]) * (px - ux[j]);
-  };
-  const double area = edge(0, ux[0], uy[0]);
-  if (!(std::abs(area) > 0.0)) return w;
-  const double inv_area = 1.0 / area;
-  float m[3][3];
+    ex[i] = double(int64_t(t.x[k]) - t.x[j]) + (dx[k] - dx[j]);
+    ey[i] = double(int64_t(t.y[k]) - t.y[j]) + (dy[k] - dy[j]);
+  }
+  // U's barycentric l_i is affine with gradient (-ey_i, ex_i) / area_U, and l_i(U_j) is 1
+  // where i == j, else 0; so at V_j = U_j - d_j
+  //     m_ij = l_i(V_j) = [i == j] + (ey_i dx_j - ex_i dy_j) / area_U.
+  // Every weight is kept times |area_U|: the q_i and their sum scale alike, so barycentrics
+  // do not change, and depth = area / sum(q_i) takes |area_U| * area. No division, then.
+  const double area_u = ey[0] * ex[2] - ex[0] * ey[2];
+  const double sign = area_u < 0.0 ? -1.0 : 1.0, scale = std::abs(area_u);
+  double scaled_m[3][3];  // |area_U| * m_ij
+  double largest = 0.0;   // of the |m_ij|, times |area_U|: one test, no branch per weight
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j) {
-      const double l = edge(i, double(t.x[j]), double(t.y[j])) * inv_area;
-      if (!(std::abs(l) <= kMaxUnsnappedWeight)) return w;
-      m[i][j] = float(l);
+      scaled_m[i][j] = sign * ((i == j ? area_u : 0.0) + (ey[i] * dx[j] - ex[i] * dy[j]));
+      largest = std::max(largest, std::abs(scaled_m[i][j]));
     }
+  const bool recognisable = scale > 0.0 && largest <= kMaxUnsnappedWeight * scale;
+  const double area = double(snapped_area(t));
+  UnsnappedWeights w;
   for (int i = 0; i < 3; ++i)
-    for (int j = 0; j < 3; ++j) w.m[i][j] = m[i][j];
+    for (int j = 0; j < 3; ++j)
+      w.q[i][j] = float((recognisable ? scaled_m[i][j] : (i == j ? 1.0 : 0.0)) * t.inv_w[i]);
+  w.area = float(recognisable ? area * scale : area);  // else m is the identity
+  const float least = t.inv_w[0] < t.inv_w[1] ? t.inv_w[0] : t.inv_w[1];
+  w.least_sum_q = w.area * (0.5f * (least < t.inv_w[2] ? least : t.inv_w[2]));
   return w;
 }
 

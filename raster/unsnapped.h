@@ -11,6 +11,14 @@
 //     l_i(p) = sum_j m_ij e_j(p) / area,   m_ij = l_i(V_j),
 // the unsnapped triangle's barycentrics at the snapped vertex V_j (near the identity). The
 // traversals keep passing their exact e_j; every variant gets the same bits.
+//
+// What a fragment needs is q_i = l_i / w_i (raster/fragment.h), so each row of m comes
+// scaled by its vertex's 1 / w: q_i = sum_j (m_ij / w_i) e_j, three products a weight where
+// l_i and then q_i took four. And sum_i l_i needs no sum at all: each column of m sums to 1
+// (barycentrics at a point), so sum_i l_i = e_0 + e_1 + e_2, the snapped area, exactly.
+// All of it may carry one common factor s > 0 (q_i and sum_i l_i alike): barycentrics
+// q_i / sum(q) and depth sum(l) / sum(q) do not see it, and unsnapped_weights takes the
+// unsnapped triangle's area for it, which spares a division.
 #include <cstdint>
 
 #include "raster/setup.h"
@@ -18,16 +26,16 @@
 namespace rvr::raster {
 
 struct UnsnappedWeights {
-  float m[3][3];        // l_i = sum_j m[i][j] * e_j, in units of the snapped area
-  float inv_w[3];       // the vertices' 1 / view depth (SetupTriangle::inv_w)
-  float min_inv_depth;  // half the least inv_w: extrapolated depth stays within twice the
-                        //   farthest vertex's (raster/fragment.h)
+  float q[3][3];      // s q_i = sum_j q[i][j] * e_j: s m_ij / w_i, rounded once from double
+  float area;         // s times the snapped area, e_0 + e_1 + e_2 (s sum_i l_i)
+  float least_sum_q;  // area * half the least 1 / w: extrapolated depth stays within twice
+                      //   the farthest vertex's (raster/fragment.h)
 };
 
 // From a setup's snapped vertices and residuals. Where the unsnapped triangle has no area,
 // or snapping changed it beyond recognition (some |m_ij| > kMaxUnsnappedWeight: float
 // rounding of the sums would then swamp them), the snapped weights: m is the identity.
-inline constexpr float kMaxUnsnappedWeight = 1024.0f;
+inline constexpr double kMaxUnsnappedWeight = 1024.0;
 UnsnappedWeights unsnapped_weights(const SetupTriangle& t);
 
 }  // namespace rvr::raster

@@ -239,13 +239,12 @@ class TileRasterizer {
     const F32x8 f0 = exact_float_lanes(e[0]);
     const F32x8 f1 = exact_float_lanes(e[1]);
     const F32x8 f2 = exact_float_lanes(e[2]);
-    F32x8 l[3];
-    for (int i = 0; i < 3; ++i) l[i] = (m_[i][0] * f0 + m_[i][1] * f1) + m_[i][2] * f2;
-    const F32x8 q0 = l[0] * inv_w_[0], q1 = l[1] * inv_w_[1], q2 = l[2] * inv_w_[2];
-    const F32x8 sum_l = l[0] + l[1] + l[2];
-    const F32x8 sum_q = q0 + q1 + q2, least = sum_l * min_inv_depth_;
-    const F32x8 inv_sum = 1.0f / (sum_q > least ? sum_q : least);
-    const F32x8 depth = sum_l * inv_sum;
+    F32x8 q[3];
+    for (int i = 0; i < 3; ++i) q[i] = (q_[i][0] * f0 + q_[i][1] * f1) + q_[i][2] * f2;
+    const F32x8 sum_q = q[0] + q[1] + q[2];
+    const F32x8 inv_sum = 1.0f / (sum_q > least_sum_q_ ? sum_q : least_sum_q_);
+    const F32x8 depth = area_ * inv_sum;
+    const F32x8 &q0 = q[0], &q1 = q[1], &q2 = q[2];
     static_assert(sizeof(F32x8) == sizeof run.q0, "one vector per lane array");
     std::memcpy(run.q0, &q0, sizeof q0);
     std::memcpy(run.q1, &q1, sizeof q1);
@@ -277,11 +276,10 @@ class TileRasterizer {
   // covers a sample.
   void broadcast_weights() {
     const UnsnappedWeights& w = writer_.weights();
-    for (int i = 0; i < 3; ++i) {
-      inv_w_[i] = F32x8{} + w.inv_w[i];
-      for (int j = 0; j < 3; ++j) m_[i][j] = F32x8{} + w.m[i][j];
-    }
-    min_inv_depth_ = F32x8{} + w.min_inv_depth;
+    for (int i = 0; i < 3; ++i)
+      for (int j = 0; j < 3; ++j) q_[i][j] = F32x8{} + w.q[i][j];
+    area_ = F32x8{} + w.area;
+    least_sum_q_ = F32x8{} + w.least_sum_q;
     broadcast_ = true;
   }
 
@@ -292,10 +290,10 @@ class TileRasterizer {
   EdgeEquations e_;
   I64x8 lane_offset_[3];
   I64x8 bias_[3];
-  F32x8 inv_w_[3];  // the vertices' 1 / w, broadcast
-  F32x8 m_[3][3];   // the unsnapped weights (raster/unsnapped.h), broadcast
-  F32x8 min_inv_depth_;
-  bool broadcast_ = false;       // inv_w_, m_ and min_inv_depth_ are the current triangle's
+  F32x8 q_[3][3];  // the unsnapped weights (raster/unsnapped.h), broadcast
+  F32x8 area_;
+  F32x8 least_sum_q_;
+  bool broadcast_ = false;       // q_, area_ and least_sum_q_ are the current triangle's
   int last_x_ = 0, last_y_ = 0;  // the tile's last column and row
 };
 
