@@ -4,11 +4,12 @@ At each x (triangles N, or pixels) the bench ran the two renderers' repetitions 
 other: repetition k of A and repetition k of B share rvr_config's "pair" and saw the same
 minutes of the machine, so their ratio cancels what the machine did to both. The curve is the
 geometric mean of the ratios at each measured x, joined linearly in log x and log ratio; a
-crossover is where it passes 1. Its 95% interval is the percentile bootstrap (stats.py): the
-ratios at each x drawn again with replacement, the crossing found again, BOOTSTRAP_RESAMPLES
-times, with a seed the report records. Whether the ratio at one x differs from 1 is judged by
-Student's t on its log ratios: the percentile bootstrap of a handful of repetitions is too
-narrow for that.
+crossover is where it passes 1. Its 95% interval is a parametric bootstrap (stats.py): the
+mean log ratio at each x drawn again from Student's t about the measured one (its spread and
+count of pairs), the crossing found again, BOOTSTRAP_RESAMPLES times, with a seed the report
+records; whether the ratio at one x differs from 1 is judged by the same t interval. Drawing
+the handful of repetitions again with replacement (the plain percentile bootstrap) gives
+intervals too narrow at 3 to 10 pairs.
 
 A crossover is "not resolved at this noise" where the ratio's interval contains 1 at every
 measured x (the data cannot tell the two apart anywhere) or at every measured x on one side of
@@ -17,7 +18,7 @@ or where more than the interval's tail of the resamples do not cross in its dire
 """
 import math
 
-from stats import BOOTSTRAP_RESAMPLES, interval, make_rng, resample, t975
+from stats import BOOTSTRAP_RESAMPLES, interval, make_rng, student_t, t975
 
 MAX_SPAN = 4.0
 TAIL = 0.025
@@ -47,9 +48,27 @@ def _mean_log(ratios):
     return sum(math.log(r) for r in ratios) / len(ratios)
 
 
+def _spread_log(ratios):
+    m = _mean_log(ratios)
+    return math.sqrt(sum((math.log(r) - m) ** 2 for r in ratios) / (len(ratios) - 1))
+
+
 def _log_curve(points):
     """[(log x, mean log ratio)] in x order."""
     return [(math.log(x), _mean_log(points[x])) for x in sorted(points)]
+
+
+def _drawn_curve(rng, points):
+    """The curve with each mean log ratio drawn from its t distribution (one pair: as
+    measured)."""
+    out = []
+    for x in sorted(points):
+        rs = points[x]
+        m = _mean_log(rs)
+        if len(rs) >= 2:
+            m += student_t(rng, len(rs) - 1) * _spread_log(rs) / math.sqrt(len(rs))
+        out.append((math.log(x), m))
+    return out
 
 
 def _crossings(curve):
@@ -72,8 +91,7 @@ def _ratio_summary(points):
         m = _mean_log(rs)
         row = {"x": x, "ratio": math.exp(m), "pairs": len(rs), "lo": None, "hi": None}
         if len(rs) >= 2:
-            sd = math.sqrt(sum((math.log(r) - m) ** 2 for r in rs) / (len(rs) - 1))
-            half = t975(len(rs) - 1) * sd / math.sqrt(len(rs))
+            half = t975(len(rs) - 1) * _spread_log(rs) / math.sqrt(len(rs))
             row["lo"], row["hi"] = math.exp(m - half), math.exp(m + half)
         rows.append(row)
     return rows
@@ -93,7 +111,7 @@ def find(points, seed, salt, a, b):
     found = _crossings(curve)
     single = all(len(points[x]) < 2 for x in xs)
     resamples = [] if single else [
-        _crossings(_log_curve({x: resample(rng, points[x]) for x in xs}))
+        _crossings(_drawn_curve(rng, points))
         for _ in range(BOOTSTRAP_RESAMPLES)]
     all_contain_one = all(r["lo"] is not None and r["lo"] <= 1.0 <= r["hi"] for r in ratios)
 

@@ -1,20 +1,33 @@
 """How a cost grows: the exponent b of a power law t = c x^b fitted to measured medians.
 
-The fit is least squares in log-log over the widest run of consecutive measured x (at least
+Each x's figure is the geometric mean of its repetitions. The fit is least squares in log-log
+over the widest run of consecutive measured x (at least
 MIN_POINTS; ties: the upper end, where fixed costs matter least) on which every median lies
 within FIT_TOLERANCE of the fit; where no such run exists, over every point, marked as not
 holding. Two points always fit a line exactly, so a fit needs three. Its 95% interval covers
 two uncertainties: Student's t on the fit's residuals (how far the points stray from a power
-law) and the percentile bootstrap of the repetitions at each x (how far each point moves
-between child processes); the interval printed is the wider envelope of the two.
+law) and a parametric bootstrap of the repetitions (each x's mean log drawn again from
+Student's t about the measured one: how far each point moves between child processes); the
+interval printed is the wider envelope of the two.
 """
 import math
 
-from stats import (BOOTSTRAP_RESAMPLES, fit_power_law, interval, make_rng, median, resample,
-                   t975)
+from stats import (BOOTSTRAP_RESAMPLES, fit_line, fit_power_law, interval, make_rng, median,
+                   resample, student_t, t975)
 
 MIN_POINTS = 3
 FIT_TOLERANCE = 1.25
+
+
+def geometric_mean(values):
+    return math.exp(sum(math.log(v) for v in values) / len(values))
+
+
+def _log_spread(values):
+    if len(values) < 2:
+        return 0.0
+    m = sum(math.log(v) for v in values) / len(values)
+    return math.sqrt(sum((math.log(v) - m) ** 2 for v in values) / (len(values) - 1))
 
 
 def _holds(pts):
@@ -37,7 +50,8 @@ def _widest_run(pts):
 def fit(points, seed, salt):
     """points: {x: [repetition values]} (positive). Returns report.json's record:
     {"enough", "value", "lo", "hi", "r2", "range", "points", "of", "holds", "reason"}."""
-    pts = sorted((x, median(vs)) for x, vs in points.items() if x > 0 and vs and min(vs) > 0)
+    pts = sorted((x, geometric_mean(vs)) for x, vs in points.items()
+                 if x > 0 and vs and min(vs) > 0)
     rec = {"enough": False, "value": None, "lo": None, "hi": None, "r2": None, "range": None,
            "points": len(pts), "of": len(pts), "holds": False, "reason": ""}
     if len(pts) < MIN_POINTS:
@@ -53,10 +67,14 @@ def fit(points, seed, salt):
     lo, hi = b - t * se, b + t * se
     rng = make_rng(seed, *salt)
     if any(len(points[x]) >= 2 for x in xs):
+        lxs = [math.log(x) for x in xs]
+        spread = {x: _log_spread(points[x]) for x in xs}
         replicates = []
         for _ in range(BOOTSTRAP_RESAMPLES):
-            ys = [median(resample(rng, points[x])) for x in xs]
-            replicates.append(fit_power_law(xs, ys)[0])
+            ys = [math.log(y) + (student_t(rng, len(points[x]) - 1) * spread[x] /
+                                 math.sqrt(len(points[x])) if len(points[x]) >= 2 else 0.0)
+                  for x, y in chosen]
+            replicates.append(fit_line(lxs, ys)[0])
         blo, bhi = interval(replicates)
         lo, hi = min(lo, blo), max(hi, bhi)
     rec.update({"enough": True, "value": b, "lo": lo, "hi": hi, "r2": r2,

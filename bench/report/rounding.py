@@ -29,7 +29,7 @@ def place_of(value, lo, hi):
         return None
     spread = min(sides)
     place = _exponent(spread)
-    if spread / 10 ** place < 2:
+    if spread / 10 ** place < 2 - 1e-9:  # 1e-9: 3.9 - 3.7 is 0.1999...
         place -= 1
     if value != 0:
         place = max(place, _exponent(value) - MAX_FIGURES + 1)

@@ -67,6 +67,11 @@ def t975(df):
     return z + (z ** 3 + z) / (4 * df) + (5 * z ** 5 + 16 * z ** 3 + 3 * z) / (96 * df * df)
 
 
+def student_t(rng, df):
+    """A draw from Student's t with df degrees of freedom."""
+    return rng.gauss(0.0, 1.0) / math.sqrt(rng.gammavariate(df / 2.0, 2.0) / df)
+
+
 # ---- power laws --------------------------------------------------------------------------------
 
 def fit_line(xs, ys):

@@ -11,8 +11,8 @@ a pair when shared_noise is set: the machine's minute that both saw) and one per
     /usr/bin/python3 tests/report/report_fixtures.py SCENARIO OUT.json
 
 SCENARIO: known (the curves test_perf_report.cpp checks), noisy (the two renderers within the
-noise of each other at every N), old (known, as an older file), faster (known, raster:tiled's
-frames 0.8x).
+noise of each other at every N), old (known, as an older file), faster (known, another build's,
+with raster:tiled's frames 0.8x and every other frame the same).
 """
 import json
 import math
@@ -153,7 +153,7 @@ def scenario(name):
     if name == "old":
         return known(Sweep(old=True)).document()
     if name == "faster":
-        return known(Sweep(seed=2), raster_scale=0.8).document("other-build")
+        return known(Sweep(), raster_scale=0.8).document("other-build")
     if name == "noisy":
         return noisy(Sweep(sigma_rep=0.3, shared_noise=False)).document()
     raise SystemExit(f"no scenario {name!r}: known, old, faster or noisy")

@@ -4,7 +4,7 @@ import math
 import random
 import unittest
 
-import report_path  # noqa: F401
+import report_path  # noqa: F401 (puts bench/report on the path)
 import crossovers
 import exponents
 import samples

@@ -1,7 +1,7 @@
 """Figures print no more digits than their interval supports (bench/report/rounding.py)."""
 import unittest
 
-import report_path  # noqa: F401
+import report_path  # noqa: F401 (puts bench/report on the path)
 from rounding import figure, place_of, value_text, with_interval
 
 

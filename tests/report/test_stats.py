@@ -4,7 +4,7 @@ import math
 import random
 import unittest
 
-import report_path  # noqa: F401
+import report_path  # noqa: F401 (puts bench/report on the path)
 from stats import (fit_power_law, interval, make_rng, mann_whitney_u, quantile, ranks,
                    ratio_of_medians, t975)
 
