@@ -194,9 +194,15 @@ nlohmann::json merge_result_files(const std::vector<std::string>& paths) {
     for (const nlohmann::json& e : doc["benchmarks"]) {
       const std::string name = e.value("name", "");
       if (name.empty()) throw_input_error(path, 0, "an entry without a name");
-      const auto [it, fresh] = file_of.emplace(name, path);
+      // A configuration's repetitions share its name (Google Benchmark's schema): one entry
+      // per repetition index.
+      const std::string key =
+          name + (e.contains("repetition_index")
+                      ? " (repetition " + std::to_string(e.value("repetition_index", 0)) + ")"
+                      : "");
+      const auto [it, fresh] = file_of.emplace(key, path);
       if (!fresh)
-        throw_input_error(name + " is in " + it->second + " and again in " + path +
+        throw_input_error(key + " is in " + it->second + " and again in " + path +
                           ": each configuration once");
       merged.push_back(e);
     }

@@ -34,8 +34,8 @@ nlohmann::json failed_entry(const BenchConfig& config, const std::string& messag
 nlohmann::json results_document(const nlohmann::json& context, const nlohmann::json& entries);
 
 // Every entry of the given result files in one document. Throws InputError naming both files
-// for an entry (by name) found twice, and naming the file for one from another build than the
-// first file's (context.rvr_build.id) or one that is not a results file.
+// for an entry (by name and repetition index) found twice, and naming the file for one from another
+// build than the first file's (context.rvr_build.id) or one that is not a results file.
 nlohmann::json merge_result_files(const std::vector<std::string>& paths);
 
 // Writes text to path whole or not at all (common/util/output_file.h), making its folder.
