@@ -44,6 +44,9 @@ BenchCli::BenchCli(CLI::App& app) {
       "report", "merge sweep results and write the performance report (report.md, report.html)");
   report_cmd_->add_option("results", report_.results, "result files of rvr bench or bench-one")
       ->required();
+  report_cmd_->add_option("--baseline", report_.baseline,
+                          "an older run's result files (any build) to compare against; end "
+                          "them with -- before the results: --baseline OLD... -- NEW...");
   report_cmd_->add_option("--out,-o", report_.out_dir, "output folder")->capture_default_str();
   report_cmd_->add_option("--script", report_.script,
                           "the report writer (default: bench/report/make_report.py)");

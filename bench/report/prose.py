@@ -68,6 +68,12 @@ def per(counters, num, den):
     return a / b if a is not None and b else None
 
 
+def measured(where, facts):
+    """' WHERE: fact, fact.' of the (value, text of value) pairs whose value was counted."""
+    said = [text(v) for v, text in facts if v is not None]
+    return f" {where}: {', '.join(said)}." if said else ""
+
+
 def _ends(ends, num, den, unit):
     """'3.1 at the smallest and 4.0 at the largest N' for a counter ratio at the fit's ends."""
     first, last = per(ends[0], num, den), per(ends[1], num, den)
@@ -111,12 +117,9 @@ def raster_over_n(name, fit, ends, ratio):
         return few_points(name, ratio, "N")
     culled = per(ends[1], "triangles_culled", "triangles_in")
     covered = per(ends[1], "samples_covered", "samples")
-    facts = []
-    if culled is not None:
-        facts.append(f"{figure(100 * culled, 2)}% of the triangles culled as back faces")
-    if covered is not None:
-        facts.append(f"{figure(covered)} covered samples per sample")
-    counted = f" At the largest N: {', '.join(facts)}." if facts else ""
+    counted = measured("At the largest N", [
+        (culled, lambda v: f"{figure(100 * v, 2)}% of the triangles culled as back faces"),
+        (covered, lambda v: f"{figure(v)} covered samples per sample")])
     if kind == "linear":
         return (f"{name}'s frame grows linearly, as {power(fit, 'N')}: its outer loop is over "
                 "triangles, and every triangle is transformed, clipped, set up and binned every "
@@ -194,12 +197,9 @@ def depth_sentence(name, fit, ratio, ray, counters):
     if counters.get("depth_tests_passed") is not None and counters.get("samples"):
         tests = (counters["depth_tests_passed"] + counters.get("depth_tests_failed", 0)) / \
             counters["samples"]
-    facts = []
-    if tests is not None:
-        facts.append(f"{figure(tests)} depth tests per sample")
-    if shaded is not None:
-        facts.append(f"{figure(shaded)} shaded samples per sample")
-    counted = f" At the deepest stack: {', '.join(facts)}." if facts else ""
+    counted = measured("At the deepest stack", [
+        (tests, lambda v: f"{figure(v)} depth tests per sample"),
+        (shaded, lambda v: f"{figure(v)} shaded samples per sample")])
     if ray and kind in ("flat", "slow"):
         return (f"{name} hardly notices the layers ({power(fit, 'layers')}): a ray stops at the "
                 "nearest hit." + counted)

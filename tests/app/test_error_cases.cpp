@@ -44,6 +44,12 @@ std::string json_scene(const std::string& rest) {
   return "{\"meshes\": [{\"source\": \"gen:sphere?tris=100\"}]" + rest + "}\n";
 }
 
+// A results file of `rvr bench` with one entry of this name.
+std::string results_file(const std::string& name) {
+  return "{\"context\": {\"rvr_build\": {\"id\": \"b\"}}, \"benchmarks\": [{\"name\": \"" + name +
+         "\", \"run_name\": \"" + name + "\"}]}\n";
+}
+
 const std::vector<ErrorCase>& cases() {
   const std::string out = " --size 16x16 --out DIR/x.png";
   static const std::vector<ErrorCase> all = {
@@ -345,6 +351,11 @@ const std::vector<ErrorCase>& cases() {
        "--size 16x16 --out DIR/c",
        2,
        "--image is checked against one reference renderer; --renderers names 2"},
+      {"a performance report against a baseline with no configuration in common",
+       {{"old.json", results_file("a/raster:tiled")}, {"new.json", results_file("b/raster:tiled")}},
+       "report --out DIR/r --baseline DIR/old.json -- DIR/new.json",
+       1,
+       "no configuration is in both the baseline (DIR/old.json) and the results (DIR/new.json)"},
   };
   return all;
 }

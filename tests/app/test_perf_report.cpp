@@ -1,5 +1,6 @@
-// rvr report on results made up with known answers: the crossover the bisection finds, the
-// fitted exponents, the targets' figures, and the page as headless Chromium draws it.
+// rvr report on results made up with known answers: the crossovers from paired repetitions
+// with their intervals, the fitted exponents, the comparison against a baseline, the targets'
+// figures, an older file's single entries, and the page as headless Chromium draws it.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -80,31 +81,62 @@ nlohmann::json made_up_results() {
   return results_document({{"rvr_build", {{"id", "made-up"}}}, {"host_name", "test"}}, list);
 }
 
-// One report of the made-up results for every test here (matplotlib takes seconds to start).
+// Runs `rvr report` with these arguments into DIR/NAME; returns its exit code.
+int report(const TempFolder& dir, const std::string& name, std::vector<std::string> args,
+           std::string& output) {
+  std::vector<std::string> command = {RVR_BINARY, "report", "--out", dir.path(name)};
+  command.insert(command.end(), args.begin(), args.end());
+  const std::string log = dir.path(name + ".log");
+  const ChildResult r = run_child(command, log, 600.0);
+  output += testing::read_file(log) + testing::read_file(dir.path(name + "/make_report.log"));
+  return r.exit_code;
+}
+
+// Writes one of tests/report/report_fixtures.py's synthetic results into DIR/NAME.json.
+std::string fixture(const TempFolder& dir, const std::string& scenario) {
+  const std::string path = dir.path(scenario + ".json");
+  const ChildResult r =
+      run_child({"/usr/bin/python3",
+                 std::string(RVR_SOURCE_DIR) + "/tests/report/report_fixtures.py", scenario, path},
+                dir.path(scenario + ".log"), 120.0);
+  EXPECT_EQ(r.exit_code, 0) << testing::read_file(dir.path(scenario + ".log"));
+  return path;
+}
+
+// Two reports for every test here (matplotlib takes seconds to start): the made-up results
+// above, as rvr's own writer makes them (one entry, one repetition, per configuration), and
+// report_fixtures.py's "known" curves (five paired repetitions of four frames each) against
+// a baseline whose raster:tiled frames were 0.8x.
 class PerfReport : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     dir_ = new TempFolder;
-    const std::string results = dir_->write("results.json", made_up_results().dump());
-    const std::string log = dir_->path("report.log");
-    const ChildResult r =
-        run_child({RVR_BINARY, "report", results, "--out", dir_->path("report")}, log, 300.0);
-    exit_code_ = r.exit_code;
-    output_ = testing::read_file(log) + testing::read_file(dir_->path("report/make_report.log"));
-    md_ = testing::read_file(dir_->path("report/report.md"));
+    const std::string written = dir_->write("written.json", made_up_results().dump());
+    written_exit_ = report(*dir_, "written", {written}, output_);
+    const std::string known = fixture(*dir_, "known"), faster = fixture(*dir_, "faster");
+    known_exit_ = report(*dir_, "known", {"--baseline", faster, "--", known}, output_);
+    written_md_ = testing::read_file(dir_->path("written/report.md"));
+    known_md_ = testing::read_file(dir_->path("known/report.md"));
   }
   static void TearDownTestSuite() {
     delete dir_;
     dir_ = nullptr;
   }
-  void SetUp() override { ASSERT_EQ(exit_code_, 0) << output_; }
+  void SetUp() override {
+    ASSERT_EQ(written_exit_, 0) << output_;
+    ASSERT_EQ(known_exit_, 0) << output_;
+  }
+  static nlohmann::json derived(const std::string& name) {
+    return nlohmann::json::parse(testing::read_file(dir_->path(name + "/report.json")));
+  }
   static TempFolder* dir_;
-  static int exit_code_;
-  static std::string output_, md_;
+  static int written_exit_, known_exit_;
+  static std::string output_, written_md_, known_md_;
 };
 TempFolder* PerfReport::dir_ = nullptr;
-int PerfReport::exit_code_ = -1;
-std::string PerfReport::output_, PerfReport::md_;
+int PerfReport::written_exit_ = -1;
+int PerfReport::known_exit_ = -1;
+std::string PerfReport::output_, PerfReport::written_md_, PerfReport::known_md_;
 
 // The row of a Markdown table whose cells start with these.
 std::string row(const std::string& md, const std::string& start) {
@@ -112,37 +144,95 @@ std::string row(const std::string& md, const std::string& start) {
   return at == std::string::npos ? "" : md.substr(at, md.find('\n', at) - at);
 }
 
-TEST_F(PerfReport, FindsTheCrossoverAndTheExponentsOfKnownCurves) {
-  const std::string& md = md_;
-  ASSERT_FALSE(md.empty());
-  // The frames cross at 1e5 (bisection on the log-log interpolation, 3 significant digits).
-  const std::string frame = row(md, "sphere | frame |");
-  EXPECT_NE(frame.find("| 1e+05 |"), std::string::npos) << frame;
-  EXPECT_NE(frame.find("raster:tiled below, raycast:embree above"), std::string::npos) << frame;
+// report.json's record of a derived figure: the first of `list` whose fields match.
+nlohmann::json record(const nlohmann::json& list, const nlohmann::json& match) {
+  for (const nlohmann::json& r : list) {
+    bool all = true;
+    for (const auto& [key, value] : match.items())
+      all = all && r.value(key, nlohmann::json()) == value;
+    if (all) return r;
+  }
+  return nullptr;
+}
+
+TEST_F(PerfReport, FindsKnownCrossoversFromPairedRepetitionsWithTheirIntervals) {
+  const nlohmann::json j = derived("known");
+  // raycast:embree's 10 ms against raster:tiled's N / 1e4 ms: equal at N = 1e5.
+  const nlohmann::json frame =
+      record(j["crossovers"], {{"scene", "sphere"}, {"criterion", "frame"}});
+  ASSERT_TRUE(frame.is_object()) << j.dump(1);
+  EXPECT_TRUE(frame["resolved"].get<bool>()) << frame;
+  EXPECT_LE(frame["lo"].get<double>(), 1e5) << frame;
+  EXPECT_GE(frame["hi"].get<double>(), 1e5) << frame;
+  EXPECT_EQ(frame["order"], "raster:tiled below, raycast:embree above");
   // With the build over one frame, embree costs 10 + N/1e4 against N/1e4: never faster.
-  const std::string amortised = row(md, "sphere | frame + build/1 |");
-  EXPECT_NE(amortised.find("raster:tiled throughout"), std::string::npos) << amortised;
-  // Over 100 frames: 10 + N/1e6 = N/1e4 at N = 1e7/99, about 1.01e5.
-  const std::string hundred = row(md, "sphere | frame + build/100 |");
-  EXPECT_NE(hundred.find("| 1.01e+05 |"), std::string::npos) << hundred;
-  // raster:tiled's frame (N/2e4 + N/2e4) grows as N^1, on all four points.
-  const std::string fit = row(md, "frame vs N (sphere) | raster:tiled |");
-  EXPECT_NE(fit.find("| 1.00 | [1e+03, 1e+07] | 4 of 4 |"), std::string::npos) << fit;
-  // The depth plot: deferred tiled grows as layers^1, embree is flat.
-  EXPECT_NE(
-      row(md, "frame time against depth complexity | raster:tiled+deferred |").find("| 1.00 |"),
-      std::string::npos)
-      << md;
-  // The streamed 1e8 target: 1.05 x (framebuffers) above baseline, well within 32 MiB.
-  EXPECT_NE(row(md, "raster streaming 1e8").find("| met |"), std::string::npos) << md;
-  EXPECT_NE(row(md, "raster:tiled <= 0.5x llvmpipe_app | bunny").find("no data"), std::string::npos)
-      << md;
-  // The resolution at which the order flips: embree's pixels/2e5 ms against tiled's
-  // 2 + pixels/2e6, equal at 4.4e5 pixels, between the measured 1280x720 and 256x256.
-  const std::string flip = row(md, "gen:sphere?tris=100000 |");
-  EXPECT_NE(flip.find("| [6.55e+04, 9.22e+05] | raycast:embree below, raster:tiled above |"),
+  const nlohmann::json once =
+      record(j["crossovers"], {{"scene", "sphere"}, {"criterion", "frame + build/1"}});
+  EXPECT_TRUE(once["value"].is_null()) << once;
+  EXPECT_EQ(once["order"], "raster:tiled faster throughout");
+  // The table prints the figure with its interval, rounded to it.
+  const std::string cells = row(known_md_, "sphere | frame |");
+  EXPECT_TRUE(
+      std::regex_search(cells, std::regex("\\| [0-9.]+e[45] \\[[0-9.]+e[45], [0-9.]+e[45]\\] \\|")))
+      << cells;
+  // raster:tiled's frame grows as N^1: its interval holds 1, from all four points.
+  const nlohmann::json tiled =
+      record(j["exponents"], {{"plot", "frame vs N (sphere)"}, {"line", "raster:tiled sphere"}});
+  EXPECT_LE(tiled["lo"].get<double>(), 1.0) << tiled;
+  EXPECT_GE(tiled["hi"].get<double>(), 1.0) << tiled;
+  EXPECT_EQ(tiled["points"], 4);
+  // The seed every interval came from is recorded.
+  EXPECT_EQ(j["seed"], 28);
+}
+
+TEST_F(PerfReport, ComparesEachConfigurationWithTheBaseline) {
+  const nlohmann::json b = derived("known")["baseline"];
+  ASSERT_TRUE(b.is_object());
+  EXPECT_EQ(b["configurations"].size(), 29u);
+  // The baseline's raster:tiled frames were 0.8x: new / old is 1.25 for each of them.
+  const std::string tiled = "triangles_sphere/raster:tiled/gen:sphere?tris=1000000/1920x1080/spp:1";
+  bool listed = false;
+  for (const nlohmann::json& name : b["regressions"]) listed = listed || name == tiled;
+  EXPECT_TRUE(listed) << b["regressions"];
+  for (const nlohmann::json& name : b["improvements"])
+    EXPECT_EQ(name.get<std::string>().find("raycast:embree"), std::string::npos) << name;
+  EXPECT_NE(known_md_.find("## Against the baseline"), std::string::npos);
+}
+
+TEST_F(PerfReport, ShowsThePlotsInReportMdAsFilesBesideIt) {
+  const std::regex image("!\\[[^\\]]*\\]\\((plot_[^)]+\\.svg)\\)");
+  int images = 0;
+  for (auto it = std::sregex_iterator(known_md_.begin(), known_md_.end(), image);
+       it != std::sregex_iterator(); ++it, ++images)
+    EXPECT_TRUE(std::filesystem::file_size(dir_->path("known/" + (*it)[1].str())) > 1000)
+        << (*it)[1];
+  EXPECT_EQ(images, 7);
+  EXPECT_TRUE(std::filesystem::exists(dir_->path("known/samples.csv")));
+}
+
+TEST_F(PerfReport, ReadsOneEntryPerConfigurationAsOneRepetitionWithoutAnInterval) {
+  const nlohmann::json j = derived("written");
+  // The same crossover from rvr's own writer's entries: the log-log interpolation of exact
+  // curves puts it at 1e5, but one repetition per point gives no interval.
+  const nlohmann::json frame =
+      record(j["crossovers"], {{"scene", "sphere"}, {"criterion", "frame"}});
+  ASSERT_TRUE(frame.is_object()) << j.dump(1);
+  EXPECT_NEAR(frame["value"].get<double>(), 1e5, 1.0);
+  EXPECT_FALSE(frame["resolved"].get<bool>());
+  EXPECT_NE(row(written_md_, "sphere | frame |").find("one repetition per point"),
             std::string::npos)
-      << flip;
+      << written_md_;
+  // The streamed 1e8 target: 1.05 x (framebuffers) above baseline, well within 32 MiB.
+  EXPECT_NE(row(written_md_, "raster streaming 1e8").find("| met |"), std::string::npos)
+      << written_md_;
+  EXPECT_NE(row(written_md_, "raster:tiled <= 0.45x llvmpipe_app | bunny").find("no data"),
+            std::string::npos)
+      << written_md_;
+  // The resolution at which the order flips: embree's pixels/2e5 ms against tiled's
+  // 2 + pixels/2e6, equal at 4.4e5 pixels, between the measured 256x256 and 1280x720.
+  const nlohmann::json flip = j["flips"][0];
+  EXPECT_EQ(flip["bracket"], nlohmann::json({65536, 921600})) << flip;
+  EXPECT_EQ(flip["order"], "raycast:embree below, raster:tiled above");
 }
 
 TEST_F(PerfReport, ThePageLoadsInHeadlessChromiumWithEveryPlotDrawn) {
@@ -150,7 +240,7 @@ TEST_F(PerfReport, ThePageLoadsInHeadlessChromiumWithEveryPlotDrawn) {
   if (!std::filesystem::exists(chromium))
     GTEST_SKIP() << "no " << chromium << ": scripts/setup.sh installs Debian's chromium";
   const TempFolder& dir = *dir_;
-  const std::string page = dir.path("report/report.html");
+  const std::string page = dir.path("known/report.html");
   const std::string html = testing::read_file(page);
   // Self-contained: nothing fetched from elsewhere (an SVG's <use> points within the page).
   EXPECT_FALSE(std::regex_search(html, std::regex("(src|href)\\s*=\\s*[\"'](?!#)")));
@@ -169,8 +259,9 @@ TEST_F(PerfReport, ThePageLoadsInHeadlessChromiumWithEveryPlotDrawn) {
                                 std::regex("data-figures=\"(\\d+)\" data-drawn=\"(\\d+)\" "
                                            "data-errors=\"(\\d+)\"")))
       << text.substr(0, 2000) << testing::read_file(dir.path("chromium.log"));
-  // Frame time against N (one family), pixels, spp and layers; memory against N and pixels.
-  EXPECT_EQ(m[1], "6");
+  // Frame time against N (one family), pixels, spp and layers; memory against N and pixels;
+  // the ledger by category.
+  EXPECT_EQ(m[1], "7");
   EXPECT_EQ(m[2], m[1]) << "every plot drawn";
   EXPECT_EQ(m[3], "0") << "no script errors";
 }
