@@ -16,7 +16,10 @@ endif()
 option(RVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RVR_TSAN "Build with ThreadSanitizer" OFF)
 option(RVR_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; ASan + UBSan)" OFF)
-option(RVR_BENCHMARKS "Build the Google Benchmark suites in bench/" ON)
+# Tests and benchmarks are for rvr's own build: a project that adds rvr as a subdirectory
+# gets the command and the libraries without GoogleTest or Google Benchmark.
+option(BUILD_TESTING "Build the GoogleTest suites in tests/" ${PROJECT_IS_TOP_LEVEL})
+option(RVR_BUILD_BENCHMARKS "Build the Google Benchmark suites in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(RVR_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 if((RVR_SANITIZE AND RVR_TSAN) OR (RVR_FUZZ AND RVR_TSAN))
   message(FATAL_ERROR "ThreadSanitizer (RVR_TSAN) cannot be combined with AddressSanitizer")
@@ -83,8 +86,12 @@ find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif()
+if(RVR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(Threads REQUIRED)
 # Optional: OSMesa (libosmesa6-dev) for gl/, the gl:llvmpipe renderer. Without it gl/ is left
 # out, and with it its tests and bench_llvmpipe; everything else builds the same.
@@ -100,7 +107,10 @@ else()
                  "no gl:llvmpipe renderer, its tests or bench_llvmpipe")
 endif()
 
-enable_testing()
+# Where `cmake --install` puts the command (bin/) and its data (share/rvr/: the sweeps, the
+# report's scripts, the scene files); an installed rvr finds its data from its own path.
+include(GNUInstallDirs)
+set(RVR_INSTALLED_DATA_DIR "${CMAKE_INSTALL_DATADIR}/rvr")
 
 # rvr_declare_room(FOLDER TARGET [USES folder...]): FOLDER (common/scene, app/cli) is a room
 # built as TARGET that uses only the rooms of its own top folder named in USES (and the rooms
@@ -119,7 +129,16 @@ if(RVR_WITH_GL)
   add_subdirectory(gl)
 endif()
 add_subdirectory(app)
-add_subdirectory(tests)
-if(RVR_BENCHMARKS)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RVR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+install(TARGETS rvr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES bench/sweep.json bench/lecture_sweep.json DESTINATION ${RVR_INSTALLED_DATA_DIR}/bench)
+install(DIRECTORY bench/report/ DESTINATION ${RVR_INSTALLED_DATA_DIR}/bench/report
+        FILES_MATCHING PATTERN "*.py" PATTERN "*.sh" PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY scenes/ DESTINATION ${RVR_INSTALLED_DATA_DIR}/scenes)

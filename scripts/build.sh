@@ -15,15 +15,15 @@ cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 case "${1:-}" in
   --sanitize)
     build_dir=build-sanitize
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON -DRVR_BENCHMARKS=OFF)
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON -DRVR_BUILD_BENCHMARKS=OFF)
     shift ;;
   --thread)
     build_dir=build-thread
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_TSAN=ON -DRVR_BENCHMARKS=OFF)
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_TSAN=ON -DRVR_BUILD_BENCHMARKS=OFF)
     shift ;;
   --fuzz)
     build_dir=build-fuzz
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_FUZZ=ON -DRVR_BENCHMARKS=OFF
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_FUZZ=ON -DRVR_BUILD_BENCHMARKS=OFF
                 -DCMAKE_CXX_COMPILER=clang++)
     shift ;;
   --*)

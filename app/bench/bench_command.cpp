@@ -91,7 +91,7 @@ nlohmann::json measure_peers(const std::string& exe, const std::string& out_dir,
   log << "peers: bench/report/peers.sh, " << threads << " threads, best of " << rounds
       << " rounds (log: " << log_path << ")\n";
   const ChildResult child =
-      run_child({"/bin/sh", bench_source_dir() + "/report/peers.sh", out_dir + "/results.json", out,
+      run_child({"/bin/sh", bench_data_dir() + "/report/peers.sh", out_dir + "/results.json", out,
                  build, std::to_string(threads), std::to_string(rounds)},
                 log_path, 3600.0);
   std::ifstream in(out);
@@ -114,12 +114,19 @@ int default_repeat(const std::string& sweep_path) {
 
 }  // namespace
 
-std::string bench_source_dir() { return RVR_BENCH_DIR; }
+std::string bench_data_dir() {
+  const std::filesystem::path installed =
+      std::filesystem::path(this_executable()).parent_path().parent_path() /
+      RVR_INSTALLED_BENCH_DIR;
+  std::error_code error;
+  if (std::filesystem::is_regular_file(installed / "sweep.json", error)) return installed.string();
+  return RVR_BENCH_DIR;
+}
 
 int run_bench(const BenchCommand& command, std::ostream& log) {
   const std::string exe = this_executable();
   const std::string sweep_path =
-      command.sweep.empty() ? bench_source_dir() + "/sweep.json" : command.sweep;
+      command.sweep.empty() ? bench_data_dir() + "/sweep.json" : command.sweep;
   const RendererRegistry registry = all_renderers();
   const Sweep sweep = load_sweep(sweep_path, command.quick, command.only, registry);
   std::vector<Crossover> crossovers;

@@ -34,8 +34,9 @@ struct BenchOneCommand {
 // Writes DIR/<config.file_stem()>.json, a results file of one entry.
 int run_bench_one(const BenchOneCommand& command, std::ostream& log);
 
-// Where the source tree's bench/ folder was at build time (the default sweep, peers.sh and the
-// report's script).
-std::string bench_source_dir();
+// The folder holding the default sweep, peers.sh and the report's scripts: an installed rvr's
+// share/rvr/bench beside its bin/ (found from the executable's own path, so that the install
+// may move), else the source tree's bench/ as it was at build time.
+std::string bench_data_dir();
 
 }  // namespace rvr

@@ -39,7 +39,7 @@ std::string joined(const std::vector<std::string>& paths) {
 int run_perf_report(const PerfReportCommand& command, std::ostream& log) {
   const nlohmann::json merged = merge_result_files(command.results);
   const std::string script =
-      command.script.empty() ? bench_source_dir() + "/report/make_report.py" : command.script;
+      command.script.empty() ? bench_data_dir() + "/report/make_report.py" : command.script;
   if (!std::filesystem::exists(script))
     throw_input_error(script, 0, "the report script is missing");
   if (!std::filesystem::exists(command.python))
