@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/: the `rvr` command, in rooms, each a library that uses only the rooms above it here:
 #   cli/       the command line every subcommand shares: values, settings, exit codes, progress
 #   commands/  render, compare and info: each one's logic and its command line

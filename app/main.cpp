@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `rvr` command: each subcommand adds its own options (app/commands/, app/bench/,
 // app/viz/), and this only runs the one the command line chose. Exit codes:
 // app/cli/exit_codes.h.

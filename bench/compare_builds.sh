@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # One interleaved before/after run of a benchmark binary from two builds:
 #   bench/compare_builds.sh OLD_BINARY NEW_BINARY [FILTER] [ROUNDS]
 # Runs the two binaries in turn ROUNDS times (default 3) with --benchmark_filter=FILTER,

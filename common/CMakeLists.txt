@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # common/: everything both loop orders share, in rooms. Each room is one library and uses
 # only the rooms it names below (USES), which sit lower in this list:
 #

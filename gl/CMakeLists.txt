@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # gl/: the witness, gl:llvmpipe: the scene through OpenGL 4.5 on Mesa's llvmpipe (OSMesa).
 # Depends on common/ only. Added by the top-level CMakeLists.txt where OSMesa is found.
 #   context        the process's one OSMesa context and its lock

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scene drawn as an application draws it for speed, for the performance report's peer
 // ("llvmpipe at its best"): vertex arrays and glDrawElements, so each vertex is transformed

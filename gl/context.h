@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one OSMesa context of a process, on Mesa's llvmpipe. OSMesa keeps one gallium screen per
 // process and llvmpipe reads LP_NUM_THREADS once, when that screen is made: the first render

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // OpenGL 4.5 core entry points, as Mesa's OSMesa exports them (libOSMesa carries the whole GL
 // API, so no loader is needed).

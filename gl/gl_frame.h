@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One render's GL side: the scene in texture buffers, the draw program, the framebuffers.
 // Made from a scene and settings (the build phase: upload, compile, allocate, and one warm-up

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // GL object names held as values: a handle owns one object, made by make() (glGen*) and
 // deleted (glDelete*) when the handle goes, so that a frame whose construction throws halfway

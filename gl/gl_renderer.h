@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // gl:llvmpipe, the witness: the same scene, camera and samples through a real OpenGL pipeline,
 // Mesa's llvmpipe through OSMesa. Camera::clip_from_world()'s clip positions, computed as

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The GLSL of gl:llvmpipe, written from common/shading/shading.h's contract, and its compilation.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "gl/sample_positions.h"
 
 #include <cstdio>

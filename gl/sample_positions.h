@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Where llvmpipe puts the samples of a multisample framebuffer, and whether that is our
 // pattern (common/view/samples.h). GL fixes the positions per driver; a count whose positions are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scene's arrays as GL texture buffers, bound to the texture units of programs.h, their
 // bytes booked in a Stats ledger under SceneGeometry. Both of gl/'s frames read the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # raster/: triangles-then-pixels. Depends on common/ only.
 #   the teaching core: clip, setup, the z-buffer, fragment.h and unsnapped (interpolation),
 #     traverse_{full,bbox,scanline}, spans.h, lines and the wireframe, serial_renderer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A batch of triangles the rasterizer works on: a range of an in-memory mesh, or a chunk read
 // from a TriangleStream. Non-virtual: a branch on which kind, once per triangle.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Clipping in homogeneous clip space (Sutherland & Hodgman, "Reentrant polygon clipping",
 // CACM 1974; Blinn & Newell, "Clipping using homogeneous coordinates", SIGGRAPH 1978).

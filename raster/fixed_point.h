@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Raster-space fixed point: every vertex is snapped to 1/256 pixel before setup, so edge
 // functions are evaluated exactly, in integers, and every traversal variant decides coverage

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What happens to one covered sample, in every variant alike: perspective-correct
 // interpolation on the unsnapped triangle from the exact integer edge values

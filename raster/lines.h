@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Lines between pixel centres, three ways (the lecture's progression, tinyrenderer's lesson 1):
 //   naive      y = y0 + slope * (x - x0) per column: leaves gaps on steep lines (the lesson);

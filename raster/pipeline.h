@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What every raster variant does around its traversal: settings checked, camera, shading
 // context and sample grid built once per frame, batches of triangles read from a mesh or a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The Renderer interface every rasterizer shares: an in-memory mesh goes through in batches
 // of Derived::kMeshBatchTriangles, a stream in the stream's batches, and both call the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "raster/register.h"
 
 #include "raster/renderers.h"

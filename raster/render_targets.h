@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The buffers a raster frame draws into, the same for every variant: the frame (whose depth
 // channel is the z-buffer), the visibility buffer in deferred mode, the wireframe mask; and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The raster renderers behind the common Renderer interface (registered in register.cpp).
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The teaching renderers: the lecture's loop, one triangle at a time on one thread.
 //   Build:  for each triangle: vertex stage, clip, project, snap, set up   (raster/setup.h)
 //   Render: for each set-up triangle:

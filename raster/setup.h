@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The geometry front end shared by every raster variant: vertex stage (world -> clip with the
 // shared camera's matrix), culling, clipping, perspective divide and viewport (the camera's

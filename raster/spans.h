@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Scan-line rasterization, the loop of raster:scanline (Wylie, Romney, Evans & Erdahl, "Half-tone
 // perspective drawings by computer", 1967; the lecture's edge walking). For each sample row,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The teaching traversals: which samples of the frame a triangle covers. Each calls
 // writer.fragment(sample, e0, e1, e2) for every covered sample, with the same exact edge

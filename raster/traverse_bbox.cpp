@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster:bbox: the edge-function rasterizer of Pineda ("A parallel algorithm for polygon
 // rasterization", SIGGRAPH 1988) over the triangle's bounding box, clipped to the screen.
 #include "raster/traverse.h"

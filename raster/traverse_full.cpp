@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster:full, the lecture's brute force: for each triangle, every sample of the screen.
 // Quadratic in work (triangles x samples), and the reference the other variants must match.
 #include "raster/traverse.h"

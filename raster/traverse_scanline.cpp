@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster:scanline: scan-line rasterization (Wylie, Romney, Evans & Erdahl, "Half-tone
 // perspective drawings by computer", 1967; the lecture's edge walking). For each sample row,
 // each edge's crossing is found exactly in integers, the span between the left-most and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Interpolation on the unsnapped triangle. Coverage is decided on the snapped vertices (exact
 // integer edge functions, the top-left rule: raster/setup.h), but a vertex moves by up to

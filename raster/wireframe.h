@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // --wireframe: the triangles' edges drawn over the image with a chosen line algorithm.
 // Edges are clipped to near and far in clip space (like the triangles), projected with the

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # raycast/: pixels-then-triangles. Depends on common/ only.
 #   brute   every triangle per ray (the teaching path)
 #   grid    uniform grid, Amanatides-Woo 3D-DDA

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:brute, the lecture's loop as written:
 //

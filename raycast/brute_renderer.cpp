@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/render/culling.h"
 #include "common/render/memory_estimate.h"
 #include "raycast/brute.h"

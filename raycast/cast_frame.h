@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The ray caster's outer loops, shared by raycast:brute and raycast:grid:
 //

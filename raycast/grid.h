@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:grid: a uniform grid over the scene, marched cell by cell along each ray.
 //   John Amanatides, Andrew Woo, "A Fast Voxel Traversal Algorithm for Ray Tracing",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The settings every ray caster checks before it renders: options it knows, settings it can
 // honour. Anything else is an InputError naming the value and the valid choices.

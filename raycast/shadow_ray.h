@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Shadow rays: one per light from a visible hit, the same ray for every ray caster (brute and
 // grid test it with their own loops, Embree with rtcOccluded), so all three agree on shadows.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Watertight ray/triangle intersection.
 //   Sven Woop, Carsten Benthin, Ingo Wald, "Watertight Ray/Triangle Intersection",

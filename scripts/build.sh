@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Configures and builds rvr into a build folder of its own per kind of build.
 #   scripts/build.sh                       Release build in build/
 #   scripts/build.sh --sanitize [TARGET]   Debug -O1 + AddressSanitizer/UBSan in build-sanitize/

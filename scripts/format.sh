@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Formats the C++ sources with .clang-format (Debian 12's clang-format).
 #   scripts/format.sh            rewrite every .cpp and .h of the project in place
 #   scripts/format.sh --check    change nothing; list the files that differ, exit 1 if any

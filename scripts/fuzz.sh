@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds one libFuzzer target (clang, ASan + UBSan, in build-fuzz/) and runs it for a while.
 #   scripts/fuzz.sh --list                     the targets, one a line
 #   scripts/fuzz.sh TARGET SECONDS [ARGS...]   run TARGET (obj, json, generator) for SECONDS;

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Regenerates every picture and figure docs/lecture.md shows, into docs/lecture/, from
 # scratch, with the rvr built in build/ (scripts/build.sh). Each command is the one the page
 # names. The sweep and the coherence tables at the end take a while (the coherence tables

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs every Debian 12 package rvr needs to build, test and benchmark: glmark2-data for
 # the Stanford bunny (/usr/share/glmark2/models/bunny.obj) that the tests, the benchmarks and
 # the demo render, embree-tools for Embree's viewer_stream (bench/raycast/

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Installs the dependencies, checks the sources' format, then runs the test legs, each in a
 # build folder of its own (scripts/build.sh). Each leg chooses its tests by their CTest
 # labels (tests/CMakeLists.txt, rvr_add_test: fast or slow, threads, asan-heavy, the suite's):
@@ -73,6 +74,7 @@ run_ctest() {  # BUILD_DIR [ctest arguments...]: appends "PASSED FAILED" to $cou
 
 scripts/setup.sh
 scripts/format.sh --check
+scripts/spdx.sh --check
 timings=()
 exit_status=0
 for l in "${legs[@]}"; do

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Runs clang-tidy with .clang-tidy's checks over our sources, using the compile commands of
 # the Release build folder (build/; configured here if it is not yet, nothing is built).
 #   scripts/tidy.sh                    every source file the build compiles; shows findings

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One GoogleTest executable per library, registered with CTest suite by suite.
 
 # Each test's limit in seconds. Under a sanitizer the brute-force loops run several times

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/bench/: the performance sweep: `rvr bench` (every configuration of bench/sweep.json, each
 # in a child process), `rvr bench-one` (one of them) and `rvr report` (the results merged, and
 # the report written by bench/report/make_report.py).

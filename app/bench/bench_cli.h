@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The command line of `rvr bench`, `rvr bench-one` (app/bench/bench_command.h) and `rvr
 // report` (app/bench/perf_report.h), added to the rvr command by main.cpp in one call.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr bench and rvr bench-one: the sweep's configurations, each measured in a child process
 // (app/bench/measure.h), written as Google Benchmark JSON (app/bench/bench_results.h).
 #include "app/bench/bench_command.h"

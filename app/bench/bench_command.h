@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr bench` and `rvr bench-one` as library functions (bench_command.cpp), so tests drive them
 // without a shell; their command line is bench_cli.h.

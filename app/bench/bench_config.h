@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One configuration of the performance sweep: one renderer on one generated scene at one
 // size and sample count, as a sweep group (app/bench/sweep.h) or a crossover

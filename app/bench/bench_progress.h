@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What `rvr bench` shows while it runs: on a terminal, one line redrawn in place, with a bar,
 // the configuration running and an estimate of the time left; otherwise (a log, a pipe) one

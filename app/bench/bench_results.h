@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The sweep's result files, in Google Benchmark's JSON schema (so its tools read them too):
 //   {"context": {date, host_name, executable, num_cpus, mhz_per_cpu, ..., "rvr_build": {...}},

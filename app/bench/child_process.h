@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs another program (here: `rvr render` for one benchmark configuration) as a child process
 // and reports what the operating system measured of it: exit status, wall time, CPU time.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A crossover of the sweep file (bench/sweep.json's "crossovers"): two renderers, a and b, at
 // one size and spp, over the triangle count n; and the bisection over n that finds where a's

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One configuration of the sweep measured in a child process of its own (`rvr render ...
 // --stats`, so that its peak resident set is its own), as a result entry

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr report: the sweep's result files merged (app/bench/bench_results.h), then report.md and
 // a self-contained report.html written by bench/report/make_report.py (matplotlib's plots as
 // inline SVG).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr report` as a library function (perf_report.cpp): the sweep's result files merged into
 // one performance report. Its command line is bench_cli.h.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The performance sweep (`rvr bench`): its configurations, read from one file a reader can
 // edit (bench/sweep.json, whose "about" says what each field means). A configuration is one

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/cli/: what every subcommand's command line shares: values parsed from text, the render
 # settings' options, the renderers by name, the exit codes, the progress line.
 add_library(rvr_app_cli

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The command line's text turned into settings, and the help texts main.cpp shows. Bad text
 // throws InputError naming the option and the value.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The exit codes of `rvr`, the contract a script or CI reads (README.md, "Exit codes"), and
 // the one place that turns what a subcommand throws into one of them.

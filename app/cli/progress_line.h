@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One line of progress on a terminal, redrawn in place: the piece every command that shows
 // its progress draws with (`rvr bench`: app/bench/bench_progress.h; `rvr render` and `rvr

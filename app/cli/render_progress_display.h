@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What `rvr render` and `rvr compare` show on stderr while they render, when show_progress()
 // (app/cli/progress_line.h) says so: nothing for the first second (a short run prints nothing

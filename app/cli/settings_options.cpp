@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "app/cli/settings_options.h"
 
 #include "app/cli/arguments.h"

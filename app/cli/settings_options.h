@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The render settings on the command line: one set of options, help texts and checks for
 // every subcommand that takes them (render, compare, info and the viz views), each adding the

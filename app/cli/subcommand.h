@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A subcommand of `rvr`, or a family of them (viz's views, the sweep's bench, bench-one and
 // report): its constructor adds its options to the app; after parsing, main.cpp runs the one

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/commands/: `rvr render`, `rvr compare` and `rvr info`, each a library function (so tests
 # drive it without a shell) and a command line of its own, and what they share: rendering N
 # times, loading within the memory budget, the compare report.

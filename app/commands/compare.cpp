@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr compare: one scene through several renderers, their images, the pictures of where and
 // why each disagrees with the first, a verdict on each (common/compare/verdict.h), and the report
 // (app/commands/compare_report.h). With --image, the second "renderer" is an image made elsewhere

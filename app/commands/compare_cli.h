@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The command line of `rvr compare` (compare_command.h), with the verdict's thresholds,
 // added to the rvr command by main.cpp.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr compare` as a library function, so tests drive it without a shell (compare.cpp); its
 // command line is compare_cli.h. Bad input throws InputError.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The report of `rvr compare`, from one set of results: report.md for people (times, memory
 // per ledger category, counters, the agreement of each renderer with the first and its

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr info: what a scene holds, and what each renderer expects to need for it; with --json,
 // the view contract another renderer needs to draw the same samples (docs/equivalence.md).
 #include <iomanip>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The command line of `rvr info` (info_command.h), added to the rvr command by main.cpp.
 #include <CLI/CLI.hpp>

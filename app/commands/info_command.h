@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr info` as a library function, so tests drive it without a shell (info.cpp); its command
 // line is info_cli.h. Bad input throws InputError.

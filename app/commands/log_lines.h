@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The lines the rendering subcommands print besides their results: a scene's load warnings,
 // and a render's one-line summary.

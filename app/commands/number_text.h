@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Sizes and times as the subcommands print them, in their logs and reports.
 #include <cstdint>

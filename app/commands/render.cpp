@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr render: one renderer, one scene (in memory or streamed), images and Stats written.
 #include <iostream>
 #include <memory>

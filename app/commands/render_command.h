@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr render` as a library function, so tests drive it without a shell (render.cpp); its
 // command line is render_cli.h. Bad input throws InputError.

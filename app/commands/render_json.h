@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A render's settings and phase times as JSON, written alike by `rvr render --stats` and
 // `rvr compare`'s report.json.

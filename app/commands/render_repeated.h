@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Rendering a scene N times and keeping each phase's median, as `rvr render --repeat` and
 // `rvr compare` do: the last run's frame, counters and memory beside the medians.

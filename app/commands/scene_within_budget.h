@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Loading a scene that every renderer chosen can render within the memory budget: the one way
 // the subcommands that render a scene in memory (render, compare) load it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/viz/: `rvr viz`, the teaching views, and the small drawing layer they share (canvas,
 # font, colour map, charts); viz_cli.cpp is its command line.
 add_library(rvr_viz

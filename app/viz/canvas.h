@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The teaching views' drawing surface: an 8-bit sRGB canvas with filled rectangles, lines and
 // text (app/viz/font.h), written through common/image_io. Everything drawn is clipped to the

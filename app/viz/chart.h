@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The pieces the views share: a heat map of per-pixel values with its colour bar, a title
 // band, horizontal bars with labels, and number formats short enough for a label.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz clip: near-plane clipping (raster/clip.h) seen from above. Two diagrams of the
 // scene in view space (right along x, depth up, the eye at the bottom): before, every
 // triangle whole, those that cross the near plane outlined in yellow and those wholly in

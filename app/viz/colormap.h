@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Viridis, the perceptually uniform colour map of Stéfan van der Walt and Nathaniel Smith
 // (matplotlib 2.0's default, 2015): its published table (matplotlib's _cm_listed.py) sampled

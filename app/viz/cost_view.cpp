@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz cost: the work each pixel cost one renderer, as a heat map with a colour bar, a
 // title and the totals. Frame::cost holds it per sample (common/render/cost_measure.h); a pixel is
 // the sum of its samples.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A 5x7 bitmap font of our own for the views' titles, labels and totals: printable ASCII,
 // each glyph seven rows of five bits (bit 4 the leftmost column), drawn in a 6x9 cell (one

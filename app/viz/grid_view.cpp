@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz grid: the cells one ray marches through (raycast/grid.h, Amanatides and Woo's
 // 3D-DDA), drawn on the grid seen along the axis the ray moves least on, each cell shaded by
 // the triangles its column holds; beside it, raycast:grid's cells-visited heat map with the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz lines: the lecture's three line algorithms (raster/lines.h) side by side on a star
 // of 16 lines, two through each of the eight octants, each pixel enlarged, the ideal line
 // drawn over it, and below each panel what the algorithm cost: pixels, gaps, its worst

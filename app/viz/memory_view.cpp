@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz memory: what each loop order holds, as bars: the lecture's frame figures, rvr's own
 // frame format at the same size, and each renderer's measured memory by ledger category
 // beside its process's peak resident set. Each render runs in a child `rvr render --stats`,

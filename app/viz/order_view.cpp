@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz order: the two loop orders filling one image, side by side, as an animation.
 //   ray casting    for each tile, for each pixel: the closest hit. A pixel is final once
 //                  cast; the tiles appear one by one (row by row, as one thread casts them).

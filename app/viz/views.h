@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr viz`: the teaching views, each a library function that writes pictures (the CLI in
 // app/viz/viz_cli.cpp only parses into these structs). Bad input throws InputError.

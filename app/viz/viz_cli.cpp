@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "app/viz/viz_cli.h"
 
 #include <ostream>

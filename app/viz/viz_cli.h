@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // `rvr viz VIEW ...`: the teaching views' command line, added to the rvr command by main.cpp;
 // each view's logic is in app/viz/views.h, its size and samples come through the settings

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The lecture's "ray casting lacks computation coherence" and "bad memory behaviour",
 # measured (issue 15, part 6): raycast:embree's packets, its single rays in tile order and its
 # single rays in a shuffled pixel order, beside raster:tiled, in instructions and data-cache

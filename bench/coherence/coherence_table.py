@@ -1,4 +1,5 @@
 #!/usr/bin/env python3
+# SPDX-License-Identifier: Apache-2.0
 """The Markdown tables of bench/coherence/coherence.sh, from its work folder.
 
     coherence_table.py WORK SCENE WxH SMALLxH ORDER[:BASELINE]...

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What both bench binaries measure beside their frames (issue 18):
 //   - the full-screen plane: two triangles that cover a 1920x1080 frame, so that every sample

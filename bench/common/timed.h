@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How every frame benchmark reports: milliseconds of wall-clock time (threads run beside the
 // timing thread), with the process's CPU time beside it to show how busy the threads were.

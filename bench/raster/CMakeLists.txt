@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # raster benchmarks: variants on the bunny and a 1M-triangle sphere, the fill-rate sweep, and
 # the streaming memory check (peak RSS of `rvr render --stream` child processes).
 add_executable(bench_raster bench_raster.cpp)

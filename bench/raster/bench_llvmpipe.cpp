@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Mesa's llvmpipe, through the gl:llvmpipe renderer (gl/), on the scenes and camera of
 // bench_raster, so that raster:tiled's frame time can be read as a ratio against a production
 // software rasterizer measured on the same machine in the same session

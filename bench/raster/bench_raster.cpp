@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster/ benchmarks, shaped like Embree's tutorials/common/benchmark_render.h: scenes are
 // loaded once outside the timed loop, one warm-up render, then `for (auto _ : state)`;
 // rates are benchmark::Counter(..., kIsRate).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ray casting benchmarks (issue 3, item 7), shaped like Embree's benchmark_render.h: scene
 // load and acceleration-structure build outside the timed loop, one warm-up frame, then
 // `for (auto _ : state)` over whole frames; rates as benchmark::Counter(..., kIsRate) over

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # Embree's own viewer_stream against raycast:embree on the same models and cameras (issue 3's
 # frame-time target), interleaved: each round runs viewer_stream, then bench_raycast's frames of
 # the default mode (full, store and bare), per model; the table shows each one's best round,

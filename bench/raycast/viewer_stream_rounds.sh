@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # The measurement behind compare_viewer_stream.sh and bench/report/peers.sh: ROUNDS rounds,
 # each running Embree's own viewer_stream (embree-tools) and then bench_raycast's full, store
 # and bare frames on the bunny and the 1M and 4M spheres, same OBJ, camera and 1920x1080

@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """The performance report of `rvr bench`: report.md and a self-contained report.html.
 
     /usr/bin/python3 bench/report/make_report.py RESULTS.json OUT_DIR

@@ -1,4 +1,5 @@
 #!/bin/sh
+# SPDX-License-Identifier: Apache-2.0
 # The peers that are not renderers in rvr's registry, measured for the report's targets and
 # written as a results file `rvr report` merges with the sweep's: Embree's own viewer_stream
 # (embree-tools) on the same OBJ, camera and size as raycast:embree, and bench_raycast's

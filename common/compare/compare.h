@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Comparing two frames of the same scene, camera and size: which samples see a different
 // triangle, and how far apart the colours are. Disagreements on samples that lie on an edge

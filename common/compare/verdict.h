@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Whether two frames agree well enough: PASS, WARN or FAIL, from thresholds on visibility and
 // on colour.

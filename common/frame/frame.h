@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a render produces: per SAMPLE colour, depth and triangle id (spp samples per pixel,
 // stored pixel-major: index = (y * width + x) * spp + s), resolved to pixels on output.

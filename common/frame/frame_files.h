@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A frame as pictures and files: its resolved colour, its depth and ids as pictures, and its
 // raw per-sample buffers as EXR, through common/image/image_file.h.

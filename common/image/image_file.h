@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Images on disk through OpenImageIO. Colour is linear in memory; PNG gets sRGB 8-bit, EXR
 // gets linear float. The format follows the file's extension (.png, .exr, and anything else

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How OpenImageIO writes into an OutputFile (common/util/output_file.h): for the image and
 // frame writers alone, which link OpenImageIO themselves.

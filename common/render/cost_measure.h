@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What Frame::cost counts per sample when RenderSettings::collect_cost is set: one quantity,
 // chosen by RenderSettings::cost_measure, each with the meaning of its counter in stats.h, so

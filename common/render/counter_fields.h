@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A renderer's counters as a struct of uint64_t fields (a worker's or a chunk's), each named
 // once beside the Stats counter it adds to, in the struct's fields() table: merging two and

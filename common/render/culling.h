@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Back-face culling, defined once for every renderer (DESIGN.md: no culling unless asked,
 // then in all of them alike). A triangle is back-facing when its geometric normal

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/render/memory_budget.h"
 
 #include "common/util/error.h"

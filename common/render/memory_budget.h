@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The memory budget every render is checked against before it allocates (rvr's
 // --max-memory): a renderer's estimate (Renderer::estimate_memory) for the scene's size and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a renderer expects to hold for a render, before it runs (what `rvr info` prints and
 // --max-memory checks, common/render/memory_budget.h), and the byte formulas every renderer's

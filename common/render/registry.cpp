@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/render/registry.h"
 
 #include "common/util/error.h"

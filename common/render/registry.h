@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Renderers by name ("raycast:embree", "raster:tiled", ...). Each renderer library adds its
 // own with a register_renderers(RendererRegistry&) function; app/ assembles the full set.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How far a frame has come, read by a display on another thread (`rvr render` and `rvr
 // compare` show it on a terminal, app/render_progress_display.h). A renderer counts coarse

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The interface both renderer folders implement. One virtual call per frame; everything
 // per pixel or per triangle below it is free functions and templates.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a render measured: time per phase, counters, and a memory ledger by category
 // (common/util/memory_ledger.h).

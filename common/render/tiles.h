@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Tiles of the image processed in parallel with TBB, with an exact thread count.
 // Frame -> tile -> pixel (Embree's tutorials): renderers give the tile function; each tile

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Procedural scenes, named like "gen:sphere?tris=1000000&seed=7". Each generator defines its
 // vertices and triangles as functions of their index, so the same definition fills an

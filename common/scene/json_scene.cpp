@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON scene files (docs/scene-format.md): meshes with transforms, camera, lights, shading.
 #include <cmath>
 #include <filesystem>

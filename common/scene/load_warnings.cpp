@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/scene/load_warnings.h"
 
 #include "common/util/error.h"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a loader drops or works around while still loading (a missing texture, a `usemtl`
 // with no material library), said as a warning instead of failing the load. Warnings are

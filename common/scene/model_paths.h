@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Files an OBJ or MTL names (mtllib, map_Kd), found the way exporters write them: relative
 // to the naming file's folder, with Windows separators ("textures\wood.png") and in another

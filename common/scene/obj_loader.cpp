@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ + MTL: the OBJ's statements through our own checked reader (obj_text.h), the MTL's
 // through tinyobjloader (https://github.com/tinyobjloader/tinyobjloader) after a check of its
 // numbers; in memory (load_obj) and as a stream of triangles that never holds the mesh

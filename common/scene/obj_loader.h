@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // OBJ files, loaded whole or streamed (see scene_loader.h for the scene-level entry points).
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An OBJ file's text as the loader reads it: decoded (UTF-8, with or without a byte-order
 // mark, or UTF-16 of either byte order, which is turned into UTF-8), and checked line by line

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Polygons (OBJ faces of more than three vertices) split into triangles by ear clipping
 // (Eberly, "Triangulation by Ear Clipping", Geometric Tools 2002), so that a concave polygon

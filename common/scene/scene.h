@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The scene model both renderers read: one world-space triangle mesh (all meshes of a scene
 // concatenated, so triangle ids form one global space), materials, textures, lights, camera.

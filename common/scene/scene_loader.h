@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Scene loading: anything a user can name as a scene.
 //   path/to/model.obj       an OBJ (+ its MTL); an automatic camera frames it, with a headlight

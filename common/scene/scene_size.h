@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // How many triangles and vertices a scene holds, known before (or instead of) loading it.
 #include <cstdint>

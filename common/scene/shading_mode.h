@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The shading modes a scene file or the command line chooses, by name; what each one computes
 // is common/shading/shading.h's.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Textures for map_Kd: read through OpenImageIO into linear RGB, sampled bilinearly.
 #include <glm/glm.hpp>

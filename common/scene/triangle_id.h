@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Triangle ids: the index of a triangle in Scene::mesh, one global space for every mesh of a
 // scene. kNoTriangle marks a sample that sees nothing, so no scene may hold that many.

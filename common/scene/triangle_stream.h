@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A stream of triangles that is never held whole: a generator or an OBJ read face by face.
 // The rasterizer can render from one (its loop is over triangles); a ray caster cannot (its

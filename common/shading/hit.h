@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What a renderer hands to shading: which triangle, where on it, how far. Nothing else.
 #include <cstdint>

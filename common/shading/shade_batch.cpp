@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/shading/shade_batch.h"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // shade() for many hits at once: the fast path beside it, with the same colours to the bit.
 //

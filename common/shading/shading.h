@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // One shading function for every renderer and every mode. It consumes a Hit and the hit
 // triangle's attributes, nothing else, so two renderers that agree on hits agree on colour.

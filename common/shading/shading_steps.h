@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The arithmetic of shading, step by step, as inline functions of plain values: shade()
 // (common/shading/shading.cpp) and ShadeBatch (common/shading/shade_batch.cpp) are both written

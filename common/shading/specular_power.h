@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // x^n for the specular term of Blinn-Phong (x = n.h in (0, 1], n >= 0, the material's Ns),
 // written so that a loop over SIMD lanes vectorises, where std::pow is a libm call per lane.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The one clock every timing reads: std::chrono::steady_clock, in nanoseconds.
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Two error channels (see STYLE.md):
 //  - bad input (files, options, values a user typed) throws InputError, whose message names the

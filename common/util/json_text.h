@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A JSON file parsed strictly, for scene files: a syntax error, a number too large for a
 // double ("fov": 1e999) or a key given twice in one object is an InputError naming the file

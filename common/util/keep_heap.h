@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Renderers allocate and free scratch and bins of several MB per frame. glibc hands blocks
 // that large back to the kernel when they are freed and faults them in again on the next

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bytes booked in a ledger for as long as the booking lives: released when it goes, so that
 // an object whose construction throws halfway leaves the ledger as it found it.

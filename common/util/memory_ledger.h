@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Bytes by category, current and peak: what every allocation of a render books, so that its
 // memory can be reported by kind and checked against the operating system's figure.

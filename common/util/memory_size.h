@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Sizes of memory as a user types and reads them, and how much this machine has.
 #include <cstdint>

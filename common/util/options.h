@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // KEY=VALUE options, typed and declared once. A renderer (its `--option` knobs) and a generator
 // (the parameters of `gen:NAME?key=value`) each declare theirs in one OptionTable: key, type,

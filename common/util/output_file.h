@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Every output file is whole or absent (DESIGN.md, Errors). A file is written to a temporary
 // beside its target (".NAME.tmp-PID-N", same folder, so the rename cannot cross filesystems),

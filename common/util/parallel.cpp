@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/util/parallel.h"
 
 #include <tbb/task_arena.h>

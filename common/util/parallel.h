@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Work on an exact number of threads, with TBB: the renderers' thread count is a setting, and
 // determinism is checked across thread counts, so no code may leave it to TBB's default.

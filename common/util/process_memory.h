@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What the operating system says this process holds, beside the memory ledger's own
 // bookkeeping (common/render/stats.h): the ledger counts what the renderers allocate, this counts

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Holds what a library writes to the process's stderr (file descriptor 2) while an object of
 // this class lives, for libraries that print their own line before returning an error

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Copies into memory that is written once and not read again soon (a finished tile of a frame)
 // with non-temporal stores: they go to memory without first fetching each cache line they fill

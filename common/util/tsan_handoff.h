@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Happens-before edges for ThreadSanitizer where TBB hands work between threads.
 // Debian's libtbb is not built with TSan, so TSan sees neither a task pass from the thread

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The camera contract both renderers keep. Every convention lives here, once.
 //

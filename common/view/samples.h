@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Sample positions inside a pixel: one fixed pattern per sample count, used by every renderer.
 // Offsets are multiples of 1/16 pixel, so they are exact in float and in the rasterizer's

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Renders the pictures of docs/equivalence.md with rvr compare, into docs/equivalence/.
 #   docs/equivalence/make_pictures.sh [build/rvr]
 # Each is rvr compare's mismatch picture: the reference (raycast:embree) dimmed to grey, blue

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raster:tiled's shading policy for FragmentWriter (raster/fragment.h): passing fragments
 // wait, up to kShadeLanes of them, of one triangle or several, and are shaded together by

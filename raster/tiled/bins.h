@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raster:tiled's bins: triangles are cut into chunks of kChunkTriangles, and each chunk, on
 // one thread, runs the front end (raster/setup.h, or the projected path of

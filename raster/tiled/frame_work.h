@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raster:tiled's frame taken apart for the benchmarks (bench/raster), as raycast:embree's is
 // by store_embree_frame and trace_embree_frame: the same clear, binning and rasterization,

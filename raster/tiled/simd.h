@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The vector types of raster:tiled, in one place: GCC/Clang vector extensions, eight lanes
 // each. With AVX-512 (or AVX for the 32-bit ones) a vector is one register; without, the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raster:tiled's tile rasterizer: one triangle inside one 64x64 tile. Sources:
 //   M. Abrash, "Rasterization on Larrabee", Dr. Dobb's 2009: a tile descended in blocks whose

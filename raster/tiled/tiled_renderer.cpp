@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster:tiled, the fast rasterizer. Sources:
 //   M. Abrash, "Rasterization on Larrabee", Dr. Dobb's 2009: tiles binned, then each tile
 //     descended in blocks (raster/tiled/tile_rasterizer.h);

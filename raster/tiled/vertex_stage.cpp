@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "raster/tiled/vertex_stage.h"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raster:tiled's vertex stage: an in-memory mesh's vertices are transformed, classified
 // against the clip planes, divided, mapped to raster space and snapped once each, for all

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Camera rays for raycast:embree's packets, by table: a direction is a column's term plus a
 // row's, with no division per ray. The terms are Camera's own (common/view/camera.h), added as

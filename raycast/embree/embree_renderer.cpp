@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree, the renderer: its options, its render (settings, the BVH over the kept
 // triangles, then the frame through the tile driver) and its memory estimate.
 #include "raycast/embree/embree_renderer.h"

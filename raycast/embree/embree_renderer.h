@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:embree: the same pixels-then-triangles loop, with Embree's BVH in place of "every
 // triangle" and with rays traced in groups.

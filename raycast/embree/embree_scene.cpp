@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "raycast/embree/embree_scene.h"
 
 #include <cstring>

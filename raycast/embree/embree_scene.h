@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // An Embree 3 device and a built BVH over a scene's triangles: what raycast:embree renders
 // from. Built once per render (timed as Phase::Build), or once outside a benchmark's loop.

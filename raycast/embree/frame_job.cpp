@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree's frame job (EmbreeFrameJob, embree_renderer.h): what a frame prepares once,
 // from the camera and the sample directions to the pixels the scene can cover at all.
 #include <algorithm>

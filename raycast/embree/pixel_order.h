@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The shuffled pixel order of raycast:embree's mode=shuffled: every pixel of a width x height
 // image once, in an order with no coherence between one pixel and the next, the same on every

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:embree's side of Embree's ray structures: a ray's fields and a hit's, written and read
 // in one place for a single ray (RTCRay, RTCRayHit) and for lane k of a packet (RTCRayNt<N>,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree's tile driver. Structure after Embree's tutorials
 // (tutorials/common/tutorial/tutorial_device: renderFrameStandard -> renderTileTask ->
 // renderPixelStandard), with each tile traced as a small wavefront: all camera rays, then all

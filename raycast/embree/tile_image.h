@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:embree's tile image: a tile's samples are shaded into a small Frame of the tile's size
 // (TileScratch::image), built in cache and copied out whole: every sample of the frame is written

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:embree's tiles as the trace modes and the tile driver see them: the order of a tile's
 // sample slots, and the scratch a worker reuses from tile to tile (no allocation per pixel).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree's trace modes: each mode's two passes (camera rays of a tile into hits, shadow
 // rays of its hits into visibility) and the one table of modes that names them, dispatches to
 // them and lists them for the option, its help text and the benchmark.

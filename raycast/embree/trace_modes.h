@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // raycast:embree's trace modes (EmbreeMode, embree_renderer.h) as the tile driver calls them:
 // pass 1, a tile's camera rays into hits, and pass 2, the hits' shadow rays into visibility,

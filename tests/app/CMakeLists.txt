@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The rvr command end to end: exit codes, messages, files written.
 rvr_add_test(rvr_app_tests
   SOURCES test_cli.cpp test_error_cases.cpp test_external_image.cpp test_memory_budget.cpp test_shading_on_images.cpp test_bench.cpp test_crossover.cpp test_perf_report.cpp test_progress.cpp ../common/temp_files.cpp ../common/small_filesystem.cpp ../common/run_rvr.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The performance sweep and its report (app/bench_commands.h): the sweep file's reading, the
 // Google Benchmark JSON entries, sharding and merging, the report's crossovers, and the
 // report page as a real browser draws it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `rvr` binary as a user meets it: every bad input ends in one clear line and a
 // non-zero exit (1 for bad input, 2 for usage, 3 for a comparison that failed), and the main
 // jobs write what they promise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // app/crossover.h: the bisection over n that finds where raycast:embree's frame becomes faster
 // than raster:tiled's, on made-up cost curves whose crossings are known.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every bad input we tried, run through the real `rvr` binary: its exit code, its one line
 // on stderr, and what it leaves on disk. docs/errors.md lists the same cases, one row each;
 // the test fails when the two differ, and prints the table to paste.

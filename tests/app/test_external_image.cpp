@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Any renderer against rvr, as its author meets it: `rvr info --json` gives the view, the
 // image is drawn elsewhere (here: by `rvr render`, whose files use the same encodings), and
 // `rvr compare --image` judges it with the verdict of common/compare/verdict.h: exit 0 for a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The memory budget (common/render/memory_budget.h): sizes as a user writes them, a render refused
 // before it allocates when its estimate exceeds the budget, and estimates that are honest:
 // not far below what the ledger books in a real render, for every renderer.

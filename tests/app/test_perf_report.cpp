@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr report on results made up with known answers: the crossover the bisection finds, the
 // fitted exponents, the targets' figures, and the page as headless Chromium draws it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Progress on a terminal: the display's lines, driven by an injected clock and "terminal"
 // flag; what each renderer counts; and the rvr binary in a pipe, where it stays quiet unless
 // --progress asks, with the display's delay set through RVR_PROGRESS_DELAY_MS so that what

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every shading mode on a real render (raycast:brute, the foundation's end-to-end path) of a
 // sphere seen head-on: each mode's defining property holds on the image.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Run after a GoogleTest executable is built (tests/CMakeLists.txt, rvr_add_test): lists its
 # tests and writes the CTest file that registers them, one CTest test per suite, so that a
 # run starts one process per suite instead of one per test (each start maps the shared

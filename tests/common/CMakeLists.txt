@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 rvr_add_test(rvr_common_tests
   SOURCES
     test_camera.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A scene with every kind of surface shade() knows and lights of both types, for the tests
 // that hold a renderer's shading to shade()'s bits: five materials over the triangles in turn

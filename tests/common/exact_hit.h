@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The hit a sample should see on a given triangle, in double precision, for checking a
 // renderer's barycentrics, depth and shading against the contract rather than against

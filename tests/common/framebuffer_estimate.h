@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The check that a renderer's memory estimate leaves out no buffer beside the frame: after a
 // render, its framebuffer estimate is at least the frame's bytes() and what the render booked

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Runs the rvr binary (RVR_BINARY, defined by the test's CMakeLists) with arguments, as a user
 // would from a shell, and returns its exit code and what it printed.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "tests/common/small_filesystem.h"
 
 #include <sys/mount.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A tiny tmpfs on a fresh folder, for writing into a full filesystem. Mounting needs root (or
 // CAP_SYS_ADMIN): where it cannot mount, mounted() is false and reason() says why, for

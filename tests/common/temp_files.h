@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Small files written by a test, in a fresh folder removed at the end of the test.
 #include <filesystem>

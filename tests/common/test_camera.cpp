@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The camera contract (common/view/camera.h): ray generation and the matrices agree.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Procedural scenes: counts, determinism, bounds, topology, streaming, errors.
 #include <gtest/gtest.h>
 

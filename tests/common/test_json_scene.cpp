@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // JSON scene files: every field of docs/scene-format.md, and every error.
 #include <gtest/gtest.h>
 

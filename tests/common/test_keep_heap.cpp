@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // keep_freed_memory_in_heap: what the benchmarks and `rvr render --repeat` rely on so that a
 // frame's freed bins and scratch are not faulted in again by the next frame.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // OBJ + MTL loading: polygons, normals, materials, textures, and every kind of bad input.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one KEY=VALUE parser (common/util/options.h): typed values, ranges, the one message format,
 // unknown and repeated keys, wherever the text comes from.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Outputs are whole or absent (common/util/output_file.h): a temporary beside the target, renamed
 // when closed; on an error or a signal, nothing is left behind.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Ear clipping (common/scene/polygon_triangulation.h): every polygon gets n - 2 triangles with its
 // winding that cover it exactly, concave ones included.
 #include <gtest/gtest.h>

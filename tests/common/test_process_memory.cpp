@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // process_peak_rss_bytes: the high-water mark the streaming benchmark reads from `rvr render
 // --stats` (a child's own, without its parent's resident set).
 #include <gtest/gtest.h>

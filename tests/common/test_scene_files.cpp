@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // No scene of ours reads, and no test, benchmark or script names, a file that a slim system
 // lacks. Slim container images tell dpkg not to unpack some folders of /usr/share
 // (path-exclude lines in /etc/dpkg/dpkg.cfg.d/), or delete them after installing: there a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // ShadeBatch, the SIMD fast path beside shade(): the same colours to the bit, in every mode,
 // for every kind of material and light, whether the batch is full or not, and however its
 // hits were added.

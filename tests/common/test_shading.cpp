@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One shading function: each mode's defining property, on hand-made hits.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // specular_power (common/shading/specular_power.h) against std::pow in double, over the cosines and
 // exponents Blinn-Phong uses.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The verdict of a comparison: each threshold deciding on its own, and every limit exactly
 // met (passes) versus just exceeded (fails or warns), as idiff's rule has it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Across the loop orders: raster:tiled against the ray casters, through the full registry;
 # with gl/, gl:llvmpipe against raster:tiled too (its mismatches named by pipeline_ties.h).
 rvr_add_test(rvr_equivalence_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The equivalence suite's one table: which scenes, which views of each, and which pairs of
 // renderers must agree under which contract. Every pair is judged on every view of every

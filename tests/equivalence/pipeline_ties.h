@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Why two pipelines that both snap vertices to 1/256 pixel and fill by the top-left rule
 // (raster:tiled and gl:llvmpipe) may still see different triangles at a sample, and proof

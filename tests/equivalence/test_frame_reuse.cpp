@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Renderer::render_into reuses a frame's buffers: whatever the frame held before (another
 // scene, another size, other settings), every registered renderer draws the image that a
 // fresh render() gives, to the bit.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one idea, tested: the same scene, camera and samples through both loop orders give the
 // same triangle at every sample, except ties. raster:tiled (triangles, then samples; snapped
 // to 1/256 pixel) against raycast:embree (samples, then triangles; robust mode): ids may

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The README's phase definitions, for every renderer of ours: **build** is all the work
 // before the first sample (a BVH or grid build; a rasterizer's vertex stage, clipping,
 // triangle setup and binning; gl:llvmpipe's upload, compilation and warm-up draw), **render**

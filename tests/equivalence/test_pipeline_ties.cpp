@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // pipeline_tie's three rules, each on a scene made for it, with a sample just inside the
 // snap's reach of the edge that matters and one just outside it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The equivalence suite: every pair of renderer_pairs() on every view of every scene
 // (tests/equivalence/equivalence_cases.h), judged per view by the verdict `rvr compare`
 // gives (common/compare/verdict.h), with the pair's count floor and its edge-ties-only and

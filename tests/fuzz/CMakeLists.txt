@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets (RVR_FUZZ, clang): scripts/fuzz.sh TARGET SECONDS builds and runs one.
 # Seeds are in corpus/TARGET/; tests/fuzz/README.md says how a crash becomes a test.
 foreach(target obj json generator)

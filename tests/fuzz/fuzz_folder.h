@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A folder of this fuzzing process's own, for harnesses whose code under test reads files:
 // each input is written to a fixed name in it, overwriting the last.

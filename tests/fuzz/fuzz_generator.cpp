@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: a generator URI's parameters ("gen:" + the input). A URI that parses
 // must give a generator whose triangles index its vertices and whose positions and normals
 // are finite; small ones are generated whole (generate_scene validates the mesh) and

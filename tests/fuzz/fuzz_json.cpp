@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: a JSON scene file (docs/scene-format.md), loaded with load_scene. The
 // harness writes it as scene.json beside a one-triangle tri.obj, which seeds may name as a
 // mesh source. Bad input may only throw InputError; anything else is a finding.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: an OBJ file and its MTL, loaded whole (load_scene) and streamed
 // (open_scene_stream). The input is the OBJ's text, then a line "#@mtl", then the MTL's,
 // which the harness writes as scene.obj and scene.mtl (seeds say "mtllib scene.mtl").

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # gl:llvmpipe: its own contracts (modes, samples, refusals, fill rule). Its equivalence with
 # raster:tiled is a row of the equivalence suite (tests/equivalence/equivalence_cases.h).
 # Built with gl/, where OSMesa is found.

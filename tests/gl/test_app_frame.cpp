@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // gl/app_frame.h, the performance peer: the image the witness draws, drawn as an application
 // draws for speed. Its colour against the witness's on the same scene and view, and what it
 // refuses.

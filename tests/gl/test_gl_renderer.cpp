@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // gl:llvmpipe's own contracts: every shading mode drawn, llvmpipe's 4 sample positions are
 // ours, what it cannot do is refused by name, and GL's fill rule is raster's top-left rule.
 #include <gtest/gtest.h>

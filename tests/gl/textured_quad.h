@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A scene with map_Kd, specular and two lights, one a point light, which the built-in scenes
 // do not have: a tilted quad with a 5x3 texture wrapped twice over it.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The layering of the rooms of common/ and app/ and of the renderer folders (rvr_declare_room
 # in the top CMakeLists.txt), checked on the sources and on each room's library.
 get_property(_declared GLOBAL PROPERTY RVR_ROOMS)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The layering rule of the rooms (rvr_declare_room in the top CMakeLists.txt): a room of
 // common/ or app/ uses only the rooms of its folder that it names, and through them the rooms

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rooms of common/ and the renderer folders keep their layering (tests/layering/
 // layering_check.h), in the sources and in the built libraries.
 #include <gtest/gtest.h>

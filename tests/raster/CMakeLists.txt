@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # raster/ tests: the pipeline's pieces (fixed point, clipping, fill rule, lines) and the four
 # variants against each other.
 rvr_add_test(rvr_raster_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Helpers shared by the raster tests: render a scene with a named variant, compare frames bit
 // for bit.

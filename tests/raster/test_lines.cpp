@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Lines: Bresenham's properties over seeded random segments in all eight octants, and what
 // the naive and DDA versions give.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pipeline's pieces: the top-left fill rule on exact raster-space cases, degenerate
 // triangles, and clipping (near plane, behind the eye, straddling w = 0, beyond the guard
 // band) checked against a double-precision ray cast of the same triangle.

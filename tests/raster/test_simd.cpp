@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raster:tiled's lane helpers (raster/tiled/simd.h) against the scalar operations they stand
 // for: the tiled rasterizer's bits are the teaching variants' only if every lane rounds as
 // one value at a time does.

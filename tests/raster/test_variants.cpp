@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The four raster variants against each other and against the contracts: bit-identical
 // images on every built-in scene and seeded random views, watertightness, overdraw,
 // determinism across thread counts, streaming, and the settings they refuse.

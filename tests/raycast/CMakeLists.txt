@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests for raycast/: the watertight test, agreement of brute / grid / embree on every
 # built-in scene and seeded random views, and the edge cases of issue 3.
 rvr_add_test(rvr_raycast_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Helpers shared by the raycast tests: rendering by name and inline scenes. Comparing two
 // frames (ties on edges and at equal depths told apart from real disagreements) is

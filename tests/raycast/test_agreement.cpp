@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // All three ray casters see the same triangle on every sample (DESIGN.md: "when the two images
 // differ, either one loop has a bug or the sample is a documented tie").
 //

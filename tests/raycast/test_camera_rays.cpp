@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree's packet directions (raycast/embree/camera_rays.h), built from Camera's
 // column and row terms, must give exactly Camera::ray_through's rays.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // raycast:embree's shuffled pixel order: every pixel once, the same order every time, and no
 // coherence left between one pixel and the next (what mode=shuffled is measured for).
 #include <gtest/gtest.h>

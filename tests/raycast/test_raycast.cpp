@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Edge cases and contracts of the three ray casters: near plane, camera inside a mesh, empty
 // scene, test counts, shadows, determinism, options.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The watertight ray/triangle test on its own (raycast/watertight.h).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # app/viz/ tests: the drawing layer (font, colour map, canvas), the per-pixel cost counts
 # the cost view draws, and the `rvr viz` views end to end.
 rvr_add_test(rvr_viz_tests

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What Frame::cost counts per sample (common/render/cost_measure.h), on cases counted by hand and,
 // on whole scenes, summing to the counter of the same name for every renderer and measure.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drawing layer: glyphs draw what their bits say, the colour map hits viridis's published
 // end points and rises in lightness, and the canvas clips whatever is drawn off it.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The figures the views draw that can be counted by hand: the lecture's frame sizes, the
 // near-plane clipper's pieces, one ray's march through the grid.
 #include <gtest/gtest.h>

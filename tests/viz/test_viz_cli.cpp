@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rvr viz` as a user runs it: each view writes its picture at the size it promises, the
 // picture depends on the input (no constant image), and bad input is one line and exit 1.
 #include <gtest/gtest.h>
