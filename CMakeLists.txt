@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
-project(rvr VERSION 0.1 LANGUAGES CXX)
+project(rvr VERSION 0.1.0 LANGUAGES CXX)
 
 # rvr: the same triangle scene rendered by ray casting and by rasterization.
 # One library per folder (common, raycast, raster, gl where OSMesa is found), the `rvr` command (app/),

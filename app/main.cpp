@@ -8,6 +8,7 @@
 #include "app/bench/bench_cli.h"
 #include "app/cli/arguments.h"
 #include "app/cli/subcommand.h"
+#include "app/cli/version.h"
 #include "app/commands/compare_cli.h"
 #include "app/commands/info_cli.h"
 #include "app/commands/render_cli.h"
@@ -21,6 +22,8 @@ int main(int argc, char** argv) {
       "A scene is an .obj file, a .json scene file (docs/scene-format.md) or a generator:\n"
       "gen:NAME?key=value&key=value (" +
       rvr::generator_names() + ")."};
+  app.set_version_flag("--version", rvr::version_line(),
+                       "Print rvr's version and the git describe of its build, and exit");
   app.require_subcommand(1);
   app.footer("Renderers:\n" + rvr::renderer_list() + "\nGenerators:\n" + rvr::generator_help("  "));
   rvr::RenderCli render(app);
