@@ -1,18 +1,21 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
-# Regenerates every picture and figure docs/lecture.md shows, into docs/lecture/, from
-# scratch, with the rvr built in build/ (scripts/build.sh). Each command is the one the page
-# names. The sweep and the coherence tables at the end take a while (the coherence tables
-# alone over 10 minutes of CPU under valgrind); run them on a quiet machine, as their times
-# are this machine's.
-#   scripts/lecture.sh            all pictures, the sweep's report (docs/lecture/times/) and
+# Regenerates every picture and figure docs/lecture.md shows, from scratch, with the rvr
+# built in build/ (scripts/build.sh): the pictures and the coherence tables into
+# docs/lecture/, the small sweep's report into docs/generated/lecture_sweep/. Each command is
+# the one the page names. The sweep and the coherence tables at the end take a while (the
+# coherence tables alone over 10 minutes of CPU under valgrind); run them on a quiet machine,
+# as their times are this machine's.
+#   scripts/lecture.sh            all pictures, the sweep's report
+#                                 (docs/generated/lecture_sweep/report.md, report.html) and
 #                                 the coherence tables (docs/lecture/coherence.md)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rvr=build/rvr
 out=docs/lecture
 [ -x "$rvr" ] || { echo "lecture: build rvr first (scripts/build.sh)" >&2; exit 1; }
-rm -rf "$out"
+sweep_report=docs/generated/lecture_sweep
+rm -rf "$out" "$sweep_report"
 mkdir -p "$out"
 scene=scenes/bunny.json
 size=320x240
@@ -49,7 +52,7 @@ done
 sweep=$(mktemp -d)
 trap 'rm -rf "$sweep"' EXIT
 "$rvr" bench --sweep bench/lecture_sweep.json --out "$sweep"
-"$rvr" report "$sweep/results.json" --out "$out/times"
+"$rvr" report "$sweep/results.json" --out "$sweep_report"
 # Coherence and memory behaviour: raycast:embree's three ray orders and raster:tiled under
 # cachegrind, as bench/coherence/README.md reads them, with the table less the per-frame
 # setup (the slowest step: 12 runs under valgrind, over 10 minutes of CPU).

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Back-face culling, defined once for every renderer (DESIGN.md: no culling unless asked,
+// Back-face culling, defined once for every renderer (docs/design.md: no culling unless asked,
 // then in all of them alike). A triangle is back-facing when its geometric normal
 // n = (p1 - p0) x (p2 - p0) points away from the eye:
 //

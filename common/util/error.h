@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Two error channels (see STYLE.md):
+// Two error channels (docs/design.md, Errors; CONTRIBUTING.md):
 //  - bad input (files, options, values a user typed) throws InputError, whose message names the
 //    file, line or value; `main` catches it once, prints one line and exits non-zero;
 //  - broken internal invariants are assertions.

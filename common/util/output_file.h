@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// Every output file is whole or absent (DESIGN.md, Errors). A file is written to a temporary
+// Every output file is whole or absent (docs/design.md, Errors). A file is written to a temporary
 // beside its target (".NAME.tmp-PID-N", same folder, so the rename cannot cross filesystems),
 // flushed, synced and closed with every error checked, then renamed onto the target: a reader
 // sees the old file or the new one, never a part. On any error the temporary is removed and an

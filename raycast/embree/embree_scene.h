@@ -4,7 +4,7 @@
 // from. Built once per render (timed as Phase::Build), or once outside a benchmark's loop.
 //
 //  - RTC_SCENE_FLAG_ROBUST: Embree's watertight mode, so no ray slips between two triangles
-//    that share an edge (DESIGN.md, fill rule).
+//    that share an edge (docs/design.md, Fill rule).
 //  - One error callback on the device (rtcSetDeviceErrorFunction) records the first error;
 //    throw_if_error() turns it into an exception after each group of calls, so no exception
 //    ever unwinds through Embree's C interface.

@@ -313,7 +313,8 @@ TEST(Cli, ThresholdsOutOfRangeAreUsageErrors) {
   }
 }
 
-// Every output is whole or absent (DESIGN.md, Errors): written as temporaries, renamed together.
+// Every output is whole or absent (docs/design.md, Errors): written as temporaries, renamed
+// together.
 
 TEST(Cli, AFullFilesystemFailsWithExitOneAndLeavesNoFile) {
   testing::SmallFilesystem small;

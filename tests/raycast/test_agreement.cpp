@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
-// All three ray casters see the same triangle on every sample (DESIGN.md: "when the two images
-// differ, either one loop has a bug or the sample is a documented tie").
+// All three ray casters see the same triangle on every sample (docs/design.md, The idea:
+// where two images differ, either one loop has a bug or the sample is a tie).
 //
 // brute and grid run the same watertight test with the same tie-break, so they must agree
 // exactly, ids and depths. Embree runs its own robust test: a sample where it disagrees with
