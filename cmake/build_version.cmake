@@ -28,10 +28,9 @@ if(GIT_EXECUTABLE)
   endif()
 endif()
 
-set(content "// Written by cmake/build_version.cmake; do not edit.\n"
-            "#define RVR_VERSION \"${VERSION}\"\n"
-            "#define RVR_GIT_DESCRIBE \"${describe}\"\n")
-string(JOIN "" content ${content})
+string(CONCAT content "// Written by cmake/build_version.cmake: do not edit.\n"
+                      "#define RVR_VERSION \"${VERSION}\"\n"
+                      "#define RVR_GIT_DESCRIBE \"${describe}\"\n")
 set(old "")
 if(EXISTS "${OUTPUT}")
   file(READ "${OUTPUT}" old)
