@@ -32,7 +32,7 @@ function(rvr_room name)
 endfunction()
 
 rvr_room(util
-  SOURCES clock.cpp error.cpp json_text.cpp memory_ledger.cpp memory_size.cpp options.cpp
+  SOURCES clock.cpp error.cpp json_number.cpp json_text.cpp memory_ledger.cpp memory_size.cpp options.cpp
           output_file.cpp parallel.cpp process_memory.cpp stderr_capture.cpp
   PUBLIC_LIBS glm::glm nlohmann_json::nlohmann_json TBB::tbb)
 # Every room sits on util, so its one glm setting reaches them all.

@@ -2,25 +2,28 @@
 # SPDX-License-Identifier: Apache-2.0
 # Installs every Debian 12 package rvr needs to build, test and benchmark: glmark2-data for
 # the Stanford bunny (/usr/share/glmark2/models/bunny.obj) that the tests, the benchmarks and
-# the demo render, embree-tools for Embree's viewer_stream (bench/raycast/
+# the demo render, libbenchmark-tools for Google Benchmark's compare.py (two sweeps side by
+# side, README.md), embree-tools for Embree's viewer_stream (bench/raycast/
 # compare_viewer_stream.sh), python3-matplotlib for the performance report's plots
 # (bench/report/make_report.py), chromium for the test that opens the report page headless
 # (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
 # sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh, valgrind for
-# cachegrind's cache misses (bench/coherence/coherence.sh). The Cornell box is our
-# own (scenes/cornell_box.obj): data from
-# packages must lie outside the folders that slim images keep dpkg from unpacking (docs, man
-# and info pages, locales), which tests/common/test_scene_files.cpp checks.
+# cachegrind's cache misses (bench/coherence/coherence.sh), python3-jsonschema for the test
+# that validates rvr's JSON outputs against docs/schemas/ (tests/app/test_json_schemas.cpp).
+# The scene files of scenes/ are in the repository (NOTICE names where the Cornell box comes
+# from); the data rvr reads from packages must lie outside the folders that slim images keep
+# dpkg from unpacking (docs, man and info pages, locales), which
+# tests/common/test_scene_files.cpp checks.
 # Idempotent: does nothing when everything is already installed.
 set -euo pipefail
 
 packages=(
   cmake g++ make pkg-config clang-format clang-tidy
   libembree-dev libglm-dev libopenimageio-dev openimageio-tools libtinyobjloader-dev
-  libbenchmark-dev libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
+  libbenchmark-dev libbenchmark-tools libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev
   glmark2-data embree-tools
-  python3-matplotlib chromium
+  python3-matplotlib python3-jsonschema chromium
   clang libclang-rt-14-dev
   valgrind
 )

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/cli/json_document.h"
 #include "common/util/error.h"
 #include "common/util/output_file.h"
 
@@ -167,7 +168,9 @@ nlohmann::json failed_entry(const BenchConfig& c, const std::string& message) {
 }
 
 nlohmann::json results_document(const nlohmann::json& context, const nlohmann::json& entries) {
-  return {{"context", context}, {"benchmarks", entries}};
+  nlohmann::json document = {{"context", context}, {"benchmarks", entries}};
+  add_document_header(document, kBenchResultsSchemaVersion);
+  return document;
 }
 
 nlohmann::json merge_result_files(const std::vector<std::string>& paths) {

@@ -4,6 +4,7 @@
 add_library(rvr_app_cli
   arguments.cpp
   exit_codes.cpp
+  json_document.cpp
   progress_line.cpp
   render_progress_display.cpp
   renderers.cpp

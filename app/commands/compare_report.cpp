@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "app/cli/json_document.h"
 #include "app/commands/number_text.h"
 #include "app/commands/render_json.h"
 #include "common/shading/shading.h"
@@ -157,6 +158,7 @@ nlohmann::json report_json(const CompareReport& r) {
     j["verdict"] = r.verdicts[worst].to_json();
     j["verdict"]["comparison"] = r.renderers[0] + " vs " + r.renderers[worst + 1];
   }
+  add_document_header(j, kCompareReportSchemaVersion);
   return j;
 }
 

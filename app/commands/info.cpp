@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "app/cli/exit_codes.h"
+#include "app/cli/json_document.h"
 #include "app/cli/renderers.h"
 #include "app/commands/info_command.h"
 #include "app/commands/log_lines.h"
@@ -155,6 +156,7 @@ int run_info(const InfoCommand& c, std::ostream& log) {
     nlohmann::json j = view_contract_json(scene, settings);
     j["scene"] = c.scene;
     j["triangles"] = scene.mesh.triangle_count();
+    add_document_header(j, kInfoSchemaVersion);
     log << j.dump(2) << "\n";
     return kExitSuccess;
   }

@@ -7,6 +7,7 @@
 
 #include "app/cli/arguments.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/json_document.h"
 #include "app/cli/renderers.h"
 #include "app/commands/log_lines.h"
 #include "app/commands/render_command.h"
@@ -125,6 +126,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     j["render_cpu_seconds_per_frame"] = cpu_per_frame;  // loading included, writing not
     // from exec to here: the loader and the libraries' constructors, before any phase
     j["process_startup_seconds"] = startup_seconds;
+    add_document_header(j, kRenderStatsSchemaVersion);
     outputs.add(c.stats_out).write(j.dump(2) + "\n");
   }
   outputs.commit();

@@ -39,7 +39,8 @@ done
 /usr/bin/python3 - "$results" "$out" "$tmp/times" "$threads" <<'EOF'
 import json, sys
 results, out, times, threads = sys.argv[1:5]
-context = json.load(open(results))["context"]
+source = json.load(open(results))
+context = source["context"]
 scenes = {"bunny": "/usr/share/glmark2/models/bunny.obj", "sphere1m": "gen:sphere?tris=1000000",
           "sphere4m": "gen:sphere?tris=4000000"}
 best = {}
@@ -57,6 +58,9 @@ for (who, scene), ms in sorted(best.items()):
                                    "renderer": who, "deferred": False, "n": 1, "scene": scenes[scene],
                                    "width": 1920, "height": 1080, "spp": 1, "repeat": 1,
                                    "stream": False, "threads": int(threads)}})
-json.dump({"context": context, "benchmarks": entries}, open(out, "w"), indent=2)
+# The header of the results it joins (docs/schemas/bench-results.schema.json); strict JSON.
+header = {k: source[k] for k in ("rvr_version", "rvr_git_describe", "schema_version") if k in source}
+json.dump({**header, "context": context, "benchmarks": entries}, open(out, "w"), indent=2,
+          allow_nan=False)
 print(f"wrote {out}: {len(entries)} entries")
 EOF

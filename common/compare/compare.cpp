@@ -9,6 +9,7 @@
 
 #include "common/image/image_file.h"
 #include "common/util/error.h"
+#include "common/util/json_number.h"
 #include "common/view/samples.h"
 
 namespace rvr {
@@ -258,7 +259,7 @@ Image mismatch_image(const Frame& reference, const FrameComparison& c) {
 }
 
 nlohmann::json FrameComparison::to_json() const {
-  return {
+  nlohmann::json j = {
       {"samples", samples},
       {"covered_samples", covered},
       {"id_mismatches", id_mismatches},
@@ -266,14 +267,15 @@ nlohmann::json FrameComparison::to_json() const {
       {"depth_ties", depth_ties},
       {"unexplained_mismatches", unexplained},
       {"depth_compared_samples", depth_compared},
-      {"max_depth_difference_relative", std::isfinite(max_depth_difference)
-                                            ? nlohmann::json(max_depth_difference)
-                                            : nlohmann::json("inf")},
       {"id_mismatch_fraction_of_covered", covered ? double(id_mismatches) / double(covered) : 0.0},
       {"pixels_differing", pixels_differing},
       {"max_channel_difference_8bit", max_channel_difference},
-      {"rmse_linear", rmse},
-      {"psnr_db", std::isfinite(psnr_db) ? nlohmann::json(psnr_db) : nlohmann::json("inf")}};
+      {"rmse_linear", rmse}};
+  // Infinite: the depth difference where a hit has no finite depth on one side, and the PSNR of
+  // identical images.
+  put_number(j, "max_depth_difference_relative", max_depth_difference);
+  put_number(j, "psnr_db", psnr_db);
+  return j;
 }
 
 }  // namespace rvr

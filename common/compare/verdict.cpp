@@ -10,6 +10,7 @@
 
 #include "common/compare/compare.h"
 #include "common/util/error.h"
+#include "common/util/json_number.h"
 
 namespace rvr {
 
@@ -36,22 +37,19 @@ std::string difference_text(double difference) {
   return number_text(difference) + " (" + std::to_string(std::lround(difference * 255.0)) + "/255)";
 }
 
-nlohmann::json maybe_infinite(double value) {
-  return std::isfinite(value) ? nlohmann::json(value) : nlohmann::json("inf");
-}
-
 }  // namespace
 
 nlohmann::json Thresholds::to_json() const {
-  return {{"fail", fail},
-          {"failpercent", fail_percent},
-          {"hardfail", maybe_infinite(hard_fail)},
-          {"allowfailures", allow_failures},
-          {"warn", warn},
-          {"warnpercent", warn_percent},
-          {"max_mismatch_percent", max_mismatch_percent},
-          {"max_unexplained", max_unexplained},
-          {"depth_tolerance", depth_tolerance}};
+  nlohmann::json j = {{"fail", fail},
+                      {"failpercent", fail_percent},
+                      {"allowfailures", allow_failures},
+                      {"warn", warn},
+                      {"warnpercent", warn_percent},
+                      {"max_mismatch_percent", max_mismatch_percent},
+                      {"max_unexplained", max_unexplained},
+                      {"depth_tolerance", depth_tolerance}};
+  put_number(j, "hardfail", hard_fail);
+  return j;
 }
 
 double VerdictFigures::mismatch_percent() const {
@@ -59,16 +57,17 @@ double VerdictFigures::mismatch_percent() const {
 }
 
 nlohmann::json VerdictFigures::to_json() const {
-  return {{"covered_samples", covered_samples},
-          {"id_mismatches", id_mismatches},
-          {"mismatch_percent", mismatch_percent()},
-          {"unexplained", unexplained},
-          {"pixels_judged", pixels_judged},
-          {"pixels_failing", pixels_failing},
-          {"pixels_warning", pixels_warning},
-          {"max_difference", max_difference},
-          {"depth_compared", depth_compared},
-          {"max_depth_difference", maybe_infinite(max_depth_difference)}};
+  nlohmann::json j = {{"covered_samples", covered_samples},
+                      {"id_mismatches", id_mismatches},
+                      {"mismatch_percent", mismatch_percent()},
+                      {"unexplained", unexplained},
+                      {"pixels_judged", pixels_judged},
+                      {"pixels_failing", pixels_failing},
+                      {"pixels_warning", pixels_warning},
+                      {"max_difference", max_difference},
+                      {"depth_compared", depth_compared}};
+  put_number(j, "max_depth_difference", max_depth_difference);
+  return j;
 }
 
 VerdictFigures verdict_figures(const FrameComparison& c, const Thresholds& t) {

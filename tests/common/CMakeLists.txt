@@ -7,6 +7,7 @@ rvr_add_test(rvr_common_tests
     test_frame.cpp
     test_generators.cpp
     test_image_file.cpp
+    test_json_number.cpp
     test_json_scene.cpp
     test_keep_heap.cpp
     test_obj_loader.cpp

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "common/compare/compare.h"
 #include "common/frame/frame_files.h"
@@ -54,6 +55,12 @@ TEST(CompareFrames, IdenticalFramesAgreeEverywhere) {
   EXPECT_EQ(c.id_mismatches, 0u);
   EXPECT_EQ(c.pixels_differing, 0u);
   EXPECT_TRUE(std::isinf(c.psnr_db));
+  // JSON has no infinity: the report writes null and says why.
+  const nlohmann::json j = c.to_json();
+  EXPECT_TRUE(j["psnr_db"].is_null());
+  EXPECT_EQ(j["psnr_db_is"], "inf");
+  EXPECT_EQ(j["max_depth_difference_relative"], 0.0);
+  EXPECT_FALSE(j.contains("max_depth_difference_relative_is"));
 }
 
 TEST(CompareFrames, DepthIsComparedWhereBothSeeTheSameTriangle) {

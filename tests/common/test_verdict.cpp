@@ -208,7 +208,11 @@ TEST(Verdict, JsonHoldsLevelReasonThresholdsAndFigures) {
   EXPECT_EQ(j["level"], "FAIL");
   EXPECT_EQ(j["reason"], "50% of covered samples see another triangle (limit 0.5%)");
   EXPECT_EQ(j["thresholds"]["fail"], 0.008);
-  EXPECT_EQ(j["thresholds"]["hardfail"], "inf");
+  // No hard limit: JSON has no infinity, so null and the field that says so.
+  EXPECT_TRUE(j["thresholds"]["hardfail"].is_null());
+  EXPECT_EQ(j["thresholds"]["hardfail_is"], "inf");
+  EXPECT_EQ(j["figures"]["max_depth_difference"], 0.0);
+  EXPECT_FALSE(j["figures"].contains("max_depth_difference_is"));
   EXPECT_EQ(j["thresholds"]["max_mismatch_percent"], 0.5);
   EXPECT_EQ(j["figures"]["id_mismatches"], 100);
   EXPECT_EQ(j["figures"]["mismatch_percent"], 50.0);
