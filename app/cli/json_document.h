@@ -11,10 +11,11 @@
 
 namespace rvr {
 
-inline constexpr int kInfoSchemaVersion = 1;           // rvr info --json: info.schema.json
-inline constexpr int kRenderStatsSchemaVersion = 1;    // rvr render --stats: render-stats.schema.json
-inline constexpr int kCompareReportSchemaVersion = 1;  // compare's report.json: compare-report.schema.json
-inline constexpr int kBenchResultsSchemaVersion = 1;   // bench's results: bench-results.schema.json
+// Each document's schema version, and its schema in docs/schemas/:
+inline constexpr int kInfoSchemaVersion = 1;           // info.schema.json: rvr info --json
+inline constexpr int kRenderStatsSchemaVersion = 1;    // render-stats.schema.json: --stats
+inline constexpr int kCompareReportSchemaVersion = 1;  // compare-report.schema.json
+inline constexpr int kBenchResultsSchemaVersion = 1;   // bench-results.schema.json
 
 // Adds rvr_version, rvr_git_describe and schema_version to a document's top level.
 void add_document_header(nlohmann::json& document, int schema_version);

@@ -57,14 +57,10 @@ double VerdictFigures::mismatch_percent() const {
 }
 
 nlohmann::json VerdictFigures::to_json() const {
-  nlohmann::json j = {{"covered_samples", covered_samples},
-                      {"id_mismatches", id_mismatches},
-                      {"mismatch_percent", mismatch_percent()},
-                      {"unexplained", unexplained},
-                      {"pixels_judged", pixels_judged},
-                      {"pixels_failing", pixels_failing},
-                      {"pixels_warning", pixels_warning},
-                      {"max_difference", max_difference},
+  nlohmann::json j = {{"covered_samples", covered_samples},     {"id_mismatches", id_mismatches},
+                      {"mismatch_percent", mismatch_percent()}, {"unexplained", unexplained},
+                      {"pixels_judged", pixels_judged},         {"pixels_failing", pixels_failing},
+                      {"pixels_warning", pixels_warning},       {"max_difference", max_difference},
                       {"depth_compared", depth_compared}};
   put_number(j, "max_depth_difference", max_depth_difference);
   return j;

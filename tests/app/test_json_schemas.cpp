@@ -108,8 +108,8 @@ TEST(JsonSchemas, CompareReportsAreValidWithInfiniteAndFiniteThresholds) {
       dir.path("i.exr") + " --depth-out " + dir.path("d.exr"));
   rvr("compare " + kScene + kSize + " --image " + dir.path("c.png") + " --id-image " +
       dir.path("i.exr") + " --depth-image " + dir.path("d.exr") + " --out " + dir.path("c"));
-  rvr("compare " + kScene + kSize + " --shading normal --image " + dir.path("c.png") +
-          " --out " + dir.path("e"),
+  rvr("compare " + kScene + kSize + " --shading normal --image " + dir.path("c.png") + " --out " +
+          dir.path("e"),
       3);
   const std::vector<std::string> reports = {dir.path("a/report.json"), dir.path("b/report.json"),
                                             dir.path("c/report.json"), dir.path("e/report.json")};
@@ -188,8 +188,7 @@ TEST(JsonSchemas, TheCheckRefusesWhatTheSchemasRuleOut) {
   const CommandResult r =
       validate("compare-report.schema.json", {dir.write("null.json", unexplained_null.dump())});
   EXPECT_EQ(r.exit_code, 1) << r.output;
-  EXPECT_NE(r.output.find("'hardfail_is' is a required property"), std::string::npos)
-      << r.output;
+  EXPECT_NE(r.output.find("'hardfail_is' is a required property"), std::string::npos) << r.output;
 }
 
 }  // namespace

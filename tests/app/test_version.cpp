@@ -14,7 +14,8 @@ namespace {
 TEST(Version, NamesTheProjectVersionAndTheBuildAndExitsZero) {
   const testing::CommandResult r = testing::run_rvr(RVR_BINARY, "--version");
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(r.output, "rvr " RVR_PROJECT_VERSION " (git " + std::string(rvr_git_describe()) + ")\n");
+  EXPECT_EQ(r.output,
+            "rvr " RVR_PROJECT_VERSION " (git " + std::string(rvr_git_describe()) + ")\n");
   // A describe is an abbreviated hash, a tag and its distance, or "unknown"; -dirty for edits.
   EXPECT_TRUE(std::regex_match(std::string(rvr_git_describe()),
                                std::regex("(unknown|([-.A-Za-z0-9_]+-)?g?[0-9a-f]{7,}(-dirty)?)")))
