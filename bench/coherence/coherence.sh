@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # The lecture's "ray casting lacks computation coherence" and "bad memory behaviour",
-# measured (issue 15, part 6): raycast:embree's packets, its single rays in tile order and its
+# measured: raycast:embree's packets, its single rays in tile order and its
 # single rays in a shuffled pixel order, beside raster:tiled, in instructions and data-cache
 # misses per sample (valgrind's cachegrind) and in time (without valgrind). Prints the
 # Markdown tables of bench/coherence/README.md, which says how to read them.

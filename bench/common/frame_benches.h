@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #pragma once
-// What both bench binaries measure beside their frames (issue 18):
+// What both bench binaries measure beside their frames:
 //   - the full-screen plane: two triangles that cover a 1920x1080 frame, so that every sample
 //     is shaded once and nothing else costs much;
 //   - the frame's clear alone (raster:tiled's: its slices in parallel) and a memset of the same
@@ -23,7 +23,7 @@
 
 namespace rvr::bench {
 
-// The plane of issue 18, loaded through the JSON scene format as a user would give it.
+// The full-screen plane, loaded through the JSON scene format as a user would give it.
 inline Scene full_screen_plane() {
   const std::filesystem::path path = std::filesystem::temp_directory_path() /
                                      ("rvr_bench_plane_" + std::to_string(getpid()) + ".json");

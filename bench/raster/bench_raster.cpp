@@ -7,7 +7,7 @@
 //                                                 tiled-store and tiled-depth are raster:tiled's
 //                                                 frame with the fragments stored white, or
 //                                                 only depth-tested (raster/tiled/frame_work.h)
-//   Plane/<variant>/<mode>/threads:<n>            the full-screen plane of issue 18 (every
+//   Plane/<variant>/<mode>/threads:<n>            the full-screen plane (every
 //                                                 sample shaded once) in each shading mode
 //   memset/threads:<n>, frame_clear/threads:<n>   a frame's bytes written by memset and by its
 //                                                 clear (bench/common/frame_benches.h)

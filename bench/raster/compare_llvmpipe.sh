@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
 # Mesa's llvmpipe (OSMesa) against raster:tiled on the same scenes, camera, 1920x1080 image and
-# Phong shading (the target: raster:tiled at 2 threads within half of llvmpipe's frame
+# Phong shading (the target of bench/README.md: raster:tiled at 2 threads within half of llvmpipe's frame
 # time), interleaved: each round runs bench_llvmpipe with LP_NUM_THREADS=1 and =2 (llvmpipe
 # fixes its thread count per process), then bench_raster's Render/tiled for bunny and sphere1M
 # at 1 and 2 threads; the table shows each one's best round, since other work on a shared

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Ray casting benchmarks (issue 3, item 7), shaped like Embree's benchmark_render.h: scene
+// Ray casting benchmarks, shaped like Embree's benchmark_render.h: scene
 // load and acceleration-structure build outside the timed loop, one warm-up frame, then
 // `for (auto _ : state)` over whole frames; rates as benchmark::Counter(..., kIsRate) over
 // wall-clock time; the CPU column is the whole process's (all threads).
@@ -10,7 +10,7 @@
 //   embree_bare/SCENE/MODE/threads:N  the same rays through the same calls, nothing shaded
 //                                     or stored; so bare -> store is what writing the frame
 //                                     costs, store -> embree what shading costs
-//   embree_plane/SHADING/threads:N    the full-screen plane of issue 18 (every sample shaded
+//   embree_plane/SHADING/threads:N    the full-screen plane (every sample shaded
 //                                     once) in each shading mode, packets of the native width;
 //                                     embree_store/plane and embree_bare/plane beside it
 //   memset/threads:N, frame_clear/threads:N  a frame's bytes written by memset and by a clear

@@ -1,7 +1,7 @@
 #!/bin/sh
 # SPDX-License-Identifier: Apache-2.0
-# Embree's own viewer_stream against raycast:embree on the same models and cameras (issue 3's
-# frame-time target), interleaved: each round runs viewer_stream, then bench_raycast's frames of
+# Embree's own viewer_stream against raycast:embree on the same models and cameras (the
+# frame-time target of bench/README.md), interleaved: each round runs viewer_stream, then bench_raycast's frames of
 # the default mode (full, store and bare), per model; the table shows each one's best round,
 # since other work on a shared machine only ever adds time. store/bare is what writing the frame
 # costs, without any shading (bench_raycast.cpp). Usage:

@@ -607,7 +607,7 @@ def main():
         ("Fitted growth exponents", fit_header, fit_rows,
          f"Each line's power law on the widest range where every point lies within "
          f"{FIT_TOLERANCE}x of it."),
-        ("Targets", target_header, targets, "The issue's targets, each with its figure."),
+        ("Targets", target_header, targets, "The performance targets, each with its figure."),
         ("Memory: ledger against RSS", memory_header, memory,
          "The ledger's peak beside the child's resident set above its baseline."),
         ("Where the time goes (streamed and large runs)", accounting_header, accounting,

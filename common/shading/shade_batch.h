@@ -25,7 +25,7 @@ namespace rvr {
 
 // 32: what a batch costs beyond its lanes' arithmetic (the mode's dispatch, the fetch's tests,
 // each loop's set-up) is then shared by twice as many hits as at 16. At 64 the bunny's frame
-// cost more than at 32 (bench/raster/README.md, fourth round).
+// cost more than at 32 (bench/raster/README.md).
 inline constexpr int kShadeLanes = 32;
 inline constexpr int kShadeRunLanes = 8;  // the most hits ShadeBatch::add_run takes
 

@@ -60,7 +60,7 @@ TEST(Cli, UsageErrorsExitWithTwo) {
   EXPECT_EQ(run("render gen:sphere --spp many").exit_code, 2);
 }
 
-// Issue 16: a render that would not fit the memory budget is refused before any work,
+// A render that would not fit the memory budget is refused before any work,
 // naming the estimate and the budget (exit 1: the scene is too big for this budget), and
 // leaves no output; a size that does not parse is a misused command line (exit 2).
 TEST(Cli, RenderOverTheMemoryBudgetIsRefusedBeforeWork) {
@@ -78,8 +78,8 @@ TEST(Cli, RenderOverTheMemoryBudgetIsRefusedBeforeWork) {
     EXPECT_EQ(run(std::string("render gen:sphere --max-memory ") + size).exit_code, 2) << size;
 }
 
-// Without --max-memory the budget is 80% of the machine's memory: issue 16's command needs
-// about 30 GiB.
+// Without --max-memory the budget is 80% of the machine's memory: this command needs about
+// 30 GiB.
 TEST(Cli, HugeRenderIsRefusedByTheDefaultBudget) {
   RenderSettings settings;
   settings.width = settings.height = 16384;
@@ -369,8 +369,8 @@ TEST(Cli, OutputPathsAreCheckedBeforeAnythingIsLoaded) {
   EXPECT_EQ(dir.files(), std::vector<std::string>{"file.txt"});
 }
 
-// A mirrored mesh (issue 16): before, "scale": [-1, 1, 1] drew it unlit, and --cull culled
-// its front. Now it is lit as the unmirrored one, and --cull keeps it.
+// A mirrored mesh ("scale": [-1, 1, 1]) is lit as the unmirrored one, and --cull keeps its
+// front faces: the loader turns the winding of a mirrored mesh back.
 TEST(Cli, AMirroredMeshIsLitAndCulledLikeTheOriginal) {
   testing::TempFolder dir;
   dir.write("tri.obj", "v 0.2 -0.5 0\nv 0.9 -0.5 0\nv 0.2 0.6 0\nf 1 2 3\n");

@@ -89,7 +89,7 @@ TEST(MemoryBudget, StreamsCountNoMesh) {
   EXPECT_THROW(check_memory_budget(*renderer, size, settings, false), InputError);
 }
 
-// Issue 16's case: 100M triangles for Embree at 16384x16384 is refused before the generator
+// 100M triangles for Embree at 16384x16384 is refused before the generator
 // allocates its mesh (gigabytes): the process's peak resident set barely moves.
 TEST(MemoryBudget, HugeGeneratedSceneIsRefusedBeforeAllocating) {
   const auto renderer = all_renderers().create("raycast:embree");

@@ -259,13 +259,9 @@ TEST(ObjLoader, TrailingCommentsAreAllowed) {
   EXPECT_EQ(scene.mesh.triangle_count(), 1u);
 }
 
-// Found by tests/fuzz (fuzz_obj): a '#' glued to a face's last vertex ends the line for
-// validate_obj_text, but tinyobjloader reads on and takes "4/4/18" as a fourth vertex, with
-// a normal the file lacks; its indices were read out of bounds (ASan: heap-buffer-overflow
-// in load_obj). Both paths now refuse the face, naming the file.
-// Found by fuzzing, when tinyobjloader read the faces: it read on past a '#' glued to a face
-// line and saw a fourth corner whose indices the file does not define. Our reader ends the line
-// at the '#', loaded and streamed alike: one triangle.
+// A '#' glued to a face line (a case tests/fuzz found): tinyobjloader's reader would read on
+// past it and see a fourth corner whose indices the file does not define. Our reader ends the
+// line at the '#', loaded and streamed alike: one triangle.
 TEST(ObjLoader, AGluedCommentEndsTheFaceLoadedOrStreamed) {
   TempFolder dir;
   const std::string obj =

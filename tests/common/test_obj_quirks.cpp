@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// What real exporters write (issue 16, part 3), and files that are not OBJ at all: each
+// What real exporters write, and files that are not OBJ at all: each
 // quirk loads, with a warning where something is dropped (an error under --strict), and
 // each non-OBJ file is an error naming it.
 #include <gtest/gtest.h>

@@ -3,7 +3,7 @@
 // lacks. Slim container images tell dpkg not to unpack some folders of /usr/share
 // (path-exclude lines in /etc/dpkg/dpkg.cfg.d/), or delete them after installing: there a
 // package is installed and its files in those folders are not. embree-tools' Cornell box lay
-// among its docs (issue 17); our scenes live in scenes/, and installed data must come from
+// among its docs; our scenes live in scenes/, and installed data must come from
 // folders that stay.
 #include <gtest/gtest.h>
 
@@ -27,7 +27,7 @@ namespace fs = std::filesystem;
 using testing::TempFolder;
 
 // The folders of /usr/share that slim and minimized images drop: docs, man and info pages and
-// locales (issue 17's four), groff's and the package checkers' (lintian, linda) files.
+// locales, groff's and the package checkers' (lintian, linda) files.
 constexpr const char* kShare = "/usr/share/";
 const std::vector<std::string> kSlimExcluded = {"doc",     "groff",  "info", "linda",
                                                 "lintian", "locale", "man"};

@@ -23,7 +23,7 @@ struct SceneCase {
 };
 
 // Every built-in generator, the bunny and the Cornell box, each at a size where its
-// triangles cover enough samples for the 0.5%: a rasterizer's snapping moves every
+// triangles cover enough samples for the default 0.5%: a rasterizer's snapping moves every
 // edge within a band of fixed width (kSnapReachPixels), so the share of covered samples that
 // may change hands falls as triangles grow in pixels. At 128x96 the bunny's triangles are
 // about a pixel each and up to 1.21% of a view's covered samples tied; the generators at

@@ -226,7 +226,7 @@ TEST(EquivalencePairs, HaveTheGlRowExactlyWhereGlIsBuilt) {
     return p.reference == "raycast:embree" && p.other == "raster:tiled";
   });
   ASSERT_NE(loop_orders, pairs.end());
-  EXPECT_EQ(loop_orders->thresholds.max_mismatch_percent, 0.5) << "the issue's 0.5%, every view";
+  EXPECT_EQ(loop_orders->thresholds.max_mismatch_percent, 0.5) << "the default 0.5%, every view";
   EXPECT_EQ(loop_orders->thresholds.max_unexplained, 0u);
   EXPECT_EQ(loop_orders->mismatch_count_floor, 0u);
   const auto gl = std::find_if(pairs.begin(), pairs.end(),

@@ -98,7 +98,7 @@ TEST(RasterVariants, EveryShadingModeOnEverySurfaceGivesShadesBits) {
     }
 }
 
-// Issue 18's full-screen plane (bench/common/frame_benches.h) cut into 32 large triangles of
+// The benchmarks' full-screen plane (bench/common/frame_benches.h) cut into 32 large triangles of
 // every kind of surface: most of raster:tiled's batches hold one triangle in all their lanes,
 // its samples in runs along the rows. Every mode gives raster:bbox's bits, with the depth test
 // and without it (where the ids and depths are stored beside the z-buffer, and the sphere's

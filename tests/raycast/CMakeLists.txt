@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Tests for raycast/: the watertight test, agreement of brute / grid / embree on every
-# built-in scene and seeded random views, and the edge cases of issue 3.
+# built-in scene and seeded random views, and the edge cases (near plane, misses, culling).
 rvr_add_test(rvr_raycast_tests
   SOURCES test_watertight.cpp test_camera_rays.cpp test_agreement.cpp test_raycast.cpp
     test_pixel_order.cpp

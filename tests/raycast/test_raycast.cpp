@@ -473,7 +473,7 @@ size_t expect_embree_colours_are_shades(const Scene& scene, const RenderSettings
 }
 
 // raycast:embree shades in batches (common/shading/shade_batch.h): every mode on a sphere of every
-// kind of surface, and on issue 18's full-screen plane (bench/common/frame_benches.h), whose
+// kind of surface, and on the benchmarks' full-screen plane (bench/common/frame_benches.h), whose
 // two triangles put one triangle in every lane of most batches.
 TEST(RaycastEmbree, EveryShadingModeOnEverySurfaceGivesShadesBits) {
   expect_embree_colours_are_shades(rvr::test::every_surface_scene(), small_settings(83, 61));
