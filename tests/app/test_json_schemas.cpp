@@ -135,16 +135,18 @@ TEST(JsonSchemas, BenchResultsAreValidOneByOneAndMerged) {
           dir.path("missing_{n}.obj") + R"(", "n": [1], "renderers": ["raster:tiled"]}]})");
   const CommandResult r =
       testing::run_rvr(RVR_BINARY, "bench --sweep " + sweep + " --out " + dir.path("bench"));
-  const std::vector<std::string> files = {dir.path("bench/results.json"),
-                                          dir.path("bench/tiny.json")};
+  const std::vector<std::string> files = {
+      dir.path("bench/results.json"), dir.path("bench/tiny.json"), dir.path("bench/missing.json")};
   const nlohmann::json results = read_json(files[0]);
   ASSERT_EQ(results["benchmarks"].size(), 3u) << r.output;
   EXPECT_EQ(std::count_if(results["benchmarks"].begin(), results["benchmarks"].end(),
                           [](const nlohmann::json& e) { return e.value("error_occurred", false); }),
             1)
       << r.output;
-  write_json(dir.path("merged.json"), merge_result_files(files));
-  expect_valid("bench-results.schema.json", {files[0], files[1], dir.path("merged.json")});
+  // The group files merged, as rvr report merges them.
+  write_json(dir.path("merged.json"), merge_result_files({files[1], files[2]}));
+  expect_valid("bench-results.schema.json",
+               {files[0], files[1], files[2], dir.path("merged.json")});
   EXPECT_EQ(read_json(dir.path("merged.json"))["schema_version"], 1);
 }
 
