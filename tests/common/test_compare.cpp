@@ -59,8 +59,11 @@ TEST(CompareFrames, IdenticalFramesAgreeEverywhere) {
   const nlohmann::json j = c.to_json();
   EXPECT_TRUE(j["psnr_db"].is_null());
   EXPECT_EQ(j["psnr_db_is"], "inf");
-  EXPECT_EQ(j["max_depth_difference_relative"], 0.0);
-  EXPECT_FALSE(j.contains("max_depth_difference_relative_is"));
+  // The covered sample has no finite depth in either frame (the frame's +inf stays).
+  EXPECT_TRUE(j["max_depth_difference_relative"].is_null());
+  EXPECT_EQ(j["max_depth_difference_relative_is"], "inf");
+  EXPECT_EQ(j["rmse_linear"], 0.0);
+  EXPECT_FALSE(j.contains("rmse_linear_is"));
 }
 
 TEST(CompareFrames, DepthIsComparedWhereBothSeeTheSameTriangle) {
