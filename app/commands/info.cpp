@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr info: what a scene holds, and what each renderer expects to need for it; with --json,
 // the view contract another renderer needs to draw the same samples (docs/equivalence.md).
 #include <iomanip>
@@ -6,6 +7,7 @@
 #include <ostream>
 
 #include "app/cli/exit_codes.h"
+#include "app/cli/json_document.h"
 #include "app/cli/renderers.h"
 #include "app/commands/info_command.h"
 #include "app/commands/log_lines.h"
@@ -154,6 +156,7 @@ int run_info(const InfoCommand& c, std::ostream& log) {
     nlohmann::json j = view_contract_json(scene, settings);
     j["scene"] = c.scene;
     j["triangles"] = scene.mesh.triangle_count();
+    add_document_header(j, kInfoSchemaVersion);
     log << j.dump(2) << "\n";
     return kExitSuccess;
   }

@@ -1,7 +1,9 @@
+// SPDX-License-Identifier: Apache-2.0
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
+#include <nlohmann/json.hpp>
 
 #include "common/compare/compare.h"
 #include "common/frame/frame_files.h"
@@ -53,6 +55,15 @@ TEST(CompareFrames, IdenticalFramesAgreeEverywhere) {
   EXPECT_EQ(c.id_mismatches, 0u);
   EXPECT_EQ(c.pixels_differing, 0u);
   EXPECT_TRUE(std::isinf(c.psnr_db));
+  // JSON has no infinity: the report writes null and says why.
+  const nlohmann::json j = c.to_json();
+  EXPECT_TRUE(j["psnr_db"].is_null());
+  EXPECT_EQ(j["psnr_db_is"], "inf");
+  // The covered sample has no finite depth in either frame (the frame's +inf stays).
+  EXPECT_TRUE(j["max_depth_difference_relative"].is_null());
+  EXPECT_EQ(j["max_depth_difference_relative_is"], "inf");
+  EXPECT_EQ(j["rmse_linear"], 0.0);
+  EXPECT_FALSE(j.contains("rmse_linear_is"));
 }
 
 TEST(CompareFrames, DepthIsComparedWhereBothSeeTheSameTriangle) {

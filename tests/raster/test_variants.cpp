@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The four raster variants against each other and against the contracts: bit-identical
 // images on every built-in scene and seeded random views, watertightness, overdraw,
 // determinism across thread counts, streaming, and the settings they refuse.
@@ -97,7 +98,7 @@ TEST(RasterVariants, EveryShadingModeOnEverySurfaceGivesShadesBits) {
     }
 }
 
-// Issue 18's full-screen plane (bench/common/frame_benches.h) cut into 32 large triangles of
+// The benchmarks' full-screen plane (bench/common/frame_benches.h) cut into 32 large triangles of
 // every kind of surface: most of raster:tiled's batches hold one triangle in all their lanes,
 // its samples in runs along the rows. Every mode gives raster:bbox's bits, with the depth test
 // and without it (where the ids and depths are stored beside the z-buffer, and the sphere's
