@@ -86,6 +86,15 @@ find_package(CLI11 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(Threads REQUIRED)
+# The teaching views' text (app/viz/font.h): FreeType (libfreetype-dev) and DejaVu Sans
+# (fonts-dejavu-core), found at its Debian path unless RVR_FONT names another TrueType file.
+find_package(Freetype REQUIRED)
+set(RVR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "the TrueType font the teaching views draw their text in")
+if(NOT EXISTS "${RVR_FONT}")
+  message(FATAL_ERROR "RVR_FONT: ${RVR_FONT} does not exist: install fonts-dejavu-core "
+                      "(scripts/setup.sh), or configure with -DRVR_FONT=/path/to/a/font.ttf")
+endif()
 # Optional: OSMesa (libosmesa6-dev) for gl/, the gl:llvmpipe renderer. Without it gl/ is left
 # out, and with it its tests and bench_llvmpipe; everything else builds the same.
 find_package(PkgConfig QUIET)

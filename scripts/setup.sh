@@ -6,7 +6,9 @@
 # (bench/report/make_report.py), chromium for the test that opens the report page headless
 # (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
 # sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh, valgrind for
-# cachegrind's cache misses (bench/coherence/coherence.sh). The Cornell box is our
+# cachegrind's cache misses (bench/coherence/coherence.sh), libfreetype-dev and
+# fonts-dejavu-core for the teaching views' text (app/viz/font.h), libexpat1-dev for the test
+# that reads their SVG back (tests/viz/test_svg.cpp). The Cornell box is our
 # own (scenes/cornell_box.obj): data from
 # packages must lie outside the folders that slim images keep dpkg from unpacking (docs, man
 # and info pages, locales), which tests/common/test_scene_files.cpp checks.
@@ -22,6 +24,7 @@ packages=(
   python3-matplotlib chromium
   clang libclang-rt-14-dev
   valgrind
+  libfreetype-dev fonts-dejavu-core libexpat1-dev
 )
 
 missing=()

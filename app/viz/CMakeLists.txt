@@ -10,9 +10,12 @@ add_library(rvr_viz
   grid_view.cpp
   lines_view.cpp
   memory_view.cpp
+  mismatch_view.cpp
   order_view.cpp
+  theme.cpp
   viz_cli.cpp
 )
-target_link_libraries(rvr_viz PUBLIC rvr_app_cli rvr_common rvr_raster rvr_raycast
-  PRIVATE nlohmann_json::nlohmann_json)
-rvr_declare_room(app/viz rvr_viz USES app/cli)
+target_link_libraries(rvr_viz PUBLIC rvr_app_cli rvr_app_commands rvr_common rvr_raster rvr_raycast
+  PRIVATE nlohmann_json::nlohmann_json Freetype::Freetype)
+target_compile_definitions(rvr_viz PRIVATE RVR_FONT="${RVR_FONT}")
+rvr_declare_room(app/viz rvr_viz USES app/cli app/commands)

@@ -1,6 +1,7 @@
 #pragma once
 // The pieces the views share: a heat map of per-pixel values with its colour bar, a title
-// band, horizontal bars with labels, and number formats short enough for a label.
+// band, a legend, and number formats short enough for a label. Sizes are for pictures about
+// kSlideWidth pixels wide, so that a projected slide's title reads from the back of a hall.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -9,6 +10,8 @@
 #include "app/viz/canvas.h"
 
 namespace rvr::viz {
+
+inline constexpr int kSlideWidth = 1280;
 
 // Per-pixel values, row 0 at the top.
 struct ValueGrid {
@@ -20,21 +23,46 @@ struct ValueGrid {
 };
 
 // Each pixel's value as viridis from 0 (dark) to `max` (yellow), at `scale` canvas pixels
-// per value, top-left at (x, y). A zero is drawn black, so "no work" stands apart.
+// per value, top-left at (x, y). A zero is drawn in the theme's "empty" (black, or white in
+// the light theme), so "no work" stands apart from the colour map's darkest.
 void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t max, int scale = 1);
 
-// A vertical colour bar of height h from 0 (bottom) to max (top), with tick labels at
-// 0, max/2 and max to its right; its width with labels is kColorBarWidth.
-inline constexpr int kColorBarWidth = 90;
-void draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::string_view unit);
+// A vertical colour bar from 0 (bottom) to max (top), at least three labels high, with tick
+// labels at 0, max/2 and max ("max unit") to its right; with them it is kColorBarWidth wide.
+// Returns the height it took.
+inline constexpr int kColorBarWidth = 150;
+int draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::string_view unit);
+int color_bar_height(int h);
 
-// A band of height kTitleHeight at the top of the canvas: a title and one line below it.
-inline constexpr int kTitleHeight = 32;
+// A band across the top of the canvas: the title, and below it the subtitle wrapped to the
+// canvas's width over at most two lines (a third would run past the band). title_height() is
+// the band's height.
+int title_height();
 void draw_title(Canvas& canvas, std::string_view title, std::string_view subtitle);
+// One line of body text and the gap below it: a panel's caption above the panel.
+int label_height();
+
+// A legend: a mark in each item's colour and its label, left to right, onto further rows
+// when `width` is full. Returns its height; legend_height measures without drawing.
+struct LegendItem {
+  enum class Mark { Swatch, Outline, Line };
+  Rgb color;
+  std::string label;
+  Mark mark = Mark::Swatch;
+};
+int draw_legend(Canvas& canvas, int x, int y, int width, const std::vector<LegendItem>& items);
+int legend_height(int width, const std::vector<LegendItem>& items);
+
+// The scale a pixel view enlarges its images by: `requested` when it is positive, else the
+// largest whole number that keeps `pixels_wide` image pixels (plus what stands beside them)
+// within kSlideWidth, and at least 1.
+int view_scale(int requested, int pixels_wide, int beside = 0);
 
 // "1234567" -> "1.23M", "12345" -> "12.3k", "999" -> "999".
 std::string short_count(double n);
 // "23.7 MB" (decimal megabytes, as the lecture counts them).
 std::string megabytes_decimal(double bytes);
+// "scenes/bunny.json at 320x240" (and ", 4 spp" when spp > 1): every title names its input.
+std::string scene_and_size(std::string_view scene, int width, int height, int spp = 1);
 
 }  // namespace rvr::viz

@@ -24,9 +24,8 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 10;
-constexpr int kLabel = kCellHeight + 4;
-constexpr int kDiagram = 300;  // each diagram's side
+constexpr int kMargin = 12;
+constexpr int kDiagram = 360;  // each diagram's side
 constexpr std::array<Rgb, 4> kPieceColors = {
     {{90, 160, 250}, {250, 150, 60}, {90, 220, 140}, {220, 110, 220}}};
 
@@ -56,6 +55,30 @@ struct Diagram {
 
 void outline(Canvas& canvas, const Diagram& d, const glm::vec4* v, int n, Rgb c) {
   for (int k = 0; k < n; ++k) canvas.line(d(v[k]), d(v[(k + 1) % n]), c);
+}
+
+// The eye at the bottom, and the view's two side planes x = -w and x = w as far as the
+// diagram reaches.
+void draw_eye_and_frustum(Canvas& canvas, const Diagram& d, Rgb c) {
+  const glm::vec4 eye(0.0f);
+  for (const float side : {-1.0f, 1.0f}) {
+    const float reach = std::min(d.w_hi, side > 0.0f ? d.x_hi : -d.x_lo);
+    if (reach > 0.0f) canvas.line(d(eye), d(glm::vec4(side * reach, 0.0f, 0.0f, reach)), c);
+  }
+  const glm::ivec2 e = d(eye);
+  canvas.fill_rect(e.x - 4, e.y - 8, 9, 9, c);
+  draw_text(canvas, e.x + 8, e.y - line_height(kSmallText), "eye", c, kSmallText);
+}
+
+std::vector<LegendItem> clip_legend(const Theme& theme) {
+  return {
+      {theme.muted, "kept whole", LegendItem::Mark::Line},
+      {kYellow, "crosses the near plane: cut", LegendItem::Mark::Line},
+      {kRed, "between the eye and the near plane: discarded", LegendItem::Mark::Line},
+      {theme.rule, "beyond a side of the view: rejected", LegendItem::Mark::Line},
+      {kPieceColors[0], "after: a cut triangle's pieces, one colour each", LegendItem::Mark::Line},
+      {kCyan, "the near plane", LegendItem::Mark::Line},
+      {theme.text, "the eye and the view's sides", LegendItem::Mark::Line}};
 }
 
 }  // namespace
@@ -116,12 +139,11 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   const ClipCounts counts = count_near_clipping(scene, camera);
 
   // Step 2: the diagrams' extent: the triangles in front of the eye, and the near plane.
-  Diagram before{kMargin,
-                 kTitleHeight + kMargin + kLabel,
-                 std::numeric_limits<float>::max(),
-                 -std::numeric_limits<float>::max(),
-                 0.0f,
-                 0.0f};
+  const int scale = view_scale(c.style.scale, c.width, 4 * kMargin + 2 * kDiagram);
+  const int top = title_height() + kMargin + label_height();
+  Diagram before{
+      kMargin, top, std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(),
+      0.0f,    0.0f};
   for (size_t i = 0; i < scene.mesh.triangle_count(); ++i) {
     glm::vec4 clip[3];
     clip_vertices(scene, camera, i, clip);
@@ -137,19 +159,30 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   Diagram after = before;
   after.x0 = 2 * kMargin + kDiagram;
 
-  const int top = kTitleHeight + kMargin + kLabel;
-  Canvas canvas(4 * kMargin + 2 * kDiagram + c.width,
-                top + std::max(kDiagram, c.height) + kMargin + 2 * kCellHeight);
-  draw_title(canvas, "Near-plane clipping at depth " + short_count(planes.near) + ": " + c.scene,
+  const int width = 4 * kMargin + 2 * kDiagram + c.width * scale;
+  const int panels = std::max(kDiagram, c.height * scale);
+  const std::vector<LegendItem> legend = clip_legend(*c.style.theme);
+  Canvas canvas(width,
+                top + panels + 2 * kMargin + label_height() +
+                    legend_height(width - 2 * kMargin, legend) + kMargin,
+                *c.style.theme);
+  const Theme& theme = canvas.theme();
+  draw_title(canvas,
+             "Near-plane clipping at depth " + short_count(planes.near) + ": " +
+                 scene_and_size(c.scene, c.width, c.height),
              std::to_string(counts.triangles) + " triangles: " + std::to_string(counts.crossing) +
                  " cross the plane (cut into " + std::to_string(counts.pieces) + " pieces), " +
-                 std::to_string(counts.in_front) + " lie wholly in front of it, " +
+                 std::to_string(counts.in_front) +
+                 " lie wholly between the eye and the plane (discarded), " +
                  std::to_string(counts.outside_view) + " outside the view");
-  draw_text(canvas, before.x0, top - kLabel, "before (from above; eye at the bottom)", kWhite);
-  draw_text(canvas, after.x0, top - kLabel, "after: pieces in colours", kWhite);
-  draw_text(canvas, 3 * kMargin + 2 * kDiagram, top - kLabel, "raster:tiled with this near",
-            kWhite);
-  for (const Diagram& d : {before, after}) canvas.fill_rect(d.x0, d.y0, kDiagram, kDiagram, kBlack);
+  draw_text(canvas, before.x0, top - label_height(), "before, seen from above", theme.text);
+  draw_text(canvas, after.x0, top - label_height(), "after: what the clipper keeps", theme.text);
+  draw_text(canvas, 3 * kMargin + 2 * kDiagram, top - label_height(),
+            "raster:tiled with this near plane", theme.text);
+  for (const Diagram& d : {before, after})
+    canvas.fill_rect(d.x0, d.y0, kDiagram, kDiagram, theme.empty);
+  draw_legend(canvas, kMargin, top + panels + 2 * kMargin + label_height(), width - 2 * kMargin,
+              legend);
 
   // Step 3: every triangle, before and after.
   for (size_t i = 0; i < scene.mesh.triangle_count(); ++i) {
@@ -161,14 +194,14 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
     const bool behind_eye = clip[0].w <= 0.0f && clip[1].w <= 0.0f && clip[2].w <= 0.0f;
     if (behind_eye) continue;
     if (result == raster::ClipResult::Inside) {
-      outline(canvas, before, clip, 3, kGrey);
-      outline(canvas, after, clip, 3, kGrey);
+      outline(canvas, before, clip, 3, theme.muted);
+      outline(canvas, after, clip, 3, theme.muted);
       continue;
     }
     if (result == raster::ClipResult::Culled) {  // in front of near (red) or off to a side
       const bool in_front =
           clip[0].w < planes.near && clip[1].w < planes.near && clip[2].w < planes.near;
-      outline(canvas, before, clip, 3, in_front ? kRed : kDarkGrey);
+      outline(canvas, before, clip, 3, in_front ? kRed : theme.rule);
       continue;
     }
     // clipped: the fan of its polygon, as the rasterizer sets it up
@@ -188,8 +221,9 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   }
   for (const Diagram& d : {before, after}) {
     const int y = d(glm::vec4(0.0f, 0.0f, 0.0f, planes.near)).y;
-    canvas.fill_rect(d.x0, y, kDiagram, 1, kCyan);
-    draw_text(canvas, d.x0 + 2, y + 2, "near", kCyan);
+    canvas.fill_rect(d.x0, y, kDiagram, 2, kCyan);
+    draw_text(canvas, d.x0 + 4, y + 4, "near", kCyan, kSmallText);
+    draw_eye_and_frustum(canvas, d, theme.text);
   }
 
   // Step 4: the rasterizer's image with that near plane.
@@ -198,13 +232,14 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   const int ix = 3 * kMargin + 2 * kDiagram;
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x)
-      canvas.set(ix + x, top + y, to_display(frame.color[frame.index(x, y)]));
-  draw_text(canvas, kMargin, top + std::max(kDiagram, c.height) + kMargin / 2,
+      canvas.fill_rect(ix + x * scale, top + y * scale, scale, scale,
+                       to_display(frame.color[frame.index(x, y)]));
+  draw_text(canvas, kMargin, top + panels + kMargin,
             "raster:tiled counted: " + std::to_string(stats.count(counter::kTrianglesClipped)) +
                 " clipped, " + std::to_string(stats.count(counter::kTrianglesAfterClipping)) +
                 " after clipping (all planes)",
-            kGrey);
-  canvas.write(c.out);
+            theme.muted);
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << ": near " << planes.near << ", " << counts.crossing
       << " triangles cross it (" << counts.pieces << " pieces), " << counts.in_front
       << " in front of it\n";

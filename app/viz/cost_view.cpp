@@ -7,6 +7,7 @@
 #include "app/cli/exit_codes.h"
 #include "app/cli/renderers.h"
 #include "app/viz/chart.h"
+#include "app/viz/colormap.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
 #include "common/scene/scene_loader.h"
@@ -16,8 +17,9 @@
 namespace rvr::viz {
 
 namespace {
-constexpr int kMargin = 8;
-constexpr int kMinimumWidth = 420;  // room for the title and totals
+constexpr int kMargin = 12;
+constexpr int kMinimumWidth = 900;  // room for the title and totals
+constexpr int kBeside = 3 * kMargin + kColorBarWidth;
 
 // What each renderer counts unless --measure says otherwise (the first its render accepts).
 CostMeasure default_measure(std::string_view renderer) {
@@ -27,10 +29,12 @@ CostMeasure default_measure(std::string_view renderer) {
 }
 }  // namespace
 
-int cost_view_width(int width) {
-  return std::max(width + 2 * kMargin + kColorBarWidth, kMinimumWidth);
+int cost_view_width(int width, int scale) {
+  return std::max(width * scale + kBeside, kMinimumWidth);
 }
-int cost_view_height(int height) { return kTitleHeight + height + 2 * kMargin; }
+int cost_view_height(int height, int scale) {
+  return title_height() + 2 * kMargin + color_bar_height(height * scale) + 2 * label_height();
+}
 
 int run_cost(const CostCommand& c, std::ostream& log) {
   check_render_settings(c.settings);
@@ -59,18 +63,25 @@ int run_cost(const CostCommand& c, std::ostream& log) {
       std::count_if(grid.values.begin(), grid.values.end(), [](uint64_t v) { return v > 0; }));
 
   // Step 3: the picture.
-  Canvas canvas(cost_view_width(frame.width), cost_view_height(frame.height));
+  const int scale = view_scale(c.style.scale, frame.width, kBeside);
+  Canvas canvas(cost_view_width(frame.width, scale), cost_view_height(frame.height, scale),
+                *c.style.theme);
   const std::string what(describe(measure));
   draw_title(canvas,
              c.renderer + ": " + what + " per pixel" + (settings.deferred ? " (deferred)" : ""),
-             "total " + short_count(double(total)) + "   max " + short_count(double(most)) +
-                 "/px   mean " + short_count(working ? double(total) / double(working) : 0.0) +
-                 "/px over " + short_count(double(working)) + " px   " +
-                 std::to_string(scene.mesh.triangle_count()) + " tris");
-  draw_heatmap(canvas, kMargin, kTitleHeight + kMargin, grid, most);
-  draw_color_bar(canvas, kMargin * 2 + frame.width, kTitleHeight + kMargin,
-                 std::max(frame.height, 40), most, "/px");
-  canvas.write(c.out);
+             scene_and_size(c.scene, frame.width, frame.height, frame.spp) + ", " +
+                 std::to_string(scene.mesh.triangle_count()) + " triangles: total " +
+                 short_count(double(total)) + ", max " + short_count(double(most)) + "/px, mean " +
+                 short_count(working ? double(total) / double(working) : 0.0) + "/px over " +
+                 short_count(double(working)) + " px");
+  const int top = title_height() + kMargin;
+  draw_heatmap(canvas, kMargin, top, grid, most, scale);
+  const int bar = draw_color_bar(canvas, kMargin * 2 + frame.width * scale, top,
+                                 frame.height * scale, most, "/px");
+  draw_legend(canvas, kMargin, top + bar + kMargin, canvas.width() - 2 * kMargin,
+              {{canvas.theme().empty, "no work at this pixel (0)"},
+               {viridis(1.0f), "the colour bar: " + what + " per pixel, 0 to the most"}});
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << ": " << c.renderer << " " << what << ", total " << total << " over "
       << working << " pixels, max " << most << " per pixel";
   if (!counter_of(measure).empty())

@@ -9,7 +9,6 @@
 #include "app/cli/exit_codes.h"
 #include "app/cli/renderers.h"
 #include "app/viz/chart.h"
-#include "app/viz/colormap.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
 #include "common/render/registry.h"
@@ -22,9 +21,26 @@
 namespace rvr::viz {
 
 namespace {
-constexpr int kMargin = 10;
-constexpr int kLabel = kCellHeight + 4;
-constexpr int kSlicePixels = 360;  // the slice panel's longer side
+constexpr int kMargin = 12;
+constexpr int kSlicePixels = 400;  // the slice panel's longer side
+constexpr Rgb kVisited{250, 150, 60};
+
+// Grey for a column's triangles: none is the theme's empty, few dark, many light.
+Rgb occupancy_shade(uint64_t n, uint64_t most, const Theme& theme) {
+  if (n == 0) return theme.empty;
+  const auto v = uint8_t(60 + 120 * n / std::max<uint64_t>(most, 1));
+  return {v, v, uint8_t(v + 20)};
+}
+
+std::vector<LegendItem> grid_legend(const Theme& theme) {
+  return {{occupancy_shade(1, 4, theme), "a column with few triangles"},
+          {occupancy_shade(4, 4, theme), "with many"},
+          {theme.empty, "with none"},
+          {kVisited, "a cell the ray visits"},
+          {kRed, "its path, from the entry cell (ringed)", LegendItem::Mark::Line},
+          {theme.text, "towards the eye", LegendItem::Mark::Line},
+          {kRed, "the ray's pixel", LegendItem::Mark::Outline}};
+}
 }  // namespace
 
 std::unique_ptr<raycast::UniformGrid> grid_of(const Scene& scene) {
@@ -97,57 +113,83 @@ int run_grid(const GridCommand& c, std::ostream& log) {
             grid.triangles_in_cell(x, y, z);
       }
 
-  // Step 3: the picture: slice left, heat map right.
+  // Step 3: the picture: slice left, heat map right, the legend below.
   const int cell = std::max(1, kSlicePixels / std::max(r[u], r[v]));
   const int slice_w = cell * r[u], slice_h = cell * r[v];
-  const int top = kTitleHeight + kMargin + kLabel;
-  Canvas canvas(std::max(3 * kMargin + slice_w + c.width + kColorBarWidth, 70 * kCellWidth),
-                top + std::max(slice_h, c.height) + kMargin + 2 * kCellHeight);
+  const int beside = 4 * kMargin + std::max(slice_w, kSlicePixels) + kColorBarWidth;
+  const int scale = view_scale(c.style.scale, c.width, beside);
+  const int top = title_height() + kMargin + label_height();
+  const std::string heat_caption = "raycast:grid: cells visited per pixel";
+  const int hx = 2 * kMargin + std::max(slice_w, kSlicePixels);
+  const int width = std::max(
+      hx + std::max(c.width * scale + kMargin + kColorBarWidth, text_width(heat_caption)) + kMargin,
+      kSlideWidth * 3 / 4);
+  const int panels = std::max(slice_h, color_bar_height(c.height * scale));
+  const std::vector<LegendItem> legend = grid_legend(*c.style.theme);
+  Canvas canvas(width,
+                top + panels + 2 * kMargin + legend_height(width - 2 * kMargin, legend) + kMargin,
+                *c.style.theme);
+  const Theme& theme = canvas.theme();
   const char axis[3] = {'x', 'y', 'z'};
   draw_title(canvas,
              "Grid marching (3D-DDA): the ray through pixel " + std::to_string(px) + "," +
                  std::to_string(py),
-             "grid " + std::to_string(r.x) + "x" + std::to_string(r.y) + "x" + std::to_string(r.z) +
-                 ", " + std::to_string(m.cells.size()) + " cells visited, " +
-                 (m.hit ? "hit" : "missed") + "; total " + short_count(double(visited.sum())) +
-                 " cells for the frame");
-  draw_text(canvas, kMargin, top - kLabel,
-            std::string("cells seen along ") + axis[drop] + " (" + axis[u] + " right, " + axis[v] +
-                " up): triangles per column",
-            kWhite);
+             scene_and_size(c.scene, c.width, c.height) + ", grid " + std::to_string(r.x) + "x" +
+                 std::to_string(r.y) + "x" + std::to_string(r.z) + ": this ray visits " +
+                 std::to_string(m.cells.size()) + " cells and " + (m.hit ? "hits" : "misses") +
+                 "; the frame visits " + short_count(double(visited.sum())) + " cells");
+  draw_text(canvas, kMargin, top - label_height(),
+            std::string("the grid seen along ") + axis[drop] + " (" + axis[u] + " right, " +
+                axis[v] + " up)",
+            theme.text);
   const uint64_t most = column.max();
   for (int j = 0; j < r[v]; ++j)
-    for (int i = 0; i < r[u]; ++i) {
-      const uint64_t n = column.at(i, j);
-      const Rgb shade = n == 0 ? kBlack
-                               : Rgb{uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
-                                     uint8_t(40 + 100 * n / std::max<uint64_t>(most, 1)),
-                                     uint8_t(60 + 100 * n / std::max<uint64_t>(most, 1))};
-      canvas.fill_rect(kMargin + i * cell, top + j * cell, cell, cell, shade);
-    }
-  // the visited cells in order, dark to bright along the march
-  for (size_t k = 0; k < m.cells.size(); ++k) {
-    const glm::ivec3 cc = m.cells[k];
+    for (int i = 0; i < r[u]; ++i)
+      canvas.fill_rect(kMargin + i * cell, top + j * cell, cell, cell,
+                       occupancy_shade(column.at(i, j), most, theme));
+  // the visited cells, and the path through their centres
+  auto centre = [&](glm::ivec3 cc) {
+    return glm::ivec2(kMargin + cc[u] * cell + cell / 2,
+                      top + (r[v] - 1 - cc[v]) * cell + cell / 2);
+  };
+  for (const glm::ivec3 cc : m.cells) {
     const int sx = kMargin + cc[u] * cell, sy = top + (r[v] - 1 - cc[v]) * cell;
-    const Rgb col = viridis(m.cells.size() > 1 ? float(k) / float(m.cells.size() - 1) : 1.0f);
-    canvas.fill_rect(sx + 1, sy + 1, std::max(cell - 2, 1), std::max(cell - 2, 1), col);
+    canvas.fill_rect(sx + 1, sy + 1, std::max(cell - 2, 1), std::max(cell - 2, 1), kVisited);
   }
-  if (cell >= 4)
+  if (cell >= 4) {
     for (int i = 0; i <= r[u]; ++i)
-      canvas.fill_rect(kMargin + i * cell, top, 1, slice_h, kDarkGrey);
-  if (cell >= 4)
+      canvas.fill_rect(kMargin + i * cell, top, 1, slice_h, theme.rule);
     for (int j = 0; j <= r[v]; ++j)
-      canvas.fill_rect(kMargin, top + j * cell, slice_w, 1, kDarkGrey);
+      canvas.fill_rect(kMargin, top + j * cell, slice_w, 1, theme.rule);
+  }
+  for (size_t k = 1; k < m.cells.size(); ++k) {
+    const glm::ivec2 a = centre(m.cells[k - 1]), b = centre(m.cells[k]);
+    for (const glm::ivec2 d : {glm::ivec2(0, 0), glm::ivec2(1, 0), glm::ivec2(0, 1)})
+      canvas.line(a + d, b + d, kRed);
+  }
+  if (!m.cells.empty()) {
+    // the entry ringed; towards the eye, the march's direction reversed to the panel's edge
+    const glm::ivec2 entry = centre(m.cells.front());
+    canvas.frame_rect(entry.x - cell, entry.y - cell, 2 * cell, 2 * cell, kRed);
+    const glm::vec2 back = -glm::vec2(centre(m.cells.back()) - entry);
+    if (glm::length(back) > 0.0f) {
+      const glm::vec2 dir = glm::normalize(back);
+      const glm::vec2 lo{float(kMargin), float(top)};
+      const glm::vec2 hi{float(kMargin + slice_w - 1), float(top + slice_h - 1)};
+      glm::vec2 p(entry);
+      while (glm::all(glm::greaterThan(p, lo)) && glm::all(glm::lessThan(p, hi))) p += dir;
+      canvas.line(entry, glm::ivec2(p), theme.text);
+    }
+  }
 
-  const int hx = 2 * kMargin + slice_w;
-  draw_text(canvas, hx, top - kLabel, "raycast:grid: cells visited per pixel", kWhite);
-  draw_heatmap(canvas, hx, top, visited, visited.max());
-  canvas.frame_rect(hx + px - 3, top + py - 3, 7, 7, kRed);
-  draw_color_bar(canvas, hx + c.width + kMargin, top, std::max(c.height, 40), visited.max(),
+  draw_text(canvas, hx, top - label_height(), heat_caption, theme.text);
+  draw_heatmap(canvas, hx, top, visited, visited.max(), scale);
+  canvas.frame_rect(hx + px * scale - 3 - scale, top + py * scale - 3 - scale, 2 * scale + 7,
+                    2 * scale + 7, kRed);
+  draw_color_bar(canvas, hx + c.width * scale + kMargin, top, c.height * scale, visited.max(),
                  "cells");
-  draw_text(canvas, kMargin, top + std::max(slice_h, c.height) + kMargin / 2,
-            "march order: dark (entry) to yellow (last cell); red square: the ray's pixel", kGrey);
-  canvas.write(c.out);
+  draw_legend(canvas, kMargin, top + panels + 2 * kMargin, width - 2 * kMargin, legend);
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << ": grid " << r.x << "x" << r.y << "x" << r.z << ", the ray through "
       << px << "," << py << " visits " << m.cells.size() << " cells, the frame " << visited.sum()
       << "\n";

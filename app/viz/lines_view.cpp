@@ -20,9 +20,8 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 12;
+constexpr int kMargin = 16;
 constexpr int kLinesInStar = 16;
-constexpr int kStatsHeight = 5 * kCellHeight + 8;
 
 // The star's end points: 16 directions, at 22.5 degrees apart starting half a step above the
 // x axis, so that no line lies on an octant boundary and each octant holds two.
@@ -94,25 +93,44 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
 
   const int side = 2 * c.radius + 1;  // pixels of one panel
   const int panel = side * c.zoom;
-  const int width = std::max(3 * panel + 4 * kMargin, 3 * (kMargin + 26 * kCellWidth));
-  const int panel_step = (width - kMargin) / 3;
-  const int top = kTitleHeight + kMargin + kCellHeight + 4;
-  Canvas canvas(width, top + panel + kMargin + kStatsHeight);
+  // the widest of a panel, its caption and its figures decides the step between panels
+  const std::string widest_stats = "worst distance 0.00 px\nfloat ops 00000000";
+  int panel_step = std::max(panel, text_width(widest_stats));
+  for (const Panel& p : kPanels) panel_step = std::max(panel_step, text_width(p.name));
+  panel_step += kMargin;
+  const int width = std::max(3 * panel_step + kMargin, kSlideWidth / 2);
+  const int top = title_height() + kMargin + label_height();
+  const std::vector<LegendItem> legend = {
+      {kPanels[0].color, "naive's pixels"},
+      {kPanels[1].color, "DDA's"},
+      {kPanels[2].color, "Bresenham's"},
+      {kRed, "the ideal line, pixel centre to centre", LegendItem::Mark::Line}};
+  const int stats_height = text_height("1\n2\n3\n4");
+  Canvas canvas(width,
+                top + panel + 2 * kMargin + stats_height +
+                    legend_height(width - 2 * kMargin, legend) + kMargin,
+                *c.style.theme);
+  const Theme& theme = canvas.theme();
   const glm::ivec2 centre(c.radius, c.radius);
   const std::vector<glm::ivec2> ends = star_ends(centre, c.radius);
-  draw_title(
-      canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
-      "pixels enlarged " + std::to_string(c.zoom) + "x; red: the ideal line between pixel centres");
+  draw_title(canvas,
+             "Lines: naive, DDA and Bresenham on a " + std::to_string(side) + "x" +
+                 std::to_string(side) + "-pixel star",
+             "16 lines from the centre, two through each of the eight octants; each pixel "
+             "enlarged " +
+                 std::to_string(c.zoom) + "x");
+  draw_legend(canvas, kMargin, top + panel + 2 * kMargin + stats_height, width - 2 * kMargin,
+              legend);
 
   for (size_t k = 0; k < kPanels.size(); ++k) {
     const Panel& p = kPanels[k];
     const int x0 = kMargin + int(k) * panel_step, y0 = top;
-    draw_text(canvas, x0, top - kCellHeight - 2, p.name, kWhite);
+    draw_text(canvas, x0, top - label_height(), p.name, theme.text);
     // Step 1: the pixel lattice.
-    canvas.fill_rect(x0, y0, panel, panel, kBlack);
+    canvas.fill_rect(x0, y0, panel, panel, theme.empty);
     for (int i = 0; i <= side; ++i) {
-      canvas.fill_rect(x0 + i * c.zoom, y0, 1, panel, kDarkGrey);
-      canvas.fill_rect(x0, y0 + i * c.zoom, panel, 1, kDarkGrey);
+      canvas.fill_rect(x0 + i * c.zoom, y0, 1, panel, theme.rule);
+      canvas.fill_rect(x0, y0 + i * c.zoom, panel, 1, theme.rule);
     }
     // Step 2: every line's pixels, and what they cost.
     uint64_t pixels = 0, gaps = 0;
@@ -146,11 +164,11 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
                               std::to_string(gaps) + "\nworst distance " + worst_text +
                               " px\nfloat ops " + std::to_string(total.floating) + "\nint ops   " +
                               std::to_string(total.integer);
-    draw_text(canvas, x0, y0 + panel + kMargin, stats, kWhite);
+    draw_text(canvas, x0, y0 + panel + kMargin, stats, theme.text);
     log << p.name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
         << " px, " << total.floating << " float ops, " << total.integer << " int ops\n";
   }
-  canvas.write(c.out);
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << "\n";
   return kExitSuccess;
 }

@@ -29,12 +29,9 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 10;
-constexpr int kLabelWidth = 64 * kCellWidth;
-constexpr int kBarHeight = 14;
-constexpr int kRowHeight = kBarHeight + 6;
-constexpr int kBarSpace = 420;  // pixels for the longest bar
-constexpr int kWidth = kMargin * 3 + kLabelWidth + kBarSpace + 10 * kCellWidth;
+constexpr int kMargin = 12;
+constexpr int kWidth = kSlideWidth;
+constexpr int kValueWidth = 90;  // room after the longest bar for its value
 
 constexpr std::array<Rgb, kMemoryCategoryCount> kCategoryColors = {{
     {90, 160, 250},   // scene geometry
@@ -44,7 +41,7 @@ constexpr std::array<Rgb, kMemoryCategoryCount> kCategoryColors = {{
     {190, 120, 230},  // scratch
 }};
 constexpr Rgb kLectureColor{150, 150, 160};
-constexpr Rgb kRssColor{230, 230, 230};
+constexpr Rgb kRssColor{170, 140, 110};
 
 // One render's figures, from its child process's --stats.
 struct Measured {
@@ -108,37 +105,62 @@ struct ScratchFolder {
   }
 };
 
-// Rows of labelled horizontal bars, all on one scale.
+// Rows of labelled horizontal bars, all on one scale, under headings: gathered first, so that
+// the labels' column is as wide as the widest, then drawn.
 class BarChart {
  public:
-  BarChart(Canvas& canvas, int y, double scale_max) : canvas_(canvas), y_(y), max_(scale_max) {}
-  int bar_length(double bytes) const { return int(std::lround(bytes / max_ * kBarSpace)); }
+  explicit BarChart(double scale_max) : max_(scale_max) {}
   // One bar of segments (bytes, colour), laid end to end, labelled with `total` (their sum
   // when negative; a ledger's peak total, which is not the sum of its categories' peaks).
   void row(const std::string& label, const std::vector<std::pair<double, Rgb>>& segments,
            double total = -1.0) {
-    draw_text(canvas_, kMargin, y_ + 3, label, kWhite);
-    int x = kMargin * 2 + kLabelWidth;
     double sum = 0.0;
-    for (const auto& [bytes, color] : segments) {
-      const int length = std::max(bar_length(bytes), bytes > 0 ? 1 : 0);
-      canvas_.fill_rect(x, y_, length, kBarHeight, color);
-      x += length;
-      sum += bytes;
+    for (const auto& segment : segments) sum += segment.first;
+    entries_.push_back({false, label, segments, total < 0.0 ? sum : total});
+  }
+  void heading(const std::string& text) { entries_.push_back({true, text, {}, 0.0}); }
+  int height() const {
+    int h = 0;
+    for (const Entry& e : entries_) h += e.heading ? heading_height() : row_height();
+    return h;
+  }
+  // Draws from y down, the labels from x, within `width`.
+  void draw(Canvas& canvas, int x, int y, int width) const {
+    const Theme& theme = canvas.theme();
+    int label_width = 0;
+    for (const Entry& e : entries_)
+      if (!e.heading) label_width = std::max(label_width, text_width(e.label));
+    const int bar_x = x + label_width + kMargin;
+    const double bar_space = double(width - (bar_x - x) - kValueWidth);
+    const int bar_height = line_height(kBodyText) - 4;
+    for (const Entry& e : entries_) {
+      if (e.heading) {
+        draw_text(canvas, x, y + 6, e.label, theme.accent);
+        y += heading_height();
+        continue;
+      }
+      draw_text(canvas, x, y, e.label, theme.text);
+      int bx = bar_x;
+      for (const auto& [bytes, color] : e.segments) {
+        const int length = std::max(int(std::lround(bytes / max_ * bar_space)), bytes > 0 ? 1 : 0);
+        canvas.fill_rect(bx, y + 2, length, bar_height, color);
+        bx += length;
+      }
+      draw_text(canvas, bx + 6, y, megabytes_decimal(e.total), theme.emphasis);
+      y += row_height();
     }
-    draw_text(canvas_, x + 4, y_ + 3, megabytes_decimal(total < 0.0 ? sum : total), kYellow);
-    y_ += kRowHeight;
   }
-  void heading(const std::string& text) {
-    y_ += 4;
-    draw_text(canvas_, kMargin, y_, text, kCyan);
-    y_ += kCellHeight + 4;
-  }
-  int y() const { return y_; }
 
  private:
-  Canvas& canvas_;
-  int y_;
+  struct Entry {
+    bool heading;
+    std::string label;
+    std::vector<std::pair<double, Rgb>> segments;
+    double total;
+  };
+  static int row_height() { return line_height(kBodyText) + 6; }
+  static int heading_height() { return line_height(kBodyText) + 10; }
+  std::vector<Entry> entries_;
   double max_;
 };
 
@@ -162,7 +184,7 @@ uint64_t rvr_frame_bytes(int width, int height, int spp) {
 int run_memory(const MemoryCommand& c, std::ostream& log) {
   check_frame_size(c.width, c.height, c.spp);
   check_output_path(c.out);
-  check_image_format(c.out);
+  if (!is_svg_path(c.out)) check_image_format(c.out);
   ScratchFolder scratch;
 
   // Step 1: the measured renders, each in its own process.
@@ -198,15 +220,7 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
   for (const Run& r : runs) most = std::max({most, double(r.m.total_peak), double(r.m.rss)});
   for (const auto& [a, b] : grown) most = std::max({most, double(a.rss), double(b.rss)});
 
-  const int rows = 5 + 2 * int(runs.size()) + 2 * int(grown.size());
-  Canvas canvas(kWidth, kTitleHeight + 3 * kMargin + rows * kRowHeight + 6 * (kCellHeight + 8) +
-                            2 * kCellHeight);
-  draw_title(canvas,
-             "Memory: " + c.scene + " at " + std::to_string(c.width) + "x" +
-                 std::to_string(c.height) + ", " + std::to_string(c.spp) + " spp",
-             "bars: each ledger category's peak; labels: the peak of the total; RSS: VmHWM of the "
-             "render's process");
-  BarChart chart(canvas, kTitleHeight + kMargin, most);
+  BarChart chart(most);
   chart.heading("The lecture's frame: 64-bit colour + 32-bit depth per sample");
   chart.row("lecture: 1920x1080, 1 sample", {{lecture, kLectureColor}});
   chart.row("lecture: 1920x1080, 4x supersampled", {{4.0 * lecture, kLectureColor}});
@@ -236,15 +250,23 @@ int run_memory(const MemoryCommand& c, std::ostream& log) {
           << " bytes, raster:tiled --stream " << grown[i].second.total_peak << " bytes\n";
     }
   }
-  // the legend
-  int x = kMargin, y = chart.y() + kMargin;
-  for (int k = 0; k < kMemoryCategoryCount; ++k) {
-    canvas.fill_rect(x, y, 10, 10, kCategoryColors[size_t(k)]);
-    x = draw_text(canvas, x + 14, y + 1, std::string(to_string(MemoryCategory(k))), kWhite) + 12;
-  }
-  canvas.fill_rect(x, y, 10, 10, kRssColor);
-  draw_text(canvas, x + 14, y + 1, "process RSS", kWhite);
-  canvas.write(c.out);
+  std::vector<LegendItem> legend = {{kLectureColor, "the lecture's frame"}};
+  for (int k = 0; k < kMemoryCategoryCount; ++k)
+    legend.push_back({kCategoryColors[size_t(k)], std::string(to_string(MemoryCategory(k)))});
+  legend.push_back({kRssColor, "process RSS"});
+
+  // Step 3: the picture, as PNG or (for slides) SVG.
+  const int inner = kWidth - 2 * kMargin;
+  const int top = title_height() + kMargin;
+  Canvas canvas(kWidth, top + chart.height() + kMargin + legend_height(inner, legend) + kMargin,
+                *c.style.theme);
+  if (is_svg_path(c.out)) canvas.record_shapes();
+  draw_title(canvas, "Memory: " + scene_and_size(c.scene, c.width, c.height, c.spp),
+             "bars: each ledger category's peak; values: the peak of the total; RSS: VmHWM of "
+             "the render's process");
+  chart.draw(canvas, kMargin, top, inner);
+  draw_legend(canvas, kMargin, top + chart.height() + kMargin, inner, legend);
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << "\n";
   return kExitSuccess;
 }

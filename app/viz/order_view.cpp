@@ -26,10 +26,9 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 8;
-constexpr int kLabel = kCellHeight + 4;
+constexpr int kMargin = 12;
 constexpr int kTile = 16;  // the ray caster's tile, as raycast:embree's
-constexpr int kMinimumWidth = 2 * 40 * kCellWidth;
+constexpr int kMinimumWidth = 900;
 constexpr int kMaxFrames = 240;
 
 // The scene holding only its first `count` triangles (camera, lights and materials kept).
@@ -61,20 +60,40 @@ struct DepthShades {
   }
 };
 
-// One panel's pixels: colour or depth of a frame, where `shown` says so; `flash` in red.
+// One panel's pixels, each `scale` x `scale`: colour or depth of a frame, where `shown` says
+// so (elsewhere the background: not yet drawn); `flash` in red.
 template <class Shown, class Flash>
-void draw_buffer(Canvas& canvas, int x0, int y0, const Frame& frame, bool depth,
+void draw_buffer(Canvas& canvas, int x0, int y0, int scale, const Frame& frame, bool depth,
                  const DepthShades& shades, Shown&& shown, Flash&& flash) {
   for (int y = 0; y < frame.height; ++y)
     for (int x = 0; x < frame.width; ++x) {
       const size_t i = frame.index(x, y);
-      Rgb c = kPanel;
+      Rgb c = canvas.theme().background;
       if (flash(i))
         c = kRed;
       else if (shown(x, y))
         c = depth ? shades(frame.depth[i]) : to_display(frame.color[i]);
-      canvas.set(x0 + x, y0 + y, c);
+      canvas.fill_rect(x0 + x * scale, y0 + y * scale, scale, scale, c);
     }
+}
+
+// What the colours mean, below the panels.
+std::vector<LegendItem> order_legend(const Theme& theme) {
+  return {{kRed, "overwritten: a nearer triangle replaced the sample"},
+          {kYellow, "the tile being cast", LegendItem::Mark::Outline},
+          {theme.background, "not yet drawn"},
+          {{230, 230, 230}, "depth: near"},
+          {{60, 60, 60}, "far"},
+          {kBlack, "no surface"}};
+}
+int legend_width(int view_width) { return view_width - 2 * kMargin; }
+
+// A column of panels: as wide as its images, or as its widest caption.
+constexpr const char* kCaptions[2][2] = {{"ray casting: colour", "ray casting: depth"},
+                                         {"rasterization: colour", "rasterization: z-buffer"}};
+int column_width(int width, int scale, int column) {
+  return std::max(
+      {width * scale, text_width(kCaptions[column][0]), text_width(kCaptions[column][1])});
 }
 
 }  // namespace
@@ -86,8 +105,15 @@ std::string order_frame_path(const std::string& animation, int frame) {
   return (p.parent_path() / (p.stem().string() + suffix)).string();
 }
 
-int order_view_width(int width) { return std::max(2 * width + 3 * kMargin, kMinimumWidth); }
-int order_view_height(int height) { return kTitleHeight + 2 * (kLabel + height) + 3 * kMargin; }
+int order_view_width(int width, int scale) {
+  return std::max(column_width(width, scale, 0) + column_width(width, scale, 1) + 3 * kMargin,
+                  kMinimumWidth);
+}
+int order_view_height(int height, int scale) {
+  const int width = order_view_width(1, 1);  // the narrowest: the legend at its tallest
+  return title_height() + 2 * (label_height() + height * scale) + 4 * kMargin +
+         legend_height(legend_width(width), order_legend(dark_theme()));
+}
 
 int run_order(const OrderCommand& c, std::ostream& log) {
   if (c.frames < 2 || c.frames > kMaxFrames)
@@ -117,9 +143,10 @@ int run_order(const OrderCommand& c, std::ostream& log) {
   const size_t triangles = scene.mesh.triangle_count();
 
   // Step 2: frame by frame, both loops the same fraction of the way.
-  const int panel_x[2] = {kMargin, 2 * kMargin + c.width};
-  const int row_y[2] = {kTitleHeight + kMargin + kLabel,
-                        kTitleHeight + 2 * kMargin + 2 * kLabel + c.height};
+  const int scale = view_scale(c.style.scale, 2 * c.width, 3 * kMargin);
+  const int panel_x[2] = {kMargin, 2 * kMargin + column_width(c.width, scale, 0)};
+  const int row_y[2] = {title_height() + kMargin + label_height(),
+                        title_height() + 2 * kMargin + 2 * label_height() + c.height * scale};
   std::vector<Image> animation;
   Frame previous;  // rasterization's buffers at the last frame
   uint64_t overwritten_total = 0;
@@ -138,12 +165,15 @@ int run_order(const OrderCommand& c, std::ostream& log) {
     for (size_t i = 0; i < raster.sample_count(); ++i) overwritten_now += overwritten(i);
     overwritten_total += overwritten_now;
 
-    Canvas canvas(order_view_width(c.width), order_view_height(c.height));
+    Canvas canvas(order_view_width(c.width, scale), order_view_height(c.height, scale),
+                  *c.style.theme);
+    const Theme& theme = canvas.theme();
     draw_title(canvas,
                "Loop order, frame " + std::to_string(f + 1) + "/" + std::to_string(c.frames) +
                    ": " + c.raycaster + " vs " + c.rasterizer,
-               "ray casting: tile " + std::to_string(tiles_done) + "/" + std::to_string(tiles) +
-                   "   rasterization: triangle " + std::to_string(drawn) + "/" +
+               scene_and_size(c.scene, c.width, c.height) + ". Ray casting: tile " +
+                   std::to_string(tiles_done) + "/" + std::to_string(tiles) +
+                   "; rasterization: triangle " + std::to_string(drawn) + "/" +
                    std::to_string(triangles) + ", overwritten " +
                    short_count(double(overwritten_total)));
     auto tile_done = [&](int x, int y) { return (y / kTile) * tiles_x + x / kTile < tiles_done; };
@@ -151,21 +181,25 @@ int run_order(const OrderCommand& c, std::ostream& log) {
     auto never = [](size_t) { return false; };
     for (int row = 0; row < 2; ++row) {
       const bool depth = row == 1;
-      draw_text(canvas, panel_x[0], row_y[row] - kLabel,
-                depth ? "ray casting: depth" : "ray casting: colour", kWhite);
-      draw_text(canvas, panel_x[1], row_y[row] - kLabel,
-                depth ? "raster: z-buffer (red: overwritten)" : "raster: colour (red: overwritten)",
-                kWhite);
-      draw_buffer(canvas, panel_x[0], row_y[row], cast, depth, shades, tile_done, never);
-      draw_buffer(canvas, panel_x[1], row_y[row], raster, depth, shades, everywhere, overwritten);
+      for (int column = 0; column < 2; ++column)
+        draw_text(canvas, panel_x[column], row_y[row] - label_height(), kCaptions[column][row],
+                  theme.text);
+      draw_buffer(canvas, panel_x[0], row_y[row], scale, cast, depth, shades, tile_done, never);
+      draw_buffer(canvas, panel_x[1], row_y[row], scale, raster, depth, shades, everywhere,
+                  overwritten);
       // the tile being cast
       if (tiles_done < tiles || f + 1 < c.frames) {
         const int t = std::min(tiles_done, tiles) - 1;
-        canvas.frame_rect(panel_x[0] + (t % tiles_x) * kTile, row_y[row] + (t / tiles_x) * kTile,
-                          std::min(kTile, c.width - (t % tiles_x) * kTile),
-                          std::min(kTile, c.height - (t / tiles_x) * kTile), kYellow);
+        const int tx = (t % tiles_x) * kTile, ty = (t / tiles_x) * kTile;
+        for (int k = 0; k < std::max(2, scale / 2); ++k)
+          canvas.frame_rect(panel_x[0] + tx * scale + k, row_y[row] + ty * scale + k,
+                            std::min(kTile, c.width - tx) * scale - 2 * k,
+                            std::min(kTile, c.height - ty) * scale - 2 * k, kYellow);
       }
     }
+    draw_legend(canvas, kMargin, row_y[1] + c.height * scale + kMargin,
+                legend_width(canvas.width()), order_legend(theme));
+    if (c.style.inspect) c.style.inspect(canvas);
     animation.push_back(canvas.to_image());
     previous = raster;
   }

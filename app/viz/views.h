@@ -7,11 +7,13 @@
 //   memory  both renderers' memory beside the lecture's (memory_view.cpp)
 //   clip    triangles cut by the near plane             (clip_view.cpp)
 //   grid    one ray's march through the uniform grid    (grid_view.cpp)
+//   mismatch  an `rvr compare` folder's comparison      (mismatch_view.cpp)
 #include <iosfwd>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "app/viz/view_style.h"
 #include "common/render/renderer.h"
 #include "common/view/camera.h"
 #include "raycast/grid.h"
@@ -23,16 +25,18 @@ struct CostCommand {
   std::string renderer = "raster:bbox";
   RenderSettings settings;  // collect_cost and cost_measure are set from here
   std::string out = "out/cost.png";
+  ViewStyle style;
 };
-// The picture's size for a frame of width x height.
-int cost_view_width(int width);
-int cost_view_height(int height);
+// The picture's size for a frame of width x height enlarged `scale` times.
+int cost_view_width(int width, int scale);
+int cost_view_height(int height, int scale);
 int run_cost(const CostCommand& command, std::ostream& log);
 
 struct LinesCommand {
   std::string out = "out/lines.png";
   int radius = 12;  // the star's lines reach this far from the centre, in pixels
-  int zoom = 10;    // canvas pixels per line pixel
+  int zoom = 16;    // canvas pixels per line pixel
+  ViewStyle style;
 };
 int run_lines(const LinesCommand& command, std::ostream& log);
 
@@ -42,11 +46,12 @@ struct OrderCommand {
   int frames = 24;
   int width = 160, height = 120;
   std::string raycaster = "raycast:embree", rasterizer = "raster:tiled";
+  ViewStyle style;
 };
 // The PNG of frame i beside the animation: "dir/order.gif" -> "dir/order_007.png".
 std::string order_frame_path(const std::string& animation, int frame);
-int order_view_width(int width);
-int order_view_height(int height);
+int order_view_width(int width, int scale);
+int order_view_height(int height, int scale);
 int run_order(const OrderCommand& command, std::ostream& log);
 
 struct MemoryCommand {
@@ -55,6 +60,7 @@ struct MemoryCommand {
   bool stream = false;  // add raster:tiled streaming, and a sweep of growing spheres
   std::string out = "out/memory.png";
   std::string rvr = "/proc/self/exe";  // the rvr binary each measured render runs in
+  ViewStyle style;                     // its out may end in .svg
 };
 // The lecture's frame: 64-bit colour and 32-bit depth per sample.
 uint64_t lecture_frame_bytes(int width, int height, int spp);
@@ -67,6 +73,7 @@ struct ClipCommand {
   int width = 320, height = 240;
   float near = 0.0f;  // the near plane's distance; 0: through the middle of the scene's depth
   std::string out = "out/clip.png";
+  ViewStyle style;
 };
 // What near-plane clipping did to a scene's triangles.
 struct ClipCounts {
@@ -84,6 +91,7 @@ struct GridCommand {
   int width = 240, height = 180;
   int pixel_x = -1, pixel_y = -1;  // the ray's pixel; -1: the one whose march is longest
   std::string out = "out/grid.png";
+  ViewStyle style;
 };
 // The cells the ray through pixel (x, y) visits, in order, with the grid's resolution.
 struct GridMarch {
@@ -95,5 +103,13 @@ std::unique_ptr<raycast::UniformGrid> grid_of(
     const Scene& scene);  // raycast:grid's, every triangle
 GridMarch march_through_pixel(const raycast::UniformGrid& grid, const Camera& camera, int x, int y);
 int run_grid(const GridCommand& command, std::ostream& log);
+
+struct MismatchCommand {
+  std::string folder;      // rvr compare's --out: report.json and the images
+  std::string comparison;  // "raycast:embree vs raster:tiled"; empty: the first
+  std::string out = "out/mismatch.png";
+  ViewStyle style;
+};
+int run_mismatch(const MismatchCommand& command, std::ostream& log);
 
 }  // namespace rvr::viz

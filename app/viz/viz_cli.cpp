@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli/settings_options.h"
+#include "app/viz/chart.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 
@@ -27,6 +28,24 @@ struct ViewSize {
     view.width = settings.width;
     view.height = settings.height;
   }
+};
+
+// --theme for every view, and --scale for the views of images.
+struct StyleOptions {
+  std::string theme = "dark";
+  ViewStyle* style = nullptr;
+  void add_to(CLI::App& app, ViewStyle& view_style, bool scale) {
+    style = &view_style;
+    app.add_option("--theme", theme, "dark (for a projector) or light (for print)")
+        ->check(CLI::IsMember({"dark", "light"}))
+        ->capture_default_str();
+    if (scale)
+      app.add_option("--scale", view_style.scale,
+                     "picture pixels per image pixel, 1 to 64 (default: the most within " +
+                         std::to_string(kSlideWidth) + " pixels wide)")
+          ->check(CLI::Range(1, 64));
+  }
+  void apply() const { style->theme = &theme_named(theme); }
 };
 
 }  // namespace
@@ -52,6 +71,10 @@ struct VizSubcommands::Parsed {
   GridCommand grid;
   ViewSize grid_size;
   std::vector<int> grid_pixel;
+  CLI::App* mismatch_cmd = nullptr;
+  MismatchCommand mismatch;
+  StyleOptions cost_style, lines_style, order_style, memory_style, clip_style, grid_style,
+      mismatch_style;
 };
 
 VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>()) {
@@ -70,6 +93,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")->capture_default_str();
   p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, {.threads = true, .renderer_options = true},
                          "400x300");
+  p.cost_style.add_to(*p.cost_cmd, p.cost.style, true);
 
   p.lines_cmd = p.viz->add_subcommand(
       "lines", "naive, DDA and Bresenham side by side on a star of lines, with operation counts");
@@ -78,6 +102,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->capture_default_str();
   p.lines_cmd->add_option("--zoom", p.lines.zoom, "picture pixels per pixel (2 to 32)")
       ->capture_default_str();
+  p.lines_style.add_to(*p.lines_cmd, p.lines.style, false);
 
   p.order_cmd = p.viz->add_subcommand(
       "order", "the two loop orders filling the image, as an animated GIF and PNG frames");
@@ -90,6 +115,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->capture_default_str();
   p.order_cmd->add_option("--rasterizer", p.order.rasterizer, "the rasterizer")
       ->capture_default_str();
+  p.order_style.add_to(*p.order_cmd, p.order.style, true);
 
   p.memory_cmd = p.viz->add_subcommand(
       "memory", "both renderers' memory by ledger category and process RSS, beside the lecture's");
@@ -98,7 +124,9 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.memory_size.add_to(*p.memory_cmd, true, "1920x1080");
   p.memory_cmd->add_flag("--stream", p.memory.stream,
                          "also raster:tiled streaming, and spheres of 1k to 300k triangles");
-  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png)")->capture_default_str();
+  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png, or .svg for slides)")
+      ->capture_default_str();
+  p.memory_style.add_to(*p.memory_cmd, p.memory.style, false);
 
   p.clip_cmd = p.viz->add_subcommand(
       "clip", "triangles cut by the near plane, before and after, coloured by piece");
@@ -107,6 +135,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
                          "the near plane's distance (default: the middle of the scene's depth)");
   p.clip_size.add_to(*p.clip_cmd, false, "320x240");
   p.clip_cmd->add_option("--out,-o", p.clip.out, "the picture (.png)")->capture_default_str();
+  p.clip_style.add_to(*p.clip_cmd, p.clip.style, true);
 
   p.grid_cmd = p.viz->add_subcommand(
       "grid", "the cells one ray marches through, beside raycast:grid's cells-visited heat map");
@@ -117,6 +146,16 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->expected(2);
   p.grid_size.add_to(*p.grid_cmd, false, "240x180");
   p.grid_cmd->add_option("--out,-o", p.grid.out, "the picture (.png)")->capture_default_str();
+  p.grid_style.add_to(*p.grid_cmd, p.grid.style, true);
+
+  p.mismatch_cmd = p.viz->add_subcommand(
+      "mismatch", "an rvr compare folder's comparison: both images and where they disagree");
+  p.mismatch_cmd->add_option("folder", p.mismatch.folder, "rvr compare's --out folder")->required();
+  p.mismatch_cmd->add_option("--comparison", p.mismatch.comparison,
+                             "\"REFERENCE vs OTHER\" as report.json names it (default: the first)");
+  p.mismatch_cmd->add_option("--out,-o", p.mismatch.out, "the picture (.png)")
+      ->capture_default_str();
+  p.mismatch_style.add_to(*p.mismatch_cmd, p.mismatch.style, true);
 }
 
 VizSubcommands::~VizSubcommands() = default;
@@ -125,6 +164,9 @@ bool VizSubcommands::chosen() const { return bool(*parsed_->viz); }
 
 int VizSubcommands::run(std::ostream& log) {
   Parsed& p = *parsed_;
+  for (const StyleOptions* style : {&p.cost_style, &p.lines_style, &p.order_style, &p.memory_style,
+                                    &p.clip_style, &p.grid_style, &p.mismatch_style})
+    style->apply();
   if (*p.cost_cmd) {
     p.cost_settings.apply(p.cost.settings);
     if (!p.measure.empty()) p.cost.settings.cost_measure = parse_cost_measure(p.measure);
@@ -153,6 +195,7 @@ int VizSubcommands::run(std::ostream& log) {
     }
     return run_grid(p.grid, log);
   }
+  if (*p.mismatch_cmd) return run_mismatch(p.mismatch, log);
   return run_lines(p.lines, log);
 }
 

@@ -345,6 +345,28 @@ const std::vector<ErrorCase>& cases() {
        "--size 16x16 --out DIR/c",
        2,
        "--image is checked against one reference renderer; --renderers names 2"},
+      // teaching views
+      {"an unknown theme", {}, "viz lines --theme sepia --out DIR/x.png", 2, "--theme"},
+      {"a heat map asked for as SVG (only the memory chart is drawn in shapes)",
+       {},
+       "viz cost gen:sphere --size 16x16 --out DIR/x.svg",
+       1,
+       "no image format that OpenImageIO writes has the extension .svg"},
+      {"a mismatch picture of a folder that rvr compare did not write",
+       {},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "report.json: cannot read it"},
+      {"a mismatch picture of a comparison the report lacks",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --comparison 'a vs b' --out DIR/x.png",
+       1,
+       "--comparison 'a vs b' is not in DIR/report.json"},
+      {"a mismatch picture whose images are missing",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "raycast_embree.png: missing"},
   };
   return all;
 }

@@ -1,14 +1,15 @@
-// The drawing layer: glyphs draw what their bits say, the colour map hits viridis's published
-// end points and rises in lightness, and the canvas clips whatever is drawn off it.
+// The drawing layer: text from the TrueType font (descenders, antialiasing, the boxes the
+// canvas records), the themes, the colour map's published end points and rising lightness,
+// legends, and a canvas that clips whatever is drawn off it.
 #include <gtest/gtest.h>
 
-#include <bit>
-#include <set>
+#include <string_view>
 
 #include "app/viz/canvas.h"
 #include "app/viz/chart.h"
 #include "app/viz/colormap.h"
 #include "app/viz/font.h"
+#include "app/viz/theme.h"
 #include "common/util/error.h"
 #include "tests/common/temp_files.h"
 
@@ -22,42 +23,109 @@ int count(const Canvas& canvas, Rgb c) {
   return n;
 }
 
-TEST(Font, EveryPrintableGlyphHasInkAndIsDistinct) {
-  std::set<Glyph> seen;
-  for (char c = 33; c < 127; ++c) {
-    const Glyph& g = glyph(c);
-    int ink = 0;
-    for (uint8_t row : g) {
-      EXPECT_EQ(row & ~0x1F, 0) << "glyph '" << c << "' wider than 5 columns";
-      ink += std::popcount(row);
-    }
-    EXPECT_GT(ink, 0) << "glyph '" << c << "'";
-    EXPECT_TRUE(seen.insert(g).second) << "glyph '" << c << "' repeats another";
-  }
-  EXPECT_EQ(glyph('\x01'), glyph('?')) << "outside printable ASCII: '?'";
+// The rows and columns of a canvas that hold anything but `background`.
+struct Ink {
+  int top = 1 << 30, bottom = -1, left = 1 << 30, right = -1;
+  int pixels = 0, partial = 0;  // partial: neither background nor the text's colour
+};
+Ink ink(const Canvas& canvas, Rgb background, Rgb color) {
+  Ink k;
+  for (int y = 0; y < canvas.height(); ++y)
+    for (int x = 0; x < canvas.width(); ++x)
+      if (const Rgb c = canvas.at(x, y); c != background) {
+        k.top = std::min(k.top, y);
+        k.bottom = std::max(k.bottom, y);
+        k.left = std::min(k.left, x);
+        k.right = std::max(k.right, x);
+        ++k.pixels;
+        k.partial += c != color;
+      }
+  return k;
 }
 
-TEST(Font, DrawsExactlyTheGlyphsBitsAtEachScale) {
-  for (int scale : {1, 3}) {
-    Canvas canvas(40, 40, kBlack);
-    const int end = draw_text(canvas, 2, 2, "A", kWhite, scale);
-    EXPECT_EQ(end, 2 + kCellWidth * scale);
-    int ink = 0;
-    for (uint8_t row : glyph('A')) ink += std::popcount(row);
-    EXPECT_EQ(count(canvas, kWhite), ink * scale * scale);
-    // 'A' = .###. on its top row: column 0 dark, column 1 lit
-    EXPECT_EQ(canvas.at(2, 2), kBlack);
-    EXPECT_EQ(canvas.at(2 + scale, 2), kWhite);
+TEST(Font, DescendersReachBelowTheBaselineAndOtherLettersSitOnIt) {
+  const Font::Metrics m = view_font().metrics(kBodyText);
+  ASSERT_GT(m.ascent, kBodyText / 2);
+  ASSERT_GT(m.descent, 0);
+  for (const char* letter : {"g", "p", "y", "x", "a", "H"}) {
+    Canvas canvas(60, 60, kBlack);
+    draw_text(canvas, 10, 10, letter, kWhite);
+    const int baseline = 10 + m.ascent;  // the first row below the letters that sit on it
+    const Ink k = ink(canvas, kBlack, kWhite);
+    ASSERT_GT(k.pixels, 0) << letter;
+    const bool descender = std::string_view("gpy").find(letter[0]) != std::string_view::npos;
+    if (descender)
+      EXPECT_GE(k.bottom, baseline + kBodyText / 8) << letter << " reaches below the baseline";
+    else
+      EXPECT_LE(k.bottom, baseline) << letter << " sits on the baseline";
+    EXPECT_LT(k.bottom, 10 + line_height(kBodyText)) << letter << " stays within its line";
   }
-  EXPECT_EQ(text_width("ab\nlonger"), 6 * kCellWidth);
-  EXPECT_EQ(text_height("ab\nlonger", 2), 2 * kCellHeight * 2);
+}
+
+TEST(Font, GlyphsAreAntialiasedAndGrowWithTheSize) {
+  Canvas small(200, 80, kBlack), large(200, 80, kBlack);
+  draw_text(small, 4, 4, "Ragged", kWhite, kSmallText);
+  draw_text(large, 4, 4, "Ragged", kWhite, kTitleText);
+  const Ink s = ink(small, kBlack, kWhite), l = ink(large, kBlack, kWhite);
+  EXPECT_GT(s.partial, s.pixels / 10) << "edges blend into the background";
+  EXPECT_GT(l.right - l.left, s.right - s.left);
+  EXPECT_GT(l.bottom - l.top, s.bottom - s.top);
+  EXPECT_GT(text_width("Ragged", kTitleText), text_width("Ragged", kSmallText));
+}
+
+TEST(Font, InkLiesInTheBoxTheCanvasRecords) {
+  Canvas canvas(400, 120, kBlack);
+  const int end = draw_text(canvas, 20, 30, "Quay gypsy\njolly", kYellow);
+  ASSERT_EQ(canvas.texts().size(), 1u);
+  const TextBox& box = canvas.texts()[0];
+  EXPECT_EQ(box.text, "Quay gypsy\njolly");
+  EXPECT_EQ(box.x, 20);
+  EXPECT_EQ(box.y, 30);
+  EXPECT_EQ(box.width, text_width("Quay gypsy"));
+  EXPECT_EQ(box.height, 2 * line_height());
+  EXPECT_EQ(end, 20 + text_width("jolly"));
+  const Ink k = ink(canvas, kBlack, kYellow);
+  EXPECT_GE(k.top, box.y);
+  EXPECT_LT(k.bottom, box.y + box.height);
+  EXPECT_GE(k.left, box.x - 2) << "a glyph's left bearing may reach a pixel or two out";
+  EXPECT_LT(k.right, box.x + box.width + 2);
+}
+
+TEST(Font, MeasuresWrapsAndDecodesText) {
+  EXPECT_EQ(text_width("ab\nlonger"), text_width("longer"));
+  EXPECT_GT(text_width("longer"), text_width("ab"));
+  EXPECT_EQ(text_height("ab\nlonger", kTitleText), 2 * line_height(kTitleText));
+  EXPECT_EQ(wrap_text("aaa bbb ccc", text_width("aaa bbb")), "aaa bbb\nccc");
+  EXPECT_EQ(wrap_text("aaa bbb ccc", 1), "aaa\nbbb\nccc") << "a word too long stands alone";
+  EXPECT_EQ(decode_utf8("a\xc3\x97"), U"a\u00d7");
+  EXPECT_EQ(decode_utf8("\xff"), U"\ufffd");
+}
+
+TEST(Font, AMissingFontFileIsAnInputErrorNamingIt) {
+  try {
+    Font font("/nonexistent/font.ttf");
+    FAIL() << "expected an InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/font.ttf"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("fonts-dejavu-core"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Font, TextOffTheCanvasIsClipped) {
   Canvas canvas(10, 10, kBlack);
-  draw_text(canvas, -3, -3, "WWWWWWWW", kWhite, 2);
-  draw_text(canvas, 8, 8, "M", kWhite, 4);
+  draw_text(canvas, -3, -3, "WWWWWWWW", kWhite, kTitleText);
+  draw_text(canvas, 8, 8, "M", kWhite, kTitleText);
   EXPECT_GT(count(canvas, kWhite), 0);
+}
+
+TEST(Theme, NamesAndColours) {
+  EXPECT_EQ(&theme_named("dark"), &dark_theme());
+  EXPECT_EQ(&theme_named("light"), &light_theme());
+  EXPECT_THROW(theme_named("sepia"), InputError);
+  EXPECT_EQ(light_theme().background, kWhite);
+  const Canvas canvas(4, 4, light_theme());
+  EXPECT_EQ(canvas.at(0, 0), kWhite);
+  EXPECT_EQ(&canvas.theme(), &light_theme());
 }
 
 TEST(Colormap, EndPointsAreViridisPublishedValues) {
@@ -121,6 +189,36 @@ TEST(Chart, HeatmapDrawsZeroBlackAndTheMaximumYellow) {
   EXPECT_EQ(canvas.at(0, 0), kBlack);
   EXPECT_EQ(canvas.at(1, 0), viridis(0.5f));
   EXPECT_EQ(canvas.at(2, 0), viridis(1.0f));
+}
+
+TEST(Chart, HeatmapDrawsZeroInTheThemesEmpty) {
+  Canvas canvas(2, 1, light_theme());
+  draw_heatmap(canvas, 0, 0, ValueGrid{2, 1, {0, 3}}, 3);
+  EXPECT_EQ(canvas.at(0, 0), kWhite);
+  EXPECT_EQ(canvas.at(1, 0), viridis(1.0f));
+}
+
+TEST(Chart, LegendShowsEachColourAndWrapsWithinItsWidth) {
+  const std::vector<LegendItem> items = {
+      {kRed, "overwritten by a nearer triangle"},
+      {kYellow, "the tile being cast", LegendItem::Mark::Outline},
+      {kCyan, "the near plane", LegendItem::Mark::Line},
+      {{90, 160, 250}, "a fourth colour"}};
+  constexpr int kWidth = 300;
+  Canvas canvas(kWidth + 40, 300, kBlack);
+  const int height = draw_legend(canvas, 10, 10, kWidth, items);
+  EXPECT_EQ(height, legend_height(kWidth, items));
+  EXPECT_GE(height, 3 * line_height()) << "four items do not fit one row of 300 pixels";
+  EXPECT_NE(canvas.texts()[0].text.find('\n'), std::string::npos) << "the first is wrapped";
+  for (const LegendItem& item : items) EXPECT_GT(count(canvas, item.color), 0) << item.label;
+  ASSERT_EQ(canvas.texts().size(), items.size());
+  for (size_t i = 0; i < items.size(); ++i) {
+    const TextBox& a = canvas.texts()[i];
+    EXPECT_EQ(a.text, wrap_text(items[i].label, a.width + 1));
+    EXPECT_LE(a.x + a.width, 10 + kWidth) << a.text;
+    EXPECT_LE(a.y + a.height, 10 + height) << a.text;
+    for (size_t j = i + 1; j < items.size(); ++j) EXPECT_FALSE(a.intersects(canvas.texts()[j]));
+  }
 }
 
 TEST(Chart, ShortCounts) {

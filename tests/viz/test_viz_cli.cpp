@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "app/viz/views.h"
+#include "common/compare/compare.h"
 #include "common/frame/frame_files.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
@@ -39,24 +40,25 @@ void expect_bad_input(const std::string& arguments, const std::string& named) {
 
 TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
   testing::TempFolder dir;
-  const Image bbox =
-      picture("viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90",
-              dir.path("bbox.png"));
-  EXPECT_EQ(bbox.width, viz::cost_view_width(120));
-  EXPECT_EQ(bbox.height, viz::cost_view_height(90));
-  const Image full =
-      picture("viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90",
-              dir.path("full.png"));
+  const Image bbox = picture(
+      "viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90 --scale 2",
+      dir.path("bbox.png"));
+  EXPECT_EQ(bbox.width, viz::cost_view_width(120, 2));
+  EXPECT_EQ(bbox.height, viz::cost_view_height(90, 2));
+  const Image full = picture(
+      "viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90 --scale 2",
+      dir.path("full.png"));
   const Image other_scene =
-      picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90",
+      picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90 --scale 2",
               dir.path("stack.png"));
   EXPECT_GT(pixels_differing(bbox, full), 1000u) << "full evaluates edges everywhere";
   EXPECT_GT(pixels_differing(bbox, other_scene), 1000u);
   for (const char* renderer : {"raycast:brute", "raycast:grid", "raycast:embree", "raster:tiled"}) {
-    const Image i = picture(std::string("viz cost gen:sphere?tris=500 --size 64x48 -r ") + renderer,
-                            dir.path("r.png"));
-    EXPECT_EQ(i.width, viz::cost_view_width(64)) << renderer;
-    EXPECT_EQ(i.height, viz::cost_view_height(48)) << renderer;
+    const Image i =
+        picture(std::string("viz cost gen:sphere?tris=500 --size 64x48 --scale 1 -r ") + renderer,
+                dir.path("r.png"));
+    EXPECT_EQ(i.width, viz::cost_view_width(64, 1)) << renderer;
+    EXPECT_EQ(i.height, viz::cost_view_height(48, 1)) << renderer;
   }
 }
 
@@ -74,11 +76,12 @@ TEST(VizCli, CostRefusesWhatARendererCannotCount) {
 
 TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   testing::TempFolder dir;
-  const Image small = picture("viz lines --radius 6 --zoom 8", dir.path("a.png"));
-  const Image large = picture("viz lines --radius 12 --zoom 8", dir.path("b.png"));
+  // panels wider than their captions, so that the panels set the width
+  const Image small = picture("viz lines --radius 10 --zoom 16", dir.path("a.png"));
+  const Image large = picture("viz lines --radius 12 --zoom 16", dir.path("b.png"));
   EXPECT_GT(large.width, small.width);
   EXPECT_GT(large.height, small.height);
-  const Image zoomed = picture("viz lines --radius 12 --zoom 9", dir.path("c.png"));
+  const Image zoomed = picture("viz lines --radius 12 --zoom 17", dir.path("c.png"));
   EXPECT_GT(zoomed.height, large.height);
   const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
@@ -86,21 +89,57 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
 }
 
+TEST(VizCli, MismatchShowsBothImagesAndTheDisagreementsEnlarged) {
+  testing::TempFolder dir;
+  const CommandResult compared =
+      run_rvr("compare gen:stack --size 40x30 --shading id --out " + dir.path("cmp"));
+  ASSERT_NE(compared.exit_code, 1) << compared.output;
+  const Image two = picture("viz mismatch " + dir.path("cmp") + " --scale 2", dir.path("a.png"));
+  const Image four = picture("viz mismatch " + dir.path("cmp") + " --scale 4", dir.path("b.png"));
+  EXPECT_GE(four.width, 3 * 4 * 40) << "three panels of 40 pixels, each 4x4";
+  EXPECT_GT(four.height - two.height, (4 - 2) * 30 - 1);
+  // the edge ties of the stack's shared diagonals are in the picture, in the legend's blue
+  const glm::vec3 blue = mismatch_colour(PixelAgreement::EdgeTie);
+  size_t tie_pixels = 0;
+  for (const glm::vec3& p : four.pixels)
+    tie_pixels += glm::all(glm::lessThan(glm::abs(p - blue), glm::vec3(1e-3f)));
+  EXPECT_GT(tie_pixels, 16u * 4u) << "each tie pixel at least 4x4, plus the legend's swatch";
+  expect_bad_input("viz mismatch " + dir.path("nothing") + " --out " + dir.path("c.png"),
+                   "report.json");
+  expect_bad_input(
+      "viz mismatch " + dir.path("cmp") + " --comparison \"a vs b\" --out " + dir.path("c.png"),
+      "a vs b");
+}
+
+TEST(VizCli, ThemeAndScaleAreCheckedAndTheLightThemeIsWhite) {
+  testing::TempFolder dir;
+  const Image light = picture("viz lines --radius 4 --theme light", dir.path("light.png"));
+  const Image dark = picture("viz lines --radius 4", dir.path("dark.png"));
+  ASSERT_EQ(light.width, dark.width);
+  EXPECT_EQ(light.pixels.back(), glm::vec3(1.0f)) << "the light theme's background is white";
+  EXPECT_NE(dark.pixels.back(), glm::vec3(1.0f));
+  EXPECT_EQ(run_rvr("viz lines --theme sepia --out " + dir.path("x.png")).exit_code, 2);
+  EXPECT_EQ(run_rvr("viz cost gen:sphere --scale 0 --out " + dir.path("x.png")).exit_code, 2);
+  EXPECT_EQ(run_rvr("viz lines --scale 2 --out " + dir.path("x.png")).exit_code, 2)
+      << "lines has --zoom, not --scale";
+  EXPECT_EQ(dir.files().size(), 2u);
+}
+
 TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
   testing::TempFolder dir;
   const std::string gif = dir.path("order.gif");
   const CommandResult r =
-      run_rvr("viz order gen:sphere?tris=600 --frames 3 --size 48x32 --out " + gif);
+      run_rvr("viz order gen:sphere?tris=600 --frames 3 --size 48x32 --scale 2 --out " + gif);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(subimage_count(gif), 3);
   const Image first = read_image(viz::order_frame_path(gif, 0));
   const Image last = read_image(viz::order_frame_path(gif, 2));
-  EXPECT_EQ(first.width, viz::order_view_width(48));
-  EXPECT_EQ(first.height, viz::order_view_height(32));
+  EXPECT_EQ(first.width, viz::order_view_width(48, 2));
+  EXPECT_EQ(first.height, viz::order_view_height(32, 2));
   EXPECT_EQ(read_image(gif).width, first.width);
   EXPECT_GT(pixels_differing(first, last), 200u) << "the image fills in from frame to frame";
-  const Image stack =
-      picture("viz order gen:stack?layers=3 --frames 3 --size 48x32", dir.path("stack.gif"));
+  const Image stack = picture("viz order gen:stack?layers=3 --frames 3 --size 48x32 --scale 2",
+                              dir.path("stack.gif"));
   EXPECT_GT(pixels_differing(stack, read_image(gif)), 200u);
   expect_bad_input("viz order gen:sphere --frames 1 --out " + dir.path("x.gif"), "--frames");
 }
