@@ -6,12 +6,19 @@
 # are this machine's.
 #   scripts/lecture.sh            all pictures, the sweep's report (docs/lecture/times/) and
 #                                 the coherence tables (docs/lecture/coherence.md)
+#   scripts/lecture.sh --pictures the pictures only, leaving the report and tables as they are
 set -euo pipefail
 cd "$(dirname "$0")/.."
 rvr=build/rvr
 out=docs/lecture
 [ -x "$rvr" ] || { echo "lecture: build rvr first (scripts/build.sh)" >&2; exit 1; }
-rm -rf "$out"
+pictures_only=false
+[ "${1:-}" = --pictures ] && pictures_only=true
+if $pictures_only; then
+  rm -f "$out"/*.png "$out"/*.gif
+else
+  rm -rf "$out"
+fi
 mkdir -p "$out"
 scene=scenes/bunny.json
 size=320x240
@@ -43,6 +50,7 @@ for s in off on; do
   "$rvr" render scenes/shadows.json -r raycast:embree --size "$size" $flag \
     --out "$out/shadows_$s.png" > /dev/null
 done
+$pictures_only && exit 0
 # Time against triangles and pixels, and the crossover: a small sweep of the two fast loop
 # orders (bench/lecture_sweep.json) and its report.
 sweep=$(mktemp -d)
