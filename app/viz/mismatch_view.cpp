@@ -2,6 +2,7 @@
 // a slide: the reference's image, the other's, and where and why they disagree (the mismatch
 // picture, common/compare/compare.h), each pixel enlarged, under a title with the scene, size
 // and counts from report.json, and a legend of the mismatch colours.
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -132,6 +133,22 @@ int draw_mismatch(const MismatchCommand& c, const nlohmann::json& report,
       for (int x = 0; x < width; ++x)
         canvas.fill_rect(x0 + x * scale, top + y * scale, scale, scale,
                          to_display(images[k].pixels[size_t(y) * size_t(width) + size_t(x)]));
+  }
+  // Sparse disagreements (a dot a pixel) are ringed in their colour, so that they show at a
+  // glance; dense ones (z-fighting) speak for themselves.
+  std::vector<std::pair<glm::ivec2, Rgb>> marks;
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) {
+      const Rgb p = to_display(images[2].pixels[size_t(y) * size_t(width) + size_t(x)]);
+      for (const PixelAgreement kind :
+           {PixelAgreement::EdgeTie, PixelAgreement::DepthTie, PixelAgreement::Unexplained})
+        if (p == to_display(mismatch_colour(kind))) marks.emplace_back(glm::ivec2(x, y), p);
+    }
+  if (marks.size() * 100 <= size_t(width) * size_t(height)) {
+    const int x0 = kMargin + 2 * (panel + kMargin), r = std::min(3 * scale, kMargin - 2);
+    for (const auto& [at, colour] : marks)
+      canvas.frame_rect(x0 + at.x * scale + scale / 2 - r, top + at.y * scale + scale / 2 - r,
+                        2 * r + 1, 2 * r + 1, colour);
   }
   draw_legend(canvas, kMargin, top + height * scale + kMargin, picture_width - 2 * kMargin, legend);
   c.style.write(canvas, c.out);

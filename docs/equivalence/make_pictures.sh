@@ -8,7 +8,7 @@
 # Exit code 3 (a failed verdict) is expected for coplanar.json and the spoiled image: their
 # point is the failure.
 set -uo pipefail
-cd "$(dirname "$0")/../.."
+cd "$(dirname "$0")/../.." || exit 1
 rvr=${1:-build/rvr}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
