@@ -9,7 +9,9 @@
 # (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
 # sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh, valgrind for
 # cachegrind's cache misses (bench/coherence/coherence.sh), python3-jsonschema for the test
-# that validates rvr's JSON outputs against docs/schemas/ (tests/app/test_json_schemas.cpp).
+# that validates rvr's JSON outputs against docs/schemas/ (tests/app/test_json_schemas.cpp),
+# libfreetype-dev and fonts-dejavu-core for the teaching views' text (app/viz/font.h),
+# libexpat1-dev for the test that reads their SVG back (tests/viz/test_svg.cpp).
 # The scene files of scenes/ are in the repository (NOTICE names where the Cornell box comes
 # from); the data rvr reads from packages must lie outside the folders that slim images keep
 # dpkg from unpacking (docs, man and info pages, locales), which
@@ -26,6 +28,7 @@ packages=(
   python3-matplotlib python3-jsonschema chromium
   clang libclang-rt-14-dev
   valgrind
+  libfreetype-dev fonts-dejavu-core libexpat1-dev
 )
 
 missing=()

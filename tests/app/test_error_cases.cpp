@@ -357,6 +357,28 @@ const std::vector<ErrorCase>& cases() {
        "report --out DIR/r --baseline DIR/old.json -- DIR/new.json",
        1,
        "no configuration is in both the baseline (DIR/old.json) and the results (DIR/new.json)"},
+      // teaching views
+      {"an unknown theme", {}, "viz lines --theme sepia --out DIR/x.png", 2, "--theme"},
+      {"a heat map asked for as SVG (only the memory chart is drawn in shapes)",
+       {},
+       "viz cost gen:sphere --size 16x16 --out DIR/x.svg",
+       1,
+       "no image format that OpenImageIO writes has the extension .svg"},
+      {"a mismatch picture of a folder that rvr compare did not write",
+       {},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "report.json: cannot read it"},
+      {"a mismatch picture of a comparison the report lacks",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --comparison 'a vs b' --out DIR/x.png",
+       1,
+       "--comparison 'a vs b' is not in DIR/report.json"},
+      {"a mismatch picture whose images are missing",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "raycast_embree.png: missing"},
   };
   return all;
 }
