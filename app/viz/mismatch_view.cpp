@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz mismatch: one comparison of an `rvr compare` output folder as a picture for a page or
 // a slide: the reference's image, the other's, and where and why they disagree (the mismatch
 // picture, common/compare/compare.h), each pixel enlarged, under a title with the scene, size

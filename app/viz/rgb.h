@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A display colour, 8-bit sRGB as it appears in the file, and the fixed colours the views'
 // data are drawn in (whatever the theme).

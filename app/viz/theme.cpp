@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "app/viz/theme.h"
 
 #include "common/util/error.h"

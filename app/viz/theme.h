@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The views' colours for everything that is not data: background, title band, text, and the
 // black-or-white of "nothing here". Dark (the default) suits a projector in a dim hall; light

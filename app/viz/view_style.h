@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What every view takes besides its own input: the theme, the enlargement of its images'
 // pixels (--scale), and, for tests, a look at each picture before it is written.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Two runs side by side: did this build make it faster?
 
 For each configuration in both runs, new over old, from the repetitions (the frames of one

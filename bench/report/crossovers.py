@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Where one renderer's frame over another's passes 1, from paired ratios.
 
 At each x (triangles N, or pixels) the bench ran the two renderers' repetitions next to each

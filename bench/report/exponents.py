@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """How a cost grows: the exponent b of a power law t = c x^b fitted to measured medians.
 
 Each x's figure is the geometric mean of its repetitions. The fit is least squares in log-log

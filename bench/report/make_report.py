@@ -1,4 +1,5 @@
 #!/usr/bin/python3
+# SPDX-License-Identifier: Apache-2.0
 """The performance report of `rvr bench`: report.md (with its plots as SVG files beside it), a
 self-contained report.html, report.json (every derived figure, for scripts and CI) and
 samples.csv (every timed frame).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Peak memory: the ledger's categories (what the renderers booked) beside the resident set the
 kernel measured above the child's baseline, and why the two differ where they do."""
 from rounding import figure

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """How quiet the machine was, for the report's header: the load average and the CPU time of
 other processes that the bench recorded around each repetition ("noise"), and the repetitions
 it flagged ("noisy", "noise_reason").

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The report's plots (matplotlib), each saved as an SVG file beside report.md and inlined in
 report.html: medians with interquartile bars, hollow markers where the bench flagged the
 configuration as noisy, each crossover drawn with its interval, one line style per scene

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The report's paragraphs, written from the measured figures.
 
 A sentence about a loop ("the BVH makes the per-ray cost grow slowly", "grows linearly", "slope

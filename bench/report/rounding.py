@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Figures printed with no more digits than their interval supports.
 
 A figure's last printed digit is the first significant digit of its interval's narrower side

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The results of `rvr bench` read as configurations with their samples.
 
 A results file is Google Benchmark JSON (app/bench/bench_results.h). Each configuration ran as

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The statistics every figure of the report rests on, in plain Python so that the report needs
 nothing beyond Debian's python3-matplotlib: quantiles, the seeded bootstrap, least squares of a
 power law with its t interval and R^2, and the Mann-Whitney U test.

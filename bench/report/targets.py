@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The targets against the peers, each with its ratio's 95% interval and a verdict that counts
 the interval: met where its upper end is within the limit, not met where its lower end is over
 it, and "not resolved at this noise" where the interval holds the limit.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """report.md (its plots as SVG files beside it) and the self-contained report.html."""
 
 

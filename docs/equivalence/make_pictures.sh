@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Renders the pictures of docs/equivalence.md, into docs/equivalence/: each an rvr compare
 # run drawn by `rvr viz mismatch` (the reference's image, the other's, and the mismatch
 # picture, each pixel enlarged, under a title with the scene, size and counts, and a legend).

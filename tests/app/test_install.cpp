@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `cmake --install` end to end: the command and its data installed into a prefix that then
 // moves, as a package or a copied folder does. The installed rvr must find its sweep and the
 // report's scripts beside itself (share/rvr/), not in the source tree it was built from.

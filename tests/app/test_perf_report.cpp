@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr report on results made up with known answers: the crossovers from paired repetitions
 // with their intervals, the fitted exponents, the comparison against a baseline, the targets'
 // figures, an older file's single entries, and the page as headless Chromium draws it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The performance report's own tests (tests/report/test_*.py: its statistics against known
 // values, the rounding to intervals, the prose against contradicting figures, make_report.py
 // end to end on synthetic results), run by the Python `rvr report` runs.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Synthetic results of `rvr bench`, with known answers, for testing the report without running
 the bench.
 

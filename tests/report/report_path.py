@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Puts bench/report (the report's modules) on the import path of the tests beside this file."""
 import os
 import sys

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Two runs side by side (bench/report/baseline.py): changes found, and no more false ones than
 the test's level allows."""
 import unittest

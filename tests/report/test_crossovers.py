@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Crossovers from paired ratios and exponents from at least three points
 (bench/report/crossovers.py, exponents.py), on synthetic results with known answers."""
 import math

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """make_report.py end to end on synthetic results (report_fixtures.py): report.json's derived
 figures, report.md's plots beside it, the comparison against a baseline, an older results
 file, and the memory gap's explanation."""

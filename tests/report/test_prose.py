@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The paragraphs claim only what the figures support (bench/report/prose.py), tested with
 figures that contradict each claim."""
 import unittest

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """Figures print no more digits than their interval supports (bench/report/rounding.py)."""
 import unittest
 

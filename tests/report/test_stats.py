@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The report's statistics against known values (bench/report/stats.py)."""
 import itertools
 import math

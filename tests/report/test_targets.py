@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 """The targets against the peers (bench/report/targets.py): met only with the interval's upper
 end inside the limit, robust=off against viewer_stream, Phong / store-only as a figure."""
 import unittest

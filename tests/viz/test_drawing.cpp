@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The drawing layer: text from the TrueType font (descenders, antialiasing, the boxes the
 // canvas records), the themes, the colour map's published end points and rising lightness,
 // legends, and a canvas that clips whatever is drawn off it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every view's labels are legible: each text box lies inside its picture and no two overlap,
 // in both themes; the titles name the scene and the image size; --scale enlarges each image
 // pixel to a block while the text keeps its size.

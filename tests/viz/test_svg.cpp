@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A chart written as SVG is well-formed XML (read back with expat) that holds the same text,
 // in the same colours and places, as the picture's own text boxes, and the bars' rectangles.
 #include <expat.h>
