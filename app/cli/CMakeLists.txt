@@ -1,4 +1,4 @@
-# app/cli/: what every subcommand's command line shares: values parsed from text, the render
+# app/cli/: what every subcommand's command line shares: values parsed from text and their checks, the render
 # settings' options, the renderers by name, the exit codes, the progress line.
 add_library(rvr_app_cli
   arguments.cpp
@@ -8,6 +8,7 @@ add_library(rvr_app_cli
   renderers.cpp
   settings_options.cpp
   subcommand.cpp
+  value_checks.cpp
 )
 target_link_libraries(rvr_app_cli PUBLIC rvr_common rvr_raycast rvr_raster CLI11::CLI11)
 if(RVR_WITH_GL)

@@ -1,43 +1,14 @@
 #include "app/commands/compare_cli.h"
 
-#include <algorithm>
-#include <cctype>
-#include <cmath>
-#include <cstdlib>
 #include <limits>
 
 #include "app/cli/arguments.h"
 #include "app/cli/renderers.h"
+#include "app/cli/value_checks.h"
 
 namespace rvr {
 
 namespace {
-
-// A threshold's text: a number in [0, most] (NaN is none), or a whole number of pixels or
-// samples (no sign: CLI11 would read "-1" as the largest uint64_t). A value out of range is a
-// misused command line, exit 2, like any other CLI11 check.
-CLI::Validator number_up_to(double most) {
-  const std::string range = std::isinf(most) ? "NUMBER >= 0" : "NUMBER in [0, 100]";
-  return CLI::Validator(
-      [most, range](std::string& text) -> std::string {
-        char* end = nullptr;
-        const double v = std::strtod(text.c_str(), &end);
-        if (text.empty() || *end != '\0' || !(v >= 0.0 && v <= most))
-          return "expected a " + range + ", got '" + text + "'";
-        return {};
-      },
-      range);
-}
-CLI::Validator whole_number() {
-  return CLI::Validator(
-      [](std::string& text) -> std::string {
-        if (text.empty() ||
-            !std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); }))
-          return "expected a whole number >= 0, got '" + text + "'";
-        return {};
-      },
-      "N >= 0");
-}
 
 // The thresholds of a comparison's verdict (common/compare/verdict.h), with idiff's names and
 // meaning for colour.

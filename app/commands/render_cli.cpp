@@ -1,6 +1,7 @@
 #include "app/commands/render_cli.h"
 
 #include "app/cli/arguments.h"
+#include "app/cli/value_checks.h"
 
 namespace rvr {
 
@@ -12,13 +13,16 @@ RenderCli::RenderCli(CLI::App& app) {
       ->capture_default_str();
   settings_.add_to(*cmd_, c.settings, {.rendering = true}, "800x600", &c.load);
   cmd_->add_option("--out,-o", c.out, "colour image: .png (sRGB 8-bit) or .exr (linear float)")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(image_file_name());
   cmd_->add_option(
-      "--depth-out", c.depth_out,
-      "depth buffer: .exr raw view depth (float, one channel per sample), or .png grey");
+          "--depth-out", c.depth_out,
+          "depth buffer: .exr raw view depth (float, one channel per sample), or .png grey")
+      ->check(image_file_name());
   cmd_->add_option(
-      "--id-out", c.id_out,
-      "triangle-id buffer: .exr raw ids (uint32, one channel per sample), or .png colours");
+          "--id-out", c.id_out,
+          "triangle-id buffer: .exr raw ids (uint32, one channel per sample), or .png colours")
+      ->check(image_file_name());
   cmd_->add_option("--stats", c.stats_out,
                    "write the run's Stats (times, counters, memory) as JSON");
   cmd_->add_option("--repeat", c.repeat,

@@ -6,6 +6,7 @@
 // near plane: the mesh cut open.
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <limits>
 #include <ostream>
 
@@ -87,6 +88,8 @@ ClipCounts count_near_clipping(const Scene& scene, const Camera& camera) {
 }
 
 int run_clip(const ClipCommand& c, std::ostream& log) {
+  if (c.near && !(std::isfinite(*c.near) && *c.near > 0.0f))
+    throw_input_error("--near must be a finite distance > 0, got " + std::to_string(*c.near));
   check_output_path(c.out);
   check_image_format(c.out);
   Scene scene = load_scene(c.scene);
@@ -95,8 +98,8 @@ int run_clip(const ClipCommand& c, std::ostream& log) {
   settings.height = c.height;
   settings.shading = scene.shading;
   // Step 1: the near plane, by default through the middle of the scene's depth.
-  if (c.near > 0.0f) {
-    scene.camera.near = c.near;
+  if (c.near) {
+    scene.camera.near = *c.near;
   } else {
     const Camera camera = make_camera(scene, settings);
     float lo = std::numeric_limits<float>::infinity(), hi = 0.0f;

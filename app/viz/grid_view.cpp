@@ -46,7 +46,15 @@ GridMarch march_through_pixel(const raycast::UniformGrid& grid, const Camera& ca
   return m;
 }
 
+void check_grid_pixel(const GridCommand& c) {
+  if (c.pixel_x >= c.width || c.pixel_y >= c.height)
+    throw_input_error("--pixel " + std::to_string(c.pixel_x) + "," + std::to_string(c.pixel_y) +
+                      " is outside the " + std::to_string(c.width) + "x" +
+                      std::to_string(c.height) + " image");
+}
+
 int run_grid(const GridCommand& c, std::ostream& log) {
+  check_grid_pixel(c);
   check_output_path(c.out);
   check_image_format(c.out);
   const Scene scene = load_scene(c.scene);
@@ -55,10 +63,6 @@ int run_grid(const GridCommand& c, std::ostream& log) {
   settings.height = c.height;
   settings.shading = scene.shading;
   const Camera camera = make_camera(scene, settings);
-  if (c.pixel_x >= c.width || c.pixel_y >= c.height)
-    throw_input_error("--pixel " + std::to_string(c.pixel_x) + "," + std::to_string(c.pixel_y) +
-                      " is outside the " + std::to_string(c.width) + "x" +
-                      std::to_string(c.height) + " image");
 
   // Step 1: the cells-visited heat map, raycast:grid's own cost.
   settings.collect_cost = true;

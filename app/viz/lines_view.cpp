@@ -85,10 +85,12 @@ constexpr std::array<Panel, 3> kPanels = {{
 }  // namespace
 
 int run_lines(const LinesCommand& c, std::ostream& log) {
-  if (c.radius < 2 || c.radius > 64)
-    throw_input_error("--radius must be 2 to 64, got " + std::to_string(c.radius));
-  if (c.zoom < 2 || c.zoom > 32)
-    throw_input_error("--zoom must be 2 to 32, got " + std::to_string(c.zoom));
+  if (c.radius < kMinLinesRadius || c.radius > kMaxLinesRadius)
+    throw_input_error("--radius must be " + std::to_string(kMinLinesRadius) + " to " +
+                      std::to_string(kMaxLinesRadius) + ", got " + std::to_string(c.radius));
+  if (c.zoom < kMinLinesZoom || c.zoom > kMaxLinesZoom)
+    throw_input_error("--zoom must be " + std::to_string(kMinLinesZoom) + " to " +
+                      std::to_string(kMaxLinesZoom) + ", got " + std::to_string(c.zoom));
   check_output_path(c.out);
   check_image_format(c.out);
 

@@ -30,7 +30,6 @@ constexpr int kMargin = 8;
 constexpr int kLabel = kCellHeight + 4;
 constexpr int kTile = 16;  // the ray caster's tile, as raycast:embree's
 constexpr int kMinimumWidth = 2 * 40 * kCellWidth;
-constexpr int kMaxFrames = 240;
 
 // The scene holding only its first `count` triangles (camera, lights and materials kept).
 Scene first_triangles(const Scene& scene, size_t count) {
@@ -89,13 +88,18 @@ std::string order_frame_path(const std::string& animation, int frame) {
 int order_view_width(int width) { return std::max(2 * width + 3 * kMargin, kMinimumWidth); }
 int order_view_height(int height) { return kTitleHeight + 2 * (kLabel + height) + 3 * kMargin; }
 
+void check_order_command(const OrderCommand& c) {
+  if (c.frames < kMinOrderFrames || c.frames > kMaxOrderFrames)
+    throw_input_error("--frames must be " + std::to_string(kMinOrderFrames) + " to " +
+                      std::to_string(kMaxOrderFrames) + ", got " + std::to_string(c.frames));
+  if (c.width > kMaxOrderSide || c.height > kMaxOrderSide)
+    throw_input_error("--size: at most " + std::to_string(kMaxOrderSide) + "x" +
+                      std::to_string(kMaxOrderSide) + " for an animation, got " +
+                      std::to_string(c.width) + "x" + std::to_string(c.height));
+}
+
 int run_order(const OrderCommand& c, std::ostream& log) {
-  if (c.frames < 2 || c.frames > kMaxFrames)
-    throw_input_error("--frames must be 2 to " + std::to_string(kMaxFrames) + ", got " +
-                      std::to_string(c.frames));
-  if (c.width > 1024 || c.height > 1024)
-    throw_input_error("--size: at most 1024x1024 for an animation, got " + std::to_string(c.width) +
-                      "x" + std::to_string(c.height));
+  check_order_command(c);
   std::vector<std::string> outputs{c.out};
   for (int i = 0; i < c.frames; ++i) outputs.push_back(order_frame_path(c.out, i));
   check_output_paths(outputs);

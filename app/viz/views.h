@@ -9,6 +9,7 @@
 //   grid    one ray's march through the uniform grid    (grid_view.cpp)
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,6 +35,8 @@ struct LinesCommand {
   int radius = 12;  // the star's lines reach this far from the centre, in pixels
   int zoom = 10;    // canvas pixels per line pixel
 };
+inline constexpr int kMinLinesRadius = 2, kMaxLinesRadius = 64;
+inline constexpr int kMinLinesZoom = 2, kMaxLinesZoom = 32;
 int run_lines(const LinesCommand& command, std::ostream& log);
 
 struct OrderCommand {
@@ -43,6 +46,10 @@ struct OrderCommand {
   int width = 160, height = 120;
   std::string raycaster = "raycast:embree", rasterizer = "raster:tiled";
 };
+inline constexpr int kMinOrderFrames = 2, kMaxOrderFrames = 240;
+inline constexpr int kMaxOrderSide = 1024;  // an animation's frames are held in memory
+// Throws InputError for a frame count or size out of range.
+void check_order_command(const OrderCommand& command);
 // The PNG of frame i beside the animation: "dir/order.gif" -> "dir/order_007.png".
 std::string order_frame_path(const std::string& animation, int frame);
 int order_view_width(int width);
@@ -65,7 +72,8 @@ int run_memory(const MemoryCommand& command, std::ostream& log);
 struct ClipCommand {
   std::string scene;
   int width = 320, height = 240;
-  float near = 0.0f;  // the near plane's distance; 0: through the middle of the scene's depth
+  // The near plane's distance, above zero; by default through the middle of the scene's depth.
+  std::optional<float> near;
   std::string out = "out/clip.png";
 };
 // What near-plane clipping did to a scene's triangles.
@@ -85,6 +93,8 @@ struct GridCommand {
   int pixel_x = -1, pixel_y = -1;  // the ray's pixel; -1: the one whose march is longest
   std::string out = "out/grid.png";
 };
+// Throws InputError for a pixel outside the image.
+void check_grid_pixel(const GridCommand& command);
 // The cells the ray through pixel (x, y) visits, in order, with the grid's resolution.
 struct GridMarch {
   glm::ivec3 resolution{1};

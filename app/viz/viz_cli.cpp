@@ -4,7 +4,9 @@
 #include <string>
 #include <vector>
 
+#include "app/cli/arguments.h"
 #include "app/cli/settings_options.h"
+#include "app/cli/value_checks.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 
@@ -67,24 +69,33 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
                          "depth, shaded, edges (raster:*); default: the renderer's first");
   p.cost_cmd->add_flag("--deferred", p.cost.settings.deferred,
                        "raster: shade once per sample after visibility");
-  p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")->capture_default_str();
+  p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")
+      ->capture_default_str()
+      ->check(image_file_name());
   p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, {.threads = true, .renderer_options = true},
                          "400x300");
 
   p.lines_cmd = p.viz->add_subcommand(
       "lines", "naive, DDA and Bresenham side by side on a star of lines, with operation counts");
-  p.lines_cmd->add_option("--out,-o", p.lines.out, "the picture (.png)")->capture_default_str();
-  p.lines_cmd->add_option("--radius", p.lines.radius, "the star's radius in pixels (2 to 64)")
-      ->capture_default_str();
-  p.lines_cmd->add_option("--zoom", p.lines.zoom, "picture pixels per pixel (2 to 32)")
-      ->capture_default_str();
+  p.lines_cmd->add_option("--out,-o", p.lines.out, "the picture (.png)")
+      ->capture_default_str()
+      ->check(image_file_name());
+  p.lines_cmd->add_option("--radius", p.lines.radius, "the star's radius in pixels")
+      ->capture_default_str()
+      ->check(whole_number_in(kMinLinesRadius, kMaxLinesRadius));
+  p.lines_cmd->add_option("--zoom", p.lines.zoom, "picture pixels per pixel")
+      ->capture_default_str()
+      ->check(whole_number_in(kMinLinesZoom, kMaxLinesZoom));
 
   p.order_cmd = p.viz->add_subcommand(
       "order", "the two loop orders filling the image, as an animated GIF and PNG frames");
   p.order_cmd->add_option("scene", p.order.scene, "the scene: .obj, .json or gen:...")->required();
   p.order_cmd->add_option("--out,-o", p.order.out, "the animation (.gif); frames beside it")
-      ->capture_default_str();
-  p.order_cmd->add_option("--frames", p.order.frames, "frames, 2 to 240")->capture_default_str();
+      ->capture_default_str()
+      ->check(image_file_name());
+  p.order_cmd->add_option("--frames", p.order.frames, "frames of the animation")
+      ->capture_default_str()
+      ->check(whole_number_in(kMinOrderFrames, kMaxOrderFrames));
   p.order_size.add_to(*p.order_cmd, false, "160x120");
   p.order_cmd->add_option("--raycaster", p.order.raycaster, "the ray caster")
       ->capture_default_str();
@@ -98,15 +109,21 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.memory_size.add_to(*p.memory_cmd, true, "1920x1080");
   p.memory_cmd->add_flag("--stream", p.memory.stream,
                          "also raster:tiled streaming, and spheres of 1k to 300k triangles");
-  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png)")->capture_default_str();
+  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png)")
+      ->capture_default_str()
+      ->check(image_file_name());
 
   p.clip_cmd = p.viz->add_subcommand(
       "clip", "triangles cut by the near plane, before and after, coloured by piece");
   p.clip_cmd->add_option("scene", p.clip.scene, "the scene: .obj, .json or gen:...")->required();
-  p.clip_cmd->add_option("--near", p.clip.near,
-                         "the near plane's distance (default: the middle of the scene's depth)");
+  p.clip_cmd
+      ->add_option("--near", p.clip.near,
+                   "the near plane's distance (default: the middle of the scene's depth)")
+      ->check(positive_number());
   p.clip_size.add_to(*p.clip_cmd, false, "320x240");
-  p.clip_cmd->add_option("--out,-o", p.clip.out, "the picture (.png)")->capture_default_str();
+  p.clip_cmd->add_option("--out,-o", p.clip.out, "the picture (.png)")
+      ->capture_default_str()
+      ->check(image_file_name());
 
   p.grid_cmd = p.viz->add_subcommand(
       "grid", "the cells one ray marches through, beside raycast:grid's cells-visited heat map");
@@ -116,7 +133,9 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->delimiter(',')
       ->expected(2);
   p.grid_size.add_to(*p.grid_cmd, false, "240x180");
-  p.grid_cmd->add_option("--out,-o", p.grid.out, "the picture (.png)")->capture_default_str();
+  p.grid_cmd->add_option("--out,-o", p.grid.out, "the picture (.png)")
+      ->capture_default_str()
+      ->check(image_file_name());
 }
 
 VizSubcommands::~VizSubcommands() = default;
@@ -132,6 +151,7 @@ int VizSubcommands::run(std::ostream& log) {
   }
   if (*p.order_cmd) {
     p.order_size.apply_to(p.order);
+    as_usage_error([&] { check_order_command(p.order); });
     return run_order(p.order, log);
   }
   if (*p.memory_cmd) {
@@ -149,8 +169,9 @@ int VizSubcommands::run(std::ostream& log) {
       p.grid.pixel_x = p.grid_pixel[0];
       p.grid.pixel_y = p.grid_pixel[1];
       if (p.grid.pixel_x < 0 || p.grid.pixel_y < 0)
-        throw_input_error("--pixel must be two whole numbers >= 0");
+        throw UsageError("--pixel must be two whole numbers >= 0");
     }
+    as_usage_error([&] { check_grid_pixel(p.grid); });
     return run_grid(p.grid, log);
   }
   return run_lines(p.lines, log);

@@ -354,17 +354,20 @@ TEST(Cli, OutputPathsAreCheckedBeforeAnythingIsLoaded) {
   // The scene does not exist: an error naming the output shows the output was checked first.
   testing::TempFolder dir;
   const std::string file = dir.write("file.txt", "x");
-  std::filesystem::create_directories(dir.path("folder"));
+  std::filesystem::create_directories(dir.path("folder.png"));
+  std::filesystem::create_symlink("/dev/full", dir.path("device.png"));
   const std::string render = "render /nonexistent.obj --out ";
-  expect_bad_input(render + dir.path("folder"), "folder: is a folder");
-  expect_bad_input(render + "/dev/full", "/dev/full: is not a regular file");
-  expect_bad_input(render + dir.path("x.xyz"), "extension .xyz");
+  expect_bad_input(render + dir.path("folder.png"), "folder.png: is a folder");
+  expect_bad_input(render + dir.path("device.png"), "device.png: is not a regular file");
+  const CommandResult format = run(render + dir.path("x.xyz"));  // a misused command line
+  EXPECT_EQ(format.exit_code, 2) << format.output;
+  EXPECT_NE(format.output.find("extension .xyz"), std::string::npos) << format.output;
   expect_bad_input(render + file + "/x.png", "file.txt is not a folder");
   expect_bad_input(render + dir.path("x.png") + " --id-out " + dir.path("x.png"),
                    "named for two outputs");
   expect_bad_input(render + dir.path("x.png") + " --stats /dev/full", "/dev/full");
   expect_bad_input("compare gen:sphere --out " + file, "file.txt is not a folder");
-  EXPECT_EQ(dir.files(), std::vector<std::string>{"file.txt"});
+  EXPECT_EQ(dir.files(), (std::vector<std::string>{"device.png", "file.txt"}));
 }
 
 // A mirrored mesh (issue 16): before, "scale": [-1, 1, 1] drew it unlit, and --cull culled

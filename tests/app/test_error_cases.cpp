@@ -339,6 +339,38 @@ const std::vector<ErrorCase>& cases() {
        "compare gen:sphere --renderers raycast:embree, --size 16x16 --out DIR/c",
        2,
        "--renderers raycast:embree: a comparison needs two renderers or more"},
+      {"an image format from no extension",
+       {},
+       "render gen:sphere --size 16x16 --out DIR/x",
+       2,
+       "--out: DIR/x: has no extension to tell the image format"},
+      {"viz lines with a negative radius",
+       {},
+       "viz lines --radius -1 --out DIR/x.png",
+       2,
+       "--radius: expected a whole number 2 to 64, got '-1'"},
+      {"viz lines at zoom 0", {}, "viz lines --zoom 0 --out DIR/x.png", 2, "--zoom: expected"},
+      {"viz order of no frames",
+       {},
+       "viz order gen:sphere --frames 0 --out DIR/x.gif",
+       2,
+       "--frames: expected a whole number 2 to 240, got '0'"},
+      {"viz grid's pixel outside the image",
+       {},
+       "viz grid gen:sphere --pixel 500,500 --out DIR/x.png",
+       2,
+       "--pixel 500,500 is outside the 240x180 image"},
+      {"viz clip's near plane at -5",
+       {},
+       "viz clip gen:sphere --near -5 --out DIR/x.png",
+       2,
+       "--near: expected a finite number > 0, got '-5'"},
+      {"viz clip's near plane at 0", {}, "viz clip gen:sphere --near 0 --out DIR/x.png", 2, "'0'"},
+      {"viz clip's near plane NaN",
+       {},
+       "viz clip gen:sphere --near nan --out DIR/x.png",
+       2,
+       "'nan'"},
       {"an image checked against two renderers",
        {},
        "compare gen:sphere --image DIR/none.png --renderers raycast:embree,raster:tiled "
@@ -351,7 +383,9 @@ const std::vector<ErrorCase>& cases() {
 
 struct Answer {
   int exit_code;
-  std::string line;  // the first line that says rvr's error or warning, DIR for the folder
+  // the first line that says rvr's error or warning, or a comparison's verdict; DIR for the
+  // folder
+  std::string line;
   std::string left;  // files in DIR after the run, besides the case's own
 };
 
@@ -374,7 +408,8 @@ Answer run_case(const ErrorCase& c) {
   std::string first;
   for (std::string line; std::getline(lines, line);) {
     if (first.empty()) first = line;
-    if (line.starts_with("rvr: error: ") || line.starts_with("rvr: warning: ")) {
+    if (line.starts_with("rvr: error: ") || line.starts_with("rvr: warning: ") ||
+        line.starts_with("PASS: ") || line.starts_with("WARN: ") || line.starts_with("FAIL: ")) {
       a.line = line;
       break;
     }
@@ -414,8 +449,14 @@ TEST(ErrorCases, EachAnswersAsDocsErrorsMdSays) {
     EXPECT_EQ(a.exit_code, c.exit_code) << a.line;
     EXPECT_NE(a.line.find(c.expected), std::string::npos)
         << "expected '" << c.expected << "' in: " << a.line;
-    // a failure leaves nothing; a success its image
-    EXPECT_EQ(a.left, c.exit_code == 0 ? "x.png" : "nothing");
+    // bad input or a misused command line leaves nothing; a render its image, a comparison
+    // (passed or failed) its images and report
+    if (c.exit_code == 1 || c.exit_code == 2)
+      EXPECT_EQ(a.left, "nothing");
+    else if (c.arguments.starts_with("render "))
+      EXPECT_EQ(a.left, "x.png");
+    else
+      EXPECT_NE(a.left.find("c/report.md"), std::string::npos) << a.left;
   }
   // Step 2: docs/errors.md's table is these answers.
   std::ifstream in(std::string(RVR_SOURCE_DIR) + "/docs/errors.md");

@@ -1,9 +1,15 @@
 // `rvr viz` as a user runs it: each view writes its picture at the size it promises, the
-// picture depends on the input (no constant image), and bad input is one line and exit 1.
+// picture depends on the input (no constant image), bad input is one line and exit 1, and an
+// option's value out of range is a misused command line, exit 2.
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
 
 #include "app/viz/views.h"
 #include "common/frame/frame_files.h"
+#include "common/util/error.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
 
@@ -33,6 +39,14 @@ void expect_bad_input(const std::string& arguments, const std::string& named) {
   const CommandResult r = run_rvr(arguments);
   EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(named), std::string::npos)
+      << "expected '" << named << "' in " << r.output;
+}
+
+// A value out of range: exit 2, the option named, nothing written.
+void expect_misuse(const std::string& arguments, const std::string& named) {
+  const CommandResult r = run_rvr(arguments);
+  EXPECT_EQ(r.exit_code, 2) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos)
       << "expected '" << named << "' in " << r.output;
 }
@@ -83,7 +97,14 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("0 float ops"), std::string::npos) << "Bresenham is integer only";
-  expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
+  for (const char* radius : {"1000", "-1", "1", "x"})
+    expect_misuse(std::string("viz lines --radius ") + radius + " --out " + dir.path("e.png"),
+                  "--radius");
+  for (const char* zoom : {"0", "33"})
+    expect_misuse(std::string("viz lines --zoom ") + zoom + " --out " + dir.path("e.png"),
+                  "--zoom");
+  expect_misuse("viz lines --out " + dir.path("e"), "has no extension");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("e.png")));
 }
 
 TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
@@ -102,7 +123,12 @@ TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
   const Image stack =
       picture("viz order gen:stack?layers=3 --frames 3 --size 48x32", dir.path("stack.gif"));
   EXPECT_GT(pixels_differing(stack, read_image(gif)), 200u);
-  expect_bad_input("viz order gen:sphere --frames 1 --out " + dir.path("x.gif"), "--frames");
+  for (const char* frames : {"0", "1", "241"})
+    expect_misuse(
+        std::string("viz order gen:sphere --frames ") + frames + " --out " + dir.path("x.gif"),
+        "--frames");
+  expect_misuse("viz order gen:sphere --size 2000x100 --out " + dir.path("x.gif"), "at most 1024");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.gif")));
 }
 
 TEST(VizCli, MemoryDrawsBothRenderersAndTheStreamStaysFlat) {
@@ -132,8 +158,24 @@ TEST(VizCli, ClipAndGridDependOnTheirInput) {
       picture("viz grid gen:sphere?tris=800 --size 64x48 --pixel 3,3", dir.path("d.png"));
   EXPECT_EQ(centre.width, corner.width);
   EXPECT_GT(pixels_differing(centre, corner), 20u);
-  expect_bad_input("viz grid gen:sphere --size 64x48 --pixel 64,3 --out " + dir.path("e.png"),
-                   "outside");
+  for (const char* pixel : {"64,3", "3,48", "500,500"})
+    expect_misuse(std::string("viz grid gen:sphere --size 64x48 --pixel ") + pixel + " --out " +
+                      dir.path("e.png"),
+                  "outside the 64x48 image");
+  for (const char* near : {"-5", "0", "nan", "inf"})
+    expect_misuse(std::string("viz clip gen:sphere --near ") + near + " --out " + dir.path("e.png"),
+                  "--near: expected a finite number > 0");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("e.png")));
+}
+
+TEST(VizCli, ClipRefusesANearPlaneThatIsNoDistance) {
+  for (const float near : {-5.0f, 0.0f, std::nanf("")}) {
+    viz::ClipCommand c;
+    c.scene = "gen:sphere?tris=100";
+    c.near = near;
+    std::ostringstream log;
+    EXPECT_THROW(viz::run_clip(c, log), InputError) << near;
+  }
 }
 
 }  // namespace
