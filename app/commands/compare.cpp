@@ -111,6 +111,22 @@ std::string reference_for_image(const CompareCommand& c, const RendererRegistry&
                                               : default_pair(registry, log).front();
 }
 
+// judge()'s verdict, except that a comparison of two frames in which no sample sees a
+// triangle compared nothing: it fails unless allowed.
+Verdict judge_covered(const FrameComparison& comparison, const CompareCommand& c) {
+  Verdict v = judge(comparison, c.thresholds);
+  if (comparison.covered != 0) return v;
+  if (c.allow_empty) {
+    v.reason = "no sample of either image sees a triangle (allowed by --allow-empty); " + v.reason;
+  } else {
+    v.level = VerdictLevel::Fail;
+    v.reason =
+        "no sample of either image sees a triangle, so nothing was compared (--allow-empty "
+        "passes such a comparison)";
+  }
+  return v;
+}
+
 }  // namespace
 
 int run_compare(const CompareCommand& c, std::ostream& log) {
@@ -186,7 +202,7 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
   for (size_t i = 1; i < results.size(); ++i) {
     const FrameComparison& cmp =
         comparisons.emplace_back(compare_frames(results[0].frame, results[i].frame, scene, camera));
-    verdicts.push_back(judge(cmp, c.thresholds));
+    verdicts.push_back(judge_covered(cmp, c));
     write_image(outputs.add((dir / mismatch_image_name(names[0], names[i])).string()),
                 mismatch_image(results[0].frame, cmp));
     log << names[0] << " vs " << names[i] << ": " << cmp.id_mismatches << " id mismatches of "

@@ -86,6 +86,9 @@ CompareCli::CompareCli(CLI::App& app) {
                    "(rvr render --depth-out x.exr writes one)")
       ->needs("--id-image");
   cmd_->add_option("--out,-o", c.out_dir, "output folder")->capture_default_str();
+  cmd_->add_flag("--allow-empty", c.allow_empty,
+                 "pass a comparison in which no sample of either image sees a triangle (by "
+                 "default it fails: it compared nothing)");
   add_threshold_options(*cmd_, c.thresholds);
 }
 

@@ -19,6 +19,9 @@ struct CompareCommand {
   bool shading_given = false;
   std::string out_dir = "out";
   Thresholds thresholds;  // each renderer against the first
+  // A comparison in which no sample of either frame sees a triangle compares nothing, and
+  // fails unless this allows it.
+  bool allow_empty = false;
   // An image rendered elsewhere, checked against one reference renderer instead of rendering
   // several; its ids and depths when given (encodings: common/frame/frame_files.h write_id_exr).
   std::string image, id_image, depth_image;

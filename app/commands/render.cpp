@@ -79,6 +79,10 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     result = render_repeated(*renderer, scene, settings, c.repeat, load, &progress);
   }
   progress.end_stage();
+  warn_if_nothing_covered(
+      result.frame,
+      c.stream ? result.stats.count(counter::kTrianglesIn) : scene.mesh.triangle_count(), c.scene,
+      c.load, std::cerr);
 
   // Before the images are written: what loading and rendering held at most, and their CPU.
   const int64_t render_peak_rss = process_peak_rss_bytes();

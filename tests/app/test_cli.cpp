@@ -425,6 +425,53 @@ TEST(Cli, LoadWarningsArePrintedAndStrictMakesThemErrors) {
   EXPECT_NE(streamed.output.find("rvr: warning: "), std::string::npos) << streamed.output;
 }
 
+// A frame in which no sample sees a triangle of a scene that has some: said on stderr, an
+// error under --strict; and a comparison of two such frames compared nothing, so it fails.
+TEST(Cli, AFrameThatShowsNothingIsSaidAndAComparisonOfNothingFails) {
+  testing::TempFolder dir;
+  const std::string degenerate =
+      dir.write("flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n");
+  // a camera that looks away from the sphere
+  const std::string away = dir.write("away.json",
+                                     R"({"meshes": [{"source": "gen:sphere?tris=200"}],
+          "camera": {"eye": [0, 0, 5], "target": [0, 0, 10]}})");
+  const std::string out = " --size 16x16 --out " + dir.path("x.png");
+  for (const std::string& scene : {degenerate, away}) {
+    for (const char* renderer : {"raycast:embree", "raster:tiled"}) {
+      const CommandResult r = run("render " + scene + " -r " + renderer + out);
+      EXPECT_EQ(r.exit_code, 0) << r.output;
+      EXPECT_NE(
+          r.output.find("rvr: warning: " + scene + ": no sample of the image sees a triangle"),
+          std::string::npos)
+          << r.output;
+    }
+  }
+  const CommandResult streamed = run("render " + degenerate + " -r raster:tiled --stream" + out);
+  EXPECT_NE(streamed.output.find("no sample of the image sees a triangle"), std::string::npos)
+      << streamed.output;
+  std::filesystem::remove(dir.path("x.png"));
+  expect_bad_input("render " + degenerate + " --strict" + out, "(an error under --strict)");
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
+  const CommandResult seen = run("render gen:sphere?tris=200" + out);
+  EXPECT_EQ(seen.output.find("warning"), std::string::npos) << seen.output;
+
+  const CommandResult compared =
+      run("compare " + degenerate + " --size 16x16 --out " + dir.path("c"));
+  EXPECT_EQ(compared.exit_code, 3) << compared.output;
+  EXPECT_NE(compared.output.find("\nFAIL: no sample of either image sees a triangle"),
+            std::string::npos)
+      << compared.output;
+  std::ifstream in(dir.path("c/report.json"));
+  EXPECT_EQ(nlohmann::json::parse(in)["verdict"]["level"], "FAIL");
+  const CommandResult allowed =
+      run("compare " + away + " --allow-empty --size 16x16 --out " + dir.path("c"));
+  EXPECT_EQ(allowed.exit_code, 0) << allowed.output;
+  EXPECT_NE(allowed.output.find("\nPASS: no sample of either image sees a triangle (allowed by "
+                                "--allow-empty)"),
+            std::string::npos)
+      << allowed.output;
+}
+
 TEST(Cli, AnEmptySceneRendersItsBackgroundOnlyWhenAskedFor) {
   testing::TempFolder dir;
   const std::string scene =
@@ -434,6 +481,7 @@ TEST(Cli, AnEmptySceneRendersItsBackgroundOnlyWhenAskedFor) {
     const CommandResult r =
         run("render " + scene + " -r " + renderer + " --size 8x8 --out " + dir.path("x.png"));
     ASSERT_EQ(r.exit_code, 0) << renderer << "\n" << r.output;
+    EXPECT_EQ(r.output.find("warning"), std::string::npos) << "empty as asked: " << r.output;
     for (const glm::vec3& p : read_image(dir.path("x.png")).pixels)
       EXPECT_EQ(p, glm::vec3(0, 1, 0)) << renderer;
   }
