@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/image/image_kind.h"
 #include "common/image/oiio_output.h"
 #include "common/shading/shading.h"
 #include "common/util/error.h"
@@ -69,13 +70,19 @@ void write_sample_exr(OutputFile& file, const Frame& frame, const FrameBuffer<T>
                      [&](OIIO::ImageOutput& out) { return out.write_image(type, samples.data()); });
 }
 
-// The buffer of a file write_sample_exr wrote, checked against the size and count expected.
+// The buffer of a file write_sample_exr wrote, checked against the kind, size and count
+// expected: `what` names it, `expected` says what it must hold.
 template <class T>
 std::vector<T> read_sample_exr(const std::string& path, int width, int height, int spp,
-                               OIIO::TypeDesc type, const char* what) {
+                               OIIO::TypeDesc type, const char* what, const char* expected) {
   auto in = OIIO::ImageInput::open(path);
   if (!in) throw_input_error(path, 0, std::string("cannot read ") + what + ": " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();
+  const bool right_kind =
+      type == OIIO::TypeDesc::UINT32 ? has_uint32_channels(spec) : has_float_channels(spec);
+  if (!right_kind)
+    throw_input_error(path, 0,
+                      std::string(what) + " holds " + image_kind(*in) + "; expected " + expected);
   const std::string size = std::to_string(width) + "x" + std::to_string(height);
   if (spec.width != width || spec.height != height)
     throw_input_error(path, 0,
@@ -83,17 +90,9 @@ std::vector<T> read_sample_exr(const std::string& path, int width, int height, i
                           std::to_string(spec.height) + ", the comparison renders " + size);
   if (spec.nchannels != spp)
     throw_input_error(path, 0,
-                      std::string(what) + " has " + std::to_string(spec.nchannels) +
-                          " channels; at " + std::to_string(spp) +
-                          " spp it needs one per sample, " + std::to_string(spp) +
-                          " (rvr info --json lists the sample positions)");
-  if (type == OIIO::TypeDesc::UINT32)
-    for (int c = 0; c < spec.nchannels; ++c)
-      if (spec.channelformat(c) != OIIO::TypeDesc::UINT32)
-        throw_input_error(path, 0,
-                          std::string(what) + " channel " + std::string(spec.channel_name(c)) +
-                              " is " + spec.channelformat(c).c_str() +
-                              ", not a 32-bit unsigned integer (uint)");
+                      std::string(what) + " holds " + image_kind(*in) + "; at " +
+                          std::to_string(spp) + " spp it needs one channel per sample, " +
+                          std::to_string(spp) + " (rvr info --json lists the sample positions)");
   std::vector<T> samples(size_t(width) * height * spp);
   if (!in->read_image(0, 0, 0, spp, type, samples.data()))
     throw_input_error(path, 0, std::string("cannot read ") + what + ": " + in->geterror());
@@ -112,11 +111,15 @@ void write_id_exr(OutputFile& file, const Frame& frame) {
 }
 
 std::vector<float> read_depth_exr(const std::string& path, int width, int height, int spp) {
-  return read_sample_exr<float>(path, width, height, spp, OIIO::TypeDesc::FLOAT, "depth image");
+  return read_sample_exr<float>(path, width, height, spp, OIIO::TypeDesc::FLOAT, "depth image",
+                                "an EXR of float view depths, one channel per sample (rvr render "
+                                "--depth-out x.exr writes one)");
 }
 
 std::vector<uint32_t> read_id_exr(const std::string& path, int width, int height, int spp) {
-  return read_sample_exr<uint32_t>(path, width, height, spp, OIIO::TypeDesc::UINT32, "id image");
+  return read_sample_exr<uint32_t>(path, width, height, spp, OIIO::TypeDesc::UINT32, "id image",
+                                   "an EXR of 32-bit unsigned triangle ids (uint), one channel "
+                                   "per sample (rvr render --id-out x.exr writes one)");
 }
 
 void write_frame_color(const std::string& path, const Frame& frame) {

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "common/image/image_kind.h"
 #include "common/image/oiio_output.h"
 #include "common/util/error.h"
 #include "common/util/stderr_capture.h"
@@ -138,6 +139,11 @@ Image read_image(const std::string& path) {
     throw_input_error(path, 0,
                       "image size " + std::to_string(spec.width) + "x" +
                           std::to_string(spec.height) + " is out of range");
+  if (has_wide_integer_channel(spec))
+    throw_input_error(path, 0,
+                      "holds " + image_kind(*in) +
+                          ": triangle ids or other data, not colour; expected a colour image "
+                          "(8- or 16-bit sRGB, or float linear)");
   const int channels = spec.nchannels;
   std::vector<float> data(size_t(spec.width) * spec.height * channels);
   if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))

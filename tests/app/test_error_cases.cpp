@@ -3,6 +3,7 @@
 // the test fails when the two differ, and prints the table to paste.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -20,7 +21,14 @@ struct ErrorCase {
   std::string arguments;                                   // DIR stands for the case's folder
   int exit_code;
   std::string expected;  // a part of the first line rvr prints
+  // An rvr command run first, for files a case cannot write as text (images); what it
+  // writes counts as the case's own.
+  std::string prepare = {};
 };
+
+// x.png, and i.exr of triangle ids, as rvr render writes them.
+const std::string kRenderedImages =
+    "render gen:sphere --size 16x16 --out DIR/x.png --id-out DIR/i.exr";
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string kTexturedTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n";
@@ -386,6 +394,26 @@ const std::vector<ErrorCase>& cases() {
        "viz clip gen:sphere --near nan --out DIR/x.png",
        2,
        "'nan'"},
+      {"a colour image of triangle ids (DIR/i.exr, as rvr render --id-out writes it)",
+       {},
+       "compare gen:sphere --image DIR/i.exr --size 16x16 --out DIR/c",
+       1,
+       "i.exr: holds 1 uint channel (id) in an EXR: triangle ids or other data, not colour",
+       kRenderedImages},
+      {"a depth image that is a picture (an 8-bit PNG)",
+       {},
+       "compare gen:sphere --image DIR/x.png --id-image DIR/i.exr --depth-image DIR/x.png "
+       "--size 16x16 --out DIR/c",
+       1,
+       "x.png: depth image holds 3 uint8 channels (R, G, B) in a PNG; expected an EXR",
+       kRenderedImages},
+      {"a depth image of triangle ids",
+       {},
+       "compare gen:sphere --image DIR/x.png --id-image DIR/i.exr --depth-image DIR/i.exr "
+       "--size 16x16 --out DIR/c",
+       1,
+       "i.exr: depth image holds 1 uint channel (id) in an EXR; expected an EXR of float",
+       kRenderedImages},
       {"an image checked against two renderers",
        {},
        "compare gen:sphere --image DIR/none.png --renderers raycast:embree,raster:tiled "
@@ -415,6 +443,12 @@ Answer run_case(const ErrorCase& c) {
   for (const auto& [name, text] : c.files) dir.write(name, text);
   const std::string root = dir.path("");
   const std::string folder = root.substr(0, root.size() - 1);  // without the trailing '/'
+  if (!c.prepare.empty()) {
+    const testing::CommandResult prepared =
+        testing::run_rvr(RVR_BINARY, replace_all(c.prepare, "DIR", folder));
+    EXPECT_EQ(prepared.exit_code, 0) << c.prepare << "\n" << prepared.output;
+  }
+  const std::vector<std::string> own = dir.files();
   const testing::CommandResult result =
       testing::run_rvr(RVR_BINARY, replace_all(c.arguments, "DIR", folder));
   const std::string& output = result.output;
@@ -431,11 +465,9 @@ Answer run_case(const ErrorCase& c) {
   }
   if (a.line.empty()) a.line = first;
   a.line = replace_all(a.line, folder, "DIR");
-  for (const std::string& f : dir.files()) {
-    bool own = false;
-    for (const auto& [name, text] : c.files) own = own || name == f;
-    if (!own) a.left += (a.left.empty() ? "" : ", ") + f;
-  }
+  for (const std::string& f : dir.files())
+    if (std::find(own.begin(), own.end(), f) == own.end())
+      a.left += (a.left.empty() ? "" : ", ") + f;
   if (a.left.empty()) a.left = "nothing";
   return a;
 }

@@ -194,9 +194,22 @@ TEST(CompareImage, UnusableFilesAreBadInput) {
              "is 96x72, the comparison renders 64x48");
   // one channel per sample: at spp 4 a 1-spp id image lacks three
   expect_bad(compare_image(dir, 4, " --id-image " + dir.path("i.exr")),
-             "has 1 channels; at 4 spp it needs one per sample");
-  // ids as float, not 32-bit unsigned
-  expect_bad(compare_image(dir, 1, " --id-image " + dir.path("d.exr")), "not a 32-bit unsigned");
+             "holds 1 uint channel (id) in an EXR; at 4 spp it needs one channel per sample");
+  // each file of another kind than asked for: ids as float, depths as ids or as a picture,
+  // colour as ids
+  expect_bad(compare_image(dir, 1, " --id-image " + dir.path("d.exr")),
+             "id image holds 1 float channel (Z) in an EXR; expected an EXR of 32-bit unsigned");
+  expect_bad(
+      compare_image(dir, 1,
+                    " --id-image " + dir.path("i.exr") + " --depth-image " + dir.path("i.exr")),
+      "depth image holds 1 uint channel (id) in an EXR; expected an EXR of float");
+  expect_bad(
+      compare_image(dir, 1,
+                    " --id-image " + dir.path("i.exr") + " --depth-image " + dir.path("c.png")),
+      "depth image holds 3 uint8 channels (R, G, B) in a PNG; expected an EXR of float");
+  expect_bad(run_rvr("compare " + std::string(kScene) + size_option() + " --image " +
+                     dir.path("i.exr") + " --out " + dir.path("out")),
+             "i.exr: holds 1 uint channel (id) in an EXR: triangle ids or other data, not colour");
   // unreadable
   const std::string junk = dir.write("junk.exr", "not an image");
   expect_bad(compare_image(dir, 1, " --id-image " + junk), "junk.exr");

@@ -162,10 +162,43 @@ TEST(ImageIo, RawIdsAndDepthsKeepOneChannelPerSample) {
   // the wrong size or sample count, and floats where ids belong, name the file and why
   testing::expect_input_error([&] { read_id_exr(dir.path("i.exr"), 4, 2, 4); },
                               {"i.exr", "is 3x2, the comparison renders 4x2"});
-  testing::expect_input_error([&] { read_depth_exr(dir.path("d.exr"), 3, 2, 1); },
-                              {"d.exr", "has 4 channels; at 1 spp it needs one per sample"});
-  testing::expect_input_error([&] { read_id_exr(dir.path("d.exr"), 3, 2, 4); },
-                              {"d.exr", "not a 32-bit unsigned integer"});
+  testing::expect_input_error(
+      [&] { read_depth_exr(dir.path("d.exr"), 3, 2, 1); },
+      {"d.exr", "holds 4 float channels (Z0, Z1, Z2, Z3) in an EXR; at 1 spp it needs one"});
+  testing::expect_input_error(
+      [&] { read_id_exr(dir.path("d.exr"), 3, 2, 4); },
+      {"d.exr", "id image holds 4 float channels (Z0, Z1, Z2, Z3) in an EXR",
+       "expected an EXR of 32-bit unsigned triangle ids"});
+}
+
+// A file of another kind than the one asked for says what it holds and what was expected:
+// ids or a picture where depths belong, ids where colour belongs.
+TEST(ImageIo, AFileOfAnotherKindIsNamedForWhatItHolds) {
+  TempFolder dir;
+  Frame frame = Frame::allocate(3, 2, 1, glm::vec3(0.5f), false, nullptr);
+  write_id_exr(dir.path("i.exr"), frame);
+  write_image(dir.path("grey.png"), depth_image(frame));
+  const OIIO::ImageSpec grey_spec(3, 2, 1, OIIO::TypeDesc::UINT8);
+  auto grey = OIIO::ImageOutput::create(dir.path("y.png"));
+  ASSERT_TRUE(grey && grey->open(dir.path("y.png"), grey_spec));
+  const std::vector<uint8_t> bytes(6, 128);
+  ASSERT_TRUE(grey->write_image(OIIO::TypeDesc::UINT8, bytes.data()));
+  grey->close();
+  testing::expect_input_error([&] { read_depth_exr(dir.path("y.png"), 3, 2, 1); },
+                              {"y.png", "depth image holds 1 uint8 channel (Y) in a PNG",
+                               "expected an EXR of float view depths"});
+  testing::expect_input_error([&] { read_depth_exr(dir.path("grey.png"), 3, 2, 1); },
+                              {"grey.png", "3 uint8 channels (R, G, B) in a PNG"});
+  testing::expect_input_error([&] { read_depth_exr(dir.path("i.exr"), 3, 2, 1); },
+                              {"i.exr", "depth image holds 1 uint channel (id) in an EXR"});
+  testing::expect_input_error([&] { read_id_exr(dir.path("y.png"), 3, 2, 1); },
+                              {"y.png", "id image holds 1 uint8 channel (Y) in a PNG"});
+  testing::expect_input_error(
+      [&] { read_image(dir.path("i.exr")); },
+      {"i.exr", "holds 1 uint channel (id) in an EXR", "not colour; expected a colour image"});
+  // what each kind is for still reads
+  EXPECT_EQ(read_image(dir.path("y.png")).width, 3);
+  EXPECT_EQ(read_id_exr(dir.path("i.exr"), 3, 2, 1).size(), 6u);
 }
 
 TEST(ImageIo, UnwritableAndUnreadablePathsAreErrors) {
