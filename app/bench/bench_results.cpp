@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "common/util/error.h"
+#include "common/util/json_text.h"
 #include "common/util/output_file.h"
 
 namespace rvr {
@@ -55,16 +56,6 @@ std::string now_iso8601() {
 
 double seconds_field(const nlohmann::json& stats, const char* phase) {
   return stats.at("seconds").value(phase, 0.0);
-}
-
-nlohmann::json read_json(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw_input_error(path, 0, "cannot read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_input_error(path, 0, std::string("not valid JSON: ") + e.what());
-  }
 }
 
 }  // namespace
@@ -176,7 +167,8 @@ nlohmann::json merge_result_files(const std::vector<std::string>& paths) {
   std::string first_path, first_id;
   std::map<std::string, std::string> file_of;  // entry name -> the file it came from
   for (const std::string& path : paths) {
-    const nlohmann::json doc = read_json(path);
+    const nlohmann::json doc =
+        parse_json_file(path, "a results file (results.json, as rvr bench writes it)");
     if (!doc.is_object() || !doc.contains("benchmarks") || !doc["benchmarks"].is_array() ||
         !doc.contains("context"))
       throw_input_error(path, 0, "not a results file: expected \"context\" and \"benchmarks\"");

@@ -7,6 +7,7 @@
 #include "app/cli/arguments.h"
 #include "common/scene/generators.h"
 #include "common/util/error.h"
+#include "common/util/json_text.h"
 
 namespace rvr {
 
@@ -98,14 +99,7 @@ uint64_t scene_triangle_count(const std::string& scene) {
 
 Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
                  const RendererRegistry& registry) {
-  std::ifstream file(path);
-  if (!file) throw_input_error(path, 0, "cannot read the sweep file");
-  nlohmann::json root;
-  try {
-    root = nlohmann::json::parse(file);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw_input_error(path, 0, std::string("not valid JSON: ") + e.what());
-  }
+  const nlohmann::json root = parse_json_file(path, "a sweep file (as bench/sweep.json)");
   const SweepReader in(path);
   std::regex pattern;
   try {

@@ -137,7 +137,7 @@ void append_scene(Scene& into, Scene&& part, const std::string& name) {
 }  // namespace
 
 Scene load_json_scene(const std::string& path, LoadWarnings& warnings) {
-  const json root = parse_json_file(path);
+  const json root = parse_json_file(path, "a JSON scene file");
   const std::filesystem::path folder = std::filesystem::path(path).parent_path();
   Scene scene;
   scene.source = path;

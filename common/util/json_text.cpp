@@ -1,6 +1,9 @@
 #include "common/util/json_text.h"
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -97,11 +100,19 @@ class StrictSax final : public json::json_sax_t {
 
 }  // namespace
 
-json parse_json_file(const std::string& path) {
+json parse_json_file(const std::string& path, const std::string& expected) {
+  std::error_code ec;
+  const std::filesystem::file_status status = std::filesystem::status(path, ec);
+  if (!std::filesystem::exists(status))
+    throw_input_error(path, 0, "no such file, expected " + expected);
+  // (a directory opens as a stream, and fails only when read, in words of its own)
+  if (std::filesystem::is_directory(status))
+    throw_input_error(path, 0, "is a directory, expected " + expected);
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw_input_error(path, 0, "cannot open file");
+  if (!in) throw_input_error(path, 0, "cannot open file: " + std::string(std::strerror(errno)));
   std::stringstream buffer;
   buffer << in.rdbuf();
+  if (in.bad()) throw_input_error(path, 0, "cannot read file, expected " + expected);
   const std::string text = buffer.str();
   StrictSax strict(path, text);
   json::sax_parse(text, &strict);
