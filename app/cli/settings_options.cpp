@@ -1,8 +1,11 @@
 #include "app/cli/settings_options.h"
 
+#include <iostream>
+
 #include "app/cli/arguments.h"
 #include "common/util/error.h"
 #include "common/util/memory_size.h"
+#include "common/util/parallel.h"
 
 namespace rvr {
 
@@ -81,6 +84,11 @@ bool SettingsOptions::apply(RenderSettings& s) const {
     if (!shading_.empty()) s.shading = parse_shading(shading_);
     if (!max_memory_.empty()) s.max_memory_bytes = parse_memory_size(max_memory_);
     check_render_settings(s);
+    if (const int most = hardware_thread_count(); s.threads > most) {
+      std::cerr << "rvr: note: --threads " << s.threads << " is more than the " << most
+                << " this machine runs at once; using " << most << "\n";
+      s.threads = most;
+    }
     return !shading_.empty();
   });
 }

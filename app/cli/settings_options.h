@@ -30,7 +30,9 @@ class SettingsOptions {
   void add_to(CLI::App& app, RenderSettings& settings, const SettingsScope& scope,
               const std::string& default_size = "800x600", LoadOptions* load = nullptr);
   // After parsing: fills `settings` from the text options and checks their ranges; returns
-  // whether --shading was given. Throws UsageError for a bad value.
+  // whether --shading was given. Throws UsageError for a bad value. --threads beyond what the
+  // machine runs at once (which TBB would ignore, in a paragraph of its own) is lowered to
+  // it, with a note on stderr.
   bool apply(RenderSettings& settings) const;
   ProgressMode progress_mode() const;
 

@@ -1,15 +1,16 @@
 #include "common/util/parallel.h"
 
+#include <tbb/info.h>
 #include <tbb/task_arena.h>
 
-#include <thread>
+#include <algorithm>
 
 namespace rvr {
 
+int hardware_thread_count() { return std::max(1, tbb::info::default_concurrency()); }
+
 int resolve_thread_count(int requested) {
-  if (requested > 0) return requested;
-  const unsigned n = std::thread::hardware_concurrency();
-  return n == 0 ? 1 : int(n);
+  return requested > 0 ? requested : hardware_thread_count();
 }
 
 void run_with_threads(int threads, const std::function<void()>& fn) {

@@ -5,7 +5,10 @@
 
 namespace rvr {
 
-int resolve_thread_count(int requested);  // 0 -> every core
+// The threads TBB runs at once here: the cores, or fewer under an affinity mask or a
+// cgroup's CPU limit. An arena of more gets no more workers (TBB says so on stderr).
+int hardware_thread_count();
+int resolve_thread_count(int requested);  // 0 -> hardware_thread_count()
 
 // Runs fn inside a TBB arena of exactly `threads` threads (for code that uses TBB itself,
 // such as Embree's BVH build).

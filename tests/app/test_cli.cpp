@@ -184,6 +184,28 @@ TEST(Cli, ABadSettingIsTheSameUsageErrorUnderEverySubcommand) {
   EXPECT_EQ(dir.files(), std::vector<std::string>{});
 }
 
+// More threads than the machine runs at once: TBB would ignore the rest with a paragraph of
+// its own on stderr; rvr uses what there is and says so in one line.
+TEST(Cli, ThreadsBeyondTheMachineAreLoweredWithANote) {
+  testing::TempFolder dir;
+  for (const char* renderer : {"raycast:embree", "raster:tiled"}) {
+    const CommandResult r =
+        run(std::string("render gen:sphere?tris=200 --threads 1024 -r ") + renderer +
+            " --size 16x16 --out " + dir.path("x.png") + " --stats " + dir.path("s.json"));
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    EXPECT_NE(r.output.find("rvr: note: --threads 1024 is more than the "), std::string::npos)
+        << r.output;
+    EXPECT_EQ(r.output.find("TBB"), std::string::npos) << r.output;
+    std::ifstream in(dir.path("s.json"));
+    const int used = nlohmann::json::parse(in)["settings"]["threads"].get<int>();
+    EXPECT_GE(used, 1);
+    EXPECT_LT(used, 1024);
+  }
+  const CommandResult one =
+      run("render gen:sphere?tris=200 --threads 1 --size 16x16 --out " + dir.path("x.png"));
+  EXPECT_EQ(one.output.find("note"), std::string::npos) << one.output;
+}
+
 TEST(Cli, ARepeatedOptionOrParameterIsBadInput) {
   // Once in the settings' map the second value would silently win; refused where it is read.
   testing::TempFolder dir;
