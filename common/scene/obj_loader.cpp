@@ -14,6 +14,7 @@
 #include <array>
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <unordered_map>
 
@@ -47,12 +48,23 @@ std::vector<MtlMaterial> read_material_libraries(const std::string& obj_path,
   std::vector<std::string> read;  // each library once
   for (const ObjTextFacts::Statement& library : facts.material_libraries) {
     std::vector<std::filesystem::path> files;
-    if (auto whole = find_model_file(folder_of(obj_path), library.argument)) {
+    // A path written on another machine: the file of its name beside the OBJ, said.
+    auto here_or_beside = [&](const std::string& name) {
+      std::optional<std::filesystem::path> file = find_model_file(folder_of(obj_path), name);
+      if (file) return file;
+      file = find_foreign_model_file(folder_of(obj_path), name);
+      if (file)
+        warnings.add(obj_path, library.line,
+                     "material library path '" + name + "' is not on this machine; using " +
+                         file->string() + ", the file of that name beside the model");
+      return file;
+    };
+    if (auto whole = here_or_beside(library.argument)) {
       files.push_back(*whole);
     } else {
       std::istringstream names(library.argument);
       for (std::string name; names >> name;) {
-        auto file = find_model_file(folder_of(obj_path), name);
+        auto file = here_or_beside(name);
         if (!file)
           throw_input_error(
               obj_path, library.line,
@@ -148,6 +160,18 @@ std::map<std::string, uint32_t> load_materials(const std::string& path, const Ob
         std::to_string(facts.lines_and_points) + " line and point statements (l, p) are not drawn");
   std::map<std::string, uint32_t> index_of =
       append_materials(read_material_libraries(path, facts, warnings), path, scene, warnings);
+  // A texture needs texture coordinates to be mapped.
+  for (const auto& [name, uvless] : facts.faces_without_uv) {
+    const auto it = index_of.find(name);
+    if (it == index_of.end() || scene.materials[it->second].kd_texture < 0) continue;
+    const bool one = uvless.count == 1;
+    warnings.add(path, uvless.first_line,
+                 std::to_string(uvless.count) + (one ? " face" : " faces") +
+                     " of textured material '" + name + (one ? "' has" : "' have") +
+                     " no texture coordinates (vt): its texture cannot be mapped onto " +
+                     (one ? "it, and it is" : "them, and they are") +
+                     " drawn in the texture's colour at uv (0, 0)");
+  }
   // A material the libraries lack would be a silently wrong image; with no library at all,
   // the file was exported without one, and the default material is what it can have.
   for (const ObjTextFacts::Statement& used : facts.materials_used) {
@@ -376,6 +400,12 @@ std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& 
   PositionCollector collect;
   const ObjTextFacts facts = read_obj_text(path, collect);
   std::map<std::string, uint32_t> material_of = load_materials(path, facts, environment, warnings);
+  for (const Material& m : environment.materials)
+    if (m.kd_texture >= 0)
+      warnings.add(path, 0,
+                   "material '" + m.name +
+                       "' is textured, but a stream keeps no texture coordinates: streamed, "
+                       "its faces are drawn in the texture's colour at uv (0, 0)");
   return std::make_unique<ObjStream>(path, std::move(collect.positions), std::move(material_of),
                                      facts.triangles);
 }

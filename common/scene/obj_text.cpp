@@ -218,6 +218,7 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
   bool any_byte = false;
   uint64_t coloured_vertices = 0;
   int first_coloured_line = 0;
+  std::string material;  // the last usemtl's name
   auto vec3 = [&](const std::vector<std::string_view>& words) {
     return glm::vec3(float(check.number(words[1])), float(check.number(words[2])),
                      float(check.number(words[3])));
@@ -258,6 +259,11 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
       for (size_t k = 1; k < words.size(); ++k) corners.push_back(check.vertex_reference(words[k]));
       ++facts.faces;
       facts.triangles += words.size() - 3;
+      if (std::any_of(corners.begin(), corners.end(),
+                      [](const ObjCorner& c) { return c.uv < 0; })) {
+        ObjTextFacts::FacesWithoutUv& uvless = facts.faces_without_uv[material];
+        if (uvless.count++ == 0) uvless.first_line = check.line;
+      }
       visitor.face(corners);
     } else if (key == "mtllib" || key == "usemtl") {
       // the whole rest of the line: a name may hold spaces
@@ -265,6 +271,7 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
       if (rest.empty()) check.fail(std::string(key) + " needs a name");
       if (key == "usemtl") {
         facts.materials_used.push_back({rest, check.line});
+        material = rest;
         visitor.use_material(rest);
       } else {
         facts.material_libraries.push_back({rest, check.line});

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <glm/glm.hpp>
 #include <istream>
+#include <map>
 #include <memory>
 #include <span>
 #include <string>
@@ -49,6 +50,13 @@ struct ObjTextFacts {
   uint64_t faces = 0;
   uint64_t triangles = 0;         // a face of n vertices makes n - 2
   uint64_t lines_and_points = 0;  // l and p statements, which are not drawn
+  // Per material name (as usemtl gives it; "" before any usemtl), the faces that lack a
+  // texture coordinate (vt) at a corner: how many, and the line of the first.
+  struct FacesWithoutUv {
+    uint64_t count = 0;
+    int first_line = 0;
+  };
+  std::map<std::string, FacesWithoutUv> faces_without_uv;
   // What the file holds that rvr does not draw, as a message and the line it starts at.
   std::vector<Statement> warnings;
 };

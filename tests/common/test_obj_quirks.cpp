@@ -173,6 +173,62 @@ TEST(ObjQuirks, AbsoluteTexturePathsFromAnotherMachineFallBackToTheFileBesideIt)
   EXPECT_TRUE(missing.textures.empty());
 }
 
+TEST(ObjQuirks, AbsoluteMaterialLibraryPathsFromAnotherMachineFallBackToTheFileBesideIt) {
+  TempFolder dir;
+  dir.write("wood.mtl", "newmtl wood\nKd 0 0 1\n");
+  for (const char* written : {"C:\\Users\\me\\Desktop\\wood.mtl", "/home/me/models/wood.mtl"}) {
+    SCOPED_TRACE(written);
+    const std::string obj =
+        dir.write("a.obj", std::string("mtllib ") + written + "\nusemtl wood\n" + kTriangle);
+    const Scene scene = load_scene(obj);
+    EXPECT_EQ(scene.materials[scene.mesh.materials[0]].kd, glm::vec3(0, 0, 1));
+    ASSERT_EQ(scene.warnings.size(), 1u);
+    EXPECT_NE(scene.warnings[0].find("a.obj:1: material library path '" + std::string(written) +
+                                     "' is not on this machine; using "),
+              std::string::npos)
+        << scene.warnings[0];
+    EXPECT_EQ(open_scene_stream(obj).environment.warnings, scene.warnings);
+    expect_input_error([&] { load_scene(obj, LoadOptions{true}); }, {"not on this machine"});
+  }
+  // A library of that name is not beside it either: not found, as before.
+  expect_input_error(
+      [&] {
+        load_scene(dir.write("b.obj", std::string("mtllib /home/me/other.mtl\n") + kTriangle));
+      },
+      {"b.obj:1: material library '/home/me/other.mtl' not found"});
+}
+
+// A texture is mapped through texture coordinates: the faces of a textured material that have
+// none are drawn in one colour of it, which is said (and a stream, which keeps none, says so).
+TEST(ObjQuirks, TexturedFacesWithoutTextureCoordinatesAreAWarningNamingTheFirst) {
+  TempFolder dir;
+  write_image(dir.path("wood.png"), Image{1, 1, {glm::vec3(1, 0, 0)}});
+  dir.write("t.mtl", "newmtl wood\nmap_Kd wood.png\nnewmtl plain\nKd 1 1 1\n");
+  const std::string obj =
+      dir.write("t.obj",
+                "mtllib t.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nusemtl plain\nf 1 2 3\n"
+                "usemtl wood\nf 1/1 2/1 3/1\nf 1 2 3\nf 1/1 2 3/1\n");
+  const Scene scene = load_scene(obj);
+  ASSERT_EQ(scene.mesh.triangle_count(), 4u);
+  ASSERT_EQ(scene.warnings.size(), 1u);  // the plain material's face needs no uv
+  EXPECT_NE(scene.warnings[0].find("t.obj:10: 2 faces of textured material 'wood' have no "
+                                   "texture coordinates (vt)"),
+            std::string::npos)
+      << scene.warnings[0];
+  expect_input_error([&] { load_scene(obj, LoadOptions{true}); }, {"t.obj:10", "--strict"});
+  const std::vector<std::string> streamed = open_scene_stream(obj).environment.warnings;
+  ASSERT_EQ(streamed.size(), 2u);
+  EXPECT_EQ(streamed[0], scene.warnings[0]);
+  EXPECT_NE(streamed[1].find("material 'wood' is textured, but a stream keeps no texture "
+                             "coordinates"),
+            std::string::npos)
+      << streamed[1];
+  // Every face with its uvs: nothing to say.
+  EXPECT_TRUE(load_scene(dir.write("uv.obj",
+                                   std::string("mtllib t.mtl\nusemtl wood\n") + kTexturedTriangle))
+                  .warnings.empty());
+}
+
 TEST(ObjQuirks, CrOnlyLineEndsReadLineByLine) {
   TempFolder dir;
   const Scene scene =
