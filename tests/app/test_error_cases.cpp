@@ -4,6 +4,7 @@
 // the test fails when the two differ, and prints the table to paste.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -21,7 +22,14 @@ struct ErrorCase {
   std::string arguments;                                   // DIR stands for the case's folder
   int exit_code;
   std::string expected;  // a part of the first line rvr prints
+  // An rvr command run first, for files a case cannot write as text (images); what it
+  // writes counts as the case's own.
+  std::string prepare = {};
 };
+
+// x.png, and i.exr of triangle ids, as rvr render writes them.
+const std::string kRenderedImages =
+    "render gen:sphere --size 16x16 --out DIR/x.png --id-out DIR/i.exr";
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
 const std::string kTexturedTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n";
@@ -212,6 +220,34 @@ const std::vector<ErrorCase>& cases() {
        "render DIR/t.obj" + out,
        0,
        "t.mtl: material 't': map_Kd's -s and -o (texture scale and offset) are not applied"},
+      {"an OBJ whose triangles are all degenerate (a warning; the image is background)",
+       {{"flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"}},
+       "render DIR/flat.obj" + out,
+       0,
+       "flat.obj: no sample of the image sees a triangle"},
+      {"the same, under --strict",
+       {{"flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"}},
+       "render DIR/flat.obj --strict" + out,
+       1,
+       "(an error under --strict)"},
+      {"a comparison of two images that show nothing",
+       {{"flat.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nv 0 1 0\nf 1 2 3\nf 1 3 2\n"}},
+       "compare DIR/flat.obj --size 16x16 --out DIR/c",
+       3,
+       "FAIL: no sample of either image sees a triangle, so nothing was compared"},
+      {"faces of a textured material without texture coordinates (a warning)",
+       {{"t.mtl", "newmtl t\nmap_Kd wood.png\n"},
+        {"t.obj", "mtllib t.mtl\nusemtl t\n" + kTriangle + "f 1 2 3\n"}},
+       "render DIR/t.obj" + out,
+       0,
+       "t.obj:6: 1 face of textured material 't' has no texture coordinates (vt)",
+       "render gen:sphere --size 4x4 --out DIR/wood.png"},
+      {"a material library path from another machine (a warning; the file beside it is used)",
+       {{"m.mtl", "newmtl red\nKd 1 0 0\n"},
+        {"m.obj", "mtllib C:\\Users\\me\\m.mtl\nusemtl red\n" + kTriangle + "f 1 2 3\n"}},
+       "render DIR/m.obj" + out,
+       0,
+       "m.obj:1: material library path 'C:\\Users\\me\\m.mtl' is not on this machine; using"},
       // JSON scenes
       {"a JSON syntax error",
        {{"s.json", "{\n\"meshes\": [\n}\n"}},
@@ -346,6 +382,73 @@ const std::vector<ErrorCase>& cases() {
        "compare gen:sphere --renderers raycast:embree, --size 16x16 --out DIR/c",
        2,
        "--renderers raycast:embree: a comparison needs two renderers or more"},
+      {"an image format from no extension",
+       {},
+       "render gen:sphere --size 16x16 --out DIR/x",
+       2,
+       "--out: DIR/x: has no extension to tell the image format"},
+      {"viz lines with a negative radius",
+       {},
+       "viz lines --radius -1 --out DIR/x.png",
+       2,
+       "--radius: expected a whole number 2 to 64, got '-1'"},
+      {"viz lines at zoom 0", {}, "viz lines --zoom 0 --out DIR/x.png", 2, "--zoom: expected"},
+      {"viz order of no frames",
+       {},
+       "viz order gen:sphere --frames 0 --out DIR/x.gif",
+       2,
+       "--frames: expected a whole number 2 to 240, got '0'"},
+      {"viz grid's pixel outside the image",
+       {},
+       "viz grid gen:sphere --pixel 500,500 --out DIR/x.png",
+       2,
+       "--pixel 500,500 is outside the 240x180 image"},
+      {"viz clip's near plane at -5",
+       {},
+       "viz clip gen:sphere --near -5 --out DIR/x.png",
+       2,
+       "--near: expected a finite number > 0, got '-5'"},
+      {"viz clip's near plane at 0", {}, "viz clip gen:sphere --near 0 --out DIR/x.png", 2, "'0'"},
+      {"viz clip's near plane NaN",
+       {},
+       "viz clip gen:sphere --near nan --out DIR/x.png",
+       2,
+       "'nan'"},
+      {"a colour image of triangle ids (DIR/i.exr, as rvr render --id-out writes it)",
+       {},
+       "compare gen:sphere --image DIR/i.exr --size 16x16 --out DIR/c",
+       1,
+       "i.exr: holds 1 uint channel (id) in an EXR: triangle ids or other data, not colour",
+       kRenderedImages},
+      {"a depth image that is a picture (an 8-bit PNG)",
+       {},
+       "compare gen:sphere --image DIR/x.png --id-image DIR/i.exr --depth-image DIR/x.png "
+       "--size 16x16 --out DIR/c",
+       1,
+       "x.png: depth image holds 3 uint8 channels (R, G, B) in a PNG; expected an EXR",
+       kRenderedImages},
+      {"a depth image of triangle ids",
+       {},
+       "compare gen:sphere --image DIR/x.png --id-image DIR/i.exr --depth-image DIR/i.exr "
+       "--size 16x16 --out DIR/c",
+       1,
+       "i.exr: depth image holds 1 uint channel (id) in an EXR; expected an EXR of float",
+       kRenderedImages},
+      {"a report of a directory",
+       {},
+       "report DIR --out DIR/r",
+       1,
+       "DIR: is a directory, expected a results file (results.json, as rvr bench writes it)"},
+      {"a report of a results file that is not JSON",
+       {{"results.json", "{\"context\": {},\n\"benchmarks\": [\n"}},
+       "report DIR/results.json --out DIR/r",
+       1,
+       "results.json:3: invalid JSON"},
+      {"a sweep file that is a directory",
+       {},
+       "bench --sweep DIR --list",
+       1,
+       "DIR: is a directory, expected a sweep file"},
       {"an image checked against two renderers",
        {},
        "compare gen:sphere --image DIR/none.png --renderers raycast:embree,raster:tiled "
@@ -385,7 +488,9 @@ const std::vector<ErrorCase>& cases() {
 
 struct Answer {
   int exit_code;
-  std::string line;  // the first line that says rvr's error or warning, DIR for the folder
+  // the first line that says rvr's error or warning, or a comparison's verdict; DIR for the
+  // folder
+  std::string line;
   std::string left;  // files in DIR after the run, besides the case's own
 };
 
@@ -400,6 +505,12 @@ Answer run_case(const ErrorCase& c) {
   for (const auto& [name, text] : c.files) dir.write(name, text);
   const std::string root = dir.path("");
   const std::string folder = root.substr(0, root.size() - 1);  // without the trailing '/'
+  if (!c.prepare.empty()) {
+    const testing::CommandResult prepared =
+        testing::run_rvr(RVR_BINARY, replace_all(c.prepare, "DIR", folder));
+    EXPECT_EQ(prepared.exit_code, 0) << c.prepare << "\n" << prepared.output;
+  }
+  const std::vector<std::string> own = dir.files();
   const testing::CommandResult result =
       testing::run_rvr(RVR_BINARY, replace_all(c.arguments, "DIR", folder));
   const std::string& output = result.output;
@@ -408,18 +519,17 @@ Answer run_case(const ErrorCase& c) {
   std::string first;
   for (std::string line; std::getline(lines, line);) {
     if (first.empty()) first = line;
-    if (line.starts_with("rvr: error: ") || line.starts_with("rvr: warning: ")) {
+    if (line.starts_with("rvr: error: ") || line.starts_with("rvr: warning: ") ||
+        line.starts_with("PASS: ") || line.starts_with("WARN: ") || line.starts_with("FAIL: ")) {
       a.line = line;
       break;
     }
   }
   if (a.line.empty()) a.line = first;
   a.line = replace_all(a.line, folder, "DIR");
-  for (const std::string& f : dir.files()) {
-    bool own = false;
-    for (const auto& [name, text] : c.files) own = own || name == f;
-    if (!own) a.left += (a.left.empty() ? "" : ", ") + f;
-  }
+  for (const std::string& f : dir.files())
+    if (std::find(own.begin(), own.end(), f) == own.end())
+      a.left += (a.left.empty() ? "" : ", ") + f;
   if (a.left.empty()) a.left = "nothing";
   return a;
 }
@@ -448,8 +558,14 @@ TEST(ErrorCases, EachAnswersAsDocsErrorsMdSays) {
     EXPECT_EQ(a.exit_code, c.exit_code) << a.line;
     EXPECT_NE(a.line.find(c.expected), std::string::npos)
         << "expected '" << c.expected << "' in: " << a.line;
-    // a failure leaves nothing; a success its image
-    EXPECT_EQ(a.left, c.exit_code == 0 ? "x.png" : "nothing");
+    // bad input or a misused command line leaves nothing; a render its image, a comparison
+    // (passed or failed) its images and report
+    if (c.exit_code == 1 || c.exit_code == 2)
+      EXPECT_EQ(a.left, "nothing");
+    else if (c.arguments.starts_with("render "))
+      EXPECT_EQ(a.left, "x.png");
+    else
+      EXPECT_NE(a.left.find("c/report.md"), std::string::npos) << a.left;
   }
   // Step 2: docs/errors.md's table is these answers.
   std::ifstream in(std::string(RVR_SOURCE_DIR) + "/docs/errors.md");
