@@ -47,7 +47,7 @@ rvr_room(view
   USES util)
 
 rvr_room(scene
-  SOURCES generators.cpp json_scene.cpp load_warnings.cpp model_paths.cpp obj_loader.cpp
+  SOURCES file_size_limit.cpp generators.cpp json_scene.cpp load_warnings.cpp model_paths.cpp obj_loader.cpp
           obj_text.cpp polygon_triangulation.cpp scene.cpp scene_loader.cpp scene_size.cpp
           shading_mode.cpp texture.cpp
   USES util image view

@@ -5,6 +5,7 @@
 
 #include "gl/context.h"
 #include "gl/gl_frame.h"
+#include "gl/texture_buffers.h"
 
 namespace rvr::gl {
 
@@ -43,12 +44,28 @@ class GlRenderer final : public Renderer {
         info.lp_num_threads < 0 ? "unset (one per core)" : std::to_string(info.lp_num_threads);
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
     // The mesh and the Frame the attachments are read into.
-    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
-    // The texture buffers hold the mesh's arrays and a clip position (vec4) per vertex.
-    e.scene_bytes += uint64_t(vertices) * sizeof(glm::vec4);
+    MemoryEstimate e = mesh_and_frame_estimate(scene, settings);
+    // The texture buffers (GlFrame::upload) hold the mesh's arrays, a clip position (vec4) per
+    // vertex, the materials and textures (before loading: one material, no texture, uvs per
+    // vertex) and, culling, the kept triangles.
+    const uint64_t triangles = scene.size.triangles, vertices = scene.size.vertices;
+    const Scene* loaded = scene.loaded;
+    uint64_t texels = 0;
+    if (loaded)
+      for (const Texture& t : loaded->textures) texels += t.texels.size();
+    e.scene_bytes +=
+        texture_buffer_bytes(triangles * sizeof(glm::uvec3)) +
+        texture_buffer_bytes(vertices * sizeof(glm::vec3)) +
+        texture_buffer_bytes((loaded ? loaded->mesh.normals.size() : vertices) *
+                             sizeof(glm::vec3)) +
+        texture_buffer_bytes(vertices * sizeof(glm::vec4)) +
+        texture_buffer_bytes((loaded ? loaded->mesh.uvs.size() : vertices) * sizeof(glm::vec2)) +
+        material_buffers_bytes(triangles, loaded ? loaded->materials.size() : 1,
+                               loaded ? loaded->textures.size() : 0, texels) +
+        texture_buffer_bytes(settings.cull_backfaces ? triangles * sizeof(uint32_t) : 0);
     // GL's attachments, and the resolve pass's targets at spp > 1.
     e.framebuffer_bytes +=
         render_samples(settings) *

@@ -8,8 +8,21 @@
 
 namespace rvr::gl {
 
+namespace {
+const std::array<uint32_t, 4> kZero{};
+}  // namespace
+
+uint64_t texture_buffer_bytes(uint64_t bytes) { return bytes ? bytes : sizeof kZero; }
+
+uint64_t material_buffers_bytes(uint64_t triangles, uint64_t materials, uint64_t textures,
+                                uint64_t texels) {
+  return texture_buffer_bytes(triangles * sizeof(uint32_t)) +
+         texture_buffer_bytes(materials * 2 * sizeof(glm::vec4)) +
+         texture_buffer_bytes(textures * sizeof(glm::ivec4)) +
+         texture_buffer_bytes(texels * sizeof(glm::vec3));
+}
+
 void TextureBuffers::add(int unit, GLenum format, const void* data, size_t bytes) {
-  static const std::array<uint32_t, 4> kZero{};
   if (bytes == 0) {
     data = kZero.data();
     bytes = sizeof kZero;

@@ -14,6 +14,13 @@
 
 namespace rvr::gl {
 
+// The bytes TextureBuffers::add books for `bytes` of data (one zero texel when empty).
+uint64_t texture_buffer_bytes(uint64_t bytes);
+// The bytes add_materials books for a scene with these triangles, materials, textures and
+// texels in all.
+uint64_t material_buffers_bytes(uint64_t triangles, uint64_t materials, uint64_t textures,
+                                uint64_t texels);
+
 class TextureBuffers {
  public:
   // Each buffer's GL objects and booking go with it.

@@ -57,6 +57,10 @@ struct FrameContext {
 
 // Triangles per batch read from a stream: bounds the memory a stream needs whatever its length.
 inline constexpr size_t kStreamBatchTriangles = 1 << 16;
+// What for_each_stream_batch books while a stream runs: one batch of triangles and their ids,
+// whatever the stream's length.
+inline constexpr uint64_t kStreamBatchBytes =
+    kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t));
 // Calls fn(BatchView&) for each batch of a stream, booking one batch (the chunk the stream
 // fills for us) under Scratch while it runs. The stream's own resident data (an OBJ's
 // positions) is the caller's to book: it lives as long as the stream does. The time the
@@ -65,7 +69,7 @@ inline constexpr size_t kStreamBatchTriangles = 1 << 16;
 // phases hold all of its time.
 template <class Fn>
 void for_each_stream_batch(TriangleStream& stream, Stats& stats, Fn&& fn) {
-  const int64_t scratch = int64_t(kStreamBatchTriangles * (sizeof(Triangle) + sizeof(uint32_t)));
+  const int64_t scratch = int64_t(kStreamBatchBytes);
   stats.memory.add(MemoryCategory::Scratch, scratch);
   const int64_t start = monotonic_ns();
   int64_t in_batches = 0;

@@ -13,10 +13,12 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal);
 // for large ones, tiles in parallel.
 std::unique_ptr<Renderer> make_tiled_renderer();
 
-// Bytes a teaching render holds: the mesh it reads (in memory; a stream holds none of it),
-// the frame (whose depth channel is the z-buffer), the visibility buffer, the wireframe's mask,
-// and one batch of setup triangles. raster:tiled adds its bins and projected vertices.
-MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
-                                      const RenderSettings& settings);
+// Bytes every raster render holds: the scene geometry (an in-memory mesh, or what a stream
+// keeps), the frame (whose depth channel is the z-buffer), the visibility buffer, the
+// wireframe's mask, and a stream's batch of triangles. Each variant adds its own set-up
+// triangles (raster:tiled: bins and projected vertices).
+MemoryEstimate estimate_raster_memory(const EstimatedScene& scene, const RenderSettings& settings);
+// The triangles of the largest batch a render of `scene` draws, in batches of `batch`.
+uint64_t batch_triangles(const EstimatedScene& scene, size_t batch);
 
 }  // namespace rvr::raster

@@ -5,7 +5,7 @@
 //               interpolate, depth test, shade                             (raster/fragment.h)
 // The two loops run a batch of triangles at a time, so that setup is timed as build in
 // every raster variant (raster:tiled sets up and bins a batch before drawing it too).
-#include <bit>
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -51,6 +51,10 @@ void set_up(const FrontEnd& front_end, const BatchView& batch, SetUpBatch& out,
   }
 }
 
+// The set-up triangles a batch of `triangles` reserves: each one, and room for an eighth more
+// from clipping (as raster:tiled's chunks reserve).
+size_t reserved_setups(size_t triangles) { return triangles + triangles / 8; }
+
 class SerialRenderer final : public RasterRenderer<SerialRenderer> {
  public:
   // Triangles set up before they are drawn: bounds the setups held whatever the mesh's size.
@@ -60,9 +64,13 @@ class SerialRenderer final : public RasterRenderer<SerialRenderer> {
   std::string_view name() const override { return traversal_name(traversal_); }
   const OptionTable& options() const override { return raster_options(); }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
-    return estimate_raster_memory(triangles, vertices, settings);
+    MemoryEstimate m = estimate_raster_memory(scene, settings);
+    // One batch of setups, as draw() reserves them (the ledger books their capacity).
+    m.scratch_bytes +=
+        reserved_setups(batch_triangles(scene, kMeshBatchTriangles)) * sizeof(SetupTriangle);
+    return m;
   }
 
   template <class ForEachBatch>
@@ -78,6 +86,9 @@ class SerialRenderer final : public RasterRenderer<SerialRenderer> {
     for_each_batch([&](const BatchView& batch) {
       {
         PhaseTimer timer(stats, Phase::Build);
+        // Room for the whole batch and its clipped pieces at once (the first batch is the
+        // largest): one allocation a frame, of the size estimate_memory counts.
+        setups.triangles.reserve(reserved_setups(batch.count));
         set_up(context.front_end, batch, setups, front_counters);
         const int64_t bytes = int64_t(setups.triangles.capacity() * sizeof(SetupTriangle) +
                                       setups.clipped.capacity() * sizeof(ClipBarycentrics));
@@ -108,18 +119,22 @@ std::unique_ptr<Renderer> make_serial_renderer(Traversal traversal) {
   return std::make_unique<SerialRenderer>(traversal);
 }
 
-MemoryEstimate estimate_raster_memory(size_t triangles, size_t vertices,
-                                      const RenderSettings& settings) {
-  // The mesh, and the frame, whose depth channel is the z-buffer.
-  MemoryEstimate m = mesh_and_frame_estimate(triangles, vertices, settings);
+MemoryEstimate estimate_raster_memory(const EstimatedScene& scene, const RenderSettings& settings) {
+  // The scene geometry, and the frame, whose depth channel is the z-buffer.
+  MemoryEstimate m = mesh_and_frame_estimate(scene, settings);
   // Beside the frame: the visibility buffer's barycentrics, and the wireframe's pixel mask.
   if (settings.deferred) m.framebuffer_bytes += render_samples(settings) * sizeof(glm::vec2);
   if (settings.wireframe != LineAlgorithm::None)
     m.framebuffer_bytes += uint64_t(settings.width) * uint64_t(settings.height) * sizeof(uint8_t);
-  // One batch of setups, in a vector grown by doubling (the ledger books its capacity).
-  m.acceleration_bytes =
-      std::bit_ceil(std::min<uint64_t>(triangles, kStreamBatchTriangles)) * sizeof(SetupTriangle);
+  // A stream's batch of triangles, whatever the stream's length.
+  if (scene.streamed) m.scratch_bytes += kStreamBatchBytes;
   return m;
+}
+
+uint64_t batch_triangles(const EstimatedScene& scene, size_t batch) {
+  // a stream of unknown length may fill every batch
+  if (scene.streamed && scene.size.triangles == 0) return batch;
+  return std::min<uint64_t>(scene.size.triangles, batch);
 }
 
 }  // namespace rvr::raster

@@ -30,10 +30,10 @@ class BruteRenderer final : public Renderer {
     stats.memory.release(MemoryCategory::Scratch, int64_t(tracer.bytes()));
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
-    e.acceleration_bytes = uint64_t(triangles) * sizeof(uint32_t);  // the kept-triangle list
+    MemoryEstimate e = mesh_and_frame_estimate(scene, settings);
+    e.scratch_bytes = scene.size.triangles * sizeof(uint32_t);  // the kept-triangle list
     return e;
   }
 };

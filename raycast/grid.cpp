@@ -1,5 +1,6 @@
 #include "raycast/grid.h"
 
+#include <numeric>
 #include <string>
 
 #include "common/util/error.h"
@@ -33,6 +34,57 @@ glm::ivec3 grid_resolution(glm::vec3 e, size_t count, float density) {
 
 }  // namespace
 
+GridLayout::GridLayout(const TriangleMesh& mesh, const std::vector<uint32_t>& triangles,
+                       float density) {
+  // Step 1: the box of the triangles, padded so that no triangle lies on its faces.
+  Bounds box;
+  for (const uint32_t id : triangles)
+    for (int k = 0; k < 3; ++k) box.grow(mesh.positions[mesh.indices[id][k]]);
+  const glm::vec3 e = box.extent();
+  const float pad = 1e-4f * std::max({e.x, e.y, e.z, 1e-20f}) +
+                    1e-6f * std::max({std::abs(box.lo.x), std::abs(box.lo.y), std::abs(box.lo.z),
+                                      std::abs(box.hi.x), std::abs(box.hi.y), std::abs(box.hi.z)});
+  lo = box.lo - glm::vec3(pad);
+  hi = box.hi + glm::vec3(pad);
+
+  // Step 2: the resolution, lambda * N cells shaped like the scene.
+  resolution = grid_resolution(hi - lo, triangles.size(), density);
+  cell_size = (hi - lo) / glm::vec3(resolution);
+  inv_cell_size = 1.0f / cell_size;
+}
+
+void GridLayout::cell_range(const TriangleMesh& mesh, uint32_t id, glm::ivec3& c0,
+                            glm::ivec3& c1) const {
+  Bounds b;
+  for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.indices[id][k]]);
+  const glm::vec3 margin = 1e-3f * cell_size;
+  for (int a = 0; a < 3; ++a) {
+    c0[a] = std::clamp(int(std::floor((b.lo[a] - margin[a] - lo[a]) * inv_cell_size[a])), 0,
+                       resolution[a] - 1);
+    c1[a] = std::clamp(int(std::floor((b.hi[a] + margin[a] - lo[a]) * inv_cell_size[a])), 0,
+                       resolution[a] - 1);
+  }
+}
+
+uint64_t GridLayout::references(const TriangleMesh& mesh,
+                                const std::vector<uint32_t>& triangles) const {
+  uint64_t references = 0;
+  for (const uint32_t id : triangles) {
+    glm::ivec3 c0, c1;
+    cell_range(mesh, id, c0, c1);
+    references += uint64_t(c1.x - c0.x + 1) * uint64_t(c1.y - c0.y + 1) * uint64_t(c1.z - c0.z + 1);
+  }
+  return references;
+}
+
+uint64_t grid_bytes(const TriangleMesh& mesh, float density) {
+  std::vector<uint32_t> all(mesh.triangle_count());
+  std::iota(all.begin(), all.end(), 0u);
+  if (all.empty()) return 2 * sizeof(uint32_t);
+  const GridLayout layout(mesh, all, density);
+  return (layout.cell_count() + 1 + layout.references(mesh, all)) * sizeof(uint32_t);
+}
+
 UniformGrid::UniformGrid(const TriangleMesh& mesh, const std::vector<uint32_t>& triangles,
                          float density)
     : mesh_(mesh) {
@@ -42,34 +94,15 @@ UniformGrid::UniformGrid(const TriangleMesh& mesh, const std::vector<uint32_t>& 
   }
   empty_ = false;
 
-  // Step 1: the box of the kept triangles, padded so that no triangle lies on its faces.
-  Bounds box;
-  for (const uint32_t id : triangles)
-    for (int k = 0; k < 3; ++k) box.grow(mesh.positions[mesh.indices[id][k]]);
-  const glm::vec3 e = box.extent();
-  const float pad = 1e-4f * std::max({e.x, e.y, e.z, 1e-20f}) +
-                    1e-6f * std::max({std::abs(box.lo.x), std::abs(box.lo.y), std::abs(box.lo.z),
-                                      std::abs(box.hi.x), std::abs(box.hi.y), std::abs(box.hi.z)});
-  lo_ = box.lo - glm::vec3(pad);
-  hi_ = box.hi + glm::vec3(pad);
-
-  // Step 2: the resolution, lambda * N cells shaped like the scene.
-  resolution_ = grid_resolution(hi_ - lo_, triangles.size(), density);
-  cell_size_ = (hi_ - lo_) / glm::vec3(resolution_);
-  inv_cell_size_ = 1.0f / cell_size_;
-
-  // Each triangle's cell range: its bounding box grown by a thousandth of a cell, so that a
-  // hit the DDA places a rounding error beyond a cell face still finds the triangle there.
+  // Steps 1 and 2: the box and the resolution (GridLayout).
+  const GridLayout layout(mesh, triangles, density);
+  lo_ = layout.lo;
+  hi_ = layout.hi;
+  resolution_ = layout.resolution;
+  cell_size_ = layout.cell_size;
+  inv_cell_size_ = layout.inv_cell_size;
   auto cell_range = [&](uint32_t id, glm::ivec3& c0, glm::ivec3& c1) {
-    Bounds b;
-    for (int k = 0; k < 3; ++k) b.grow(mesh.positions[mesh.indices[id][k]]);
-    const glm::vec3 margin = 1e-3f * cell_size_;
-    for (int a = 0; a < 3; ++a) {
-      c0[a] = std::clamp(int(std::floor((b.lo[a] - margin[a] - lo_[a]) * inv_cell_size_[a])), 0,
-                         resolution_[a] - 1);
-      c1[a] = std::clamp(int(std::floor((b.hi[a] + margin[a] - lo_[a]) * inv_cell_size_[a])), 0,
-                         resolution_[a] - 1);
-    }
+    layout.cell_range(mesh, id, c0, c1);
   };
   auto cell_index = [&](int x, int y, int z) {
     return (size_t(z) * size_t(resolution_.y) + size_t(y)) * size_t(resolution_.x) + size_t(x);
@@ -77,12 +110,7 @@ UniformGrid::UniformGrid(const TriangleMesh& mesh, const std::vector<uint32_t>& 
 
   // Step 3: the references in all, from each triangle's cell range, checked against the limit
   // before any cell is counted or allocated, so a scene over it is refused at once.
-  uint64_t references = 0;
-  for (const uint32_t id : triangles) {
-    glm::ivec3 c0, c1;
-    cell_range(id, c0, c1);
-    references += uint64_t(c1.x - c0.x + 1) * uint64_t(c1.y - c0.y + 1) * uint64_t(c1.z - c0.z + 1);
-  }
+  const uint64_t references = layout.references(mesh, triangles);
   static_assert(kMaxGridReferences == uint64_t(1) << 28, "the message names the limit as 2^28");
   if (references > kMaxGridReferences)
     throw_input_error(

@@ -35,6 +35,27 @@ inline constexpr int kMaxGridAxis = 1024;                 // cells along one axi
 inline constexpr uint64_t kMaxGridCells = 1u << 26;       // 64M cells (256 MiB of offsets)
 inline constexpr uint64_t kMaxGridReferences = 1u << 28;  // 1 GiB of uint32 references
 
+// Where a grid over some triangles lies and how it is cut: its box, padded so that no
+// triangle lies on its faces; about density * N cells shaped like the box; and each
+// triangle's range of cells. `triangles` must not be empty.
+struct GridLayout {
+  GridLayout(const TriangleMesh& mesh, const std::vector<uint32_t>& triangles, float density);
+  // The cells triangle `id`'s bounding box overlaps, grown by a thousandth of a cell, so that a
+  // hit the DDA places a rounding error beyond a cell face still finds the triangle there.
+  void cell_range(const TriangleMesh& mesh, uint32_t id, glm::ivec3& c0, glm::ivec3& c1) const;
+  uint64_t cell_count() const { return uint64_t(resolution.x) * resolution.y * resolution.z; }
+  // The references the triangles make in all: one per cell of each one's range.
+  uint64_t references(const TriangleMesh& mesh, const std::vector<uint32_t>& triangles) const;
+
+  glm::vec3 lo, hi;
+  glm::ivec3 resolution;
+  glm::vec3 cell_size, inv_cell_size;
+};
+
+// The bytes a grid over every triangle of `mesh` would hold (its offsets and references, as
+// UniformGrid::bytes() counts them), found without building it.
+uint64_t grid_bytes(const TriangleMesh& mesh, float density);
+
 class UniformGrid {
  public:
   // Throws InputError when the grid would exceed kMaxGridReferences, before counting any cell.

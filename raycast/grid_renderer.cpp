@@ -38,13 +38,23 @@ class GridRenderer final : public Renderer {
     stats.memory.release(MemoryCategory::AccelerationStructure, int64_t(grid->bytes()));
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
-    // lambda * N cell offsets, and about 4 references per triangle (a small triangle's box
-    // overlaps a few cells at lambda = 2), 4 bytes each.
-    e.acceleration_bytes =
-        uint64_t(double(kDefaultGridDensity) * double(triangles)) * 4 + uint64_t(triangles) * 4 * 4;
+    MemoryEstimate e = mesh_and_frame_estimate(scene, settings);
+    // the density asked for, checked as a render checks it (other options are not ours here)
+    const auto given = settings.options.find("density");
+    const float density =
+        given == settings.options.end()
+            ? kDefaultGridDensity
+            : options().parse({{given->first, given->second}}, name()).real("density");
+    // A loaded mesh's grid counted as it would be built; before loading, lambda * N cell
+    // offsets and about 4 references per triangle (a small triangle's box overlaps a few
+    // cells at lambda = 2), 4 bytes each.
+    e.acceleration_bytes = scene.loaded
+                               ? grid_bytes(scene.loaded->mesh, density)
+                               : (uint64_t(double(density) * double(scene.size.triangles)) + 1 +
+                                  scene.size.triangles * 4) *
+                                     sizeof(uint32_t);
     return e;
   }
 };

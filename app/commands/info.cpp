@@ -10,6 +10,7 @@
 #include "app/commands/info_command.h"
 #include "app/commands/log_lines.h"
 #include "app/commands/number_text.h"
+#include "common/render/memory_budget.h"
 #include "common/scene/scene_loader.h"
 #include "common/shading/shading.h"
 #include "common/view/samples.h"
@@ -146,7 +147,7 @@ nlohmann::json view_contract_json(const Scene& scene, const RenderSettings& sett
 
 int run_info(const InfoCommand& c, std::ostream& log) {
   check_render_settings(c.settings);
-  const Scene scene = load_scene(c.scene, c.load);
+  const Scene scene = load_scene(c.scene, within_reading_limit(c.load, c.settings));
   print_load_warnings(scene, std::cerr);
   if (c.json) {
     RenderSettings settings = c.settings;
@@ -180,14 +181,16 @@ int run_info(const InfoCommand& c, std::ostream& log) {
       << c.settings.spp << " spp:\n";
   const RendererRegistry registry = all_renderers();
   log << "  " << std::left << std::setw(18) << "renderer" << std::setw(12) << "scene"
-      << std::setw(14) << "acceleration" << std::setw(14) << "framebuffers"
+      << std::setw(14) << "acceleration" << std::setw(14) << "framebuffers" << std::setw(12)
+      << "scratch"
       << "total\n";
   for (const std::string& name : registry.names()) {
-    const MemoryEstimate e = registry.create(name)->estimate_memory(
-        scene.mesh.triangle_count(), scene.mesh.vertex_count(), c.settings);
+    const MemoryEstimate e =
+        registry.create(name)->estimate_memory(loaded_scene(scene), c.settings);
     log << "  " << std::setw(18) << name << std::setw(12) << megabytes(int64_t(e.scene_bytes))
         << std::setw(14) << megabytes(int64_t(e.acceleration_bytes)) << std::setw(14)
-        << megabytes(int64_t(e.framebuffer_bytes)) << megabytes(int64_t(e.total())) << "\n";
+        << megabytes(int64_t(e.framebuffer_bytes)) << std::setw(12)
+        << megabytes(int64_t(e.scratch_bytes)) << megabytes(int64_t(e.total())) << "\n";
   }
   return kExitSuccess;
 }

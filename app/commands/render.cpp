@@ -52,11 +52,14 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     // A generator's size is known from its name, before its bounds are computed; an OBJ's
     // once its positions are read.
     if (const std::optional<SceneSize> size = scene_size_from_name(c.scene))
-      check_memory_budget(*renderer, *size, settings, true);
-    StreamedScene streamed = open_scene_stream(c.scene, c.load);
+      check_memory_budget(*renderer, streamed_scene(size->triangles), settings);
+    StreamedScene streamed = open_scene_stream(c.scene, within_reading_limit(c.load, settings));
     progress.end_stage();
     print_load_warnings(streamed.environment, std::cerr);
-    check_memory_budget(*renderer, {streamed.triangles->size_hint(), 0}, settings, true);
+    check_memory_budget(
+        *renderer,
+        streamed_scene(streamed.triangles->size_hint(), streamed.triangles->resident_bytes()),
+        settings);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.

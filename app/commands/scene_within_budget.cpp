@@ -11,12 +11,13 @@ namespace rvr {
 Scene load_scene_within_budget(const std::string& source,
                                const std::vector<const Renderer*>& renderers,
                                const RenderSettings& settings, const LoadOptions& load) {
-  auto check = [&](const SceneSize& size) {
-    for (const Renderer* r : renderers) check_memory_budget(*r, size, settings);
+  auto check = [&](const EstimatedScene& estimated) {
+    for (const Renderer* r : renderers) check_memory_budget(*r, estimated, settings);
   };
-  if (const std::optional<SceneSize> size = scene_size_from_name(source)) check(*size);
-  Scene scene = load_scene(source, load);
-  check({scene.mesh.triangle_count(), scene.mesh.vertex_count()});
+  if (const std::optional<SceneSize> size = scene_size_from_name(source))
+    check(in_memory_scene(*size));
+  Scene scene = load_scene(source, within_reading_limit(load, settings));
+  check(loaded_scene(scene));
   return scene;
 }
 

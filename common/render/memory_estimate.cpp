@@ -22,6 +22,22 @@ uint64_t mesh_bytes(uint64_t triangles, uint64_t vertices) {
          (kElementBytes<decltype(Mesh::indices)> + kElementBytes<decltype(Mesh::materials)>);
 }
 
+EstimatedScene in_memory_scene(const SceneSize& size) { return {size}; }
+
+EstimatedScene loaded_scene(const Scene& scene) {
+  return {{scene.mesh.triangle_count(), scene.mesh.vertex_count()}, &scene};
+}
+
+EstimatedScene streamed_scene(uint64_t triangles, uint64_t stream_bytes) {
+  return {{triangles, 0}, nullptr, true, stream_bytes};
+}
+
+uint64_t scene_geometry_bytes(const EstimatedScene& scene) {
+  if (scene.streamed) return scene.stream_bytes;
+  if (scene.loaded) return scene.loaded->mesh.bytes();
+  return mesh_bytes(scene.size.triangles, scene.size.vertices);
+}
+
 uint64_t render_samples(const RenderSettings& settings) {
   return uint64_t(settings.width) * uint64_t(settings.height) * uint64_t(settings.spp);
 }
@@ -38,10 +54,10 @@ uint64_t frame_bytes(const RenderSettings& settings) {
   return frame_bytes(settings.width, settings.height, settings.spp, settings.collect_cost);
 }
 
-MemoryEstimate mesh_and_frame_estimate(uint64_t triangles, uint64_t vertices,
+MemoryEstimate mesh_and_frame_estimate(const EstimatedScene& scene,
                                        const RenderSettings& settings) {
   MemoryEstimate e;
-  e.scene_bytes = mesh_bytes(triangles, vertices);
+  e.scene_bytes = scene_geometry_bytes(scene);
   e.framebuffer_bytes = frame_bytes(settings);
   return e;
 }

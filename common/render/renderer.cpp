@@ -35,9 +35,9 @@ Frame Renderer::render_stream(const Scene&, TriangleStream&, const RenderSetting
   throw_input_error(cannot_stream_message(name()));
 }
 
-MemoryEstimate Renderer::estimate_memory(size_t triangles, size_t vertices,
+MemoryEstimate Renderer::estimate_memory(const EstimatedScene& scene,
                                          const RenderSettings& settings) const {
-  return mesh_and_frame_estimate(triangles, vertices, settings);
+  return mesh_and_frame_estimate(scene, settings);
 }
 
 }  // namespace rvr

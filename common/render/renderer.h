@@ -80,9 +80,10 @@ class Renderer {
   virtual Frame render_stream(const Scene& environment, TriangleStream& triangles,
                               const RenderSettings& settings, Stats& stats) const;
 
-  // What it expects to hold for a render of a mesh this size (common/render/memory_estimate.h).
-  // Default: the mesh and the frame.
-  virtual MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  // What it expects to hold for a render of this scene, in memory or streamed
+  // (common/render/memory_estimate.h): at least what its ledger books. Default: the scene
+  // geometry and the frame.
+  virtual MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                          const RenderSettings& settings) const;
 };
 

@@ -5,7 +5,8 @@
 namespace rvr {
 
 void LoadWarnings::add(std::string_view file, int line, std::string_view message) {
-  if (strict_) throw_input_error(file, line, std::string(message) + " (an error under --strict)");
+  if (options_.strict)
+    throw_input_error(file, line, std::string(message) + " (an error under --strict)");
   messages_.push_back(located_message(file, line, message));
 }
 

@@ -17,6 +17,7 @@
 #include <sstream>
 #include <unordered_map>
 
+#include "common/scene/file_size_limit.h"
 #include "common/scene/model_paths.h"
 #include "common/scene/obj_text.h"
 #include "common/scene/polygon_triangulation.h"
@@ -277,6 +278,7 @@ void check_obj_path(const std::string& path) {
 
 void load_obj(const std::string& path, Scene& scene, LoadWarnings& warnings) {
   check_obj_path(path);
+  check_file_size(path, warnings.options());
   // The materials first (the faces refer to them by name), from a pass that also checks.
   const ObjTextFacts facts = validate_obj_text(path);
   const std::map<std::string, uint32_t> material_of = load_materials(path, facts, scene, warnings);
@@ -373,6 +375,7 @@ class ObjStream final : public TriangleStream {
 std::unique_ptr<TriangleStream> open_obj_stream(const std::string& path, Scene& environment,
                                                 LoadWarnings& warnings) {
   check_obj_path(path);
+  check_file_size(path, warnings.options());
   PositionCollector collect;
   const ObjTextFacts facts = read_obj_text(path, collect);
   std::map<std::string, uint32_t> material_of = load_materials(path, facts, environment, warnings);

@@ -91,19 +91,52 @@ struct Checker {
     return corner;
   }
 
-  // Text has no control characters but tab, CR, vertical tab and form feed: anything else
-  // (a zero byte above all) means the file is not text.
   void text_only(std::string_view text) const {
-    for (const char c : text) {
-      const unsigned char u = static_cast<unsigned char>(c);
-      if (u < 0x20 && u != '\t' && u != '\r' && u != '\v' && u != '\f') {
-        char hex[8];
-        std::snprintf(hex, sizeof hex, "0x%02x", u);
-        fail(std::string("byte ") + hex + " is not text: this is not an " + kind + " file");
-      }
-    }
+    const auto bad = std::find_if(text.begin(), text.end(), not_text);
+    if (bad == text.end()) return;
+    char hex[8];
+    std::snprintf(hex, sizeof hex, "0x%02x", static_cast<unsigned char>(*bad));
+    fail(std::string("byte ") + hex + " is not text: this is not an " + kind + " file");
+  }
+
+  // Text has no control characters but tab, CR, vertical tab and form feed: anything else
+  // (a zero byte above all) means the file is not text. ('\n' ends lines before this.)
+  static bool not_text(char c) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    return u < 0x20 && u != '\t' && u != '\r' && u != '\v' && u != '\f' && u != '\n';
   }
 };
+
+// Calls line(text) for each '\n'-ended line of `in` (the last needs no '\n'), reading a block
+// at a time and checking each block's bytes as it comes: the line that holds a byte that is
+// not text is handed over as soon as that byte is read, for `line` to refuse (it checks with
+// Checker::text_only), so that a binary file fails at its first bad byte and is never read
+// whole, however long its first line. Returns whether the file has any byte.
+template <class Line>
+bool for_each_text_line(std::istream& in, Line&& line) {
+  constexpr size_t kBlock = size_t(1) << 16;
+  std::string block(kBlock, '\0'), pending;
+  bool any_byte = false;
+  while (in.read(block.data(), std::streamsize(kBlock)) || in.gcount() > 0) {
+    const std::string_view data(block.data(), size_t(in.gcount()));
+    any_byte = true;
+    size_t start = 0;
+    for (size_t end = data.find('\n'); end != std::string_view::npos;
+         start = end + 1, end = data.find('\n', start)) {
+      pending.append(data.substr(start, end - start));
+      line(pending);
+      pending.clear();
+    }
+    const std::string_view rest = data.substr(start);
+    pending.append(rest);
+    if (std::find_if(rest.begin(), rest.end(), Checker::not_text) != rest.end()) {
+      line(pending);  // refuses it
+      pending.clear();
+    }
+  }
+  if (!pending.empty()) line(pending);
+  return any_byte;
+}
 
 // One line of an OBJ or MTL file: counted, checked to be text, and split into words without
 // its comment (`code` keeps the rest of the line whole, for names that hold spaces).
@@ -213,9 +246,7 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
   const std::unique_ptr<std::istream> in = open_model_text(path);
   Checker check{path, "OBJ"};
   ObjTextFacts facts;
-  std::string text;
   std::vector<ObjCorner> corners;
-  bool any_byte = false;
   uint64_t coloured_vertices = 0;
   int first_coloured_line = 0;
   auto vec3 = [&](const std::vector<std::string_view>& words) {
@@ -273,10 +304,8 @@ ObjTextFacts read_obj_text(const std::string& path, ObjVisitor& visitor) {
       ++facts.lines_and_points;
     }
   };
-  while (std::getline(*in, text)) {
-    any_byte = true;
-    for_each_line(text, statement);
-  }
+  const bool any_byte =
+      for_each_text_line(*in, [&](const std::string& text) { for_each_line(text, statement); });
   if (in->bad()) throw_input_error(path, 0, "read error");
   if (!any_byte) throw_input_error(path, 0, "is empty: no faces to render");
   if (coloured_vertices > 0)
@@ -299,7 +328,6 @@ std::vector<ObjTextFacts::Statement> validate_mtl_text(const std::string& path) 
   Checker check{path, "MTL"};
   std::vector<ObjTextFacts::Statement> warnings;
   std::map<std::string, int, std::less<>> defined_at;  // material name -> its newmtl line
-  std::string text;
   auto statement = [&](std::string_view line) {
     const auto [code, words] = statement_words(check, line);
     if (words.empty()) return;
@@ -329,7 +357,7 @@ std::vector<ObjTextFacts::Statement> validate_mtl_text(const std::string& path) 
                               " 0 (a colour is r g b, or r for grey)",
                           check.line});
   };
-  while (std::getline(*in, text)) for_each_line(text, statement);
+  for_each_text_line(*in, [&](const std::string& text) { for_each_line(text, statement); });
   if (in->bad()) throw_input_error(path, 0, "read error");
   return warnings;
 }

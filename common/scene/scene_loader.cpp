@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "common/scene/file_size_limit.h"
 #include "common/scene/generators.h"
 #include "common/scene/obj_loader.h"
 #include "common/util/error.h"
@@ -64,6 +65,7 @@ Scene load_scene(const std::string& source, const LoadOptions& options) {
   LoadWarnings warnings(options);
   Scene scene;
   if (ext == ".json") {
+    check_file_size(source, options);  // and each OBJ it names, as load_obj reads it
     scene = load_json_scene(source, warnings);
   } else {
     if (ext != ".obj") unknown_kind(source);

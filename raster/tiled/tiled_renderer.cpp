@@ -257,15 +257,17 @@ class TiledRenderer final : public RasterRenderer<TiledRenderer<Writer>> {
   std::string_view name() const override { return "raster:tiled"; }
   const OptionTable& options() const override { return tiled_raster_options(); }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate m = estimate_raster_memory(triangles, vertices, settings);
-    // Bins: the chunks of one batch as reserve_chunks() sizes them; the projected vertices.
-    const uint64_t batch = std::min<uint64_t>(triangles, kMeshBatchTriangles);
+    MemoryEstimate m = estimate_raster_memory(scene, settings);
+    // Bins: the chunks of one batch (a stream's are smaller) as reserve_chunks() sizes them;
+    // the projected vertices of an in-memory mesh.
+    const uint64_t batch =
+        batch_triangles(scene, scene.streamed ? kStreamBatchTriangles : kMeshBatchTriangles);
     const uint64_t chunks = (batch + kChunkTriangles - 1) / kChunkTriangles;
-    m.acceleration_bytes =
-        chunks * TiledFrame<Writer>::reserved_chunk_bytes(TiledFrame<Writer>::tile_grid(settings)) +
-        vertices * sizeof(ProjectedVertex);
+    m.scratch_bytes +=
+        chunks * TiledFrame<Writer>::reserved_chunk_bytes(TiledFrame<Writer>::tile_grid(settings));
+    if (!scene.streamed) m.scratch_bytes += scene.size.vertices * sizeof(ProjectedVertex);
     return m;
   }
 

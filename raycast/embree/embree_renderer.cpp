@@ -69,13 +69,14 @@ class EmbreeRenderer final : public Renderer {
     }
   }
 
-  MemoryEstimate estimate_memory(size_t triangles, size_t vertices,
+  MemoryEstimate estimate_memory(const EstimatedScene& scene,
                                  const RenderSettings& settings) const override {
-    MemoryEstimate e = mesh_and_frame_estimate(triangles, vertices, settings);
+    MemoryEstimate e = mesh_and_frame_estimate(scene, settings);
+    const uint64_t triangles = scene.size.triangles, vertices = scene.size.vertices;
     // Embree's copies of vertices (12 bytes each) and indices (12), plus the BVH and its leaves,
-    // per triangle between what the memory monitor reports on the bunny and on the 1M-triangle
-    // sphere (bench_raycast's embree_build/*: bvh_MiB; bench/raycast/README.md).
-    constexpr uint64_t kEmbreeBytesPerTriangle = 110;
+    // per triangle above what the memory monitor reports on the bunny and on every generator
+    // from 500 to 1M triangles (tests/app/test_memory_estimates.cpp; bench/raycast/README.md).
+    constexpr uint64_t kEmbreeBytesPerTriangle = 130;
     e.acceleration_bytes =
         uint64_t(vertices) * 12 + uint64_t(triangles) * (12 + kEmbreeBytesPerTriangle);
     // mode=shuffled holds its pixel order beside the frame: 4 bytes a pixel.

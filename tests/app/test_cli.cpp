@@ -82,10 +82,11 @@ TEST(Cli, RenderOverTheMemoryBudgetIsRefusedBeforeWork) {
 TEST(Cli, HugeRenderIsRefusedByTheDefaultBudget) {
   RenderSettings settings;
   settings.width = settings.height = 16384;
-  const uint64_t estimate = all_renderers()
-                                .create("raycast:embree")
-                                ->estimate_memory(100'000'000, 300'000'000, settings)
-                                .total();
+  const uint64_t estimate =
+      all_renderers()
+          .create("raycast:embree")
+          ->estimate_memory(in_memory_scene({100'000'000, 300'000'000}), settings)
+          .total();
   if (estimate <= default_memory_budget())
     GTEST_SKIP() << "this machine's default budget (" << memory_size_text(default_memory_budget())
                  << ") holds the render's " << memory_size_text(estimate);

@@ -20,6 +20,9 @@ struct ErrorCase {
   std::string arguments;                                   // DIR stands for the case's folder
   int exit_code;
   std::string expected;  // a part of the first line rvr prints
+  // Files of zero bytes written into DIR first, each of its size, sparse (truncate): large
+  // files that take no room on disk.
+  std::vector<std::pair<std::string, uint64_t>> sparse_files = {};
 };
 
 const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
@@ -345,6 +348,12 @@ const std::vector<ErrorCase>& cases() {
        "--size 16x16 --out DIR/c",
        2,
        "--image is checked against one reference renderer; --renderers names 2"},
+      {"an OBJ larger than the memory budget (read, it would not fit)",
+       {},
+       "render DIR/big.obj --max-memory 1G" + out,
+       1,
+       "big.obj: the file is 2.0 GiB, more than the memory budget of 1.0 GiB (--max-memory)",
+       {{"big.obj", uint64_t(2) << 30}}},
   };
   return all;
 }
@@ -364,6 +373,8 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 Answer run_case(const ErrorCase& c) {
   testing::TempFolder dir;
   for (const auto& [name, text] : c.files) dir.write(name, text);
+  for (const auto& [name, bytes] : c.sparse_files)
+    std::filesystem::resize_file(dir.write(name, ""), bytes);
   const std::string root = dir.path("");
   const std::string folder = root.substr(0, root.size() - 1);  // without the trailing '/'
   const testing::CommandResult result =
@@ -384,6 +395,7 @@ Answer run_case(const ErrorCase& c) {
   for (const std::string& f : dir.files()) {
     bool own = false;
     for (const auto& [name, text] : c.files) own = own || name == f;
+    for (const auto& [name, bytes] : c.sparse_files) own = own || name == f;
     if (!own) a.left += (a.left.empty() ? "" : ", ") + f;
   }
   if (a.left.empty()) a.left = "nothing";

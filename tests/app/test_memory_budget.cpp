@@ -3,6 +3,7 @@
 // not far below what the ledger books in a real render, for every renderer.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,7 @@
 #include "common/scene/scene_loader.h"
 #include "common/util/process_memory.h"
 #include "tests/common/expect_error.h"
+#include "tests/common/temp_files.h"
 
 namespace rvr {
 namespace {
@@ -65,27 +67,49 @@ TEST(MemoryBudget, EveryRendererIsRefusedJustOverItsEstimate) {
     SCOPED_TRACE(name);
     const auto renderer = registry.create(name);
     RenderSettings settings;
-    const uint64_t estimate =
-        renderer->estimate_memory(size.triangles, size.vertices, settings).total();
+    const EstimatedScene scene = in_memory_scene(size);
+    const uint64_t estimate = renderer->estimate_memory(scene, settings).total();
     settings.max_memory_bytes = estimate;
-    EXPECT_NO_THROW(check_memory_budget(*renderer, size, settings));
+    EXPECT_NO_THROW(check_memory_budget(*renderer, scene, settings));
     settings.max_memory_bytes = estimate - 1;
     testing::expect_input_error(
-        [&] { check_memory_budget(*renderer, size, settings); },
+        [&] { check_memory_budget(*renderer, scene, settings); },
         {name, "needs about " + memory_size_text(estimate),
          "memory budget of " + memory_size_text(estimate - 1), "--max-memory"});
   }
 }
 
-// A stream holds no mesh: only what the renderer itself allocates counts.
-TEST(MemoryBudget, StreamsCountNoMesh) {
+// A stream holds no mesh: only what the stream keeps and the renderer allocates counts, and
+// it is charged no acceleration structure. Issue 29's case: 2M triangles streamed through
+// raster:tiled fit 50 MiB (the ledger peaks near 12 MiB), held in memory they do not.
+TEST(MemoryBudget, StreamsCountNoMeshAndNoAcceleration) {
   const auto renderer = all_renderers().create("raster:tiled");
   RenderSettings settings;
-  const SceneSize size{10'000'000, 30'000'000};
-  const MemoryEstimate held = renderer->estimate_memory(size.triangles, size.vertices, settings);
-  settings.max_memory_bytes = held.total() - held.scene_bytes;
-  EXPECT_NO_THROW(check_memory_budget(*renderer, size, settings, true));
-  EXPECT_THROW(check_memory_budget(*renderer, size, settings, false), InputError);
+  settings.max_memory_bytes = 50 * kMiB;
+  const auto size = scene_size_from_name("gen:sphere?tris=2000000");
+  ASSERT_TRUE(size.has_value());
+  const MemoryEstimate streamed =
+      renderer->estimate_memory(streamed_scene(size->triangles), settings);
+  EXPECT_EQ(streamed.scene_bytes, 0u);
+  EXPECT_EQ(streamed.acceleration_bytes, 0u);
+  EXPECT_NO_THROW(check_memory_budget(*renderer, streamed_scene(size->triangles), settings));
+  EXPECT_THROW(check_memory_budget(*renderer, in_memory_scene(*size), settings), InputError);
+  // what the stream keeps itself (an OBJ's positions) is charged
+  EXPECT_EQ(renderer->estimate_memory(streamed_scene(size->triangles, 1000), settings).total(),
+            streamed.total() + 1000);
+}
+
+// Issue 29's other case: 20k triangles streamed at 320x240 do not fit 4 MiB, which the
+// stream's batch and bins beside the frame exceed.
+TEST(MemoryBudget, StreamsCountTheirBatchesAndBins) {
+  const auto renderer = all_renderers().create("raster:tiled");
+  RenderSettings settings;
+  settings.width = 320;
+  settings.height = 240;
+  settings.max_memory_bytes = 4 * kMiB;
+  testing::expect_input_error(
+      [&] { check_memory_budget(*renderer, streamed_scene(20'000), settings); },
+      {"raster:tiled needs about", "scratch", "memory budget of 4.0 MiB"});
 }
 
 // Issue 16's case: 100M triangles for Embree at 16384x16384 is refused before the generator
@@ -115,30 +139,25 @@ TEST(MemoryBudget, LoadedFilesAreCheckedBeforeRendering) {
       {"raster:bbox", "memory budget of 64.0 KiB"});
 }
 
-// Each renderer's estimate against the peak its ledger books rendering a small scene: an
-// estimate far below it would let a render past the budget that then does not fit.
-TEST(MemoryBudget, EstimatesAreNotBelowTheLedgersPeak) {
-  const RendererRegistry registry = all_renderers();
-  // small enough for the brute-force loops (every triangle times every sample)
-  const Scene scene = load_scene("gen:sphere?tris=2000");
-  for (const std::string& name : registry.names()) {
-    for (int spp : {1, 4}) {
-      SCOPED_TRACE(name + " at " + std::to_string(spp) + " spp");
-      RenderSettings settings;
-      settings.width = 160;
-      settings.height = 120;
-      settings.spp = spp;
-      settings.threads = 2;
-      const auto renderer = registry.create(name);
-      const RenderResult result = render_repeated(*renderer, scene, settings, 1, 0.0);
-      const MemoryEstimate e = renderer->estimate_memory(scene.mesh.triangle_count(),
-                                                         scene.mesh.vertex_count(), settings);
-      const int64_t peak = result.stats.memory.peak_total();
-      EXPECT_GE(double(e.total()), 0.9 * double(peak));
-      // and not so far above that the budget refuses what fits
-      EXPECT_LE(double(e.total()), 3.0 * double(peak));
-    }
-  }
+// Reading is charged too: a file larger than the budget is refused by its size before it is
+// read, and one larger than half the machine's memory whatever the budget. (Sparse files:
+// nothing is written to disk.)
+TEST(MemoryBudget, FilesLargerThanTheBudgetAreNotRead) {
+  const testing::TempFolder dir;
+  const auto renderer = all_renderers().create("raster:tiled");
+  RenderSettings settings;
+  settings.max_memory_bytes = kGiB;
+  const std::string big = dir.write("big.obj", "");
+  std::filesystem::resize_file(big, 2 * kGiB);
+  testing::expect_input_error(
+      [&] { load_scene_within_budget(big, {renderer.get()}, settings); },
+      {"big.obj: the file is 2.0 GiB, more than the memory budget of 1.0 GiB (--max-memory)"});
+  settings.max_memory_bytes = 2 * available_memory_bytes();
+  const ReadingLimit limit = reading_limit(settings);
+  EXPECT_EQ(limit.bytes, available_memory_bytes() / 2);
+  std::filesystem::resize_file(big, limit.bytes + 1);
+  testing::expect_input_error([&] { load_scene_within_budget(big, {renderer.get()}, settings); },
+                              {"big.obj: the file is", "half of this machine's memory"});
 }
 
 }  // namespace

@@ -1,6 +1,7 @@
 rvr_add_test(rvr_common_tests
   SOURCES
     test_camera.cpp
+    test_file_reading.cpp
     test_compare.cpp
     test_culling.cpp
     test_frame.cpp

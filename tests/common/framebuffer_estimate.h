@@ -22,8 +22,7 @@ inline void expect_framebuffers_estimated(const Renderer& renderer, const Scene&
   Stats stats;
   const Frame frame = renderer.render(scene, settings, stats);
   const uint64_t estimate =
-      renderer.estimate_memory(scene.mesh.triangle_count(), scene.mesh.vertex_count(), settings)
-          .framebuffer_bytes;
+      renderer.estimate_memory(loaded_scene(scene), settings).framebuffer_bytes;
   int64_t booked = 0;
   for (const MemoryCategory category : booked_under) booked += stats.memory.peak(category);
   EXPECT_GE(estimate, uint64_t(frame.bytes()));

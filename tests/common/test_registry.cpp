@@ -60,7 +60,7 @@ TEST(Renderer, DefaultEstimateIsTheMeshAndTheFrame) {
     s.collect_cost = collect_cost;
     const Frame frame =
         Frame::allocate(s.width, s.height, s.spp, glm::vec3(0), collect_cost, nullptr);
-    const MemoryEstimate e = NullRenderer().estimate_memory(10, 30, s);
+    const MemoryEstimate e = NullRenderer().estimate_memory(in_memory_scene({10, 30}), s);
     EXPECT_EQ(e.scene_bytes, mesh_arrays);
     EXPECT_EQ(e.acceleration_bytes, 0u);
     EXPECT_EQ(e.framebuffer_bytes, frame.bytes()) << (collect_cost ? "with cost" : "without");

@@ -346,11 +346,13 @@ TEST(RaycastEmbree, PacketSingleAndShuffledOrdersGiveBitIdenticalFrames) {
 TEST(RaycastEmbree, ShuffledOrderExpectsItsPixelOrder) {
   const auto renderer = testing::registry().create("raycast:embree");
   RenderSettings s = small_settings(640, 480);
-  const uint64_t tiles = renderer->estimate_memory(1000, 600, s).framebuffer_bytes;
+  const uint64_t tiles =
+      renderer->estimate_memory(in_memory_scene({1000, 600}), s).framebuffer_bytes;
   s.options["mode"] = "shuffled";
-  EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles + 640 * 480 * 4);
+  EXPECT_EQ(renderer->estimate_memory(in_memory_scene({1000, 600}), s).framebuffer_bytes,
+            tiles + 640 * 480 * 4);
   s.options["mode"] = "single";
-  EXPECT_EQ(renderer->estimate_memory(1000, 600, s).framebuffer_bytes, tiles);
+  EXPECT_EQ(renderer->estimate_memory(in_memory_scene({1000, 600}), s).framebuffer_bytes, tiles);
 }
 
 // Every buffer beside the frame counts, in each ray caster's estimate, with the cost collected
