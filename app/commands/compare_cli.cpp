@@ -64,10 +64,12 @@ void add_threshold_options(CLI::App& app, Thresholds& t) {
   threshold("--warnpercent", t.warn_percent,
             "the comparison warns only when more than this percent of the pixels warn",
             number_up_to(100.0));
-  threshold("--max-mismatch-percent", t.max_mismatch_percent,
-            "the comparison fails when more than this percent of the covered samples see "
-            "another triangle",
-            number_up_to(100.0));
+  app.add_option("--max-mismatch-percent", t.max_mismatch_percent,
+                 "the comparison fails when more than this percent of the covered samples see "
+                 "another triangle, coplanar and crossing ties aside (default: the share of "
+                 "covered samples "
+                 "within 1/128 pixel of an edge, measured)")
+      ->check(number_up_to(100.0));
   threshold("--max-unexplained", t.max_unexplained,
             "the comparison fails when more than this many samples see another triangle "
             "with no edge or depth tie to explain it",

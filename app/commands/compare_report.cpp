@@ -120,8 +120,11 @@ std::string report_markdown(const CompareReport& r) {
        << "- " << mismatch_colour_name(PixelAgreement::Unexplained)
        << ": unexplained, a bug in one of the loops\n\n";
     const Thresholds& t = r.verdicts.front().thresholds;
-    md << "Thresholds: at most " << number_text(t.max_mismatch_percent)
-       << "% of covered samples may see another triangle (--max-mismatch-percent), at most "
+    md << "Thresholds: at most "
+       << (t.max_mismatch_percent ? number_text(*t.max_mismatch_percent) + "%"
+                                  : std::string("the share within reach of an edge"))
+       << " of covered samples may see another triangle, coplanar and crossing ties aside "
+          "(--max-mismatch-percent), at most "
        << t.max_unexplained << " of them unexplained (--max-unexplained); depths may differ by "
        << number_text(t.depth_tolerance)
        << " of themselves (--depth-tolerance). Colour, on the pixels "

@@ -19,7 +19,16 @@ double distance_to_segment(glm::dvec2 p, glm::dvec2 a, glm::dvec2 b) {
   return glm::length(p - (a + t * ab));
 }
 
-double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample) {
+namespace {
+
+// A triangle's projection as edge_distance_pixels measures it: the raster polygon of its part
+// in front of the near plane (n = 0 when none is).
+struct RasterPolygon {
+  glm::dvec2 corner[4];
+  int n = 0;
+};
+
+RasterPolygon raster_polygon(const Camera& camera, const Triangle& triangle) {
   // View space in double precision: x right, y up, depth along forward.
   const glm::dvec3 eye(camera.eye()), right(camera.right()), up(camera.up()),
       forward(camera.forward());
@@ -39,21 +48,55 @@ double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm:
     if (a_in) polygon[n++] = a;
     if (a_in != b_in) polygon[n++] = a + (b - a) * ((near - a.z) / (b.z - a.z));
   }
-  if (n < 3) return std::numeric_limits<double>::infinity();
-
+  RasterPolygon out;
+  if (n < 3) return out;
   const CameraParams& p = camera.params();
   const double tan_half = std::tan(double(p.fov_y_degrees) * M_PI / 360.0);
   const double aspect = double(p.width) / double(p.height);
-  glm::dvec2 raster[4];
   for (int k = 0; k < n; ++k) {
     const double ndc_x = polygon[k].x / (polygon[k].z * tan_half * aspect);
     const double ndc_y = polygon[k].y / (polygon[k].z * tan_half);
-    raster[k] = {(ndc_x + 1.0) * 0.5 * p.width, (1.0 - ndc_y) * 0.5 * p.height};
+    out.corner[k] = {(ndc_x + 1.0) * 0.5 * p.width, (1.0 - ndc_y) * 0.5 * p.height};
   }
+  out.n = n;
+  return out;
+}
+
+double distance_to_edges(const RasterPolygon& polygon, glm::dvec2 sample) {
   double best = std::numeric_limits<double>::infinity();
-  for (int k = 0; k < n; ++k)
-    best = std::min(best, distance_to_segment(sample, raster[k], raster[(k + 1) % n]));
+  for (int k = 0; k < polygon.n; ++k)
+    best = std::min(
+        best, distance_to_segment(sample, polygon.corner[k], polygon.corner[(k + 1) % polygon.n]));
   return best;
+}
+
+// The raster polygon of the triangle seen last, kept while the samples stay on it (they come
+// in runs along a row), so that a frame's samples project each triangle about once a run.
+class PolygonCache {
+ public:
+  PolygonCache(const Camera& camera, const TriangleMesh& mesh) : camera_(camera), mesh_(mesh) {}
+  // The distance from `sample` to an edge of triangle `id`; infinite for no triangle.
+  double edge_distance(uint32_t id, glm::dvec2 sample) {
+    if (id == kNoTriangle || id >= mesh_.triangle_count())
+      return std::numeric_limits<double>::infinity();
+    if (id != id_) {
+      id_ = id;
+      polygon_ = raster_polygon(camera_, mesh_.triangle(id));
+    }
+    return distance_to_edges(polygon_, sample);
+  }
+
+ private:
+  const Camera& camera_;
+  const TriangleMesh& mesh_;
+  uint32_t id_ = kNoTriangle;
+  RasterPolygon polygon_;
+};
+
+}  // namespace
+
+double edge_distance_pixels(const Camera& camera, const Triangle& triangle, glm::dvec2 sample) {
+  return distance_to_edges(raster_polygon(camera, triangle), sample);
 }
 
 namespace {
@@ -132,15 +175,21 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
   c.samples = a.sample_count();
   c.pixel_agreement.assign(size_t(a.width) * a.height, PixelAgreement::Agree);
   const auto pattern = sample_pattern_sixteenths(a.spp);
-  // Why sample s of pixel (x, y) sees triangle ia in one frame and ib in the other.
-  auto classify = [&](int x, int y, int s, uint32_t ia, uint32_t ib) {
-    const glm::dvec2 sample(sample_position(x, y, pattern[s]));
-    for (uint32_t id : {ia, ib})
-      if (id != kNoTriangle && id < scene.mesh.triangle_count() &&
-          edge_distance_pixels(camera, scene.mesh.triangle(id), sample) <= tie_distance_pixels)
-        return PixelAgreement::EdgeTie;
+  PolygonCache polygon_a(camera, scene.mesh), polygon_b(camera, scene.mesh);
+  auto same_depth = [](std::optional<double> da, std::optional<double> db) {
+    return da && db && std::abs(*da - *db) <= 1e-5 * std::max(*da, *db);
+  };
+  // Why sample s of pixel (x, y) sees triangle ia in one frame and ib in the other: an edge
+  // tie, a depth tie (`coplanar` set where the two planes coincide, `crossing` where they
+  // cross near the sample), or unexplained.
+  auto classify = [&](glm::dvec2 sample, uint32_t ia, uint32_t ib, bool& coplanar, bool& crossing) {
+    coplanar = crossing = false;
+    if (polygon_a.edge_distance(ia, sample) <= tie_distance_pixels ||
+        polygon_b.edge_distance(ib, sample) <= tie_distance_pixels)
+      return PixelAgreement::EdgeTie;
+    auto valid = [&](uint32_t id) { return id != kNoTriangle && id < scene.mesh.triangle_count(); };
     auto depth = [&](uint32_t id) -> std::optional<double> {
-      if (id == kNoTriangle || id >= scene.mesh.triangle_count()) return std::nullopt;
+      if (!valid(id)) return std::nullopt;
       return depth_along_sample(camera, scene.mesh.triangle(id), sample);
     };
     auto on_clip_plane = [&](std::optional<double> d) {
@@ -148,16 +197,23 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
       return d && (std::abs(*d - near) <= 1e-5 * near || std::abs(*d - far) <= 1e-5 * far);
     };
     const auto da = depth(ia), db = depth(ib);
-    if ((da && db && std::abs(*da - *db) <= 1e-5 * std::max(*da, *db)) || on_clip_plane(da) ||
-        on_clip_plane(db))
+    if (same_depth(da, db)) {
+      // one plane: the planes still meet at one depth a pixel away along each axis
+      auto plane = [&](uint32_t id, glm::dvec2 at) {
+        return plane_depth_along_sample(camera, scene.mesh.triangle(id), at);
+      };
+      coplanar = true;
+      for (const glm::dvec2 step : {glm::dvec2(1.0, 0.0), glm::dvec2(0.0, 1.0)})
+        coplanar = coplanar && same_depth(plane(ia, sample + step), plane(ib, sample + step));
       return PixelAgreement::DepthTie;
+    }
+    if (on_clip_plane(da) || on_clip_plane(db)) return PixelAgreement::DepthTie;
     // Two surfaces that cross within the tie distance: their line of intersection is an edge
     // of the image, which a rasterizer's snapped depths move as they move triangle edges.
-    if (da && db &&
-        surfaces_cross_near(camera, scene.mesh.triangle(ia), scene.mesh.triangle(ib), sample,
-                            tie_distance_pixels))
-      return PixelAgreement::DepthTie;
-    return PixelAgreement::Unexplained;
+    crossing = da && db &&
+               surfaces_cross_near(camera, scene.mesh.triangle(ia), scene.mesh.triangle(ib), sample,
+                                   tie_distance_pixels);
+    return crossing ? PixelAgreement::DepthTie : PixelAgreement::Unexplained;
   };
   // Where both see one triangle, its depth in both, relative to the larger (a depth that is
   // not finite on either side is as far off as can be).
@@ -176,19 +232,26 @@ FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scen
       for (int s = 0; s < a.spp; ++s) {
         const size_t i = a.index(x, y, s);
         const uint32_t ia = a.triangle[i], ib = b.triangle[i];
-        if (ia != kNoTriangle || ib != kNoTriangle) ++c.covered;
+        if (ia == kNoTriangle && ib == kNoTriangle) continue;
+        ++c.covered;
+        const glm::dvec2 sample(sample_position(x, y, pattern[s]));
+        c.near_edge += polygon_a.edge_distance(ia, sample) <= tie_distance_pixels ||
+                       (ib != ia && polygon_b.edge_distance(ib, sample) <= tie_distance_pixels);
         if (ia == ib) {
-          if (ia != kNoTriangle) compare_depth(x, y, s, a.depth[i], b.depth[i]);
+          compare_depth(x, y, s, a.depth[i], b.depth[i]);
           continue;
         }
         ++c.id_mismatches;
-        const PixelAgreement kind = classify(x, y, s, ia, ib);
+        bool coplanar = false, crossing = false;
+        const PixelAgreement kind = classify(sample, ia, ib, coplanar, crossing);
         PixelAgreement& pixel = c.pixel_agreement[size_t(y) * a.width + x];
         pixel = std::max(pixel, kind);
         if (kind == PixelAgreement::EdgeTie) continue;
         ++c.id_mismatches_off_edge;
         if (kind == PixelAgreement::DepthTie) {
           ++c.depth_ties;
+          c.coplanar_ties += coplanar;
+          c.crossing_ties += crossing;
           continue;
         }
         if (c.unexplained++ == 0)
@@ -260,9 +323,12 @@ nlohmann::json FrameComparison::to_json() const {
   return {
       {"samples", samples},
       {"covered_samples", covered},
+      {"near_edge_samples", near_edge},
       {"id_mismatches", id_mismatches},
       {"id_mismatches_off_edge", id_mismatches_off_edge},
       {"depth_ties", depth_ties},
+      {"coplanar_ties", coplanar_ties},
+      {"crossing_ties", crossing_ties},
       {"unexplained_mismatches", unexplained},
       {"depth_compared_samples", depth_compared},
       {"max_depth_difference_relative", std::isfinite(max_depth_difference)

@@ -26,12 +26,28 @@ enum class PixelAgreement : uint8_t {
   Unexplained,  // a sample differs and no tie explains it: a bug in one of the loops
 };
 
+// How far snapping a vertex to 1/256 pixel (raster/fixed_point.h) moves an edge at most: each
+// end by 1/512 pixel per axis, so sqrt(2) / 512 pixel. A sample nearer an edge than this may
+// be covered by a snapped triangle and not by the exact one, or the other way round; farther
+// from every edge, no rasterizer's snap can move it across.
+inline constexpr double kSnapReachPixels = 1.4142135623730951 / 512.0;
+// How near an edge a mismatch is an edge tie: the snap's reach, with room to spare for the
+// float arithmetic of each side (ray casters' ties lie far within it).
+inline constexpr double kTieDistancePixels = 1.0 / 128.0;
+static_assert(kTieDistancePixels > kSnapReachPixels);
+
 struct FrameComparison {
   uint64_t samples = 0;
-  uint64_t covered = 0;                 // samples where either frame hit something
+  uint64_t covered = 0;  // samples where either frame hit something
+  // Of those, the samples within the tie distance of an edge of a triangle either frame sees
+  // there: the most that edge ties can give to another triangle. Their share is the default
+  // limit on mismatches (common/compare/verdict.h).
+  uint64_t near_edge = 0;
   uint64_t id_mismatches = 0;           // samples whose triangle ids differ
   uint64_t id_mismatches_off_edge = 0;  // of those, farther than the tie distance from an edge
   uint64_t depth_ties = 0;            // of the off-edge ones: both at one depth, or on a clip plane
+  uint64_t coplanar_ties = 0;         // of the depth ties: both triangles in one plane (duplicates)
+  uint64_t crossing_ties = 0;         // of the depth ties: the two surfaces cross near the sample
   uint64_t unexplained = 0;           // off-edge and no depth tie: a bug in one of the loops
   std::string first_unexplained;      // where the first one is, for the failure message
   uint64_t depth_compared = 0;        // samples that see the same triangle in both frames
@@ -50,9 +66,11 @@ struct FrameComparison {
 // mismatch within `tie_distance_pixels` of an edge of either candidate triangle is an edge
 // tie; one where both candidates lie at the same depth within 1e-5, or cross within
 // `tie_distance_pixels` of the sample (surfaces_cross_near), or one lies on the near or far
-// plane, is a depth tie. Anything else is unexplained.
+// plane, is a depth tie, and a coplanar tie too where the two triangles' planes coincide
+// (still at one depth a pixel away along both axes). Anything else is unexplained.
 FrameComparison compare_frames(const Frame& a, const Frame& b, const Scene& scene,
-                               const Camera& camera, double tie_distance_pixels = 1.0 / 128.0);
+                               const Camera& camera,
+                               double tie_distance_pixels = kTieDistancePixels);
 
 // The picture of where and why two frames disagree: the reference's resolved colour dimmed to
 // grey, and each pixel that is not PixelAgreement::Agree in its kind's colour.

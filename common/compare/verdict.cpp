@@ -14,6 +14,9 @@ namespace rvr {
 
 namespace {
 
+// What the default mismatch limit is, in messages and JSON.
+constexpr const char* kNearEdgeLimitName = "share within reach of an edge";
+
 // "12.3": three significant digits, as the report shows percents.
 std::string percent_text(double percent) {
   std::ostringstream s;
@@ -48,18 +51,27 @@ nlohmann::json Thresholds::to_json() const {
           {"allowfailures", allow_failures},
           {"warn", warn},
           {"warnpercent", warn_percent},
-          {"max_mismatch_percent", max_mismatch_percent},
+          {"max_mismatch_percent", max_mismatch_percent ? nlohmann::json(*max_mismatch_percent)
+                                                        : nlohmann::json(kNearEdgeLimitName)},
           {"max_unexplained", max_unexplained},
           {"depth_tolerance", depth_tolerance}};
 }
 
 double VerdictFigures::mismatch_percent() const {
-  return percent_of(id_mismatches, covered_samples);
+  return percent_of(judged_mismatches(), covered_samples);
+}
+
+double VerdictFigures::near_edge_percent() const {
+  return percent_of(near_edge_samples, covered_samples);
 }
 
 nlohmann::json VerdictFigures::to_json() const {
   return {{"covered_samples", covered_samples},
+          {"near_edge_samples", near_edge_samples},
+          {"near_edge_percent", near_edge_percent()},
           {"id_mismatches", id_mismatches},
+          {"coplanar_ties", coplanar_ties},
+          {"crossing_ties", crossing_ties},
           {"mismatch_percent", mismatch_percent()},
           {"unexplained", unexplained},
           {"pixels_judged", pixels_judged},
@@ -74,7 +86,10 @@ VerdictFigures verdict_figures(const FrameComparison& c, const Thresholds& t) {
   assert(c.pixel_agreement.size() == c.pixel_difference.size());
   VerdictFigures f;
   f.covered_samples = c.covered;
+  f.near_edge_samples = c.near_edge;
   f.id_mismatches = c.id_mismatches;
+  f.coplanar_ties = c.coplanar_ties;
+  f.crossing_ties = c.crossing_ties;
   f.unexplained = c.unexplained;
   f.first_unexplained = c.first_unexplained;
   f.depth_compared = c.depth_compared;
@@ -106,14 +121,27 @@ nlohmann::json Verdict::to_json() const {
   return {{"level", std::string(to_string(level))},
           {"reason", reason},
           {"thresholds", thresholds.to_json()},
+          {"mismatch_limit_percent", mismatch_limit_percent},
           {"figures", figures.to_json()}};
 }
 
 Verdict judge(const VerdictFigures& f, const Thresholds& t) {
-  Verdict v{VerdictLevel::Pass, "", t, f};
-  const std::string mismatches = percent_text(f.mismatch_percent()) +
-                                 "% of covered samples see another triangle (limit " +
-                                 number_text(t.max_mismatch_percent) + "%)";
+  // The mismatch limit: the one given, or the share within reach of an edge, whose count is
+  // compared itself (no rounding of a percent between them).
+  const double limit = t.max_mismatch_percent.value_or(f.near_edge_percent());
+  const bool over_limit =
+      t.max_mismatch_percent
+          ? over_percent(f.judged_mismatches(), f.covered_samples, *t.max_mismatch_percent)
+          : f.judged_mismatches() > f.near_edge_samples;
+  Verdict v{VerdictLevel::Pass, "", t, f, limit};
+  std::string aside;
+  if (f.coplanar_ties) aside = std::to_string(f.coplanar_ties) + " coplanar";
+  if (f.crossing_ties)
+    aside += (aside.empty() ? "" : " and ") + std::to_string(f.crossing_ties) + " crossing";
+  const std::string mismatches =
+      percent_text(f.mismatch_percent()) + "% of covered samples see another triangle" +
+      (aside.empty() ? "" : ", " + aside + " ties aside") + " (limit " + percent_text(limit) + "%" +
+      (t.max_mismatch_percent ? "" : std::string(", the ") + kNearEdgeLimitName) + ")";
   auto pixels_over = [&](uint64_t n, double limit) {
     return std::to_string(n) + " of " + std::to_string(f.pixels_judged) + " pixels (" +
            percent_text(percent_of(n, f.pixels_judged)) + "%) differ by more than " +
@@ -129,7 +157,7 @@ Verdict judge(const VerdictFigures& f, const Thresholds& t) {
     if (!f.first_unexplained.empty()) v.reason += "; the first: " + f.first_unexplained;
     return v;
   }
-  if (over_percent(f.id_mismatches, f.covered_samples, t.max_mismatch_percent)) {
+  if (over_limit) {
     v.level = VerdictLevel::Fail;
     v.reason = mismatches;
     return v;

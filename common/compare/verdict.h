@@ -3,7 +3,14 @@
 // on colour.
 //
 // Visibility is judged on samples: the share of covered samples whose triangle ids differ, and
-// the count of those that no edge or depth tie explains (common/compare/compare.h).
+// the count of those that no edge or depth tie explains (common/compare/compare.h). The share
+// leaves out the depth ties of coplanar triangles (where no single image is right) and of
+// crossing ones (along their line of intersection, which the depth rule explains as the edge
+// rule explains an edge), and its limit is by default the share of covered samples within
+// the tie distance of an edge (FrameComparison::near_edge): as many samples as edge ties can
+// give to another triangle, measured on the frames judged, so that a scene of large triangles
+// is held to few ties and one that lines its edges up with samples (a cube split on its
+// diagonals) is not failed for ties that the rules explain.
 //
 // Colour is judged as OpenImageIO's idiff judges it, with its names and meaning, on the pixels
 // where visibility agrees (every sample sees the same triangle, or nothing, in both frames):
@@ -24,6 +31,7 @@
 #include <cstdint>
 #include <limits>
 #include <nlohmann/json_fwd.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -44,8 +52,10 @@ struct Thresholds {
   double warn = 0.004;          // a pixel warns where a channel differs by more (just over 1/255)
   double warn_percent = 0.0;    // the comparison warns only above this percent of warning pixels
   // Visibility.
-  double max_mismatch_percent = 0.5;  // of covered samples that may see another triangle
-  uint64_t max_unexplained = 0;       // mismatches that no edge or depth tie explains
+  // Of covered samples that may see another triangle; nullopt: the share within reach of an
+  // edge, measured (above).
+  std::optional<double> max_mismatch_percent;
+  uint64_t max_unexplained = 0;  // mismatches that no edge or depth tie explains
   // Depth, relative. A rasterizer's depth is that of its triangle with the vertices snapped
   // to the sub-pixel grid: where a surface is seen at a grazing angle, depth changes fast
   // across the image, and a shift of 1/512 pixel moves it by a few parts in a thousand. A
@@ -58,9 +68,12 @@ struct Thresholds {
 
 // What the thresholds judge. Which pixels fail or warn depends on Thresholds::fail and ::warn.
 struct VerdictFigures {
-  uint64_t covered_samples = 0;  // samples where either frame hit something
-  uint64_t id_mismatches = 0;    // of those, samples whose triangle ids differ
-  uint64_t unexplained = 0;      // of those, mismatches no tie explains
+  uint64_t covered_samples = 0;    // samples where either frame hit something
+  uint64_t near_edge_samples = 0;  // of those, within the tie distance of an edge
+  uint64_t id_mismatches = 0;      // of those, samples whose triangle ids differ
+  uint64_t coplanar_ties = 0;      // of the mismatches, depth ties of triangles in one plane
+  uint64_t crossing_ties = 0;      // and of triangles that cross near the sample
+  uint64_t unexplained = 0;        // of those, mismatches no tie explains
   std::string first_unexplained;
   uint64_t depth_compared = 0;        // samples that see the same triangle in both
   double max_depth_difference = 0.0;  // of those, the largest relative depth difference
@@ -70,7 +83,11 @@ struct VerdictFigures {
   uint64_t pixels_warning = 0;  // of those, differing by more than `warn`
   double max_difference = 0.0;  // the largest channel difference among them, in [0, 1]
 
-  double mismatch_percent() const;  // of covered samples; 0 when none is covered
+  // The mismatches but coplanar and crossing ties, and their percent of covered samples (0 when
+  // none is covered).
+  uint64_t judged_mismatches() const { return id_mismatches - coplanar_ties - crossing_ties; }
+  double mismatch_percent() const;
+  double near_edge_percent() const;  // of covered samples
   nlohmann::json to_json() const;
 };
 
@@ -84,6 +101,7 @@ struct Verdict {
   std::string reason;  // the figure that decided it, with its limit
   Thresholds thresholds;
   VerdictFigures figures;
+  double mismatch_limit_percent = 0.0;  // the limit the mismatch percent was held to
 
   std::string line() const;  // "FAIL: 12.3% of covered samples see another triangle (limit 0.5%)"
   nlohmann::json to_json() const;  // level, reason, thresholds and figures

@@ -34,8 +34,41 @@ VerdictLevel level(const VerdictFigures& f, const Thresholds& t) { return judge(
 TEST(Verdict, AgreeingFramesPassUnderTheDefaults) {
   const Verdict v = judge(agreeing(), Thresholds{});
   EXPECT_EQ(v.level, VerdictLevel::Pass);
-  EXPECT_EQ(v.line().rfind("PASS: 0% of covered samples see another triangle (limit 0.5%)", 0), 0u)
+  EXPECT_EQ(v.line().rfind("PASS: 0% of covered samples see another triangle (limit 0%, the "
+                           "share within reach of an edge)",
+                           0),
+            0u)
       << v.line();
+}
+
+// By default the mismatches may be as many as the covered samples within the tie distance of
+// an edge (measured), the coplanar and crossing depth ties aside; a given limit replaces it.
+TEST(Verdict, DefaultMismatchLimitIsTheShareNearAnEdge) {
+  Thresholds t = lenient();
+  t.max_mismatch_percent.reset();
+  VerdictFigures f = agreeing();
+  f.near_edge_samples = 3;
+  f.id_mismatches = 3;  // 1.5%, as many as may tie on an edge
+  EXPECT_EQ(level(f, t), VerdictLevel::Pass);
+  f.id_mismatches = 4;
+  Verdict v = judge(f, t);
+  EXPECT_EQ(v.level, VerdictLevel::Fail);
+  EXPECT_EQ(v.reason,
+            "2% of covered samples see another triangle (limit 1.5%, the share within reach of "
+            "an edge)");
+  EXPECT_EQ(v.mismatch_limit_percent, 1.5);
+  f.id_mismatches = 150;  // 147 of them depth ties of triangles in one plane or crossing
+  f.coplanar_ties = 140;
+  f.crossing_ties = 7;
+  v = judge(f, t);
+  EXPECT_EQ(v.level, VerdictLevel::Pass) << v.line();
+  EXPECT_EQ(v.reason.rfind("1.5% of covered samples see another triangle, 140 coplanar and 7 "
+                           "crossing ties aside (limit 1.5%, the share within reach of an edge)",
+                           0),
+            0u)
+      << v.reason;
+  t.max_mismatch_percent = 1.0;
+  EXPECT_EQ(level(f, t), VerdictLevel::Fail);
 }
 
 TEST(Verdict, MaxUnexplainedDecides) {
@@ -187,7 +220,9 @@ TEST(Verdict, FailOutranksWarnAndVisibilityOutranksColour) {
   f.id_mismatches = 100;
   v = judge(f, t);
   EXPECT_EQ(v.level, VerdictLevel::Fail);
-  EXPECT_EQ(v.reason, "50% of covered samples see another triangle (limit 0.5%)");
+  EXPECT_EQ(v.reason,
+            "50% of covered samples see another triangle (limit 0%, the share within reach of an "
+            "edge)");
 }
 
 TEST(Verdict, WorstOfSeveralIsTheFirstWorst) {
@@ -203,12 +238,17 @@ TEST(Verdict, WorstOfSeveralIsTheFirstWorst) {
 TEST(Verdict, JsonHoldsLevelReasonThresholdsAndFigures) {
   VerdictFigures f = agreeing();
   f.id_mismatches = 100;
+  f.near_edge_samples = 2;
   const nlohmann::json j = judge(f, Thresholds{}).to_json();
   EXPECT_EQ(j["level"], "FAIL");
-  EXPECT_EQ(j["reason"], "50% of covered samples see another triangle (limit 0.5%)");
+  EXPECT_EQ(j["reason"],
+            "50% of covered samples see another triangle (limit 1%, the share within reach of an "
+            "edge)");
   EXPECT_EQ(j["thresholds"]["fail"], 0.008);
   EXPECT_EQ(j["thresholds"]["hardfail"], "inf");
-  EXPECT_EQ(j["thresholds"]["max_mismatch_percent"], 0.5);
+  EXPECT_EQ(j["thresholds"]["max_mismatch_percent"], "share within reach of an edge");
+  EXPECT_EQ(j["mismatch_limit_percent"], 1.0);
+  EXPECT_EQ(j["figures"]["near_edge_samples"], 2);
   EXPECT_EQ(j["figures"]["id_mismatches"], 100);
   EXPECT_EQ(j["figures"]["mismatch_percent"], 50.0);
 }

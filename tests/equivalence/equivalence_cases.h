@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/compare/compare.h"
 #include "common/compare/verdict.h"
 #include "common/frame/frame.h"
 #include "common/scene/scene.h"
@@ -23,10 +24,10 @@ struct SceneCase {
 
 // Every built-in generator, the bunny and the Cornell box, each at a size where its
 // triangles cover enough samples for the 0.5%: a rasterizer's snapping moves every
-// edge within a band of fixed width (kSnapReachPixels), so the share of covered samples that
-// may change hands falls as triangles grow in pixels. At 128x96 the bunny's triangles are
-// about a pixel each and up to 1.21% of a view's covered samples tied; the generators at
-// their parameters below came to 0.58%.
+// edge within a band of fixed width (kSnapReachPixels, common/compare/compare.h), so the share of
+// covered samples that may change hands falls as triangles grow in pixels. At 128x96 the bunny's
+// triangles are about a pixel each and up to 1.21% of a view's covered samples tied; the generators
+// at their parameters below came to 0.58%.
 std::vector<SceneCase> scene_cases();
 // "gen:stack at 256x192", for the test names' parameters
 void PrintTo(const SceneCase& scene_case, std::ostream* out);
@@ -51,11 +52,6 @@ std::vector<View> views_of(const Scene& scene, int width, int height, int random
 // below it the few covered samples are mostly silhouette, where every sample is near an
 // edge, and the percent says nothing (its unexplained mismatches are still judged).
 inline constexpr double kMinCoveredShareForPercent = 0.05;
-
-// How far snapping to 1/256 pixel moves an edge at most: each end by 1/512 pixel per axis,
-// so sqrt(2) / 512 pixel. A sample nearer its triangle's edge than this may be covered by
-// the snapped triangle and not by the exact one, or the other way round.
-inline constexpr double kSnapReachPixels = 1.4142135623730951 / 512.0;
 
 // A view a pair holds to another mismatch percent than its contract's, for a reason that is
 // no bug, with the figure that needs it (the suite fails an exception the view no longer

@@ -129,7 +129,7 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
       if (excepted) {
         EXPECT_GT(c.id_mismatches, pair.mismatch_count_floor) << where << ": a stale exception";
         EXPECT_GT(100.0 * double(c.id_mismatches),
-                  thresholds.max_mismatch_percent * double(c.covered))
+                  thresholds.max_mismatch_percent.value_or(100.0) * double(c.covered))
             << where << ": a stale exception, the view keeps the contract's percent";
         thresholds.max_mismatch_percent = exception->max_mismatch_percent;
         std::printf(
@@ -137,7 +137,7 @@ TEST_P(Equivalence, EveryPairKeepsItsContractOnEveryView) {
             (unsigned long long)c.id_mismatches, (unsigned long long)c.covered,
             100.0 * double(c.id_mismatches) / double(c.covered), exception->max_mismatch_percent);
       }
-      const double limit = thresholds.max_mismatch_percent;
+      const double limit = thresholds.max_mismatch_percent.value_or(100.0);
       // with a count floor, or no mismatch allowed at all, every view is judged, and one
       // within the floor passes
       const bool percent_judged =
