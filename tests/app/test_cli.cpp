@@ -83,10 +83,11 @@ TEST(Cli, RenderOverTheMemoryBudgetIsRefusedBeforeWork) {
 TEST(Cli, HugeRenderIsRefusedByTheDefaultBudget) {
   RenderSettings settings;
   settings.width = settings.height = 16384;
-  const uint64_t estimate = all_renderers()
-                                .create("raycast:embree")
-                                ->estimate_memory(100'000'000, 300'000'000, settings)
-                                .total();
+  const uint64_t estimate =
+      all_renderers()
+          .create("raycast:embree")
+          ->estimate_memory(in_memory_scene({100'000'000, 300'000'000}), settings)
+          .total();
   if (estimate <= default_memory_budget())
     GTEST_SKIP() << "this machine's default budget (" << memory_size_text(default_memory_budget())
                  << ") holds the render's " << memory_size_text(estimate);
@@ -287,7 +288,7 @@ TEST(Cli, CompareWritesImagesAReportAndAPassingVerdict) {
   EXPECT_EQ(report["verdict"]["comparison"], "raycast:embree vs raster:tiled");
   EXPECT_EQ(cmp["verdict"]["level"], "PASS");
   EXPECT_EQ(cmp["verdict"]["thresholds"]["fail"], 0.008);
-  EXPECT_EQ(cmp["verdict"]["thresholds"]["max_mismatch_percent"], 0.5);
+  EXPECT_EQ(cmp["verdict"]["thresholds"]["max_mismatch_percent"], "share within reach of an edge");
   EXPECT_GT(cmp["verdict"]["figures"]["pixels_judged"].get<int>(), 0);
   std::ifstream md_in(dir.path("out/report.md"));
   const std::string md((std::istreambuf_iterator<char>(md_in)), {});

@@ -25,6 +25,9 @@ struct ErrorCase {
   // An rvr command run first, for files a case cannot write as text (images); what it
   // writes counts as the case's own.
   std::string prepare = {};
+  // Files of zero bytes written into DIR first, each of its size, sparse (truncate): large
+  // files that take no room on disk.
+  std::vector<std::pair<std::string, uint64_t>> sparse_files = {};
 };
 
 // x.png, and i.exr of triangle ids, as rvr render writes them.
@@ -482,6 +485,13 @@ const std::vector<ErrorCase>& cases() {
        "viz mismatch DIR --out DIR/x.png",
        1,
        "raycast_embree.png: missing"},
+      {"an OBJ larger than the memory budget (read, it would not fit)",
+       {},
+       "render DIR/big.obj --max-memory 1G" + out,
+       1,
+       "big.obj: the file is 2.0 GiB, more than the memory budget of 1.0 GiB (--max-memory)",
+       "",
+       {{"big.obj", uint64_t(2) << 30}}},
   };
   return all;
 }
@@ -503,6 +513,8 @@ std::string replace_all(std::string text, const std::string& from, const std::st
 Answer run_case(const ErrorCase& c) {
   testing::TempFolder dir;
   for (const auto& [name, text] : c.files) dir.write(name, text);
+  for (const auto& [name, bytes] : c.sparse_files)
+    std::filesystem::resize_file(dir.write(name, ""), bytes);
   const std::string root = dir.path("");
   const std::string folder = root.substr(0, root.size() - 1);  // without the trailing '/'
   if (!c.prepare.empty()) {
