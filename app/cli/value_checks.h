@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The checks of one option's value that every subcommand shares, as CLI11 validators: a value
 // they refuse is a misused command line (exit 2, app/cli/exit_codes.h), with one message for

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // What an image file holds, in words, for an error that names what a file is beside what was
 // expected: "3 uint8 channels (R, G, B) in a PNG".

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "common/scene/file_size_limit.h"
 
 #include <filesystem>

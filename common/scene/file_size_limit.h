@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // The memory budget applied to reading: a scene or model file is read, and its text checked,
 // as it streams by, but the mesh it builds grows with it (and a UTF-16 file is decoded whole),

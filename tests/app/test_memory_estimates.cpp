@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every renderer's memory estimate (Renderer::estimate_memory) against the peak its ledger
 // books in a real render, in memory and streamed (where the renderer streams), on every
 // generator at three sizes: never below the peak (the budget would let a render through that

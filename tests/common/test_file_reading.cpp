@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading a model file as it streams by: a file that is not text fails at its first bad byte
 // without being read whole, and a file larger than the load's limit (the memory budget, from
 // the command) is refused by its size before a byte of it is read. The large files are

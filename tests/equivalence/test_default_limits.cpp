@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr compare's default limits on a scene that lines its edges up with samples: a cube as
 // exporters write it (each quad split on a diagonal), whose diagonals run through rows of
 // sample positions, and the same cube with every face twice (coplanar duplicates). Every
