@@ -1,15 +1,19 @@
 // rvr viz lines: the lecture's three line algorithms (raster/lines.h) side by side on a star
 // of 16 lines, two through each of the eight octants, each pixel enlarged, the ideal line
 // drawn over it, and below each panel what the algorithm cost: pixels, gaps, its worst
-// distance from the ideal line, and its arithmetic, floating-point against integer.
+// distance from the ideal line, and its arithmetic (multiplies, additions, comparisons and
+// roundings, counted as the algorithm runs: app/viz/counted_number.h), floating point or
+// integer; a panel that draws the pixels of an earlier one says so.
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <ostream>
 
 #include "app/cli/exit_codes.h"
 #include "app/viz/chart.h"
+#include "app/viz/counted_number.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
@@ -22,7 +26,7 @@ namespace {
 
 constexpr int kMargin = 12;
 constexpr int kLinesInStar = 16;
-constexpr int kStatsHeight = 5 * kCellHeight + 8;
+constexpr int kStatsHeight = 9 * kCellHeight + 8;
 
 // The star's end points: 16 directions, at 22.5 degrees apart starting half a step above the
 // x axis, so that no line lies on an octant boundary and each octant holds two.
@@ -36,34 +40,6 @@ std::vector<glm::ivec2> star_ends(glm::ivec2 centre, int radius) {
   return ends;
 }
 
-// The arithmetic in each algorithm's loop (raster/lines.h), per line of major length `major`
-// and minor length `minor` (pixels along and across): setup plus per step. Integer counts
-// leave out the loop counter, which all three have.
-struct Operations {
-  uint64_t floating = 0;  // +, *, / and rounding of doubles
-  uint64_t integer = 0;   // +, -, compares of ints (beyond the loop counter)
-};
-Operations count_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b) {
-  const int dx = std::abs(b.x - a.x), dy = std::abs(b.y - a.y);
-  const uint64_t major = uint64_t(std::max(dx, dy)), minor = uint64_t(std::min(dx, dy));
-  switch (algorithm) {
-    case LineAlgorithm::Naive:
-      // slope = dy / dx once; per column y0 + slope * (x - x0), rounded: add, mul, sub, round.
-      // A vertical line walks y: no floating point. Steps: one per column, dx + 1.
-      if (dx == 0) return {0, 0};
-      return {1 + 4 * (uint64_t(dx) + 1), 0};
-    case LineAlgorithm::Dda:
-      // two divisions once; per step x0 + step_x * i and y0 + step_y * i, each rounded.
-      return {2 + 6 * (major + 1), 0};
-    case LineAlgorithm::Bresenham:
-      // setup: dx, dy, 2 dy - dx; per step: compare error, add 2 dy; on a minor step: add
-      // step_y, subtract 2 dx.
-      return {0, 4 + 2 * (major + 1) + 2 * minor};
-    case LineAlgorithm::None: break;
-  }
-  return {};
-}
-
 // Distance of pixel centre p from the infinite line through a and b, in pixels.
 double distance_to_line(glm::ivec2 p, glm::ivec2 a, glm::ivec2 b) {
   const glm::dvec2 d(b - a), v(p - a);
@@ -71,18 +47,34 @@ double distance_to_line(glm::ivec2 p, glm::ivec2 a, glm::ivec2 b) {
   return length == 0.0 ? std::hypot(v.x, v.y) : std::fabs(d.x * v.y - d.y * v.x) / length;
 }
 
+bool row_major(glm::ivec2 u, glm::ivec2 v) { return u.y != v.y ? u.y < v.y : u.x < v.x; }
+
 struct Panel {
   LineAlgorithm algorithm;
-  const char* name;
+  const char* name;  // its title, with the arithmetic it does
+  const char* short_name;
+  const char* number;  // what its arithmetic is done in
   Rgb color;
 };
 constexpr std::array<Panel, 3> kPanels = {{
-    {LineAlgorithm::Naive, "naive: y = y0 + m (x - x0)", {90, 160, 250}},
-    {LineAlgorithm::Dda, "DDA: float steps", {90, 220, 140}},
-    {LineAlgorithm::Bresenham, "Bresenham: integer error", {250, 170, 60}},
+    {LineAlgorithm::Naive, "naive: y = y0 + m (x - x0)", "naive", "floating point", {90, 160, 250}},
+    {LineAlgorithm::Dda, "DDA: y += m", "DDA", "floating point", {90, 220, 140}},
+    {LineAlgorithm::Bresenham, "Bresenham: integer error", "Bresenham", "integers", {250, 170, 60}},
 }};
 
 }  // namespace
+
+OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b) {
+  operation_counts() = {};
+  auto nowhere = [](int, int) {};
+  switch (algorithm) {
+    case LineAlgorithm::Naive: raster::draw_line_naive<Counted<double>>(a, b, nowhere); break;
+    case LineAlgorithm::Dda: raster::draw_line_dda<Counted<double>>(a, b, nowhere); break;
+    case LineAlgorithm::Bresenham: raster::draw_line_bresenham<Counted<int>>(a, b, nowhere); break;
+    case LineAlgorithm::None: break;
+  }
+  return operation_counts();
+}
 
 int run_lines(const LinesCommand& c, std::ostream& log) {
   if (c.radius < 2 || c.radius > 64)
@@ -100,10 +92,12 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
   Canvas canvas(width, top + panel + kMargin + kStatsHeight);
   const glm::ivec2 centre(c.radius, c.radius);
   const std::vector<glm::ivec2> ends = star_ends(centre, c.radius);
-  draw_title(
-      canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
-      "pixels enlarged " + std::to_string(c.zoom) + "x; red: the ideal line between pixel centres");
+  draw_title(canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
+             "pixels enlarged " + std::to_string(c.zoom) +
+                 "x; red: the ideal line between pixel centres; operations counted as each runs, "
+                 "loop counter aside");
 
+  std::array<std::vector<glm::ivec2>, kPanels.size()> drawn_by;  // each panel's pixels, sorted
   for (size_t k = 0; k < kPanels.size(); ++k) {
     const Panel& p = kPanels[k];
     const int x0 = kMargin + int(k) * panel_step, y0 = top;
@@ -117,9 +111,10 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
     // Step 2: every line's pixels, and what they cost.
     uint64_t pixels = 0, gaps = 0;
     double worst = 0.0;
-    Operations total;
+    OperationCounts total;
     for (const glm::ivec2 end : ends) {
       const std::vector<glm::ivec2> drawn = raster::line_pixels(p.algorithm, centre, end);
+      drawn_by[k].insert(drawn_by[k].end(), drawn.begin(), drawn.end());
       pixels += drawn.size();
       // a connected line has one pixel per step of its major axis
       const uint64_t needed =
@@ -130,9 +125,21 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
         canvas.fill_rect(x0 + q.x * c.zoom + 1, y0 + q.y * c.zoom + 1, c.zoom - 1, c.zoom - 1,
                          p.color);
       }
-      const Operations o = count_operations(p.algorithm, centre, end);
-      total.floating += o.floating;
-      total.integer += o.integer;
+      total += count_line_operations(p.algorithm, centre, end);
+    }
+    std::sort(drawn_by[k].begin(), drawn_by[k].end(), row_major);
+    // beside an earlier panel of as many pixels: the same, or where they differ (DDA and
+    // Bresenham only where a line passes exactly half-way between two pixels, and each
+    // breaks the tie its own way: tests/raster/test_lines.cpp)
+    std::string same;
+    for (size_t j = 0; j < k && same.empty(); ++j) {
+      if (drawn_by[j].size() != drawn_by[k].size()) continue;
+      std::vector<glm::ivec2> only_here;
+      std::set_difference(drawn_by[k].begin(), drawn_by[k].end(), drawn_by[j].begin(),
+                          drawn_by[j].end(), std::back_inserter(only_here), row_major);
+      same = only_here.empty() ? std::string("same pixels as ") + kPanels[j].short_name
+                               : std::to_string(only_here.size()) + " pixels differ from " +
+                                     kPanels[j].short_name + "'s (half-way ties)";
     }
     // Step 3: the ideal lines, centre to centre.
     const int half = c.zoom / 2;
@@ -142,13 +149,17 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
     // Step 4: the counts.
     char worst_text[32];
     std::snprintf(worst_text, sizeof worst_text, "%.2f", worst);
-    const std::string stats = "pixels " + std::to_string(pixels) + ", gaps " +
-                              std::to_string(gaps) + "\nworst distance " + worst_text +
-                              " px\nfloat ops " + std::to_string(total.floating) + "\nint ops   " +
-                              std::to_string(total.integer);
-    draw_text(canvas, x0, y0 + panel + kMargin, stats, kWhite);
-    log << p.name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
-        << " px, " << total.floating << " float ops, " << total.integer << " int ops\n";
+    const std::string stats =
+        "pixels " + std::to_string(pixels) + ", gaps " + std::to_string(gaps) +
+        "\nworst distance " + worst_text + " px\n" + p.number + ":\n multiplies  " +
+        std::to_string(total.multiplies) + "\n additions   " + std::to_string(total.additions) +
+        "\n comparisons " + std::to_string(total.comparisons) + "\n roundings   " +
+        std::to_string(total.roundings) + (same.empty() ? "" : "\n" + same);
+    draw_text(canvas, x0, y0 + panel + kMargin, stats, same.empty() ? kWhite : kYellow);
+    log << p.short_name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
+        << " px; " << p.number << ": " << total.multiplies << " multiplies, " << total.additions
+        << " additions, " << total.comparisons << " comparisons, " << total.roundings
+        << " roundings" << (same.empty() ? "" : "; " + same) << "\n";
   }
   canvas.write(c.out);
   log << "wrote " << c.out << "\n";

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viz/counted_number.h"
 #include "common/render/renderer.h"
 #include "common/view/camera.h"
 #include "raycast/grid.h"
@@ -34,6 +35,8 @@ struct LinesCommand {
   int radius = 12;  // the star's lines reach this far from the centre, in pixels
   int zoom = 10;    // canvas pixels per line pixel
 };
+// The operations one line costs an algorithm of raster/lines.h, counted as it runs.
+OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b);
 int run_lines(const LinesCommand& command, std::ostream& log);
 
 struct OrderCommand {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <random>
 #include <set>
 #include <utility>
@@ -88,6 +89,46 @@ TEST(Dda, OnePixelPerMajorStepWithBothEndpoints) {
     EXPECT_EQ(p.back(), b);
     for (auto q : p) EXPECT_LE(minor_axis_error(a, b, q), 0.5 + 1e-9);
   }
+}
+
+// The ideal line's minor coordinate at major coordinate m lies exactly half-way between two
+// pixels: there DDA's rounding (halves away from zero, after adding the slope m times) and
+// Bresenham's error test (a tie keeps the row) may choose either neighbour.
+bool exactly_halfway(glm::ivec2 a, glm::ivec2 b, int m) {
+  const bool x_major = std::abs(b.x - a.x) >= std::abs(b.y - a.y);
+  const int64_t major = x_major ? b.x - a.x : b.y - a.y, minor = x_major ? b.y - a.y : b.x - a.x;
+  const int64_t along = m - (x_major ? a.x : a.y);
+  // minor * along / major has fraction 1/2: 2 * minor * along / major is an odd integer
+  const int64_t twice = 2 * minor * along;
+  return twice % major == 0 && (twice / major) % 2 != 0;
+}
+
+TEST(Dda, DrawsBresenhamsPixelsExceptWhereTheLineIsExactlyHalfway) {
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> coord(-60, 60);
+  int halfway = 0;  // pixels where the line is exactly half-way: where the two may differ
+  for (int i = 0; i < 2000; ++i) {
+    const glm::ivec2 a{coord(rng), coord(rng)}, b{coord(rng), coord(rng)};
+    const bool x_major = std::abs(b.x - a.x) >= std::abs(b.y - a.y);
+    std::map<int, int> dda, bresenham;  // major coordinate -> minor
+    for (auto p : line_pixels(LineAlgorithm::Dda, a, b))
+      dda[x_major ? p.x : p.y] = x_major ? p.y : p.x;
+    for (auto p : line_pixels(LineAlgorithm::Bresenham, a, b))
+      bresenham[x_major ? p.x : p.y] = x_major ? p.y : p.x;
+    ASSERT_EQ(dda.size(), bresenham.size());
+    for (const auto& [m, minor] : dda) {
+      ASSERT_TRUE(bresenham.count(m));
+      halfway += exactly_halfway(a, b, m);
+      if (bresenham[m] == minor) continue;
+      EXPECT_TRUE(exactly_halfway(a, b, m))
+          << "(" << a.x << "," << a.y << ") -> (" << b.x << "," << b.y << ") at " << m;
+      EXPECT_EQ(std::abs(bresenham[m] - minor), 1);
+    }
+  }
+  EXPECT_GT(halfway, 100) << "the segments include lines that pass exactly half-way";
+  // a segment that never passes half-way: the same pixels
+  EXPECT_EQ(as_set(line_pixels(LineAlgorithm::Dda, {0, 0}, {7, 3})),
+            as_set(line_pixels(LineAlgorithm::Bresenham, {0, 0}, {7, 3})));
 }
 
 // The lecture's point: one pixel per column leaves gaps on steep lines.

@@ -59,6 +59,55 @@ TEST(ClipFigures, PiecesOfTrianglesCutByTheNearPlane) {
   EXPECT_EQ(c.outside_view, 0u);
 }
 
+// The operations are counted as the algorithms run (app/viz/counted_number.h): a line twice
+// as long shows what each step costs, and the setup cancels out.
+OperationCounts per_step(LineAlgorithm algorithm, glm::ivec2 direction) {
+  const OperationCounts one = count_line_operations(algorithm, {0, 0}, direction);
+  const OperationCounts two = count_line_operations(algorithm, {0, 0}, 2 * direction);
+  const int steps = std::max(std::abs(direction.x), std::abs(direction.y));
+  EXPECT_EQ((two.total() - one.total()) % uint64_t(steps), 0u);
+  return {(two.multiplies - one.multiplies) / uint64_t(steps),
+          (two.additions - one.additions) / uint64_t(steps),
+          (two.comparisons - one.comparisons) / uint64_t(steps),
+          (two.roundings - one.roundings) / uint64_t(steps)};
+}
+
+TEST(LineFigures, DdaAddsTheSlopeOnceAStepWithNoMultiply) {
+  for (const glm::ivec2 d : {glm::ivec2(10, 3), glm::ivec2(-4, 9), glm::ivec2(7, -7)}) {
+    const OperationCounts dda = per_step(LineAlgorithm::Dda, d);
+    EXPECT_EQ(dda.multiplies, 0u) << "y += m: no multiply in the loop";
+    EXPECT_EQ(dda.additions, 1u);
+    EXPECT_EQ(dda.roundings, 1u);
+    EXPECT_EQ(count_line_operations(LineAlgorithm::Dda, {0, 0}, d).multiplies, 1u)
+        << "one division, the slope, per line";
+  }
+  const OperationCounts naive = per_step(LineAlgorithm::Naive, {10, 3});
+  EXPECT_EQ(naive.multiplies, 1u) << "y0 + m (x - x0): a multiply per column";
+  EXPECT_EQ(naive.additions, 2u);
+}
+
+TEST(LineFigures, BresenhamUsesNoMultiplyNorRounding) {
+  const OperationCounts shallow = per_step(LineAlgorithm::Bresenham, {10, 0});
+  EXPECT_EQ(shallow.multiplies, 0u);
+  EXPECT_EQ(shallow.roundings, 0u);
+  EXPECT_EQ(shallow.comparisons, 1u);
+  EXPECT_EQ(shallow.additions, 1u) << "a horizontal line never steps the minor axis";
+  const OperationCounts diagonal = per_step(LineAlgorithm::Bresenham, {6, 6});
+  EXPECT_EQ(diagonal.additions, 3u) << "each step also steps y: two more additions";
+  const OperationCounts whole = count_line_operations(LineAlgorithm::Bresenham, {0, 0}, {9, 4});
+  EXPECT_EQ(whole.multiplies + whole.roundings, 0u);
+}
+
+TEST(LineFigures, DdaCostsLessThanNaiveOnTheSameLine) {
+  for (const glm::ivec2 d : {glm::ivec2(12, 2), glm::ivec2(12, 11), glm::ivec2(-9, 5)}) {
+    const OperationCounts naive = count_line_operations(LineAlgorithm::Naive, {0, 0}, d);
+    const OperationCounts dda = count_line_operations(LineAlgorithm::Dda, {0, 0}, d);
+    EXPECT_LT(dda.total(), naive.total()) << d.x << "," << d.y;
+    EXPECT_LT(dda.multiplies, naive.multiplies);
+    EXPECT_LT(dda.additions, naive.additions);
+  }
+}
+
 TEST(GridFigures, TheMarchStepsToANeighbourEachTimeAndMatchesTheHeatMap) {
   const Scene scene = load_scene("gen:sphere?tris=3000");
   RenderSettings settings;

@@ -82,7 +82,17 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   EXPECT_GT(zoomed.height, large.height);
   const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("0 float ops"), std::string::npos) << "Bresenham is integer only";
+  EXPECT_NE(r.output.find("Bresenham: 192 pixels, 0 gaps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("integers: 0 multiplies"), std::string::npos) << "Bresenham: no multiply";
+  // the star's lines pass exactly half-way between pixels in places, where DDA's rounding
+  // and Bresenham's error test break the tie each its own way; the picture says where
+  EXPECT_NE(r.output.find("roundings; 12 pixels differ from DDA's (half-way ties)"),
+            std::string::npos)
+      << r.output;
+  const CommandResult shallow = run_rvr("viz lines --radius 3 --out " + dir.path("f.png"));
+  EXPECT_NE(shallow.output.find("roundings; same pixels as DDA"), std::string::npos)
+      << "no ties on the small star's lines\n"
+      << shallow.output;
   expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
 }
 
