@@ -38,7 +38,7 @@ rvr_room(util
 target_compile_definitions(rvr_util PUBLIC GLM_FORCE_XYZW_ONLY)
 
 rvr_room(image
-  SOURCES image_file.cpp
+  SOURCES gif_file.cpp image_file.cpp
   USES util
   PRIVATE_LIBS OpenImageIO::OpenImageIO)
 

@@ -6,7 +6,10 @@
 //                  nearer triangle overwrites in a frame's step flash red.
 // Each side is the renderer's own output: ray casting's final frame revealed tile by tile,
 // rasterization rendered with the mesh's first m triangles for each frame's m (the state of
-// its buffers after m triangles, whatever order its tiles draw them in).
+// its buffers after m triangles, whatever order its tiles draw them in). Each raster frame
+// counts, per sample, the fragments that passed its depth test (forward shading shades each
+// one: the "shaded" cost); every pass after a sample's first is an overwrite, so the count
+// since the start is the overdraw, depth_tests_passed less the samples written.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -18,6 +21,7 @@
 #include "app/viz/chart.h"
 #include "app/viz/font.h"
 #include "app/viz/views.h"
+#include "common/image/gif_file.h"
 #include "common/scene/scene_loader.h"
 #include "common/util/error.h"
 #include "common/util/output_file.h"
@@ -31,6 +35,9 @@ constexpr int kLabel = kCellHeight + 4;
 constexpr int kTile = 16;  // the ray caster's tile, as raycast:embree's
 constexpr int kMinimumWidth = 2 * 40 * kCellWidth;
 constexpr int kMaxFrames = 240;
+// The colours the legend names (and the panels' background and text), which the GIF's
+// palette keeps exactly.
+constexpr Rgb kLegendColors[] = {kRed, kYellow, kWhite, kPanel, kBlack, kDarkGrey};
 
 // The scene holding only its first `count` triangles (camera, lights and materials kept).
 Scene first_triangles(const Scene& scene, size_t count) {
@@ -77,7 +84,17 @@ void draw_buffer(Canvas& canvas, int x0, int y0, const Frame& frame, bool depth,
     }
 }
 
+// A GIF delay in centiseconds.
+int centiseconds(double seconds) { return int(std::lround(seconds * 100.0)); }
+
 }  // namespace
+
+std::vector<uint32_t> overwrites_per_sample(const Frame& frame) {
+  std::vector<uint32_t> overwrites(frame.cost.size());
+  for (size_t i = 0; i < frame.cost.size(); ++i)
+    overwrites[i] = frame.cost[i] > 1 ? frame.cost[i] - 1 : 0;
+  return overwrites;
+}
 
 std::string order_frame_path(const std::string& animation, int frame) {
   std::filesystem::path p(animation);
@@ -98,6 +115,12 @@ int run_order(const OrderCommand& c, std::ostream& log) {
                       "x" + std::to_string(c.height));
   std::vector<std::string> outputs{c.out};
   for (int i = 0; i < c.frames; ++i) outputs.push_back(order_frame_path(c.out, i));
+  if (!(c.delay >= kMinOrderDelay && c.delay <= kMaxOrderDelay))
+    throw UsageError("--delay must be " + short_count(kMinOrderDelay) + " to " +
+                     short_count(kMaxOrderDelay) + " seconds, got " + short_count(c.delay));
+  if (!(c.hold >= kMinOrderDelay && c.hold <= kMaxOrderHold))
+    throw UsageError("--hold must be " + short_count(kMinOrderDelay) + " to " +
+                     short_count(kMaxOrderHold) + " seconds, got " + short_count(c.hold));
   check_output_paths(outputs);
   const RendererRegistry registry = all_renderers();
   const auto raycaster = registry.create(c.raycaster), rasterizer = registry.create(c.rasterizer);
@@ -107,6 +130,10 @@ int run_order(const OrderCommand& c, std::ostream& log) {
   settings.height = c.height;
   settings.shading = scene.shading;
   check_render_settings(settings);
+  RenderSettings raster_settings = settings;  // forward, counting each sample's writes
+  raster_settings.deferred = false;
+  raster_settings.collect_cost = true;
+  raster_settings.cost_measure = CostMeasure::Shaded;
 
   // Step 1: ray casting's frame, final pixel by pixel; rasterization's, to find the depths.
   Stats stats;
@@ -121,22 +148,22 @@ int run_order(const OrderCommand& c, std::ostream& log) {
   const int row_y[2] = {kTitleHeight + kMargin + kLabel,
                         kTitleHeight + 2 * kMargin + 2 * kLabel + c.height};
   std::vector<Image> animation;
-  Frame previous;  // rasterization's buffers at the last frame
+  std::vector<uint32_t> previous;  // each sample's overwrites at the last frame
   uint64_t overwritten_total = 0;
   for (int f = 0; f < c.frames; ++f) {
     const double fraction = double(f + 1) / double(c.frames);
     const int tiles_done = int(std::ceil(fraction * tiles));
     const size_t drawn = size_t(std::ceil(fraction * double(triangles)));
     Stats raster_stats;
-    const Frame raster = rasterizer->render(first_triangles(scene, drawn), settings, raster_stats);
-    // a sample whose triangle changed from one to another: a nearer one overwrote it
-    auto overwritten = [&](size_t i) {
-      return f > 0 && previous.triangle[i] != kNoTriangle &&
-             previous.triangle[i] != raster.triangle[i];
-    };
-    uint64_t overwritten_now = 0;
-    for (size_t i = 0; i < raster.sample_count(); ++i) overwritten_now += overwritten(i);
-    overwritten_total += overwritten_now;
+    const Frame raster =
+        rasterizer->render(first_triangles(scene, drawn), raster_settings, raster_stats);
+    // the first m triangles draw as they did in the last frame: what this step adds to a
+    // sample's overwrites, it overwrote in this step
+    std::vector<uint32_t> overwrites = overwrites_per_sample(raster);
+    if (previous.empty()) previous.assign(overwrites.size(), 0);
+    auto overwritten = [&](size_t i) { return overwrites[i] > previous[i]; };
+    overwritten_total = 0;
+    for (const uint32_t o : overwrites) overwritten_total += o;
 
     Canvas canvas(order_view_width(c.width), order_view_height(c.height));
     draw_title(canvas,
@@ -144,7 +171,7 @@ int run_order(const OrderCommand& c, std::ostream& log) {
                    ": " + c.raycaster + " vs " + c.rasterizer,
                "ray casting: tile " + std::to_string(tiles_done) + "/" + std::to_string(tiles) +
                    "   rasterization: triangle " + std::to_string(drawn) + "/" +
-                   std::to_string(triangles) + ", overwritten " +
+                   std::to_string(triangles) + ", overwrites " +
                    short_count(double(overwritten_total)));
     auto tile_done = [&](int x, int y) { return (y / kTile) * tiles_x + x / kTile < tiles_done; };
     auto everywhere = [](int, int) { return true; };
@@ -167,18 +194,22 @@ int run_order(const OrderCommand& c, std::ostream& log) {
       }
     }
     animation.push_back(canvas.to_image());
-    previous = raster;
+    previous = std::move(overwrites);
   }
 
   // Step 3: the animation and its frames, all or none.
+  std::vector<int> delays(animation.size(), centiseconds(c.delay));
+  delays.back() = centiseconds(c.hold);
+  std::vector<glm::u8vec3> kept;
+  for (const Rgb k : kLegendColors) kept.emplace_back(k.r, k.g, k.b);
   OutputBatch files;
-  write_animation(files.add(c.out), animation, 6);
+  write_gif(files.add(c.out), animation, delays, kept);
   for (int f = 0; f < c.frames; ++f)
     write_image(files.add(order_frame_path(c.out, f)), animation[size_t(f)]);
   files.commit();
   log << "wrote " << c.out << " and " << c.frames << " frames (" << order_frame_path(c.out, 0)
       << " ...): " << tiles << " tiles, " << triangles << " triangles, " << overwritten_total
-      << " samples overwritten by nearer triangles\n";
+      << " overwrites (depth tests passed at a sample already written)\n";
   return kExitSuccess;
 }
 

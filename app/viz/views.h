@@ -39,13 +39,20 @@ struct LinesCommand {
 OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b);
 int run_lines(const LinesCommand& command, std::ostream& log);
 
+inline constexpr double kMinOrderDelay = 0.02, kMaxOrderDelay = 60.0, kMaxOrderHold = 600.0;
 struct OrderCommand {
   std::string scene;
   std::string out = "out/order.gif";  // beside it: out/order_000.png, ... one per frame
   int frames = 24;
+  double delay = 1.0;  // seconds each frame is shown, a pace to talk over
+  double hold = 5.0;   // seconds the last frame is shown
   int width = 160, height = 120;
   std::string raycaster = "raycast:embree", rasterizer = "raster:tiled";
 };
+// Per sample of a rasterizer's frame whose cost counted shaded samples under forward
+// shading (the fragments that passed its depth test): the passes after its first, which
+// overwrote it. They sum to depth_tests_passed less the samples written.
+std::vector<uint32_t> overwrites_per_sample(const Frame& frame);
 // The PNG of frame i beside the animation: "dir/order.gif" -> "dir/order_007.png".
 std::string order_frame_path(const std::string& animation, int frame);
 int order_view_width(int width);

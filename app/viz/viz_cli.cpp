@@ -85,6 +85,10 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.order_cmd->add_option("--out,-o", p.order.out, "the animation (.gif); frames beside it")
       ->capture_default_str();
   p.order_cmd->add_option("--frames", p.order.frames, "frames, 2 to 240")->capture_default_str();
+  p.order_cmd->add_option("--delay", p.order.delay, "seconds each frame is shown (0.02 to 60)")
+      ->capture_default_str();
+  p.order_cmd->add_option("--hold", p.order.hold, "seconds the last frame is shown (0.02 to 600)")
+      ->capture_default_str();
   p.order_size.add_to(*p.order_cmd, false, "160x120");
   p.order_cmd->add_option("--raycaster", p.order.raycaster, "the ray caster")
       ->capture_default_str();

@@ -70,42 +70,6 @@ void write_image(OutputFile& file, const Image& image) {
   });
 }
 
-void write_animation(OutputFile& file, const std::vector<Image>& frames, int frames_per_second) {
-  if (frames.empty()) file.fail("an animation needs at least one frame");
-  CheckedProxy proxy(file);  // outlives `out`, as in write_through_oiio
-  auto out = OIIO::ImageOutput::create(file.target());
-  if (!out) file.fail("cannot write this image format: " + OIIO::geterror());
-  if (frames.size() > 1 && !out->supports("multiimage"))
-    file.fail("this image format holds one image, not an animation (use .gif)");
-  if (out->supports("ioproxy")) out->set_ioproxy(&proxy);
-  std::vector<OIIO::ImageSpec> specs;
-  for (const Image& frame : frames) {
-    OIIO::ImageSpec spec(frame.width, frame.height, 3, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:ColorSpace", "sRGB");
-    spec.attribute("oiio:Movie", 1);
-    spec.attribute("oiio:LoopCount", 0);  // forever
-    const int rate[2] = {frames_per_second, 1};
-    spec.attribute("FramesPerSecond", OIIO::TypeRational, rate);
-    specs.push_back(spec);
-  }
-  bool ok = out->open(file.temporary(), int(specs.size()), specs.data());
-  std::vector<uint8_t> bytes;
-  for (size_t i = 0; ok && i < frames.size(); ++i) {
-    if (i > 0) ok = out->open(file.temporary(), specs[i], OIIO::ImageOutput::AppendSubimage);
-    bytes.resize(frames[i].pixels.size() * 3);
-    for (size_t p = 0; p < frames[i].pixels.size(); ++p)
-      for (int c = 0; c < 3; ++c) bytes[p * 3 + c] = linear_to_srgb8(frames[i].pixels[p][c]);
-    ok = ok && out->write_image(OIIO::TypeDesc::UINT8, bytes.data());
-  }
-  ok = out->close() && ok;
-  if (!ok || out->has_error()) {
-    const std::string reason = out->geterror();
-    file.close();
-    file.fail("cannot write animation: " + reason);
-  }
-  file.close();
-}
-
 void write_image(const std::string& path, const Image& image) {
   write_committed(path, [&](OutputFile& file) { write_image(file, image); });
 }
@@ -124,7 +88,7 @@ namespace {
 std::string first_line(const std::string& text) { return text.substr(0, text.find('\n')); }
 }  // namespace
 
-Image read_image(const std::string& path) {
+Image read_image(const std::string& path, int subimage) {
   const StderrCapture quiet;  // libpng prints its own line on a corrupt file; the error says it
   // Colour as the file stores it: OpenImageIO would multiply it by alpha (associate it), which
   // turns a texel or pixel of alpha 0 black. rvr draws no transparency, so alpha is ignored.
@@ -132,6 +96,8 @@ Image read_image(const std::string& path) {
   config.attribute("oiio:UnassociatedAlpha", 1);
   auto in = OIIO::ImageInput::open(path, &config);
   if (!in) throw_input_error(path, 0, "cannot read image: " + first_line(OIIO::geterror()));
+  if (subimage != 0 && !in->seek_subimage(subimage, 0))
+    throw_input_error(path, 0, "has no image " + std::to_string(subimage));
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.width > kMaxImageSide ||
       spec.height > kMaxImageSide)
@@ -140,7 +106,7 @@ Image read_image(const std::string& path) {
                           std::to_string(spec.height) + " is out of range");
   const int channels = spec.nchannels;
   std::vector<float> data(size_t(spec.width) * spec.height * channels);
-  if (!in->read_image(0, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
+  if (!in->read_image(subimage, 0, 0, channels, OIIO::TypeDesc::FLOAT, data.data()))
     throw_input_error(path, 0, "cannot read image: " + first_line(in->geterror()));
   // 8- and 16-bit files are sRGB-encoded; float files are linear.
   const bool encoded = !spec.format.is_floating_point();

@@ -32,16 +32,12 @@ void write_image(OutputFile& file, const Image& image);
 using ImageRowSource = std::function<void(int y, glm::vec3* pixels)>;
 void write_rows(OutputFile& file, int width, int height, const ImageRowSource& row);
 
-// Frames of one size as an animation (a GIF: one subimage per frame, looping forever, at
-// `frames_per_second`), through OpenImageIO's multi-subimage output; throws InputError when
-// the format cannot hold several images.
-void write_animation(OutputFile& file, const std::vector<Image>& frames, int frames_per_second);
-
 // Refuses, before rendering, a path whose extension no OpenImageIO writer takes; throws
 // InputError naming it.
 void check_image_format(const std::string& path);
 
-Image read_image(const std::string& path);    // linear RGB
+// Linear RGB; `subimage`: the image of that index in a file of several (an animation's frame).
+Image read_image(const std::string& path, int subimage = 0);
 int subimage_count(const std::string& path);  // images the file holds: an animation's frames
 
 uint8_t linear_to_srgb8(float linear);

@@ -5,6 +5,7 @@ rvr_add_test(rvr_common_tests
     test_culling.cpp
     test_frame.cpp
     test_generators.cpp
+    test_gif_file.cpp
     test_image_file.cpp
     test_json_scene.cpp
     test_keep_heap.cpp

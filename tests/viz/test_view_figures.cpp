@@ -108,6 +108,29 @@ TEST(LineFigures, DdaCostsLessThanNaiveOnTheSameLine) {
   }
 }
 
+// The order view's overwrites are the overdraw since the first triangle: every depth test
+// passed at a sample already written, whichever triangles wrote it.
+TEST(OrderFigures, OverwritesAreTheDepthTestsPassedBeyondEachSamplesFirst) {
+  for (const char* source : {"gen:sphere?tris=4000", "gen:stack?layers=4"}) {
+    const Scene scene = load_scene(source);
+    RenderSettings settings;
+    settings.width = 64;
+    settings.height = 48;
+    settings.collect_cost = true;
+    settings.cost_measure = CostMeasure::Shaded;
+    for (const char* rasterizer : {"raster:bbox", "raster:tiled"}) {
+      Stats stats;
+      const Frame frame = all_renderers().create(rasterizer)->render(scene, settings, stats);
+      uint64_t written = 0, overwrites = 0;
+      for (const uint32_t t : frame.triangle) written += t != kNoTriangle;
+      for (const uint32_t o : overwrites_per_sample(frame)) overwrites += o;
+      EXPECT_EQ(overwrites, stats.count(counter::kDepthTestsPassed) - written)
+          << source << " " << rasterizer;
+      EXPECT_GT(overwrites, 0u) << source << ": something is drawn over";
+    }
+  }
+}
+
 TEST(GridFigures, TheMarchStepsToANeighbourEachTimeAndMatchesTheHeatMap) {
   const Scene scene = load_scene("gen:sphere?tris=3000");
   RenderSettings settings;

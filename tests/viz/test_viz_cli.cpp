@@ -2,6 +2,10 @@
 // picture depends on the input (no constant image), and bad input is one line and exit 1.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
+
+#include "app/viz/canvas.h"
 #include "app/viz/views.h"
 #include "common/frame/frame_files.h"
 #include "tests/common/run_rvr.h"
@@ -29,9 +33,15 @@ size_t pixels_differing(const Image& a, const Image& b) {
   return n;
 }
 
-void expect_bad_input(const std::string& arguments, const std::string& named) {
+// Pixels of exactly this display colour.
+size_t pixels_of(const Image& image, viz::Rgb c) {
+  return size_t(std::count_if(image.pixels.begin(), image.pixels.end(), [&](glm::vec3 p) {
+    return viz::Rgb{linear_to_srgb8(p.x), linear_to_srgb8(p.y), linear_to_srgb8(p.z)} == c;
+  }));
+}
+void expect_bad_input(const std::string& arguments, const std::string& named, int exit_code = 1) {
   const CommandResult r = run_rvr(arguments);
-  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  EXPECT_EQ(r.exit_code, exit_code) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos)
       << "expected '" << named << "' in " << r.output;
@@ -113,6 +123,40 @@ TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
       picture("viz order gen:stack?layers=3 --frames 3 --size 48x32", dir.path("stack.gif"));
   EXPECT_GT(pixels_differing(stack, read_image(gif)), 200u);
   expect_bad_input("viz order gen:sphere --frames 1 --out " + dir.path("x.gif"), "--frames");
+}
+
+TEST(VizCli, OrderGifKeepsTheRedOfEveryFrameAndCountsEveryOverwrite) {
+  testing::TempFolder dir;
+  const std::string gif = dir.path("order.gif");
+  // three screen-filling layers, farthest first, a layer (two triangles) a frame: the second
+  // and third overwrite every sample of both raster panels
+  const CommandResult r =
+      run_rvr("viz order gen:stack?layers=3 --frames 3 --size 48x32 --out " + gif);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const size_t panels = 2 * 48 * 32;
+  const size_t expected[3] = {0, panels, panels};
+  for (int f = 0; f < 3; ++f) {
+    const size_t png = pixels_of(read_image(viz::order_frame_path(gif, f)), viz::kRed);
+    EXPECT_EQ(png, expected[f]) << "frame " << f;
+    EXPECT_EQ(pixels_of(read_image(gif, f), viz::kRed), png) << "the GIF's frame " << f;
+  }
+  EXPECT_NE(r.output.find(" 3072 overwrites"), std::string::npos)
+      << "two overwrites at each of 48x32 samples\n"
+      << r.output;
+  // on a mesh, red comes and goes; the GIF keeps it wherever the PNG has it
+  const std::string sphere = dir.path("sphere.gif");
+  ASSERT_EQ(
+      run_rvr("viz order gen:sphere?tris=3000 --frames 4 --size 64x48 --out " + sphere).exit_code,
+      0);
+  size_t red = 0;
+  for (int f = 0; f < 4; ++f) {
+    const size_t png = pixels_of(read_image(viz::order_frame_path(sphere, f)), viz::kRed);
+    EXPECT_EQ(pixels_of(read_image(sphere, f), viz::kRed), png) << "frame " << f;
+    red += png;
+  }
+  EXPECT_GT(red, 0u);
+  expect_bad_input("viz order gen:sphere --delay 0 --out " + dir.path("x.gif"), "--delay", 2);
+  expect_bad_input("viz order gen:sphere --hold 1000 --out " + dir.path("x.gif"), "--hold", 2);
 }
 
 TEST(VizCli, MemoryDrawsBothRenderersAndTheStreamStaysFlat) {
