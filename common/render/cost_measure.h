@@ -11,7 +11,9 @@
 //   shaded  times the sample was shaded: overdraw under forward shading, 1 deferred (raster:*)
 //   edges   edge-function values computed for it (raster:*): every sample of the screen per
 //           triangle for raster:full, of the box for bbox; a scan line's setup is booked to
-//           the row's first column, a block's corner tests to its first sample
+//           the row's first column; raster:tiled's block tests (two values per edge tested,
+//           up to the edge that rejects the block) are spread evenly over the samples of the
+//           block tested
 #include <initializer_list>
 #include <string>
 #include <string_view>

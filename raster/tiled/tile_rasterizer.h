@@ -80,7 +80,7 @@ class TileRasterizer {
       return scan_spans(e_, grid_, box.x0, box.y0, box.x1 - 1, box.y1 - 1, writer_);
     for (int i = 0; i < 3; ++i) bias_[i] = I64x8{} + e_.bias[i];  // the vector paths' own
     broadcast_ = false;     // the weights, at the first covered lane (interpolate_lanes)
-    last_x_ = tile.x1 - 1;  // where the cost view books lanes beyond the tile
+    last_x_ = tile.x1 - 1;  // the cost view books lanes beyond the tile inside it
     last_y_ = tile.y1 - 1;
     if (one_vector_rows) return narrow(box);
     for (int i = 0; i < 3; ++i)  // lane l of a 4x4 block: pixel (l & 3, l >> 2) for rows 0-1
@@ -119,12 +119,31 @@ class TileRasterizer {
     for (int i = 0; i < 3; ++i) {
       const int64_t hi = evaluate(e_, i, e_.a[i] > 0 ? x_max : x_min, e_.b[i] > 0 ? y_max : y_min);
       const int64_t lo = evaluate(e_, i, e_.a[i] > 0 ? x_min : x_max, e_.b[i] > 0 ? y_min : y_max);
-      if (hi + e_.bias[i] < 0) return Coverage::None;  // top-left rule in the bias, as per sample
+      if (hi + e_.bias[i] < 0) {  // top-left rule in the bias, as per sample
+        count_block_edges(r, uint32_t(2 * (i + 1)));
+        return Coverage::None;
+      }
       all_inside &= lo + e_.bias[i] >= 0;
     }
-    writer_.counters().edge_evaluations += 6;
-    writer_.count_edges(grid_index(grid_, r.x0, r.y0, 0), 6);  // cost view only
+    count_block_edges(r, 6);
     return all_inside ? Coverage::Full : Coverage::Partial;
+  }
+
+  // The n edge values a block test computed: counted, and in a cost view booked to the
+  // samples of the block it tested, spread evenly (value k of n to the sample at (k + 1/2)
+  // n-ths of the way through them), so that a pixel carries its share of the test, not a
+  // whole block's.
+  void count_block_edges(const Rect& r, uint32_t n) {
+    writer_.counters().edge_evaluations += n;
+    if (!writer_.counts_edges()) return;
+    const int w = r.x1 - r.x0, h = r.y1 - r.y0;
+    const uint64_t samples = uint64_t(w) * uint64_t(h) * uint64_t(grid_.spp);
+    for (uint32_t k = 0; k < n; ++k) {
+      const uint64_t j = (2 * k + 1) * samples / (2 * uint64_t(n));
+      const int s = int(j / (uint64_t(w) * uint64_t(h)));
+      const int in_plane = int(j % (uint64_t(w) * uint64_t(h)));
+      writer_.count_edges(grid_index(grid_, r.x0 + in_plane % w, r.y0 + in_plane / w, s), 1);
+    }
   }
 
   void block(int bx, int by, int size, const Rect& box) {
@@ -177,8 +196,9 @@ class TileRasterizer {
         I64x8 e[3];
         const unsigned mask = test_lanes(lane_offset_, px, row, e) & valid[half];
         if (writer_.counts_edges())  // cost view only: 3 values per lane
-          count_lane_edges(
-              [&](int l) { return clamped_index(bx + (l & 3), by + 2 * half + (l >> 2), s); });
+          count_lane_edges([&](int l) {
+            return folded_index(bx + (l & 3), by + 2 * half + (l >> 2), bx, by, s);
+          });
         write_lanes(e, mask, [&](int l) {
           return grid_index(grid_, bx + (l & 3), by + 2 * half + (l >> 2), s);
         });
@@ -200,7 +220,7 @@ class TileRasterizer {
         I64x8 e[3];
         const unsigned mask = test_lanes(column, px, sample_y(grid_, y, s), e) & valid;
         if (writer_.counts_edges())  // cost view only: 3 values per lane
-          count_lane_edges([&](int l) { return clamped_index(box.x0 + l, y, s); });
+          count_lane_edges([&](int l) { return folded_index(box.x0 + l, y, box.x0, y, s); });
         write_lanes(e, mask, [&](int l) { return grid_index(grid_, box.x0 + l, y, s); });
       }
     }
@@ -220,16 +240,21 @@ class TileRasterizer {
     return ~negative_lanes(any_negative) & 0xFFu;
   }
 
-  // What test_lanes counted (3 values per lane), booked to each lane's sample; a lane beyond
-  // the tile (narrow's lanes past the box, a leaf's off the screen) is booked to the nearest
-  // pixel of the tile, so the costs sum to the counter and a thread books only samples of
-  // the tile it draws (a lane in the next tile raced with the thread drawing that one).
+  // What test_lanes counted (3 values per lane), booked to each lane's sample. A lane beyond
+  // the tile (narrow's lanes past the tile's last column, a leaf's off the screen) is booked
+  // to a lane of the same vector inside it, wrapped round from the vector's first pixel
+  // (x0, y0), so that the costs sum to the counter, a thread books only samples of the tile
+  // it draws (a lane in the next tile raced with the thread drawing that one), and no
+  // column at the tile's edge collects the lanes of every vector that crosses it.
   template <class SampleOfLane>
   void count_lane_edges(SampleOfLane sample_of) {
     for (int l = 0; l < kLanes; ++l) writer_.count_edges(sample_of(l), 3);
   }
-  size_t clamped_index(int x, int y, int s) const {
-    return grid_index(grid_, std::min(x, last_x_), std::min(y, last_y_), s);
+  size_t folded_index(int x, int y, int x0, int y0, int s) const {
+    auto fold = [](int v, int first, int last) {
+      return v <= last ? v : first + (v - first) % (last - first + 1);
+    };
+    return grid_index(grid_, fold(x, x0, last_x_), fold(y, y0, last_y_), s);
   }
 
   // Step 1 of the interpolation for all 8 lanes: fragment.h's interpolate_depth, the same

@@ -2,6 +2,7 @@
 // on whole scenes, summing to the counter of the same name for every renderer and measure.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <numeric>
 
 #include "app/cli/renderers.h"
@@ -119,6 +120,29 @@ TEST(CostCounts, DepthTestsAndShadingCountTheCoveredSamples) {
   }
 }
 
+// One triangle drawn into one tile by raster:tiled's tile rasterizer, the cost counting edge
+// evaluations: Frame::cost and the counters after it.
+struct TiledDraw {
+  Frame frame;
+  raster::RasterCounters counters;
+  TiledDraw(const raster::SetupTriangle& t, const raster::tiled::Rect& tile, int width, int height,
+            int spp)
+      : frame(Frame::allocate(width, height, spp, glm::vec3(0.0f), true, nullptr)) {
+    raster::ZBuffer zbuffer(frame.depth.data());
+    std::vector<glm::vec2> bary(frame.sample_count());
+    ShadingContext shading;
+    raster::FrameTargets targets{&frame, &zbuffer, bary.data(), &shading};
+    targets.cost_measure = CostMeasure::Edges;
+    raster::tiled::DepthOnlyWriter writer(targets, counters);
+    raster::BatchView batch;
+    writer.begin(t, batch, nullptr);
+    const raster::SampleGrid grid = raster::make_sample_grid(width, height, spp);
+    raster::tiled::TileRasterizer<raster::tiled::DepthOnlyWriter> rasterizer(grid, 32, writer);
+    rasterizer.draw(t, tile);
+  }
+  std::vector<uint32_t> cost() const { return {frame.cost.begin(), frame.cost.end()}; }
+};
+
 // raster:tiled draws 64x64 tiles on several threads, each tile's samples by one thread:
 // its cost view must book every edge test inside the tile being drawn. A triangle at most 8
 // pixels wide tests a whole 8-lane row; where the row runs past the tile, those lanes were
@@ -132,26 +156,43 @@ TEST(CostCounts, TiledBooksEveryEdgeTestInsideTheTileItDraws) {
   const float inv_w[3] = {1, 1, 1};
   raster::SetupTriangle t;
   ASSERT_TRUE(raster::setup_triangle(x, y, inv_w, nullptr, kWidth, kHeight, 0, 0, t));
-  Frame frame = Frame::allocate(kWidth, kHeight, 1, glm::vec3(0.0f), true, nullptr);
-  raster::ZBuffer zbuffer(frame.depth.data());
-  std::vector<glm::vec2> bary(frame.sample_count());
-  ShadingContext shading;
-  raster::FrameTargets targets{&frame, &zbuffer, bary.data(), &shading};
-  targets.cost_measure = CostMeasure::Edges;
-  raster::RasterCounters counters;
-  raster::tiled::DepthOnlyWriter writer(targets, counters);
-  raster::BatchView batch;
-  writer.begin(t, batch, nullptr);
-  const raster::SampleGrid grid = raster::make_sample_grid(kWidth, kHeight, 1);
-  raster::tiled::TileRasterizer<raster::tiled::DepthOnlyWriter> rasterizer(grid, 32, writer);
-  rasterizer.draw(t, tile);
+  const TiledDraw draw(t, tile, kWidth, kHeight, 1);
+  const Frame& frame = draw.frame;
   for (int py = 0; py < kHeight; ++py)
     for (int px = tile.x1; px < kWidth; ++px)
       EXPECT_EQ(frame.cost[frame.index(px, py)], 0u)
           << "booked outside the tile: " << px << "," << py;
-  const std::vector<uint32_t> cost(frame.cost.begin(), frame.cost.end());
-  EXPECT_EQ(sum(cost), counters.edge_evaluations);
-  EXPECT_GT(counters.covered, 0u);
+  // lanes 64 and 65 are booked to the row's first lanes, 58 and 59, not all to column 63
+  for (int py = 1; py <= 5; ++py) {
+    EXPECT_EQ(frame.cost[frame.index(63, py)], 3u) << "row " << py;
+    EXPECT_EQ(frame.cost[frame.index(58, py)], 6u) << "row " << py;
+  }
+  EXPECT_EQ(sum(draw.cost()), draw.counters.edge_evaluations);
+  EXPECT_GT(draw.counters.covered, 0u);
+}
+
+// raster:tiled's hierarchical descent tests a block at its corners: six edge values for the
+// whole block. The cost view spreads them over the block's samples, one each, instead of
+// booking all six to one corner pixel (a grid of dots that set the colour scale).
+TEST(CostCounts, TiledSpreadsABlockTestOverTheBlocksSamples) {
+  constexpr int kSide = 64;
+  const raster::tiled::Rect tile{0, 0, kSide, kSide};
+  // far beyond the tile on every side: the tile is trivially accepted by its corner test
+  const int32_t x[3] = {fx(-200), fx(400), fx(-200)}, y[3] = {fx(-200), fx(-200), fx(400)};
+  const float inv_w[3] = {1, 1, 1};
+  raster::SetupTriangle t;
+  ASSERT_TRUE(raster::setup_triangle(x, y, inv_w, nullptr, kSide, kSide, 0, 0, t));
+  for (int spp : {1, 4}) {
+    const TiledDraw draw(t, tile, kSide, kSide, spp);
+    const raster::RasterCounters& counters = draw.counters;
+    EXPECT_EQ(counters.covered, uint64_t(kSide) * kSide * uint64_t(spp)) << "every sample";
+    EXPECT_EQ(counters.edge_evaluations, 6u) << "one corner test, the tile's, and no lanes";
+    const std::vector<uint32_t> cost = draw.cost();
+    EXPECT_EQ(sum(cost), counters.edge_evaluations);
+    EXPECT_EQ(*std::max_element(cost.begin(), cost.end()), 1u)
+        << "no sample carries the whole block's test";
+    EXPECT_EQ(std::count(cost.begin(), cost.end(), 1u), 6) << "spp " << spp;
+  }
 }
 
 // ---- whole renderers: the cost sums to its counter ---------------------------------------
