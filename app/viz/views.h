@@ -2,6 +2,7 @@
 // `rvr viz`: the teaching views, each a library function that writes pictures (the CLI in
 // app/viz/viz_cli.cpp only parses into these structs). Bad input throws InputError.
 //   cost    the work per pixel as a heat map           (cost_view.cpp)
+//   cost-set  several renderers or measures on one scale (cost_view.cpp)
 //   lines   naive, DDA and Bresenham on a star          (lines_view.cpp)
 //   order   the two loop orders filling the image       (order_view.cpp)
 //   memory  both renderers' memory beside the lecture's (memory_view.cpp)
@@ -19,16 +20,48 @@
 
 namespace rvr::viz {
 
+// The colour scale of a cost picture: by default 0 to the largest value (logarithmic: the
+// smallest non-zero value to the largest); --range fixes it, so that pictures made apart
+// compare; values beyond it take the end colours.
+struct CostScaleOptions {
+  bool range = false;
+  double range_min = 0, range_max = 0;
+  bool log = false;
+};
+// Throws UsageError for a range that is empty, negative, or (logarithmic) below 1.
+void check_cost_scale(const CostScaleOptions& scale);
+
 struct CostCommand {
   std::string scene;
   std::string renderer = "raster:bbox";
   RenderSettings settings;  // collect_cost and cost_measure are set from here
+  CostScaleOptions scale;
   std::string out = "out/cost.png";
 };
-// The picture's size for a frame of width x height.
-int cost_view_width(int width);
-int cost_view_height(int height);
-int run_cost(const CostCommand& command, std::ostream& log);
+// One panel of a cost set: what one renderer counts, forward or deferred.
+struct CostPanel {
+  std::string renderer;
+  CostMeasure measure = CostMeasure::Default;  // Default: the renderer's first
+  bool deferred = false;
+};
+// "RENDERER[/MEASURE][/deferred]": "raster:tiled/shaded/deferred". Throws UsageError.
+CostPanel parse_cost_panel(std::string_view spec);
+inline constexpr int kMaxCostPanels = 8;
+// Several panels of one scene on one scale with one colour bar, in rows of up to four.
+struct CostSetCommand {
+  std::string scene;
+  std::vector<CostPanel> panels;
+  RenderSettings settings;  // the size, samples and threads of every panel
+  CostScaleOptions scale;
+  std::string out = "out/cost_set.png";
+};
+// The picture's size for `panels` frames of width x height.
+int cost_view_width(int width, int panels = 1);
+int cost_view_height(int height, int panels = 1);
+// The top-left corner of panel i's heat map in that picture.
+glm::ivec2 cost_panel_origin(int width, int height, int panel);
+int run_cost(const CostCommand& command, std::ostream& log);  // a set of one panel
+int run_cost_set(const CostSetCommand& command, std::ostream& log);
 
 struct LinesCommand {
   std::string out = "out/lines.png";

@@ -29,6 +29,23 @@ struct ViewSize {
   }
 };
 
+// --range MIN,MAX and --log of the cost views.
+void add_scale_options(CLI::App& app, std::vector<double>& range, CostScaleOptions& scale) {
+  app.add_option("--range", range,
+                 "MIN,MAX: the colour scale's ends, the same for pictures made apart "
+                 "(default: 0 to the largest value)")
+      ->delimiter(',')
+      ->expected(2);
+  app.add_flag("--log", scale.log, "a logarithmic colour scale (from 1, or the smallest value)");
+}
+void apply_range(const std::vector<double>& range, CostScaleOptions& scale) {
+  if (range.size() != 2) return;
+  scale.range = true;
+  scale.range_min = range[0];
+  scale.range_max = range[1];
+  check_cost_scale(scale);
+}
+
 }  // namespace
 
 struct VizSubcommands::Parsed {
@@ -37,6 +54,13 @@ struct VizSubcommands::Parsed {
   CostCommand cost;
   SettingsOptions cost_settings;
   std::string measure;
+  std::vector<double> cost_range;
+  CLI::App* cost_set_cmd = nullptr;
+  CostSetCommand cost_set;
+  SettingsOptions cost_set_settings;
+  std::vector<std::string> cost_set_panels;
+  std::string cost_set_measure;
+  std::vector<double> cost_set_range;
   CLI::App* lines_cmd = nullptr;
   LinesCommand lines;
   CLI::App* order_cmd = nullptr;
@@ -70,6 +94,23 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")->capture_default_str();
   p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, {.threads = true, .renderer_options = true},
                          "400x300");
+  add_scale_options(*p.cost_cmd, p.cost_range, p.cost.scale);
+
+  p.cost_set_cmd = p.viz->add_subcommand(
+      "cost-set", "heat maps of several renderers or measures on one scale, one colour bar");
+  p.cost_set_cmd->add_option("scene", p.cost_set.scene, "the scene: .obj, .json or gen:...")
+      ->required();
+  p.cost_set_cmd
+      ->add_option("panels", p.cost_set_panels,
+                   "1 to 8 panels, each RENDERER[/MEASURE][/deferred], e.g. raster:tiled/shaded "
+                   "raster:tiled/shaded/deferred")
+      ->required();
+  p.cost_set_cmd->add_option("--measure", p.cost_set_measure,
+                             "what the panels without a measure of their own count");
+  p.cost_set_cmd->add_option("--out,-o", p.cost_set.out, "the picture (.png)")
+      ->capture_default_str();
+  p.cost_set_settings.add_to(*p.cost_set_cmd, p.cost_set.settings, {.threads = true}, "320x240");
+  add_scale_options(*p.cost_set_cmd, p.cost_set_range, p.cost_set.scale);
 
   p.lines_cmd = p.viz->add_subcommand(
       "lines", "naive, DDA and Bresenham side by side on a star of lines, with operation counts");
@@ -132,7 +173,20 @@ int VizSubcommands::run(std::ostream& log) {
   if (*p.cost_cmd) {
     p.cost_settings.apply(p.cost.settings);
     if (!p.measure.empty()) p.cost.settings.cost_measure = parse_cost_measure(p.measure);
+    apply_range(p.cost_range, p.cost.scale);
     return run_cost(p.cost, log);
+  }
+  if (*p.cost_set_cmd) {
+    p.cost_set_settings.apply(p.cost_set.settings);
+    const CostMeasure measure =
+        p.cost_set_measure.empty() ? CostMeasure::Default : parse_cost_measure(p.cost_set_measure);
+    for (const std::string& spec : p.cost_set_panels) {
+      CostPanel panel = parse_cost_panel(spec);
+      if (panel.measure == CostMeasure::Default) panel.measure = measure;
+      p.cost_set.panels.push_back(panel);
+    }
+    apply_range(p.cost_set_range, p.cost_set.scale);
+    return run_cost_set(p.cost_set, log);
   }
   if (*p.order_cmd) {
     p.order_size.apply_to(p.order);

@@ -345,6 +345,27 @@ const std::vector<ErrorCase>& cases() {
        "--size 16x16 --out DIR/c",
        2,
        "--image is checked against one reference renderer; --renderers names 2"},
+      // the teaching views
+      {"a cost view's colour range that is empty",
+       {},
+       "viz cost gen:sphere --range 5,2" + out,
+       2,
+       "--range MIN,MAX needs 0 <= MIN < MAX, got 5,2"},
+      {"a logarithmic colour range that ends at 1",
+       {},
+       "viz cost gen:sphere --log --range 0,1" + out,
+       2,
+       "--range with --log needs MAX above 1"},
+      {"a cost set's panel with two measures",
+       {},
+       "viz cost-set gen:sphere raster:tiled/depth/edges" + out,
+       2,
+       "expected RENDERER[/MEASURE][/deferred]"},
+      {"an order animation's frames shown for no time",
+       {},
+       "viz order gen:sphere --delay 0 --size 16x16 --out DIR/x.gif",
+       2,
+       "--delay must be 0.02 to 60 seconds, got 0"},
   };
   return all;
 }

@@ -39,6 +39,11 @@ size_t pixels_of(const Image& image, viz::Rgb c) {
     return viz::Rgb{linear_to_srgb8(p.x), linear_to_srgb8(p.y), linear_to_srgb8(p.z)} == c;
   }));
 }
+viz::Rgb display_at(const Image& image, glm::ivec2 p) {
+  const glm::vec3 v = image.pixels[size_t(p.y) * size_t(image.width) + size_t(p.x)];
+  return {linear_to_srgb8(v.x), linear_to_srgb8(v.y), linear_to_srgb8(v.z)};
+}
+
 void expect_bad_input(const std::string& arguments, const std::string& named, int exit_code = 1) {
   const CommandResult r = run_rvr(arguments);
   EXPECT_EQ(r.exit_code, exit_code) << arguments << "\n" << r.output;
@@ -80,6 +85,66 @@ TEST(VizCli, CostRefusesWhatARendererCannotCount) {
   EXPECT_TRUE(dir.files().empty());
   EXPECT_EQ(run_rvr("viz").exit_code, 2);
   EXPECT_EQ(run_rvr("viz frobnicate").exit_code, 2);
+}
+
+TEST(VizCli, CostTakesARangeAndALogScale) {
+  testing::TempFolder dir;
+  // three layers: 3 depth tests at every sample
+  const std::string base =
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure depth --size 32x24";
+  const glm::ivec2 centre = viz::cost_panel_origin(32, 24, 0) + glm::ivec2(16, 12);
+  const viz::Rgb top = display_at(picture(base, dir.path("a.png")), centre);
+  const viz::Rgb half = display_at(picture(base + " --range 0,6", dir.path("b.png")), centre);
+  EXPECT_NE(half, top) << "3 on a scale to 6 is half-way, not the top";
+  const viz::Rgb above = display_at(picture(base + " --range 0,2", dir.path("c.png")), centre);
+  EXPECT_EQ(above, top) << "beyond the range: the top colour";
+  const viz::Rgb log = display_at(picture(base + " --log --range 1,9", dir.path("d.png")), centre);
+  EXPECT_EQ(log, half)
+      << "3 is half-way from 1 to 9 on a log scale, as from 0 to 6 on a linear one";
+  const viz::Rgb linear = display_at(picture(base + " --range 1,9", dir.path("e.png")), centre);
+  EXPECT_NE(log, linear) << "a quarter of the way on a linear scale";
+  expect_bad_input(base + " --range 5,2 --out " + dir.path("x.png"), "--range", 2);
+  expect_bad_input(base + " --range 0,1 --log --out " + dir.path("x.png"), "--log", 2);
+  EXPECT_EQ(run_rvr(base + " --range 1 --out " + dir.path("x.png")).exit_code, 2);
+}
+
+TEST(VizCli, CostSetDrawsItsPanelsOnOneScale) {
+  testing::TempFolder dir;
+  // depth: 3 at every sample; deferred shading: 1
+  const Image set = picture(
+      "viz cost-set gen:stack?layers=3 raster:tiled/depth raster:tiled/shaded/deferred --size "
+      "32x24",
+      dir.path("set.png"));
+  EXPECT_EQ(set.width, viz::cost_view_width(32, 2));
+  EXPECT_EQ(set.height, viz::cost_view_height(24, 2));
+  const glm::ivec2 centre(16, 12);
+  const viz::Rgb depth = display_at(set, viz::cost_panel_origin(32, 24, 0) + centre);
+  const viz::Rgb deferred = display_at(set, viz::cost_panel_origin(32, 24, 1) + centre);
+  EXPECT_NE(depth, deferred) << "1 and 3 on one scale";
+  // alone, deferred's 1 is its own scale's top, the colour of the set's 3
+  const Image alone = picture(
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24",
+      dir.path("alone.png"));
+  EXPECT_EQ(display_at(alone, viz::cost_panel_origin(32, 24, 0) + centre), depth);
+  // the set's scale, given as a range, colours it as the set does
+  const Image ranged = picture(
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24 "
+      "--range 0,3",
+      dir.path("ranged.png"));
+  EXPECT_EQ(display_at(ranged, viz::cost_panel_origin(32, 24, 0) + centre), deferred);
+  // four panels in a row, a fifth starts the next
+  const Image five = picture(
+      "viz cost-set gen:sphere?tris=500 raster:full raster:bbox raster:scanline raster:tiled "
+      "raster:tiled/shaded --measure edges --size 40x30 --log",
+      dir.path("five.png"));
+  EXPECT_EQ(five.height, viz::cost_view_height(30, 5));
+  EXPECT_GT(viz::cost_view_height(30, 5), viz::cost_view_height(30, 4));
+  const std::string out = " --size 16x16 --out " + dir.path("x.png");
+  expect_bad_input("viz cost-set gen:stack raster:tiled/depth/shaded" + out, "RENDERER[/MEASURE]",
+                   2);
+  expect_bad_input("viz cost-set gen:stack raster:tiled/joules" + out, "joules");
+  expect_bad_input("viz cost-set gen:stack a b c d e f g h i" + out, "1 to 8 panels", 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
 }
 
 TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
