@@ -16,23 +16,20 @@ mkdir -p "$out"
 scene=scenes/bunny.json
 size=320x240
 
-# Scan conversion: edge-function evaluations per pixel for the four raster traversals.
-for variant in full bbox scanline tiled; do
-  "$rvr" viz cost "$scene" -r "raster:$variant" --measure edges --size "$size" \
-    --out "$out/cost_${variant}_edges.png"
-done
-# Overdraw and depth complexity: depth tests, shading forward and deferred.
-"$rvr" viz cost "$scene" -r raster:tiled --measure depth --size "$size" --out "$out/cost_depth.png"
-"$rvr" viz cost "$scene" -r raster:tiled --measure shaded --size "$size" --out "$out/cost_shaded_forward.png"
-"$rvr" viz cost "$scene" -r raster:tiled --measure shaded --deferred --size "$size" \
-  --out "$out/cost_shaded_deferred.png"
+# Scan conversion: edge-function evaluations per pixel for the four raster traversals, on
+# one scale (logarithmic: raster:full's count at every pixel is far above the others').
+"$rvr" viz cost-set "$scene" raster:full raster:bbox raster:scanline raster:tiled --measure edges \
+  --log --size "$size" --out "$out/cost_edges.png"
+# Overdraw and depth complexity on one scale: depth tests, shading forward and deferred.
+"$rvr" viz cost-set "$scene" raster:tiled/depth raster:tiled/shaded raster:tiled/shaded/deferred \
+  --size "$size" --out "$out/cost_overdraw.png"
 # Ray casting's inner loop: brute force against the grid.
 "$rvr" viz cost "$scene" -r raycast:brute --size 160x120 --out "$out/cost_brute_tests.png"
 "$rvr" viz cost "$scene" -r raycast:grid --measure tests --size "$size" --out "$out/cost_grid_tests.png"
 "$rvr" viz cost "$scene" -r raycast:grid --measure cells --size "$size" --out "$out/cost_grid_cells.png"
 # The other views.
 "$rvr" viz lines --out "$out/lines.png"
-"$rvr" viz order "$scene" --frames 12 --out "$out/order.gif"
+"$rvr" viz order "$scene" --frames 12 --delay 1 --hold 5 --out "$out/order.gif"
 "$rvr" viz clip "$scene" --out "$out/clip.png"
 "$rvr" viz grid "$scene" --out "$out/grid.png"
 "$rvr" viz memory gen:sphere?tris=20000 --size 1920x1080 --stream --out "$out/memory.png"
