@@ -1,5 +1,6 @@
+# SPDX-License-Identifier: Apache-2.0
 cmake_minimum_required(VERSION 3.25)
-project(rvr VERSION 0.1 LANGUAGES CXX)
+project(rvr VERSION 0.1.0 LANGUAGES CXX)
 
 # rvr: the same triangle scene rendered by ray casting and by rasterization.
 # One library per folder (common, raycast, raster, gl where OSMesa is found), the `rvr` command (app/),
@@ -16,7 +17,10 @@ endif()
 option(RVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RVR_TSAN "Build with ThreadSanitizer" OFF)
 option(RVR_FUZZ "Build the libFuzzer targets in tests/fuzz/ (clang only; ASan + UBSan)" OFF)
-option(RVR_BENCHMARKS "Build the Google Benchmark suites in bench/" ON)
+# Tests and benchmarks are for rvr's own build: a project that adds rvr as a subdirectory
+# gets the command and the libraries without GoogleTest or Google Benchmark.
+option(BUILD_TESTING "Build the GoogleTest suites in tests/" ${PROJECT_IS_TOP_LEVEL})
+option(RVR_BUILD_BENCHMARKS "Build the Google Benchmark suites in bench/" ${PROJECT_IS_TOP_LEVEL})
 option(RVR_NATIVE "Optimise for this machine's CPU (-march=native)" ON)
 if((RVR_SANITIZE AND RVR_TSAN) OR (RVR_FUZZ AND RVR_TSAN))
   message(FATAL_ERROR "ThreadSanitizer (RVR_TSAN) cannot be combined with AddressSanitizer")
@@ -83,9 +87,22 @@ find_package(tinyobjloader REQUIRED)
 find_package(TBB REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 REQUIRED)
-find_package(GTest REQUIRED)
-find_package(benchmark REQUIRED)
+if(BUILD_TESTING)
+  find_package(GTest REQUIRED)
+endif()
+if(RVR_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()
 find_package(Threads REQUIRED)
+# The teaching views' text (app/viz/font.h): FreeType (libfreetype-dev) and DejaVu Sans
+# (fonts-dejavu-core), found at its Debian path unless RVR_FONT names another TrueType file.
+find_package(Freetype REQUIRED)
+set(RVR_FONT "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf" CACHE FILEPATH
+    "the TrueType font the teaching views draw their text in")
+if(NOT EXISTS "${RVR_FONT}")
+  message(FATAL_ERROR "RVR_FONT: ${RVR_FONT} does not exist: install fonts-dejavu-core "
+                      "(scripts/setup.sh), or configure with -DRVR_FONT=/path/to/a/font.ttf")
+endif()
 # Optional: OSMesa (libosmesa6-dev) for gl/, the gl:llvmpipe renderer. Without it gl/ is left
 # out, and with it its tests and bench_llvmpipe; everything else builds the same.
 find_package(PkgConfig QUIET)
@@ -100,7 +117,10 @@ else()
                  "no gl:llvmpipe renderer, its tests or bench_llvmpipe")
 endif()
 
-enable_testing()
+# Where `cmake --install` puts the command (bin/) and its data (share/rvr/: the sweeps, the
+# report's scripts, the scene files); an installed rvr finds its data from its own path.
+include(GNUInstallDirs)
+set(RVR_INSTALLED_DATA_DIR "${CMAKE_INSTALL_DATADIR}/rvr")
 
 # rvr_declare_room(FOLDER TARGET [USES folder...]): FOLDER (common/scene, app/cli) is a room
 # built as TARGET that uses only the rooms of its own top folder named in USES (and the rooms
@@ -119,7 +139,16 @@ if(RVR_WITH_GL)
   add_subdirectory(gl)
 endif()
 add_subdirectory(app)
-add_subdirectory(tests)
-if(RVR_BENCHMARKS)
+if(BUILD_TESTING)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(RVR_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+
+install(TARGETS rvr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(FILES bench/sweep.json bench/lecture_sweep.json DESTINATION ${RVR_INSTALLED_DATA_DIR}/bench)
+install(DIRECTORY bench/report/ DESTINATION ${RVR_INSTALLED_DATA_DIR}/bench/report
+        FILES_MATCHING PATTERN "*.py" PATTERN "*.sh" PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY scenes/ DESTINATION ${RVR_INSTALLED_DATA_DIR}/scenes)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The `rvr` command: each subcommand adds its own options (app/commands/, app/bench/,
 // app/viz/), and this only runs the one the command line chose. Exit codes:
 // app/cli/exit_codes.h.
@@ -7,6 +8,7 @@
 #include "app/bench/bench_cli.h"
 #include "app/cli/arguments.h"
 #include "app/cli/subcommand.h"
+#include "app/cli/version.h"
 #include "app/commands/compare_cli.h"
 #include "app/commands/info_cli.h"
 #include "app/commands/render_cli.h"
@@ -20,6 +22,8 @@ int main(int argc, char** argv) {
       "A scene is an .obj file, a .json scene file (docs/scene-format.md) or a generator:\n"
       "gen:NAME?key=value&key=value (" +
       rvr::generator_names() + ")."};
+  app.set_version_flag("--version", rvr::version_line(),
+                       "Print rvr's version and the git describe of its build, and exit");
   app.require_subcommand(1);
   app.footer("Renderers:\n" + rvr::renderer_list() + "\nGenerators:\n" + rvr::generator_help("  "));
   rvr::RenderCli render(app);

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Configures and builds rvr into a build folder of its own per kind of build.
 #   scripts/build.sh                       Release build in build/
 #   scripts/build.sh --sanitize [TARGET]   Debug -O1 + AddressSanitizer/UBSan in build-sanitize/
@@ -15,15 +16,15 @@ cmake_args=(-DCMAKE_BUILD_TYPE=Release)
 case "${1:-}" in
   --sanitize)
     build_dir=build-sanitize
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON -DRVR_BENCHMARKS=OFF)
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_SANITIZE=ON -DRVR_BUILD_BENCHMARKS=OFF)
     shift ;;
   --thread)
     build_dir=build-thread
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_TSAN=ON -DRVR_BENCHMARKS=OFF)
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_TSAN=ON -DRVR_BUILD_BENCHMARKS=OFF)
     shift ;;
   --fuzz)
     build_dir=build-fuzz
-    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_FUZZ=ON -DRVR_BENCHMARKS=OFF
+    cmake_args=(-DCMAKE_BUILD_TYPE=Debug -DRVR_FUZZ=ON -DRVR_BUILD_BENCHMARKS=OFF
                 -DCMAKE_CXX_COMPILER=clang++)
     shift ;;
   --*)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "app/bench/bench_results.h"
 
 #include <unistd.h>
@@ -12,6 +13,7 @@
 #include <sstream>
 #include <thread>
 
+#include "app/cli/json_document.h"
 #include "common/util/error.h"
 #include "common/util/output_file.h"
 
@@ -166,7 +168,9 @@ nlohmann::json failed_entry(const BenchConfig& c, const std::string& message) {
 }
 
 nlohmann::json results_document(const nlohmann::json& context, const nlohmann::json& entries) {
-  return {{"context", context}, {"benchmarks", entries}};
+  nlohmann::json document = {{"context", context}, {"benchmarks", entries}};
+  add_document_header(document, kBenchResultsSchemaVersion);
+  return document;
 }
 
 nlohmann::json merge_result_files(const std::vector<std::string>& paths) {
@@ -194,9 +198,15 @@ nlohmann::json merge_result_files(const std::vector<std::string>& paths) {
     for (const nlohmann::json& e : doc["benchmarks"]) {
       const std::string name = e.value("name", "");
       if (name.empty()) throw_input_error(path, 0, "an entry without a name");
-      const auto [it, fresh] = file_of.emplace(name, path);
+      // A configuration's repetitions share its name (Google Benchmark's schema): one entry
+      // per repetition index.
+      const std::string key =
+          name + (e.contains("repetition_index")
+                      ? " (repetition " + std::to_string(e.value("repetition_index", 0)) + ")"
+                      : "");
+      const auto [it, fresh] = file_of.emplace(key, path);
       if (!fresh)
-        throw_input_error(name + " is in " + it->second + " and again in " + path +
+        throw_input_error(key + " is in " + it->second + " and again in " + path +
                           ": each configuration once");
       merged.push_back(e);
     }

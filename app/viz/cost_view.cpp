@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz cost and cost-set: the work each pixel cost, as heat maps with one colour bar, a
 // title and the totals. Frame::cost holds it per sample (common/render/cost_measure.h); a
 // pixel is the sum of its samples. A set draws several renderers or measures side by side
@@ -22,12 +23,13 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 8;
-constexpr int kMinimumWidth = 420;                // room for the title and totals
-constexpr int kMinimumColumn = 27 * kCellWidth;   // room for a panel's two labels
-constexpr int kPanelLabel = 2 * kCellHeight + 6;  // two lines above each panel
+constexpr int kMargin = 12;
+constexpr int kMinimumWidth = 900;   // room for the title and totals
+constexpr int kMinimumColumn = 330;  // room for a panel's two labels
 constexpr int kMaxColumns = 4;
-constexpr int kBarWidth = 16;
+
+// Two lines above each panel: its name and its totals.
+int panel_label_height() { return 2 * line_height(kSmallText) + 6; }
 
 // What each renderer counts unless --measure says otherwise (the first its render accepts).
 CostMeasure default_measure(std::string_view renderer) {
@@ -38,7 +40,15 @@ CostMeasure default_measure(std::string_view renderer) {
 
 int columns(int panels) { return std::min(panels, kMaxColumns); }
 int rows(int panels) { return (panels + kMaxColumns - 1) / kMaxColumns; }
-int column_width(int width) { return std::max(width, kMinimumColumn); }
+int column_width(int width, int scale) { return std::max(width * scale, kMinimumColumn); }
+// A row of panels: their labels, heat maps and the gap below.
+int row_height(int height, int scale) { return panel_label_height() + height * scale + kMargin; }
+
+// The legend below the panels.
+std::vector<LegendItem> cost_legend(const Theme& theme) {
+  return {{theme.empty, "no work at this pixel (0)"},
+          {viridis(1.0f), "the colour bar: the count per pixel, one scale for all panels"}};
+}
 
 // One panel rendered: its cost per pixel and its renderer's counters.
 struct PanelCost {
@@ -67,26 +77,10 @@ PanelCost render_panel(const Scene& scene, const CostPanel& panel, RenderSetting
   return p;
 }
 
-// The scale every panel shares: values from `lo` (the bottom colour) to `hi` (the top),
-// linear or logarithmic; a zero is drawn black, apart from any colour of the scale.
-struct Scale {
-  double lo = 0, hi = 0;
-  bool log = false;
-  bool above = false, below = false;  // values beyond hi or (non-zero) below lo, clamped
-
-  float position(uint64_t v) const {
-    const double x = double(v);
-    if (!(hi > lo)) return 1.0f;
-    const double t =
-        log ? (std::log(std::max(x, lo)) - std::log(lo)) / (std::log(hi) - std::log(lo))
-            : (x - lo) / (hi - lo);
-    return float(std::clamp(t, 0.0, 1.0));
-  }
-  Rgb color(uint64_t v) const { return v == 0 ? kBlack : viridis(position(v)); }
-};
-
-Scale shared_scale(const std::vector<PanelCost>& panels, const CostScaleOptions& options) {
-  Scale s;
+// The scale every panel shares: 0 (or, logarithmic, the smallest count above 0) to the most,
+// or --range.
+ColorScale shared_scale(const std::vector<PanelCost>& panels, const CostScaleOptions& options) {
+  ColorScale s;
   s.log = options.log;
   uint64_t most = 0, least = 0;  // least: the smallest value above zero
   for (const PanelCost& p : panels)
@@ -101,46 +95,10 @@ Scale shared_scale(const std::vector<PanelCost>& panels, const CostScaleOptions&
     s.lo = s.log ? double(std::max<uint64_t>(least, 1)) : 0.0;
     s.hi = double(most);
   }
-  if (s.log) s.lo = std::max(s.lo, 1.0);  // a zero is black, never on a log scale
+  if (s.log) s.lo = std::max(s.lo, 1.0);  // a zero is "empty", never on a log scale
   s.above = double(most) > s.hi;
   s.below = least > 0 && double(least) < s.lo;
   return s;
-}
-
-// The bar: the scale from bottom to top, its ticks labelled on its right (lo, hi and, on a
-// log scale, the powers of ten between; on a linear one the middle).
-void draw_scale_bar(Canvas& canvas, int x, int y, int h, const Scale& s) {
-  for (int row = 0; row < h; ++row)
-    canvas.fill_rect(x, y + row, kBarWidth, 1,
-                     viridis(float(h - 1 - row) / float(std::max(h - 1, 1))));
-  canvas.frame_rect(x - 1, y - 1, kBarWidth + 2, h + 2, kGrey);
-  std::vector<double> between;  // ticks between the ends
-  if (s.log) {
-    for (double p = std::pow(10.0, std::floor(std::log10(s.lo)) + 1); p < s.hi; p *= 10)
-      between.push_back(p);
-  } else {
-    between.push_back((s.lo + s.hi) / 2);
-  }
-  // the ends always, a tick between only where its label keeps a line's distance from the
-  // labels already drawn
-  auto label_top = [&](double v) {
-    const float t = s.position(uint64_t(std::llround(v)));
-    const int ty = y + int(std::lround((1.0f - t) * float(h - 1)));
-    return std::pair{ty, std::clamp(ty - kGlyphHeight / 2, y, y + h - kGlyphHeight)};
-  };
-  std::vector<int> drawn;
-  auto draw_tick = [&](double v, const std::string& label) {
-    const auto [ty, top] = label_top(v);
-    for (const int other : drawn)
-      if (std::abs(top - other) < kCellHeight + 4) return;
-    canvas.fill_rect(x + kBarWidth, ty, 3, 1, kWhite);
-    draw_text(canvas, x + kBarWidth + 4, top, label, kWhite);
-    drawn.push_back(top);
-  };
-  draw_tick(s.hi, (s.above ? ">=" : "") + short_count(s.hi));
-  if (s.hi > s.lo) draw_tick(s.lo, (s.below ? "<=" : "") + short_count(s.lo));
-  for (const double v : between) draw_tick(v, short_count(v));
-  draw_text(canvas, x + kBarWidth + 4, y + h + 4, s.log ? "/px, log" : "/px", kGrey);
 }
 
 std::string panel_name(const CostPanel& p, bool with_measure) {
@@ -150,18 +108,23 @@ std::string panel_name(const CostPanel& p, bool with_measure) {
 
 }  // namespace
 
-int cost_view_width(int width, int panels) {
-  return std::max(kMargin + columns(panels) * (column_width(width) + kMargin) + kColorBarWidth,
-                  kMinimumWidth);
+int cost_view_width(int width, int panels, int scale) {
+  return std::max(
+      kMargin + columns(panels) * (column_width(width, scale) + kMargin) + kColorBarWidth,
+      kMinimumWidth);
 }
-int cost_view_height(int height, int panels) {
-  return kTitleHeight + kMargin + rows(panels) * (kPanelLabel + height + kMargin) + kCellHeight;
+int cost_view_height(int height, int panels, int scale) {
+  const int body = std::max(rows(panels) * row_height(height, scale),
+                            panel_label_height() + color_bar_height(height * scale) + kMargin);
+  // the legend laid out in the narrowest picture: a wider one takes no more rows
+  return title_height() + kMargin + body +
+         legend_height(kMinimumWidth - 2 * kMargin, cost_legend(dark_theme())) + kMargin;
 }
 
-glm::ivec2 cost_panel_origin(int width, int height, int panel) {
-  return {kMargin + (panel % kMaxColumns) * (column_width(width) + kMargin),
-          kTitleHeight + kMargin + (panel / kMaxColumns) * (kPanelLabel + height + kMargin) +
-              kPanelLabel};
+glm::ivec2 cost_panel_origin(int width, int height, int panel, int scale) {
+  return {kMargin + (panel % kMaxColumns) * (column_width(width, scale) + kMargin),
+          title_height() + kMargin + (panel / kMaxColumns) * row_height(height, scale) +
+              panel_label_height()};
 }
 
 CostPanel parse_cost_panel(std::string_view spec) {
@@ -218,43 +181,47 @@ int run_cost_set(const CostSetCommand& c, std::ostream& log) {
     return p.panel.measure == panels[0].panel.measure;
   });
 
-  // Step 2: the picture: title, panels in rows of up to four, the bar at the right.
-  const int width = settings.width, height = settings.height;
-  Canvas canvas(cost_view_width(width, n), cost_view_height(height, n));
+  // Step 2: the picture: title, panels in rows of up to four, the bar at the right, the
+  // legend below.
+  const int width = settings.width, height = settings.height, spp = settings.spp;
+  const int zoom =
+      view_scale(c.style.scale, columns(n) * width, (columns(n) + 1) * kMargin + kColorBarWidth);
+  Canvas canvas(cost_view_width(width, n, zoom), cost_view_height(height, n, zoom), *c.style.theme);
+  const Theme& theme = canvas.theme();
   std::string what;  // the measures, each once, in the panels' order
   for (const PanelCost& p : panels) {
     const std::string m(describe(p.panel.measure));
     if (what.find(m) == std::string::npos) what += (what.empty() ? "" : ", ") + m;
   }
-  const std::string where = std::filesystem::path(c.scene).filename().string() + ", " +
-                            std::to_string(width) + "x" + std::to_string(height) + ", " +
-                            std::to_string(scene.mesh.triangle_count()) + " tris";
-  draw_title(canvas,
-             (n == 1 ? panel_name(panels[0].panel, false) + ": " : std::string()) + what +
-                 " per pixel (" + where + ")",
-             std::string(n == 1 ? "scale " : "one scale for all: ") + short_count(scale.lo) +
-                 " to " + short_count(scale.hi) + " per pixel, " +
-                 (scale.log ? "logarithmic" : "linear") + (c.scale.range ? " (--range)" : "") +
-                 "; black: none");
+  draw_title(
+      canvas,
+      (n == 1 ? panel_name(panels[0].panel, false) + ": " : std::string()) + what + " per pixel",
+      scene_and_size(c.scene, width, height, spp) + ", " +
+          std::to_string(scene.mesh.triangle_count()) + " triangles; " +
+          (n == 1 ? "scale " : "one scale for all: ") + short_count(scale.lo) + " to " +
+          short_count(scale.hi) + " per pixel, " + (scale.log ? "logarithmic" : "linear") +
+          (c.scale.range ? " (--range)" : ""));
   for (int i = 0; i < n; ++i) {
     const PanelCost& p = panels[size_t(i)];
-    const glm::ivec2 origin = cost_panel_origin(width, height, i);
-    const int x = origin.x, y = origin.y - kPanelLabel;
-    draw_text(canvas, x, y, panel_name(p.panel, !one_measure || n == 1), kWhite);
-    draw_text(canvas, x, y + kCellHeight + 2,
+    const glm::ivec2 origin = cost_panel_origin(width, height, i, zoom);
+    const int x = origin.x, y = origin.y - panel_label_height();
+    draw_text(canvas, x, y, panel_name(p.panel, !one_measure || n == 1), theme.text, kSmallText);
+    draw_text(canvas, x, y + line_height(kSmallText) + 2,
               "total " + short_count(double(p.total)) + ", max " + short_count(double(p.most)) +
-                  ", mean " + short_count(p.working ? double(p.total) / double(p.working) : 0.0),
-              kYellow);
-    for (int py = 0; py < height; ++py)
-      for (int px = 0; px < width; ++px)
-        canvas.set(x + px, y + kPanelLabel + py, scale.color(p.grid.at(px, py)));
+                  "/px, mean " +
+                  short_count(p.working ? double(p.total) / double(p.working) : 0.0) + "/px",
+              theme.emphasis, kSmallText);
+    draw_heatmap(canvas, x, origin.y, p.grid, scale, zoom);
   }
-  const int bar_x = kMargin + columns(n) * (column_width(width) + kMargin);
-  const int bar_y = cost_panel_origin(width, height, 0).y;
-  draw_scale_bar(canvas, bar_x, bar_y,
-                 std::max(rows(n) * (kPanelLabel + height + kMargin) - kPanelLabel - kMargin, 40),
-                 scale);
-  canvas.write(c.out);
+  const int bar_x = kMargin + columns(n) * (column_width(width, zoom) + kMargin);
+  const int bar_y = cost_panel_origin(width, height, 0, zoom).y;
+  const int bar = draw_color_bar(
+      canvas, bar_x, bar_y, rows(n) * row_height(height, zoom) - panel_label_height() - kMargin,
+      scale, scale.log ? "/px, log" : "/px");
+  const int legend_y = std::max(title_height() + kMargin + rows(n) * row_height(height, zoom),
+                                bar_y + bar + kMargin);
+  draw_legend(canvas, kMargin, legend_y, canvas.width() - 2 * kMargin, cost_legend(theme));
+  c.style.write(canvas, c.out);
 
   // Step 3: the figures, each beside the counter it sums to.
   log << "wrote " << c.out << ": scale " << scale.lo << " to " << scale.hi << " per pixel"
@@ -271,7 +238,7 @@ int run_cost_set(const CostSetCommand& c, std::ostream& log) {
 
 int run_cost(const CostCommand& c, std::ostream& log) {
   CostPanel panel{c.renderer, c.settings.cost_measure, c.settings.deferred};
-  CostSetCommand set{c.scene, {panel}, c.settings, c.scale, c.out};
+  CostSetCommand set{c.scene, {panel}, c.settings, c.scale, c.out, c.style};
   return run_cost_set(set, log);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // A number that counts the arithmetic done on it, for the line view's operation counts: the
 // algorithms of raster/lines.h run on Counted<double> or Counted<int> exactly as they run on

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // rvr viz lines: the lecture's three line algorithms (raster/lines.h) side by side on a star
 // of 16 lines, two through each of the eight octants, each pixel enlarged, the ideal line
 // drawn over it, and below each panel what the algorithm cost: pixels, gaps, its worst
@@ -24,9 +25,8 @@ namespace rvr::viz {
 
 namespace {
 
-constexpr int kMargin = 12;
+constexpr int kMargin = 16;
 constexpr int kLinesInStar = 16;
-constexpr int kStatsHeight = 9 * kCellHeight + 8;
 
 // The star's end points: 16 directions, at 22.5 degrees apart starting half a step above the
 // x axis, so that no line lies on an octant boundary and each octant holds two.
@@ -62,6 +62,13 @@ constexpr std::array<Panel, 3> kPanels = {{
     {LineAlgorithm::Bresenham, "Bresenham: integer error", "Bresenham", "integers", {250, 170, 60}},
 }};
 
+// A panel's note on its pixels, its parenthesis on a line of its own to keep the panel narrow.
+std::string wrapped(std::string note) {
+  const size_t open = note.find(" (");
+  if (open != std::string::npos) note[open] = '\n';
+  return note;
+}
+
 }  // namespace
 
 OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b) {
@@ -86,27 +93,48 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
 
   const int side = 2 * c.radius + 1;  // pixels of one panel
   const int panel = side * c.zoom;
-  const int width = std::max(3 * panel + 4 * kMargin, 3 * (kMargin + 26 * kCellWidth));
-  const int panel_step = (width - kMargin) / 3;
-  const int top = kTitleHeight + kMargin + kCellHeight + 4;
-  Canvas canvas(width, top + panel + kMargin + kStatsHeight);
+  // the widest of a panel, its caption and its figures decides the step between panels
+  // (the stats block: up to nine lines, the last two where the pixels match an earlier panel's)
+  const std::string widest_stats =
+      "worst distance 0.00 px\nfloating point:\n comparisons 000000\n000 pixels differ from "
+      "naive's\n(half-way ties)";
+  int panel_step = std::max(panel, text_width(widest_stats));
+  for (const Panel& p : kPanels) panel_step = std::max(panel_step, text_width(p.name));
+  panel_step += kMargin;
+  const int width = std::max(3 * panel_step + kMargin, kSlideWidth / 2);
+  const int top = title_height() + kMargin + label_height();
+  const std::vector<LegendItem> legend = {
+      {kPanels[0].color, "naive's pixels"},
+      {kPanels[1].color, "DDA's"},
+      {kPanels[2].color, "Bresenham's"},
+      {kRed, "the ideal line, pixel centre to centre", LegendItem::Mark::Line}};
+  const int stats_height = text_height("1\n2\n3\n4\n5\n6\n7\n8\n9");
+  Canvas canvas(width,
+                top + panel + 2 * kMargin + stats_height +
+                    legend_height(width - 2 * kMargin, legend) + kMargin,
+                *c.style.theme);
+  const Theme& theme = canvas.theme();
   const glm::ivec2 centre(c.radius, c.radius);
   const std::vector<glm::ivec2> ends = star_ends(centre, c.radius);
-  draw_title(canvas, "Lines: naive, DDA and Bresenham on 16 lines through all eight octants",
-             "pixels enlarged " + std::to_string(c.zoom) +
-                 "x; red: the ideal line between pixel centres; operations counted as each runs, "
-                 "loop counter aside");
+  draw_title(canvas,
+             "Lines: naive, DDA and Bresenham on a " + std::to_string(side) + "x" +
+                 std::to_string(side) + "-pixel star",
+             "16 lines from the centre, two through each of the eight octants; each pixel "
+             "enlarged " +
+                 std::to_string(c.zoom) + "x");
+  draw_legend(canvas, kMargin, top + panel + 2 * kMargin + stats_height, width - 2 * kMargin,
+              legend);
 
   std::array<std::vector<glm::ivec2>, kPanels.size()> drawn_by;  // each panel's pixels, sorted
   for (size_t k = 0; k < kPanels.size(); ++k) {
     const Panel& p = kPanels[k];
     const int x0 = kMargin + int(k) * panel_step, y0 = top;
-    draw_text(canvas, x0, top - kCellHeight - 2, p.name, kWhite);
+    draw_text(canvas, x0, top - label_height(), p.name, theme.text);
     // Step 1: the pixel lattice.
-    canvas.fill_rect(x0, y0, panel, panel, kBlack);
+    canvas.fill_rect(x0, y0, panel, panel, theme.empty);
     for (int i = 0; i <= side; ++i) {
-      canvas.fill_rect(x0 + i * c.zoom, y0, 1, panel, kDarkGrey);
-      canvas.fill_rect(x0, y0 + i * c.zoom, panel, 1, kDarkGrey);
+      canvas.fill_rect(x0 + i * c.zoom, y0, 1, panel, theme.rule);
+      canvas.fill_rect(x0, y0 + i * c.zoom, panel, 1, theme.rule);
     }
     // Step 2: every line's pixels, and what they cost.
     uint64_t pixels = 0, gaps = 0;
@@ -154,14 +182,14 @@ int run_lines(const LinesCommand& c, std::ostream& log) {
         "\nworst distance " + worst_text + " px\n" + p.number + ":\n multiplies  " +
         std::to_string(total.multiplies) + "\n additions   " + std::to_string(total.additions) +
         "\n comparisons " + std::to_string(total.comparisons) + "\n roundings   " +
-        std::to_string(total.roundings) + (same.empty() ? "" : "\n" + same);
-    draw_text(canvas, x0, y0 + panel + kMargin, stats, same.empty() ? kWhite : kYellow);
+        std::to_string(total.roundings) + (same.empty() ? "" : "\n" + wrapped(same));
+    draw_text(canvas, x0, y0 + panel + kMargin, stats, same.empty() ? theme.text : theme.emphasis);
     log << p.short_name << ": " << pixels << " pixels, " << gaps << " gaps, worst " << worst_text
         << " px; " << p.number << ": " << total.multiplies << " multiplies, " << total.additions
         << " additions, " << total.comparisons << " comparisons, " << total.roundings
         << " roundings" << (same.empty() ? "" : "; " + same) << "\n";
   }
-  canvas.write(c.out);
+  c.style.write(canvas, c.out);
   log << "wrote " << c.out << "\n";
   return kExitSuccess;
 }

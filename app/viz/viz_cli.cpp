@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "app/viz/viz_cli.h"
 
 #include <ostream>
@@ -5,6 +6,7 @@
 #include <vector>
 
 #include "app/cli/settings_options.h"
+#include "app/viz/chart.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 
@@ -29,6 +31,23 @@ struct ViewSize {
   }
 };
 
+// --theme for every view, and --scale for the views of images.
+struct StyleOptions {
+  std::string theme = "dark";
+  ViewStyle* style = nullptr;
+  void add_to(CLI::App& app, ViewStyle& view_style, bool scale) {
+    style = &view_style;
+    app.add_option("--theme", theme, "dark (for a projector) or light (for print)")
+        ->check(CLI::IsMember({"dark", "light"}))
+        ->capture_default_str();
+    if (scale)
+      app.add_option("--scale", view_style.scale,
+                     "picture pixels per image pixel, 1 to 64 (default: the most within " +
+                         std::to_string(kSlideWidth) + " pixels wide)")
+          ->check(CLI::Range(1, 64));
+  }
+  void apply() const { style->theme = &theme_named(theme); }
+};
 // --range MIN,MAX and --log of the cost views.
 void add_scale_options(CLI::App& app, std::vector<double>& range, CostScaleOptions& scale) {
   app.add_option("--range", range,
@@ -76,6 +95,10 @@ struct VizSubcommands::Parsed {
   GridCommand grid;
   ViewSize grid_size;
   std::vector<int> grid_pixel;
+  CLI::App* mismatch_cmd = nullptr;
+  MismatchCommand mismatch;
+  StyleOptions cost_style, cost_set_style, lines_style, order_style, memory_style, clip_style,
+      grid_style, mismatch_style;
 };
 
 VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>()) {
@@ -94,6 +117,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.cost_cmd->add_option("--out,-o", p.cost.out, "the picture (.png)")->capture_default_str();
   p.cost_settings.add_to(*p.cost_cmd, p.cost.settings, {.threads = true, .renderer_options = true},
                          "400x300");
+  p.cost_style.add_to(*p.cost_cmd, p.cost.style, true);
   add_scale_options(*p.cost_cmd, p.cost_range, p.cost.scale);
 
   p.cost_set_cmd = p.viz->add_subcommand(
@@ -110,6 +134,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.cost_set_cmd->add_option("--out,-o", p.cost_set.out, "the picture (.png)")
       ->capture_default_str();
   p.cost_set_settings.add_to(*p.cost_set_cmd, p.cost_set.settings, {.threads = true}, "320x240");
+  p.cost_set_style.add_to(*p.cost_set_cmd, p.cost_set.style, true);
   add_scale_options(*p.cost_set_cmd, p.cost_set_range, p.cost_set.scale);
 
   p.lines_cmd = p.viz->add_subcommand(
@@ -119,6 +144,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->capture_default_str();
   p.lines_cmd->add_option("--zoom", p.lines.zoom, "picture pixels per pixel (2 to 32)")
       ->capture_default_str();
+  p.lines_style.add_to(*p.lines_cmd, p.lines.style, false);
 
   p.order_cmd = p.viz->add_subcommand(
       "order", "the two loop orders filling the image, as an animated GIF and PNG frames");
@@ -135,6 +161,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->capture_default_str();
   p.order_cmd->add_option("--rasterizer", p.order.rasterizer, "the rasterizer")
       ->capture_default_str();
+  p.order_style.add_to(*p.order_cmd, p.order.style, true);
 
   p.memory_cmd = p.viz->add_subcommand(
       "memory", "both renderers' memory by ledger category and process RSS, beside the lecture's");
@@ -143,7 +170,9 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
   p.memory_size.add_to(*p.memory_cmd, true, "1920x1080");
   p.memory_cmd->add_flag("--stream", p.memory.stream,
                          "also raster:tiled streaming, and spheres of 1k to 300k triangles");
-  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png)")->capture_default_str();
+  p.memory_cmd->add_option("--out,-o", p.memory.out, "the picture (.png, or .svg for slides)")
+      ->capture_default_str();
+  p.memory_style.add_to(*p.memory_cmd, p.memory.style, false);
 
   p.clip_cmd = p.viz->add_subcommand(
       "clip", "triangles cut by the near plane, before and after, coloured by piece");
@@ -152,6 +181,7 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
                          "the near plane's distance (default: the middle of the scene's depth)");
   p.clip_size.add_to(*p.clip_cmd, false, "320x240");
   p.clip_cmd->add_option("--out,-o", p.clip.out, "the picture (.png)")->capture_default_str();
+  p.clip_style.add_to(*p.clip_cmd, p.clip.style, true);
 
   p.grid_cmd = p.viz->add_subcommand(
       "grid", "the cells one ray marches through, beside raycast:grid's cells-visited heat map");
@@ -162,6 +192,16 @@ VizSubcommands::VizSubcommands(CLI::App& app) : parsed_(std::make_unique<Parsed>
       ->expected(2);
   p.grid_size.add_to(*p.grid_cmd, false, "240x180");
   p.grid_cmd->add_option("--out,-o", p.grid.out, "the picture (.png)")->capture_default_str();
+  p.grid_style.add_to(*p.grid_cmd, p.grid.style, true);
+
+  p.mismatch_cmd = p.viz->add_subcommand(
+      "mismatch", "an rvr compare folder's comparison: both images and where they disagree");
+  p.mismatch_cmd->add_option("folder", p.mismatch.folder, "rvr compare's --out folder")->required();
+  p.mismatch_cmd->add_option("--comparison", p.mismatch.comparison,
+                             "\"REFERENCE vs OTHER\" as report.json names it (default: the first)");
+  p.mismatch_cmd->add_option("--out,-o", p.mismatch.out, "the picture (.png)")
+      ->capture_default_str();
+  p.mismatch_style.add_to(*p.mismatch_cmd, p.mismatch.style, true);
 }
 
 VizSubcommands::~VizSubcommands() = default;
@@ -170,6 +210,10 @@ bool VizSubcommands::chosen() const { return bool(*parsed_->viz); }
 
 int VizSubcommands::run(std::ostream& log) {
   Parsed& p = *parsed_;
+  for (const StyleOptions* style :
+       {&p.cost_style, &p.cost_set_style, &p.lines_style, &p.order_style, &p.memory_style,
+        &p.clip_style, &p.grid_style, &p.mismatch_style})
+    style->apply();
   if (*p.cost_cmd) {
     p.cost_settings.apply(p.cost.settings);
     if (!p.measure.empty()) p.cost.settings.cost_measure = parse_cost_measure(p.measure);
@@ -211,6 +255,7 @@ int VizSubcommands::run(std::ostream& log) {
     }
     return run_grid(p.grid, log);
   }
+  if (*p.mismatch_cmd) return run_mismatch(p.mismatch, log);
   return run_lines(p.lines, log);
 }
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GIF89a writing (the format: "Graphics Interchange Format, Version 89a", CompuServe 1990;
 // its LZW coder follows Charlie Tangora's public-domain gif.h, which OpenImageIO also uses).
 #include "common/image/gif_file.h"

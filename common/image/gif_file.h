@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #pragma once
 // Animations as GIF (GIF89a, CompuServe 1990): one global palette of 256 colours for every
 // frame, each frame LZW-coded whole, each with its own delay, looping forever.

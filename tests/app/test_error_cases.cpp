@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every bad input we tried, run through the real `rvr` binary: its exit code, its one line
 // on stderr, and what it leaves on disk. docs/errors.md lists the same cases, one row each;
 // the test fails when the two differ, and prints the table to paste.
@@ -42,6 +43,12 @@ std::string truncated_png() {
 
 std::string json_scene(const std::string& rest) {
   return "{\"meshes\": [{\"source\": \"gen:sphere?tris=100\"}]" + rest + "}\n";
+}
+
+// A results file of `rvr bench` with one entry of this name.
+std::string results_file(const std::string& name) {
+  return "{\"context\": {\"rvr_build\": {\"id\": \"b\"}}, \"benchmarks\": [{\"name\": \"" + name +
+         "\", \"run_name\": \"" + name + "\"}]}\n";
 }
 
 const std::vector<ErrorCase>& cases() {
@@ -345,6 +352,33 @@ const std::vector<ErrorCase>& cases() {
        "--size 16x16 --out DIR/c",
        2,
        "--image is checked against one reference renderer; --renderers names 2"},
+      {"a performance report against a baseline with no configuration in common",
+       {{"old.json", results_file("a/raster:tiled")}, {"new.json", results_file("b/raster:tiled")}},
+       "report --out DIR/r --baseline DIR/old.json -- DIR/new.json",
+       1,
+       "no configuration is in both the baseline (DIR/old.json) and the results (DIR/new.json)"},
+      // teaching views
+      {"an unknown theme", {}, "viz lines --theme sepia --out DIR/x.png", 2, "--theme"},
+      {"a heat map asked for as SVG (only the memory chart is drawn in shapes)",
+       {},
+       "viz cost gen:sphere --size 16x16 --out DIR/x.svg",
+       1,
+       "no image format that OpenImageIO writes has the extension .svg"},
+      {"a mismatch picture of a folder that rvr compare did not write",
+       {},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "report.json: cannot read it"},
+      {"a mismatch picture of a comparison the report lacks",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --comparison 'a vs b' --out DIR/x.png",
+       1,
+       "--comparison 'a vs b' is not in DIR/report.json"},
+      {"a mismatch picture whose images are missing",
+       {{"report.json", "{\"comparisons\": {\"raycast:embree vs raster:tiled\": {}}}\n"}},
+       "viz mismatch DIR --out DIR/x.png",
+       1,
+       "raycast_embree.png: missing"},
       // the teaching views
       {"a cost view's colour range that is empty",
        {},

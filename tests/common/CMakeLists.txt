@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 rvr_add_test(rvr_common_tests
   SOURCES
     test_camera.cpp
@@ -7,6 +8,7 @@ rvr_add_test(rvr_common_tests
     test_generators.cpp
     test_gif_file.cpp
     test_image_file.cpp
+    test_json_number.cpp
     test_json_scene.cpp
     test_keep_heap.cpp
     test_obj_loader.cpp

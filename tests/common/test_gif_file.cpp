@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GIF writing (common/image/gif_file.h): the kept colours survive exactly, and a decoder
 // (OpenImageIO, through giflib) reads back every frame, its pixels and its delay.
 #include <OpenImageIO/imageio.h>

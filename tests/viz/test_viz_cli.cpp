@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `rvr viz` as a user runs it: each view writes its picture at the size it promises, the
 // picture depends on the input (no constant image), and bad input is one line and exit 1.
 #include <gtest/gtest.h>
@@ -7,6 +8,7 @@
 
 #include "app/viz/canvas.h"
 #include "app/viz/views.h"
+#include "common/compare/compare.h"
 #include "common/frame/frame_files.h"
 #include "tests/common/run_rvr.h"
 #include "tests/common/temp_files.h"
@@ -54,24 +56,25 @@ void expect_bad_input(const std::string& arguments, const std::string& named, in
 
 TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
   testing::TempFolder dir;
-  const Image bbox =
-      picture("viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90",
-              dir.path("bbox.png"));
-  EXPECT_EQ(bbox.width, viz::cost_view_width(120));
-  EXPECT_EQ(bbox.height, viz::cost_view_height(90));
-  const Image full =
-      picture("viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90",
-              dir.path("full.png"));
+  const Image bbox = picture(
+      "viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90 --scale 2",
+      dir.path("bbox.png"));
+  EXPECT_EQ(bbox.width, viz::cost_view_width(120, 1, 2));
+  EXPECT_EQ(bbox.height, viz::cost_view_height(90, 1, 2));
+  const Image full = picture(
+      "viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90 --scale 2",
+      dir.path("full.png"));
   const Image other_scene =
-      picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90",
+      picture("viz cost gen:stack?layers=2 -r raster:bbox --measure edges --size 120x90 --scale 2",
               dir.path("stack.png"));
   EXPECT_GT(pixels_differing(bbox, full), 1000u) << "full evaluates edges everywhere";
   EXPECT_GT(pixels_differing(bbox, other_scene), 1000u);
   for (const char* renderer : {"raycast:brute", "raycast:grid", "raycast:embree", "raster:tiled"}) {
-    const Image i = picture(std::string("viz cost gen:sphere?tris=500 --size 64x48 -r ") + renderer,
-                            dir.path("r.png"));
-    EXPECT_EQ(i.width, viz::cost_view_width(64)) << renderer;
-    EXPECT_EQ(i.height, viz::cost_view_height(48)) << renderer;
+    const Image i =
+        picture(std::string("viz cost gen:sphere?tris=500 --size 64x48 --scale 1 -r ") + renderer,
+                dir.path("r.png"));
+    EXPECT_EQ(i.width, viz::cost_view_width(64, 1)) << renderer;
+    EXPECT_EQ(i.height, viz::cost_view_height(48, 1)) << renderer;
   }
 }
 
@@ -91,7 +94,7 @@ TEST(VizCli, CostTakesARangeAndALogScale) {
   testing::TempFolder dir;
   // three layers: 3 depth tests at every sample
   const std::string base =
-      "viz cost gen:stack?layers=3 -r raster:tiled --measure depth --size 32x24";
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure depth --size 32x24 --scale 1";
   const glm::ivec2 centre = viz::cost_panel_origin(32, 24, 0) + glm::ivec2(16, 12);
   const viz::Rgb top = display_at(picture(base, dir.path("a.png")), centre);
   const viz::Rgb half = display_at(picture(base + " --range 0,6", dir.path("b.png")), centre);
@@ -113,7 +116,7 @@ TEST(VizCli, CostSetDrawsItsPanelsOnOneScale) {
   // depth: 3 at every sample; deferred shading: 1
   const Image set = picture(
       "viz cost-set gen:stack?layers=3 raster:tiled/depth raster:tiled/shaded/deferred --size "
-      "32x24",
+      "32x24 --scale 1",
       dir.path("set.png"));
   EXPECT_EQ(set.width, viz::cost_view_width(32, 2));
   EXPECT_EQ(set.height, viz::cost_view_height(24, 2));
@@ -123,19 +126,20 @@ TEST(VizCli, CostSetDrawsItsPanelsOnOneScale) {
   EXPECT_NE(depth, deferred) << "1 and 3 on one scale";
   // alone, deferred's 1 is its own scale's top, the colour of the set's 3
   const Image alone = picture(
-      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24",
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24 "
+      "--scale 1",
       dir.path("alone.png"));
   EXPECT_EQ(display_at(alone, viz::cost_panel_origin(32, 24, 0) + centre), depth);
   // the set's scale, given as a range, colours it as the set does
   const Image ranged = picture(
       "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24 "
-      "--range 0,3",
+      "--scale 1 --range 0,3",
       dir.path("ranged.png"));
   EXPECT_EQ(display_at(ranged, viz::cost_panel_origin(32, 24, 0) + centre), deferred);
   // four panels in a row, a fifth starts the next
   const Image five = picture(
       "viz cost-set gen:sphere?tris=500 raster:full raster:bbox raster:scanline raster:tiled "
-      "raster:tiled/shaded --measure edges --size 40x30 --log",
+      "raster:tiled/shaded --measure edges --size 40x30 --scale 1 --log",
       dir.path("five.png"));
   EXPECT_EQ(five.height, viz::cost_view_height(30, 5));
   EXPECT_GT(viz::cost_view_height(30, 5), viz::cost_view_height(30, 4));
@@ -149,11 +153,12 @@ TEST(VizCli, CostSetDrawsItsPanelsOnOneScale) {
 
 TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   testing::TempFolder dir;
-  const Image small = picture("viz lines --radius 6 --zoom 8", dir.path("a.png"));
-  const Image large = picture("viz lines --radius 12 --zoom 8", dir.path("b.png"));
+  // panels wider than their captions, so that the panels set the width
+  const Image small = picture("viz lines --radius 10 --zoom 16", dir.path("a.png"));
+  const Image large = picture("viz lines --radius 12 --zoom 16", dir.path("b.png"));
   EXPECT_GT(large.width, small.width);
   EXPECT_GT(large.height, small.height);
-  const Image zoomed = picture("viz lines --radius 12 --zoom 9", dir.path("c.png"));
+  const Image zoomed = picture("viz lines --radius 12 --zoom 17", dir.path("c.png"));
   EXPECT_GT(zoomed.height, large.height);
   const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
@@ -171,21 +176,57 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   expect_bad_input("viz lines --radius 1000 --out " + dir.path("e.png"), "--radius");
 }
 
+TEST(VizCli, MismatchShowsBothImagesAndTheDisagreementsEnlarged) {
+  testing::TempFolder dir;
+  const CommandResult compared =
+      run_rvr("compare gen:stack --size 40x30 --shading id --out " + dir.path("cmp"));
+  ASSERT_NE(compared.exit_code, 1) << compared.output;
+  const Image two = picture("viz mismatch " + dir.path("cmp") + " --scale 2", dir.path("a.png"));
+  const Image four = picture("viz mismatch " + dir.path("cmp") + " --scale 4", dir.path("b.png"));
+  EXPECT_GE(four.width, 3 * 4 * 40) << "three panels of 40 pixels, each 4x4";
+  EXPECT_GT(four.height - two.height, (4 - 2) * 30 - 1);
+  // the edge ties of the stack's shared diagonals are in the picture, in the legend's blue
+  const glm::vec3 blue = mismatch_colour(PixelAgreement::EdgeTie);
+  size_t tie_pixels = 0;
+  for (const glm::vec3& p : four.pixels)
+    tie_pixels += glm::all(glm::lessThan(glm::abs(p - blue), glm::vec3(1e-3f)));
+  EXPECT_GT(tie_pixels, 16u * 4u) << "each tie pixel at least 4x4, plus the legend's swatch";
+  expect_bad_input("viz mismatch " + dir.path("nothing") + " --out " + dir.path("c.png"),
+                   "report.json");
+  expect_bad_input(
+      "viz mismatch " + dir.path("cmp") + " --comparison \"a vs b\" --out " + dir.path("c.png"),
+      "a vs b");
+}
+
+TEST(VizCli, ThemeAndScaleAreCheckedAndTheLightThemeIsWhite) {
+  testing::TempFolder dir;
+  const Image light = picture("viz lines --radius 4 --theme light", dir.path("light.png"));
+  const Image dark = picture("viz lines --radius 4", dir.path("dark.png"));
+  ASSERT_EQ(light.width, dark.width);
+  EXPECT_EQ(light.pixels.back(), glm::vec3(1.0f)) << "the light theme's background is white";
+  EXPECT_NE(dark.pixels.back(), glm::vec3(1.0f));
+  EXPECT_EQ(run_rvr("viz lines --theme sepia --out " + dir.path("x.png")).exit_code, 2);
+  EXPECT_EQ(run_rvr("viz cost gen:sphere --scale 0 --out " + dir.path("x.png")).exit_code, 2);
+  EXPECT_EQ(run_rvr("viz lines --scale 2 --out " + dir.path("x.png")).exit_code, 2)
+      << "lines has --zoom, not --scale";
+  EXPECT_EQ(dir.files().size(), 2u);
+}
+
 TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
   testing::TempFolder dir;
   const std::string gif = dir.path("order.gif");
   const CommandResult r =
-      run_rvr("viz order gen:sphere?tris=600 --frames 3 --size 48x32 --out " + gif);
+      run_rvr("viz order gen:sphere?tris=600 --frames 3 --size 48x32 --scale 2 --out " + gif);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(subimage_count(gif), 3);
   const Image first = read_image(viz::order_frame_path(gif, 0));
   const Image last = read_image(viz::order_frame_path(gif, 2));
-  EXPECT_EQ(first.width, viz::order_view_width(48));
-  EXPECT_EQ(first.height, viz::order_view_height(32));
+  EXPECT_EQ(first.width, viz::order_view_width(48, 2));
+  EXPECT_EQ(first.height, viz::order_view_height(32, 2));
   EXPECT_EQ(read_image(gif).width, first.width);
   EXPECT_GT(pixels_differing(first, last), 200u) << "the image fills in from frame to frame";
-  const Image stack =
-      picture("viz order gen:stack?layers=3 --frames 3 --size 48x32", dir.path("stack.gif"));
+  const Image stack = picture("viz order gen:stack?layers=3 --frames 3 --size 48x32 --scale 2",
+                              dir.path("stack.gif"));
   EXPECT_GT(pixels_differing(stack, read_image(gif)), 200u);
   expect_bad_input("viz order gen:sphere --frames 1 --out " + dir.path("x.gif"), "--frames");
 }
