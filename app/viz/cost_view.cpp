@@ -176,7 +176,7 @@ int run_cost_set(const CostSetCommand& c, std::ostream& log) {
   // Step 1: each panel's cost per pixel, then the one scale over all of them.
   std::vector<PanelCost> panels;
   for (const CostPanel& p : c.panels) panels.push_back(render_panel(scene, p, settings));
-  const Scale scale = shared_scale(panels, c.scale);
+  const ColorScale scale = shared_scale(panels, c.scale);
   const bool one_measure = std::all_of(panels.begin(), panels.end(), [&](const PanelCost& p) {
     return p.panel.measure == panels[0].panel.measure;
   });

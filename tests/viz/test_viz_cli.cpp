@@ -237,13 +237,16 @@ TEST(VizCli, OrderGifKeepsTheRedOfEveryFrameAndCountsEveryOverwrite) {
   // three screen-filling layers, farthest first, a layer (two triangles) a frame: the second
   // and third overwrite every sample of both raster panels
   const CommandResult r =
-      run_rvr("viz order gen:stack?layers=3 --frames 3 --size 48x32 --out " + gif);
+      run_rvr("viz order gen:stack?layers=3 --frames 3 --size 48x32 --scale 1 --out " + gif);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const size_t panels = 2 * 48 * 32;
   const size_t expected[3] = {0, panels, panels};
+  // the legend's red swatch, alone in the first frame, which overwrites nothing
+  const size_t swatch = pixels_of(read_image(viz::order_frame_path(gif, 0)), viz::kRed);
+  EXPECT_GT(swatch, 0u);
   for (int f = 0; f < 3; ++f) {
     const size_t png = pixels_of(read_image(viz::order_frame_path(gif, f)), viz::kRed);
-    EXPECT_EQ(png, expected[f]) << "frame " << f;
+    EXPECT_EQ(png, expected[f] + swatch) << "frame " << f;
     EXPECT_EQ(pixels_of(read_image(gif, f), viz::kRed), png) << "the GIF's frame " << f;
   }
   EXPECT_NE(r.output.find(" 3072 overwrites"), std::string::npos)
@@ -252,7 +255,8 @@ TEST(VizCli, OrderGifKeepsTheRedOfEveryFrameAndCountsEveryOverwrite) {
   // on a mesh, red comes and goes; the GIF keeps it wherever the PNG has it
   const std::string sphere = dir.path("sphere.gif");
   ASSERT_EQ(
-      run_rvr("viz order gen:sphere?tris=3000 --frames 4 --size 64x48 --out " + sphere).exit_code,
+      run_rvr("viz order gen:sphere?tris=3000 --frames 4 --size 64x48 --scale 1 --out " + sphere)
+          .exit_code,
       0);
   size_t red = 0;
   for (int f = 0; f < 4; ++f) {
