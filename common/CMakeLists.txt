@@ -39,7 +39,7 @@ rvr_room(util
 target_compile_definitions(rvr_util PUBLIC GLM_FORCE_XYZW_ONLY)
 
 rvr_room(image
-  SOURCES gif_file.cpp image_file.cpp
+  SOURCES gif_file.cpp image_file.cpp image_kind.cpp
   USES util
   PRIVATE_LIBS OpenImageIO::OpenImageIO)
 
@@ -48,7 +48,7 @@ rvr_room(view
   USES util)
 
 rvr_room(scene
-  SOURCES generators.cpp json_scene.cpp load_warnings.cpp model_paths.cpp obj_loader.cpp
+  SOURCES file_size_limit.cpp generators.cpp json_scene.cpp load_warnings.cpp model_paths.cpp obj_loader.cpp
           obj_text.cpp polygon_triangulation.cpp scene.cpp scene_loader.cpp scene_size.cpp
           shading_mode.cpp texture.cpp
   USES util image view

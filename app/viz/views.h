@@ -12,6 +12,7 @@
 //   mismatch  an `rvr compare` folder's comparison      (mismatch_view.cpp)
 #include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -76,6 +77,8 @@ struct LinesCommand {
 };
 // The operations one line costs an algorithm of raster/lines.h, counted as it runs.
 OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b);
+inline constexpr int kMinLinesRadius = 2, kMaxLinesRadius = 64;
+inline constexpr int kMinLinesZoom = 2, kMaxLinesZoom = 32;
 int run_lines(const LinesCommand& command, std::ostream& log);
 
 inline constexpr double kMinOrderDelay = 0.02, kMaxOrderDelay = 60.0, kMaxOrderHold = 600.0;
@@ -93,6 +96,10 @@ struct OrderCommand {
 // shading (the fragments that passed its depth test): the passes after its first, which
 // overwrote it. They sum to depth_tests_passed less the samples written.
 std::vector<uint32_t> overwrites_per_sample(const Frame& frame);
+inline constexpr int kMinOrderFrames = 2, kMaxOrderFrames = 240;
+inline constexpr int kMaxOrderSide = 1024;  // an animation's frames are held in memory
+// Throws InputError for a frame count or size out of range.
+void check_order_command(const OrderCommand& command);
 // The PNG of frame i beside the animation: "dir/order.gif" -> "dir/order_007.png".
 std::string order_frame_path(const std::string& animation, int frame);
 int order_view_width(int width, int scale);
@@ -116,7 +123,8 @@ int run_memory(const MemoryCommand& command, std::ostream& log);
 struct ClipCommand {
   std::string scene;
   int width = 320, height = 240;
-  float near = 0.0f;  // the near plane's distance; 0: through the middle of the scene's depth
+  // The near plane's distance, above zero; by default through the middle of the scene's depth.
+  std::optional<float> near;
   std::string out = "out/clip.png";
   ViewStyle style;
 };
@@ -138,6 +146,8 @@ struct GridCommand {
   std::string out = "out/grid.png";
   ViewStyle style;
 };
+// Throws InputError for a pixel outside the image.
+void check_grid_pixel(const GridCommand& command);
 // The cells the ray through pixel (x, y) visits, in order, with the grid's resolution.
 struct GridMarch {
   glm::ivec3 resolution{1};
