@@ -24,19 +24,28 @@ uint64_t ValueGrid::sum() const {
   return std::accumulate(values.begin(), values.end(), uint64_t(0));
 }
 
-void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t max, int scale) {
+float ColorScale::position(double v) const {
+  if (!(hi > lo)) return 1.0f;
+  const double t = log ? (std::log(std::max(v, lo)) - std::log(lo)) / (std::log(hi) - std::log(lo))
+                       : (v - lo) / (hi - lo);
+  return float(std::clamp(t, 0.0, 1.0));
+}
+
+void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, const ColorScale& s,
+                  int scale) {
   const Rgb empty = canvas.theme().empty;
   for (int py = 0; py < grid.height; ++py)
     for (int px = 0; px < grid.width; ++px) {
       const uint64_t v = grid.at(px, py);
-      const Rgb c = v == 0 ? empty : viridis(max == 0 ? 1.0f : float(double(v) / double(max)));
+      const Rgb c = v == 0 ? empty : viridis(s.position(double(v)));
       canvas.fill_rect(x + px * scale, y + py * scale, scale, scale, c);
     }
 }
 
 int color_bar_height(int h) { return std::max(h, 3 * line_height(kSmallText) + 6); }
 
-int draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::string_view unit) {
+int draw_color_bar(Canvas& canvas, int x, int y, int h, const ColorScale& s,
+                   std::string_view unit) {
   h = color_bar_height(h);
   const Theme& theme = canvas.theme();
   for (int row = 0; row < h; ++row)
@@ -44,13 +53,23 @@ int draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::strin
                      viridis(float(h - 1 - row) / float(std::max(h - 1, 1))));
   canvas.frame_rect(x - 1, y - 1, kBarWidth + 2, h + 2, theme.muted);
   const int label_x = x + kBarWidth + 6, lh = line_height(kSmallText);
-  const double ticks[3] = {double(max), double(max) / 2.0, 0.0};
-  for (int i = 0; i < 3; ++i) {
-    const int ty = y + (h - 1) * i / 2;
+  std::vector<int> drawn;  // the labels' tops
+  auto tick = [&](double v, const std::string& label) {
+    const int ty = y + int(std::lround((1.0f - s.position(v)) * float(h - 1)));
+    const int top = std::clamp(ty - lh / 2, y, y + h - lh);
+    for (const int other : drawn)
+      if (std::abs(top - other) < lh) return;
     canvas.fill_rect(x + kBarWidth, ty, 4, 1, theme.text);
-    const std::string label = short_count(ticks[i]) + (i == 0 ? " " + std::string(unit) : "");
-    draw_text(canvas, label_x, std::clamp(ty - lh / 2, y, y + h - lh), label, theme.text,
-              kSmallText);
+    draw_text(canvas, label_x, top, label, theme.text, kSmallText);
+    drawn.push_back(top);
+  };
+  tick(s.hi, (s.above ? ">=" : "") + short_count(s.hi) + " " + std::string(unit));
+  if (s.hi > s.lo) tick(s.lo, (s.below ? "<=" : "") + short_count(s.lo));
+  if (s.log) {
+    for (double p = std::pow(10.0, std::floor(std::log10(s.lo)) + 1); p < s.hi; p *= 10)
+      tick(p, short_count(p));
+  } else {
+    tick((s.lo + s.hi) / 2, short_count((s.lo + s.hi) / 2));
   }
   return h;
 }

@@ -23,16 +23,39 @@ struct ValueGrid {
   uint64_t sum() const;
 };
 
-// Each pixel's value as viridis from 0 (dark) to `max` (yellow), at `scale` canvas pixels
-// per value, top-left at (x, y). A zero is drawn in the theme's "empty" (black, or white in
-// the light theme), so "no work" stands apart from the colour map's darkest.
-void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t max, int scale = 1);
+// The values a heat map's colours span: lo (the colour map's bottom) to hi (its top), linear
+// or logarithmic. Values beyond either end take that end's colour; `above` and `below` say
+// that some did, and the colour bar's end labels say so (">=", "<=").
+struct ColorScale {
+  double lo = 0, hi = 0;
+  bool log = false;  // lo >= 1
+  bool above = false, below = false;
+  // 0 to 1 along the map; 1 when the scale is empty (hi <= lo), so that a lone value is the top.
+  float position(double v) const;
+};
+// 0 to max, linear.
+inline ColorScale linear_scale(uint64_t max) { return {0.0, double(max)}; }
 
-// A vertical colour bar from 0 (bottom) to max (top), at least three labels high, with tick
-// labels at 0, max/2 and max ("max unit") to its right; with them it is kColorBarWidth wide.
-// Returns the height it took.
+// Each pixel's value as viridis on `s` (0 at its bottom, dark; 1 at its top, yellow), at
+// `scale` canvas pixels per value, top-left at (x, y). A zero is drawn in the theme's "empty"
+// (black, or white in the light theme), so "no work" stands apart from the colour map's darkest.
+void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, const ColorScale& s,
+                  int scale = 1);
+inline void draw_heatmap(Canvas& canvas, int x, int y, const ValueGrid& grid, uint64_t max,
+                         int scale = 1) {
+  draw_heatmap(canvas, x, y, grid, linear_scale(max), scale);
+}
+
+// A vertical colour bar of `s` from bottom to top, at least three labels high, with tick labels
+// to its right: its ends ("hi unit" at the top) and between them the middle, or on a log scale
+// the powers of ten, each where it keeps clear of the others. With them it is kColorBarWidth
+// wide. Returns the height it took.
 inline constexpr int kColorBarWidth = 150;
-int draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max, std::string_view unit);
+int draw_color_bar(Canvas& canvas, int x, int y, int h, const ColorScale& s, std::string_view unit);
+inline int draw_color_bar(Canvas& canvas, int x, int y, int h, uint64_t max,
+                          std::string_view unit) {
+  return draw_color_bar(canvas, x, y, h, linear_scale(max), unit);
+}
 int color_bar_height(int h);
 
 // A band across the top of the canvas: the title, and below it the subtitle wrapped to the

@@ -3,6 +3,7 @@
 // `rvr viz`: the teaching views, each a library function that writes pictures (the CLI in
 // app/viz/viz_cli.cpp only parses into these structs). Bad input throws InputError.
 //   cost    the work per pixel as a heat map           (cost_view.cpp)
+//   cost-set  several renderers or measures on one scale (cost_view.cpp)
 //   lines   naive, DDA and Bresenham on a star          (lines_view.cpp)
 //   order   the two loop orders filling the image       (order_view.cpp)
 //   memory  both renderers' memory beside the lecture's (memory_view.cpp)
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "app/viz/counted_number.h"
 #include "app/viz/view_style.h"
 #include "common/render/renderer.h"
 #include "common/view/camera.h"
@@ -22,17 +24,50 @@
 
 namespace rvr::viz {
 
+// The colour scale of a cost picture: by default 0 to the largest value (logarithmic: the
+// smallest non-zero value to the largest); --range fixes it, so that pictures made apart
+// compare; values beyond it take the end colours.
+struct CostScaleOptions {
+  bool range = false;
+  double range_min = 0, range_max = 0;
+  bool log = false;
+};
+// Throws UsageError for a range that is empty, negative, or (logarithmic) below 1.
+void check_cost_scale(const CostScaleOptions& scale);
+
 struct CostCommand {
   std::string scene;
   std::string renderer = "raster:bbox";
   RenderSettings settings;  // collect_cost and cost_measure are set from here
+  CostScaleOptions scale;
   std::string out = "out/cost.png";
   ViewStyle style;
 };
-// The picture's size for a frame of width x height enlarged `scale` times.
-int cost_view_width(int width, int scale);
-int cost_view_height(int height, int scale);
-int run_cost(const CostCommand& command, std::ostream& log);
+// One panel of a cost set: what one renderer counts, forward or deferred.
+struct CostPanel {
+  std::string renderer;
+  CostMeasure measure = CostMeasure::Default;  // Default: the renderer's first
+  bool deferred = false;
+};
+// "RENDERER[/MEASURE][/deferred]": "raster:tiled/shaded/deferred". Throws UsageError.
+CostPanel parse_cost_panel(std::string_view spec);
+inline constexpr int kMaxCostPanels = 8;
+// Several panels of one scene on one scale with one colour bar, in rows of up to four.
+struct CostSetCommand {
+  std::string scene;
+  std::vector<CostPanel> panels;
+  RenderSettings settings;  // the size, samples and threads of every panel
+  CostScaleOptions scale;
+  std::string out = "out/cost_set.png";
+  ViewStyle style;
+};
+// The picture's size for `panels` frames of width x height, each enlarged `scale` times.
+int cost_view_width(int width, int panels = 1, int scale = 1);
+int cost_view_height(int height, int panels = 1, int scale = 1);
+// The top-left corner of panel i's heat map in that picture.
+glm::ivec2 cost_panel_origin(int width, int height, int panel, int scale = 1);
+int run_cost(const CostCommand& command, std::ostream& log);  // a set of one panel
+int run_cost_set(const CostSetCommand& command, std::ostream& log);
 
 struct LinesCommand {
   std::string out = "out/lines.png";
@@ -40,18 +75,27 @@ struct LinesCommand {
   int zoom = 16;    // canvas pixels per line pixel
   ViewStyle style;
 };
+// The operations one line costs an algorithm of raster/lines.h, counted as it runs.
+OperationCounts count_line_operations(LineAlgorithm algorithm, glm::ivec2 a, glm::ivec2 b);
 inline constexpr int kMinLinesRadius = 2, kMaxLinesRadius = 64;
 inline constexpr int kMinLinesZoom = 2, kMaxLinesZoom = 32;
 int run_lines(const LinesCommand& command, std::ostream& log);
 
+inline constexpr double kMinOrderDelay = 0.02, kMaxOrderDelay = 60.0, kMaxOrderHold = 600.0;
 struct OrderCommand {
   std::string scene;
   std::string out = "out/order.gif";  // beside it: out/order_000.png, ... one per frame
   int frames = 24;
+  double delay = 1.0;  // seconds each frame is shown, a pace to talk over
+  double hold = 5.0;   // seconds the last frame is shown
   int width = 160, height = 120;
   std::string raycaster = "raycast:embree", rasterizer = "raster:tiled";
   ViewStyle style;
 };
+// Per sample of a rasterizer's frame whose cost counted shaded samples under forward
+// shading (the fragments that passed its depth test): the passes after its first, which
+// overwrote it. They sum to depth_tests_passed less the samples written.
+std::vector<uint32_t> overwrites_per_sample(const Frame& frame);
 inline constexpr int kMinOrderFrames = 2, kMaxOrderFrames = 240;
 inline constexpr int kMaxOrderSide = 1024;  // an animation's frames are held in memory
 // Throws InputError for a frame count or size out of range.

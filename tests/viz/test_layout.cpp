@@ -173,12 +173,13 @@ TEST(Scale, EachImagePixelBecomesABlockAndTheTextKeepsItsSize) {
   }
   ASSERT_EQ(canvases.size(), 2u);
   const Canvas &one = canvases[0], &three = canvases[1];
-  EXPECT_EQ(one.width(), cost_view_width(40, 1));
-  EXPECT_EQ(three.width(), cost_view_width(40, 3));
-  EXPECT_EQ(three.height(), cost_view_height(30, 3));
+  EXPECT_EQ(one.width(), cost_view_width(40, 1, 1));
+  EXPECT_EQ(three.width(), cost_view_width(40, 1, 3));
+  EXPECT_EQ(three.height(), cost_view_height(30, 1, 3));
   EXPECT_GT(three.height(), one.height());
-  // the heat map's top-left corner: 12 pixels in from the left, 12 below the title band
-  const int x0 = 12, y0 = title_height() + 12;
+  // the heat map's top-left corner, below its panel's labels, the same at either scale
+  ASSERT_EQ(cost_panel_origin(40, 30, 0, 1), cost_panel_origin(40, 30, 0, 3));
+  const int x0 = cost_panel_origin(40, 30, 0).x, y0 = cost_panel_origin(40, 30, 0).y;
   int differing_blocks = 0;
   for (int y = 0; y < 30; ++y)
     for (int x = 0; x < 40; ++x) {

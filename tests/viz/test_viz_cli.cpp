@@ -4,10 +4,12 @@
 // option's value out of range is a misused command line, exit 2.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <sstream>
 
+#include "app/viz/canvas.h"
 #include "app/viz/views.h"
 #include "common/compare/compare.h"
 #include "common/frame/frame_files.h"
@@ -37,9 +39,20 @@ size_t pixels_differing(const Image& a, const Image& b) {
   return n;
 }
 
-void expect_bad_input(const std::string& arguments, const std::string& named) {
+// Pixels of exactly this display colour.
+size_t pixels_of(const Image& image, viz::Rgb c) {
+  return size_t(std::count_if(image.pixels.begin(), image.pixels.end(), [&](glm::vec3 p) {
+    return viz::Rgb{linear_to_srgb8(p.x), linear_to_srgb8(p.y), linear_to_srgb8(p.z)} == c;
+  }));
+}
+viz::Rgb display_at(const Image& image, glm::ivec2 p) {
+  const glm::vec3 v = image.pixels[size_t(p.y) * size_t(image.width) + size_t(p.x)];
+  return {linear_to_srgb8(v.x), linear_to_srgb8(v.y), linear_to_srgb8(v.z)};
+}
+
+void expect_bad_input(const std::string& arguments, const std::string& named, int exit_code = 1) {
   const CommandResult r = run_rvr(arguments);
-  EXPECT_EQ(r.exit_code, 1) << arguments << "\n" << r.output;
+  EXPECT_EQ(r.exit_code, exit_code) << arguments << "\n" << r.output;
   EXPECT_NE(r.output.find("rvr: error: "), std::string::npos) << r.output;
   EXPECT_NE(r.output.find(named), std::string::npos)
       << "expected '" << named << "' in " << r.output;
@@ -58,8 +71,8 @@ TEST(VizCli, CostWritesAHeatMapOfThePromisedSizeThatDependsOnTheInput) {
   const Image bbox = picture(
       "viz cost gen:sphere?tris=2000 -r raster:bbox --measure edges --size 120x90 --scale 2",
       dir.path("bbox.png"));
-  EXPECT_EQ(bbox.width, viz::cost_view_width(120, 2));
-  EXPECT_EQ(bbox.height, viz::cost_view_height(90, 2));
+  EXPECT_EQ(bbox.width, viz::cost_view_width(120, 1, 2));
+  EXPECT_EQ(bbox.height, viz::cost_view_height(90, 1, 2));
   const Image full = picture(
       "viz cost gen:sphere?tris=2000 -r raster:full --measure edges --size 120x90 --scale 2",
       dir.path("full.png"));
@@ -89,6 +102,67 @@ TEST(VizCli, CostRefusesWhatARendererCannotCount) {
   EXPECT_EQ(run_rvr("viz frobnicate").exit_code, 2);
 }
 
+TEST(VizCli, CostTakesARangeAndALogScale) {
+  testing::TempFolder dir;
+  // three layers: 3 depth tests at every sample
+  const std::string base =
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure depth --size 32x24 --scale 1";
+  const glm::ivec2 centre = viz::cost_panel_origin(32, 24, 0) + glm::ivec2(16, 12);
+  const viz::Rgb top = display_at(picture(base, dir.path("a.png")), centre);
+  const viz::Rgb half = display_at(picture(base + " --range 0,6", dir.path("b.png")), centre);
+  EXPECT_NE(half, top) << "3 on a scale to 6 is half-way, not the top";
+  const viz::Rgb above = display_at(picture(base + " --range 0,2", dir.path("c.png")), centre);
+  EXPECT_EQ(above, top) << "beyond the range: the top colour";
+  const viz::Rgb log = display_at(picture(base + " --log --range 1,9", dir.path("d.png")), centre);
+  EXPECT_EQ(log, half)
+      << "3 is half-way from 1 to 9 on a log scale, as from 0 to 6 on a linear one";
+  const viz::Rgb linear = display_at(picture(base + " --range 1,9", dir.path("e.png")), centre);
+  EXPECT_NE(log, linear) << "a quarter of the way on a linear scale";
+  expect_bad_input(base + " --range 5,2 --out " + dir.path("x.png"), "--range", 2);
+  expect_bad_input(base + " --range 0,1 --log --out " + dir.path("x.png"), "--log", 2);
+  EXPECT_EQ(run_rvr(base + " --range 1 --out " + dir.path("x.png")).exit_code, 2);
+}
+
+TEST(VizCli, CostSetDrawsItsPanelsOnOneScale) {
+  testing::TempFolder dir;
+  // depth: 3 at every sample; deferred shading: 1
+  const Image set = picture(
+      "viz cost-set gen:stack?layers=3 raster:tiled/depth raster:tiled/shaded/deferred --size "
+      "32x24 --scale 1",
+      dir.path("set.png"));
+  EXPECT_EQ(set.width, viz::cost_view_width(32, 2));
+  EXPECT_EQ(set.height, viz::cost_view_height(24, 2));
+  const glm::ivec2 centre(16, 12);
+  const viz::Rgb depth = display_at(set, viz::cost_panel_origin(32, 24, 0) + centre);
+  const viz::Rgb deferred = display_at(set, viz::cost_panel_origin(32, 24, 1) + centre);
+  EXPECT_NE(depth, deferred) << "1 and 3 on one scale";
+  // alone, deferred's 1 is its own scale's top, the colour of the set's 3
+  const Image alone = picture(
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24 "
+      "--scale 1",
+      dir.path("alone.png"));
+  EXPECT_EQ(display_at(alone, viz::cost_panel_origin(32, 24, 0) + centre), depth);
+  // the set's scale, given as a range, colours it as the set does
+  const Image ranged = picture(
+      "viz cost gen:stack?layers=3 -r raster:tiled --measure shaded --deferred --size 32x24 "
+      "--scale 1 --range 0,3",
+      dir.path("ranged.png"));
+  EXPECT_EQ(display_at(ranged, viz::cost_panel_origin(32, 24, 0) + centre), deferred);
+  // four panels in a row, a fifth starts the next
+  const Image five = picture(
+      "viz cost-set gen:sphere?tris=500 raster:full raster:bbox raster:scanline raster:tiled "
+      "raster:tiled/shaded --measure edges --size 40x30 --scale 1 --log",
+      dir.path("five.png"));
+  EXPECT_EQ(five.height, viz::cost_view_height(30, 5));
+  EXPECT_GT(viz::cost_view_height(30, 5), viz::cost_view_height(30, 4));
+  const std::string out = " --size 16x16 --out " + dir.path("x.png");
+  expect_bad_input("viz cost-set gen:stack raster:tiled/depth/shaded" + out, "RENDERER[/MEASURE]",
+                   2);
+  expect_bad_input("viz cost-set gen:stack raster:tiled/joules" + out, "joules");
+  expect_bad_input("viz cost-set gen:stack a b c d e f g h i" + out, "1 to 8 panels", 2);
+  EXPECT_FALSE(std::filesystem::exists(dir.path("x.png")));
+}
+
 TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   testing::TempFolder dir;
   // panels wider than their captions, so that the panels set the width
@@ -100,7 +174,17 @@ TEST(VizCli, LinesDrawsThreeAlgorithmsAtTheSizeTheRadiusGives) {
   EXPECT_GT(zoomed.height, large.height);
   const CommandResult r = run_rvr("viz lines --out " + dir.path("d.png"));
   EXPECT_NE(r.output.find("Bresenham"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("0 float ops"), std::string::npos) << "Bresenham is integer only";
+  EXPECT_NE(r.output.find("Bresenham: 192 pixels, 0 gaps"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("integers: 0 multiplies"), std::string::npos) << "Bresenham: no multiply";
+  // the star's lines pass exactly half-way between pixels in places, where DDA's rounding
+  // and Bresenham's error test break the tie each its own way; the picture says where
+  EXPECT_NE(r.output.find("roundings; 12 pixels differ from DDA's (half-way ties)"),
+            std::string::npos)
+      << r.output;
+  const CommandResult shallow = run_rvr("viz lines --radius 3 --out " + dir.path("f.png"));
+  EXPECT_NE(shallow.output.find("roundings; same pixels as DDA"), std::string::npos)
+      << "no ties on the small star's lines\n"
+      << shallow.output;
   for (const char* radius : {"1000", "-1", "1", "x"})
     expect_misuse(std::string("viz lines --radius ") + radius + " --out " + dir.path("e.png"),
                   "--radius");
@@ -169,6 +253,44 @@ TEST(VizCli, OrderWritesAnAnimationAndItsFramesThatFollowTheLoops) {
         "--frames");
   expect_misuse("viz order gen:sphere --size 2000x100 --out " + dir.path("x.gif"), "at most 1024");
   EXPECT_FALSE(std::filesystem::exists(dir.path("x.gif")));
+}
+
+TEST(VizCli, OrderGifKeepsTheRedOfEveryFrameAndCountsEveryOverwrite) {
+  testing::TempFolder dir;
+  const std::string gif = dir.path("order.gif");
+  // three screen-filling layers, farthest first, a layer (two triangles) a frame: the second
+  // and third overwrite every sample of both raster panels
+  const CommandResult r =
+      run_rvr("viz order gen:stack?layers=3 --frames 3 --size 48x32 --scale 1 --out " + gif);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const size_t panels = 2 * 48 * 32;
+  const size_t expected[3] = {0, panels, panels};
+  // the legend's red swatch, alone in the first frame, which overwrites nothing
+  const size_t swatch = pixels_of(read_image(viz::order_frame_path(gif, 0)), viz::kRed);
+  EXPECT_GT(swatch, 0u);
+  for (int f = 0; f < 3; ++f) {
+    const size_t png = pixels_of(read_image(viz::order_frame_path(gif, f)), viz::kRed);
+    EXPECT_EQ(png, expected[f] + swatch) << "frame " << f;
+    EXPECT_EQ(pixels_of(read_image(gif, f), viz::kRed), png) << "the GIF's frame " << f;
+  }
+  EXPECT_NE(r.output.find(" 3072 overwrites"), std::string::npos)
+      << "two overwrites at each of 48x32 samples\n"
+      << r.output;
+  // on a mesh, red comes and goes; the GIF keeps it wherever the PNG has it
+  const std::string sphere = dir.path("sphere.gif");
+  ASSERT_EQ(
+      run_rvr("viz order gen:sphere?tris=3000 --frames 4 --size 64x48 --scale 1 --out " + sphere)
+          .exit_code,
+      0);
+  size_t red = 0;
+  for (int f = 0; f < 4; ++f) {
+    const size_t png = pixels_of(read_image(viz::order_frame_path(sphere, f)), viz::kRed);
+    EXPECT_EQ(pixels_of(read_image(sphere, f), viz::kRed), png) << "frame " << f;
+    red += png;
+  }
+  EXPECT_GT(red, 0u);
+  expect_bad_input("viz order gen:sphere --delay 0 --out " + dir.path("x.gif"), "--delay", 2);
+  expect_bad_input("viz order gen:sphere --hold 1000 --out " + dir.path("x.gif"), "--hold", 2);
 }
 
 TEST(VizCli, MemoryDrawsBothRenderersAndTheStreamStaysFlat) {
