@@ -58,6 +58,11 @@ void check_repeat(int repeat) {
     throw_input_error("--repeat must be 1 to 1000, got " + std::to_string(repeat));
 }
 
+void check_warmup(int warmup) {
+  if (warmup < 0 || warmup > 1000)
+    throw_input_error("--warmup must be 0 to 1000, got " + std::to_string(warmup));
+}
+
 void check_render_command_line(const std::string& renderer, const RenderSettings& settings,
                                bool stream) {
   as_usage_error([&] {

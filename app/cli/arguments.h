@@ -20,6 +20,8 @@ ShadingMode parse_shading(const std::string& text);
 
 // --repeat N: 1 to 1000. Throws InputError naming the value.
 void check_repeat(int repeat);
+// --warmup W: 0 to 1000. Throws InputError naming the value.
+void check_warmup(int warmup);
 
 // Runs `check` and turns an InputError it throws into a UsageError: the value came from the
 // command line, which was misused (exit 2).

@@ -177,7 +177,7 @@ int run_compare(const CompareCommand& c, std::ostream& log) {
                                                 std::to_string(names.size())
                                           : names[i],
                          1);
-    results.push_back(render_repeated(*renderers[i], scene, settings, 1, load, &progress));
+    results.push_back(render_repeated(*renderers[i], scene, settings, 1, 0, load, &progress));
     progress.end_stage();
     const RenderResult& r = results.back();
     print_summary(log, names[i], r);

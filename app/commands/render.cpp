@@ -25,6 +25,7 @@ namespace rvr {
 
 int run_render(const RenderCommand& c, std::ostream& log) {
   check_repeat(c.repeat);
+  check_warmup(c.warmup);
   check_render_settings(c.settings);
   // The outputs before the work: a path that cannot be written is refused now, not after it.
   std::vector<std::string> outputs_named;
@@ -65,9 +66,9 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = streamed.environment.shading;
     // What the stream keeps while it runs (an OBJ's positions); a generator keeps nothing.
-    progress.begin_stage("", c.repeat);
+    progress.begin_stage("", c.warmup + c.repeat);
     result = render_repeated(
-        c.repeat, load, int64_t(streamed.triangles->resident_bytes()),
+        c.repeat, c.warmup, load, int64_t(streamed.triangles->resident_bytes()),
         [&](Stats& stats, Frame& frame) {
           frame =
               renderer->render_stream(streamed.environment, *streamed.triangles, settings, stats);
@@ -80,8 +81,8 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     print_load_warnings(scene, std::cerr);
     const double load = double(monotonic_ns() - load_start) * 1e-9;
     if (!c.shading_given) settings.shading = scene.shading;
-    progress.begin_stage("", c.repeat);
-    result = render_repeated(*renderer, scene, settings, c.repeat, load, &progress);
+    progress.begin_stage("", c.warmup + c.repeat);
+    result = render_repeated(*renderer, scene, settings, c.repeat, c.warmup, load, &progress);
   }
   progress.end_stage();
   warn_if_nothing_covered(
@@ -91,7 +92,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
 
   // Before the images are written: what loading and rendering held at most, and their CPU.
   const int64_t render_peak_rss = process_peak_rss_bytes();
-  const double cpu_per_frame = (process_cpu_seconds() - cpu_start) / c.repeat;
+  const double cpu_per_frame = (process_cpu_seconds() - cpu_start) / (c.warmup + c.repeat);
 
   // Every output as a temporary, then all renamed: an error on any leaves none of them.
   const int64_t write_start = monotonic_ns();
@@ -119,6 +120,18 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     j["seconds"] = phases_json(result.median_seconds);
     j["seconds_are"] = c.repeat > 1 ? "median of repeats" : "single run";
     j["repeat"] = c.repeat;
+    j["warmup"] = c.warmup;  // frames rendered first, in no figure here
+    // Each timed frame's phases, in order: the samples behind the medians.
+    nlohmann::json per_frame = nlohmann::json::object();
+    for (int p = 0; p < kPhaseCount; ++p) {
+      nlohmann::json& list = per_frame[std::string(to_string(Phase(p)))] = nlohmann::json::array();
+      for (const auto& frame : result.frame_seconds) list.push_back(frame[p]);
+    }
+    j["frame_seconds"] = per_frame;
+    // The timed frames together, for how many CPUs they kept busy: CPU over wall.
+    j["timed_wall_seconds"] = result.timed_wall_seconds;
+    j["timed_cpu_seconds"] = result.timed_cpu_seconds;
+    j["warmup_wall_seconds"] = result.warmup_wall_seconds;
     j["renderer"] = c.renderer;
     j["scene"] = c.scene;
     j["triangles"] = c.stream ? nlohmann::json(result.stats.count(counter::kTrianglesIn))
@@ -130,7 +143,7 @@ int run_render(const RenderCommand& c, std::ostream& log) {
     // the same before loading the scene and after rendering (before writing the images)
     j["process_baseline_rss_bytes"] = baseline_rss;
     j["render_peak_rss_bytes"] = render_peak_rss;
-    j["render_cpu_seconds_per_frame"] = cpu_per_frame;  // loading included, writing not
+    j["render_cpu_seconds_per_frame"] = cpu_per_frame;  // loading and warm-up included, writing not
     // from exec to here: the loader and the libraries' constructors, before any phase
     j["process_startup_seconds"] = startup_seconds;
     add_document_header(j, kRenderStatsSchemaVersion);

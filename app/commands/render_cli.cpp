@@ -29,6 +29,9 @@ RenderCli::RenderCli(CLI::App& app) {
   cmd_->add_option("--repeat", c.repeat,
                    "render N times, into one frame unless streaming; report each phase's median")
       ->capture_default_str();
+  cmd_->add_option("--warmup", c.warmup,
+                   "render W frames first, untimed: the repeats then time a steady state")
+      ->capture_default_str();
   cmd_->add_flag("--stream", c.stream, "raster only: stream triangles, never holding the mesh");
 }
 
@@ -36,7 +39,10 @@ int RenderCli::run(std::ostream& log) {
   RenderCommand& c = command_;
   c.shading_given = settings_.apply(c.settings);
   c.progress = settings_.progress_mode();
-  as_usage_error([&] { check_repeat(c.repeat); });
+  as_usage_error([&] {
+    check_repeat(c.repeat);
+    check_warmup(c.warmup);
+  });
   check_render_command_line(c.renderer, c.settings, c.stream);
   return run_render(c, log);
 }

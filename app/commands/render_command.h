@@ -21,6 +21,7 @@ struct RenderCommand {
   std::string id_out;     // optional: raw ids per sample as EXR, or colours if not .exr
   std::string stats_out;  // optional: Stats as JSON
   int repeat = 1;
+  int warmup = 0;  // frames rendered before the timed ones, in no figure
   bool stream = false;
   LoadOptions load;                            // --strict
   ProgressMode progress = ProgressMode::Auto;  // on stderr (app/cli/render_progress_display.h)

@@ -12,10 +12,10 @@ double median(std::vector<double> v) {
 }
 
 RenderResult render_repeated(const Renderer& renderer, const Scene& scene,
-                             const RenderSettings& settings, int repeat, double load_seconds,
-                             RenderProgressDisplay* progress) {
+                             const RenderSettings& settings, int repeat, int warmup,
+                             double load_seconds, RenderProgressDisplay* progress) {
   return render_repeated(
-      repeat, load_seconds, int64_t(scene.mesh.bytes()),
+      repeat, warmup, load_seconds, int64_t(scene.mesh.bytes()),
       [&](Stats& stats, Frame& frame) { renderer.render_into(scene, settings, stats, frame); },
       progress);
 }

@@ -4,6 +4,7 @@
 // jobs write what they promise.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -140,6 +141,8 @@ TEST(Cli, OutOfRangeAndInapplicableOptionsAreUsageErrors) {
   expect_usage_error(render + " --threads 2000000000 -r raster:tiled", "2000000000");
   expect_usage_error(render + " --repeat 0", "--repeat must be 1 to 1000, got 0");
   expect_usage_error(render + " --repeat 1001", "1001");
+  expect_usage_error(render + " --warmup -1", "--warmup must be 0 to 1000, got -1");
+  expect_usage_error(render + " --warmup 1001", "1001");
   expect_usage_error(render + " --deferred -r raycast:embree", "--deferred is a raster option");
   expect_usage_error(render + " --deferred -r raycast:brute", "raycast:brute");
   expect_usage_error(render + " --wireframe dda -r raycast:grid", "--wireframe is a raster option");
@@ -240,7 +243,7 @@ TEST(Cli, AbsurdSizeIsRefusedWithoutTouchingTheScene) {
 TEST(Cli, RenderWritesImageDepthIdAndStats) {
   testing::TempFolder dir;
   const CommandResult r =
-      run("render gen:sphere?tris=2000 -r raycast:brute --size 48x32 --repeat 3 --out " +
+      run("render gen:sphere?tris=2000 -r raycast:brute --size 48x32 --repeat 3 --warmup 2 --out " +
           dir.path("c.png") + " --depth-out " + dir.path("d.exr") + " --id-out " +
           dir.path("i.png") + " --stats " + dir.path("s.json"));
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -250,6 +253,14 @@ TEST(Cli, RenderWritesImageDepthIdAndStats) {
   const nlohmann::json stats = nlohmann::json::parse(in);
   EXPECT_EQ(stats["renderer"], "raycast:brute");
   EXPECT_EQ(stats["repeat"], 3);
+  EXPECT_EQ(stats["warmup"], 2);
+  // every timed frame's phases, the warm-up frames left out, behind the medians
+  std::vector<double> render_seconds = stats["frame_seconds"]["render"];
+  ASSERT_EQ(render_seconds.size(), 3u);
+  std::sort(render_seconds.begin(), render_seconds.end());
+  EXPECT_EQ(render_seconds[1], stats["seconds"]["render"].get<double>());
+  EXPECT_GT(stats["timed_cpu_seconds"].get<double>(), 0.0);
+  EXPECT_GE(stats["timed_wall_seconds"].get<double>(), render_seconds[0] * 3);
   EXPECT_EQ(stats["settings"]["width"], 48);
   EXPECT_EQ(stats["counters"]["rays"], 48 * 32);
   EXPECT_GT(stats["seconds"]["render"].get<double>(), 0.0);

@@ -333,6 +333,7 @@ const std::vector<ErrorCase>& cases() {
        "samples per pixel must be 1, 4 or 16, got 2"},
       {"--threads -1", {}, "render gen:sphere --threads -1" + out, 2, "--threads must be 0"},
       {"--repeat 0", {}, "render gen:sphere --repeat 0" + out, 2, "--repeat must be 1 to 1000"},
+      {"--warmup -1", {}, "render gen:sphere --warmup -1" + out, 2, "--warmup must be 0 to 1000"},
       {"an unknown renderer", {}, "render gen:sphere -r raycast:magic" + out, 2, "raycast:magic"},
       {"an unknown shading mode",
        {},

@@ -79,12 +79,12 @@ TEST_P(MemoryEstimates, AreNeverBelowTheLedgersPeakAndCloseToIt) {
         const uint64_t resident = stream.triangles->resident_bytes();
         e = renderer->estimate_memory(streamed_scene(stream.triangles->size_hint(), resident),
                                       settings);
-        result = render_repeated(1, 0.0, int64_t(resident), [&](Stats& stats, Frame& frame) {
+        result = render_repeated(1, 0, 0.0, int64_t(resident), [&](Stats& stats, Frame& frame) {
           frame = renderer->render_stream(stream.environment, *stream.triangles, settings, stats);
         });
       } else {
         e = renderer->estimate_memory(loaded_scene(scene), settings);
-        result = render_repeated(*renderer, scene, settings, 1, 0.0);
+        result = render_repeated(*renderer, scene, settings, 1, 0, 0.0);
       }
       const int64_t peak = result.stats.memory.peak_total();
       std::printf("[ estimate ] %-16s %-9s %-26s estimate %10llu ledger %10llu (%+.1f%%)\n",
