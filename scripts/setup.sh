@@ -5,8 +5,9 @@
 # the demo render, libbenchmark-tools for Google Benchmark's compare.py (two sweeps side by
 # side, README.md), embree-tools for Embree's viewer_stream (bench/raycast/
 # compare_viewer_stream.sh), python3-matplotlib for the performance report's plots
-# (bench/report/make_report.py), chromium for the test that opens the report page headless
-# (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
+# (bench/report/make_report.py), libbenchmark-tools and python3-scipy for Google Benchmark's
+# tools/compare.py, which tests/app/test_bench.cpp runs on rvr bench's results, chromium for
+# the test that opens the report page headless (tests/app/test_perf_report.cpp), clang and libclang-rt-14-dev (libFuzzer and clang's
 # sanitizer runtimes, which clang only recommends) for scripts/fuzz.sh, valgrind for
 # cachegrind's cache misses (bench/coherence/coherence.sh), python3-jsonschema for the test
 # that validates rvr's JSON outputs against docs/schemas/ (tests/app/test_json_schemas.cpp),
@@ -25,7 +26,7 @@ packages=(
   libbenchmark-dev libbenchmark-tools libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev
   glmark2-data embree-tools
-  python3-matplotlib python3-jsonschema chromium
+  python3-matplotlib python3-jsonschema chromium libbenchmark-tools python3-scipy
   clang libclang-rt-14-dev
   valgrind
   libfreetype-dev fonts-dejavu-core libexpat1-dev

@@ -25,6 +25,7 @@ class BenchCli : public Subcommand {
   std::string one_renderer_, one_size_ = "1920x1080";
   uint64_t one_n_ = 0;
   int one_spp_ = 1;
+  std::string bench_stable_, one_stable_;  // --until-stable's CV, as given
   PerfReportCommand report_;
   CLI::App *bench_cmd_, *one_cmd_, *report_cmd_;
 };

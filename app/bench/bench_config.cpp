@@ -16,7 +16,18 @@ constexpr std::string_view kDeferredSuffix = "+deferred";
 
 // The fields of "rvr_config", each under its own name.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(BenchConfig, group, axis, family, renderer, deferred, n, scene,
-                                   width, height, spp, repeat, stream)
+                                   width, height, spp, processes, frames, warmup, stream)
+
+void check_repeats(const Repeats& r, const std::string& where) {
+  auto check = [&](const char* what, int value, int lowest) {
+    if (value < lowest || value > 1000)
+      throw_input_error(where + ": \"" + what + "\" must be " + std::to_string(lowest) +
+                        " to 1000, got " + std::to_string(value));
+  };
+  check("processes", r.processes, 1);
+  check("frames", r.frames, 1);
+  check("warmup", r.warmup, 0);
+}
 
 BenchConfig::BenchConfig(const BenchGroup& g, const std::string& renderer_label, uint64_t n_,
                          int width_, int height_, int spp_)
@@ -30,7 +41,9 @@ BenchConfig::BenchConfig(const BenchGroup& g, const std::string& renderer_label,
       width(width_),
       height(height_),
       spp(spp_),
-      repeat(g.repeat),
+      processes(g.repeats.processes),
+      frames(g.repeats.frames),
+      warmup(g.repeats.warmup),
       stream(g.stream) {}
 
 std::string BenchConfig::renderer_label() const {
@@ -44,6 +57,11 @@ std::string BenchConfig::size_text() const {
 std::string BenchConfig::name() const {
   return group + "/" + renderer_label() + "/" + scene + "/" + size_text() +
          "/spp:" + std::to_string(spp) + (stream ? "/stream" : "");
+}
+
+std::string BenchConfig::pair_key() const {
+  return group + "/" + scene + "/" + size_text() + "/spp:" + std::to_string(spp) +
+         (stream ? "/stream" : "");
 }
 
 std::string BenchConfig::file_stem() const {

@@ -10,12 +10,21 @@
 
 namespace rvr {
 
+// How one configuration is measured: `processes` child processes (Google Benchmark's
+// repetitions), each rendering `warmup` frames untimed and then `frames` timed ones.
+struct Repeats {
+  int processes = 1, frames = 1, warmup = 0;
+};
+// Throws InputError naming `where` unless processes and frames are 1 to 1000 and warmup is 0
+// to 1000.
+void check_repeats(const Repeats& r, const std::string& where);
+
 // What every configuration of a sweep group (or a crossover) shares.
 struct BenchGroup {
   std::string name;    // "triangles_sphere"
   std::string axis;    // what the group varies: triangles, pixels, spp or layers
   std::string family;  // the scene URI with {n} in it ("gen:sphere?tris={n}")
-  int repeat = 1;      // frames rendered; each phase's median is kept
+  Repeats repeats;
   bool stream = false;
 };
 
@@ -28,7 +37,7 @@ struct BenchConfig {
   uint64_t n = 0;     // the value that replaced {n}
   std::string scene;  // the URI rendered
   int width = 0, height = 0, spp = 1;
-  int repeat = 1;  // frames rendered; each phase's median is kept
+  int processes = 1, frames = 1, warmup = 0;  // as Repeats says
   bool stream = false;
 
   BenchConfig() = default;
@@ -40,12 +49,17 @@ struct BenchConfig {
   // "triangles_sphere/raster:tiled+deferred/gen:sphere?tris=1000/1920x1080/spp:1": unique
   // within a sweep, and the benchmark name in the results.
   std::string name() const;
+  // "triangles_sphere/gen:sphere?tris=1000/1920x1080/spp:1": the same for every renderer of
+  // one group at one scene, size, spp and streaming, the configurations a paired comparison
+  // (a crossover, a ratio) holds, whose processes `rvr bench` interleaves.
+  std::string pair_key() const;
+  Repeats repeats() const { return {processes, frames, warmup}; }
   std::string renderer_label() const;  // "raster:tiled+deferred"
   std::string size_text() const;       // "1920x1080"
   // A file name made of name()'s letters, for the results of one configuration.
   std::string file_stem() const;
   // Whether one measurement serves both: the same renderer, scene, size, spp and streaming
-  // (the group and the frames rendered aside).
+  // (the group and the repeats aside).
   bool renders_the_same_as(const BenchConfig& other) const;
 
   nlohmann::json to_json() const;

@@ -17,15 +17,22 @@
 
 namespace rvr {
 
-// Who ran the sweep with what: Google Benchmark's context fields, and rvr_build, whose "id"
-// (a hash of the executable's bytes) tells results of one build from another's.
+// Who ran the sweep with what: Google Benchmark's context fields (caches and
+// cpu_scaling_enabled where the machine exposes them), rvr_machine (machine_info.h) and
+// rvr_build (build_info.h), whose "id" (a hash of the executable's bytes) tells results of one
+// build from another's.
 nlohmann::json bench_context(const std::string& executable);
+// Adds to context.rvr_build.libraries what the runs reported: Mesa's version, from a
+// gl:llvmpipe entry's gl_version.
+void add_run_versions(nlohmann::json& context, const nlohmann::json& entries);
 
 // Whether a renderer's build phase is made once per scene (a ray caster's acceleration
 // structure) rather than redone every frame.
 bool build_is_per_scene(const BenchConfig& config);
 
-// One benchmark entry from a child's `rvr render --stats` JSON and what the OS measured.
+// One repetition's entry (run_type "iteration", repetition_index 0: measure.h sets it) from a
+// child's `rvr render --stats` JSON and what the OS measured: real_time the mean of its timed
+// frames, frame_ms every one of them, cpu_time its CPU time per timed frame.
 nlohmann::json bench_entry(const BenchConfig& config, const nlohmann::json& stats,
                            const ChildResult& child);
 // An entry for a configuration that failed: Google Benchmark's error_occurred and
@@ -34,10 +41,15 @@ nlohmann::json failed_entry(const BenchConfig& config, const std::string& messag
 
 nlohmann::json results_document(const nlohmann::json& context, const nlohmann::json& entries);
 
-// Every entry of the given result files in one document. Throws InputError naming both files
-// for an entry (by name and repetition index) found twice, and naming the file for one from another
-// build than the first file's (context.rvr_build.id) or one that is not a results file.
-nlohmann::json merge_result_files(const std::vector<std::string>& paths);
+// Every entry of the given result files in one document, each with "rvr_machine" (its
+// machine's machine_line), and the context of the first file with "merged_from",
+// "rvr_machines" (every machine, in order) and "allow_mixed". Throws InputError naming both
+// files for an entry (by name and repetition index) found twice, for a file from another build
+// than the first file's (context.rvr_build.id), and, unless allow_mixed, for a file from
+// another machine than the first file's or one that measured a group with other repeat
+// settings (processes, frames, warm-up, --until-stable) than another file; naming the file for
+// one that is not a results file.
+nlohmann::json merge_result_files(const std::vector<std::string>& paths, bool allow_mixed = false);
 
 // Writes text to path whole or not at all (common/util/output_file.h), making its folder.
 void write_text_file(const std::string& path, const std::string& text);

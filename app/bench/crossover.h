@@ -16,24 +16,28 @@ namespace rvr {
 struct Crossover {
   std::string name, family, a, b;
   uint64_t lo = 0, hi = 0;
-  int steps = 0, width = 0, height = 0, spp = 1, repeat = 3;
+  int steps = 0, width = 0, height = 0, spp = 1;
+  Repeats repeats;
   std::vector<int> amortise_over;
 
   // Throws InputError naming the crossover for a missing or malformed field.
-  static Crossover from_json(const nlohmann::json& j, int default_repeat);
+  static Crossover from_json(const nlohmann::json& j);
   BenchConfig config(const std::string& label, uint64_t n) const;
   // The n values --list gives in place of the bisection: steps + 2 points, evenly in log n.
   std::vector<uint64_t> grid() const;
 };
 
-// The measured entry (bench_results.h) of a configuration: one already measured, or a new
-// measurement. A failed one has "error_occurred".
-using EntryFor = std::function<const nlohmann::json&(const BenchConfig&)>;
+// The measured entries (bench_results.h) of configurations, one per configuration asked, in
+// order: each the median of its processes (Google Benchmark's "_median" aggregate), already
+// measured or measured now, the configurations asked together interleaved as one pair. A
+// failed one has "error_occurred".
+using EntriesFor = std::function<std::vector<nlohmann::json>(const std::vector<BenchConfig>&)>;
 
 // For the frame alone and for each k of amortise_over: where a's frame (+ its build / k)
 // minus b's changes sign between lo and hi, halved geometrically `steps` times. Every point
-// is asked of entry_for, which is where they are measured and kept (the report interpolates
-// between them); criteria whose ends have the same sign, or a failed point, stop there.
-void bisect_crossover(const Crossover& x, const EntryFor& entry_for);
+// (a and b at one n, asked together) is asked of entries_for, which is where they are
+// measured and kept (the report interpolates between them); criteria whose ends have the same
+// sign, or a failed point, stop there.
+void bisect_crossover(const Crossover& x, const EntriesFor& entries_for);
 
 }  // namespace rvr

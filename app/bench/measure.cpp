@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "app/bench/bench_results.h"
+#include "app/bench/noise.h"
+#include "app/bench/repetitions.h"
 #include "app/bench/sweep.h"
 #include "common/util/error.h"
 
@@ -28,7 +30,9 @@ std::vector<std::string> render_arguments(const std::string& exe, const BenchCon
                                    "--spp",
                                    std::to_string(c.spp),
                                    "--repeat",
-                                   std::to_string(c.repeat),
+                                   std::to_string(c.frames),
+                                   "--warmup",
+                                   std::to_string(c.warmup),
                                    "--stats",
                                    scratch + "/stats.json",
                                    "--out",
@@ -53,17 +57,21 @@ std::string log_tail(const std::string& path) {
 double estimate_seconds(const BenchConfig& c) {
   const double triangles = double(scene_triangle_count(c.scene));
   const double samples = double(c.width) * double(c.height) * double(c.spp);
-  return 0.3 + triangles * 3e-7 + c.repeat * (0.01 + triangles * 3e-7 + samples * 2e-8);
+  return 0.3 + triangles * 3e-7 +
+         (c.frames + c.warmup) * (0.01 + triangles * 3e-7 + samples * 2e-8);
 }
 
-nlohmann::json measure(const BenchConfig& c, const std::string& exe, double timeout_seconds,
-                       const std::function<void(double)>& while_waiting, ChildResult& child) {
+nlohmann::json measure(const BenchConfig& c, int repetition, const std::string& exe,
+                       double timeout_seconds, const std::function<void(double)>& while_waiting,
+                       ChildResult& child) {
   char pattern[] = "/tmp/rvr-bench-XXXXXX";
   if (!mkdtemp(pattern)) throw_input_error("cannot make a scratch folder in /tmp");
   const std::string scratch = pattern;
   const std::string log = scratch + "/log.txt";
   nlohmann::json entry;
+  const NoiseReading before = read_noise();
   child = run_child(render_arguments(exe, c, scratch), log, timeout_seconds, while_waiting);
+  const NoiseReading after = read_noise();
   if (child.timed_out) {
     entry = failed_entry(c, "timed out after " + std::to_string(int(timeout_seconds)) + " s");
   } else if (child.exit_code != 0) {
@@ -73,8 +81,17 @@ nlohmann::json measure(const BenchConfig& c, const std::string& exe, double time
     std::ifstream stats_file(scratch + "/stats.json");
     try {
       entry = bench_entry(c, nlohmann::json::parse(stats_file), child);
-    } catch (const nlohmann::json::exception& e) {
+    } catch (const std::exception& e) {  // a JSON error, or no timed frame in it
       entry = failed_entry(c, std::string("unreadable --stats: ") + e.what());
+    }
+  }
+  entry["repetition_index"] = repetition;
+  entry["noise"] = noise_json(before, after, child.wall_seconds, child.cpu_seconds);
+  if (!entry.value("error_occurred", false)) {
+    const std::string reason = noise_reason(entry);
+    if (!reason.empty()) {
+      entry["noisy"] = true;
+      entry["noise_reason"] = reason;
     }
   }
   std::error_code ec;

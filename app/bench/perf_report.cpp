@@ -38,7 +38,7 @@ std::string joined(const std::vector<std::string>& paths) {
 }  // namespace
 
 int run_perf_report(const PerfReportCommand& command, std::ostream& log) {
-  const nlohmann::json merged = merge_result_files(command.results);
+  const nlohmann::json merged = merge_result_files(command.results, command.allow_mixed);
   const std::string script =
       command.script.empty() ? bench_data_dir() + "/report/make_report.py" : command.script;
   if (!std::filesystem::exists(script))
@@ -51,7 +51,7 @@ int run_perf_report(const PerfReportCommand& command, std::ostream& log) {
   // point; checked before anything is written.
   nlohmann::json old;
   if (!command.baseline.empty()) {
-    old = merge_result_files(command.baseline);
+    old = merge_result_files(command.baseline, command.allow_mixed);
     const std::set<std::string> ours = configurations(merged), theirs = configurations(old);
     if (std::none_of(ours.begin(), ours.end(),
                      [&](const std::string& name) { return theirs.contains(name); }))

@@ -19,11 +19,13 @@ struct PerfReportCommand {
   std::string out_dir = "bench-report";
   std::string script;                       // the report's writer (bench/report/make_report.py)
   std::string python = "/usr/bin/python3";  // Debian's, where python3-matplotlib lives
+  bool allow_mixed = false;  // merge results of different machines or repeat settings
 };
-// Merges the results (refusing duplicates and other builds), writes DIR/results.json (and the
-// baseline's merge as DIR/baseline.json), then runs the script for report.md, report.html and
-// report.json. Returns kExitSuccess; a failed script is an InputError naming its log, and so is
-// a baseline without a configuration in common with the results.
+// Merges the results (refusing duplicates, other builds and, unless allow_mixed, other
+// machines and repeat settings: bench_results.h), writes DIR/results.json (and the
+// baseline's merge as DIR/baseline.json), then runs the script for report.md,
+// report.html and report.json. Returns kExitSuccess; a failed script is an InputError naming
+// its log, and so is a baseline without a configuration in common with the results.
 int run_perf_report(const PerfReportCommand& command, std::ostream& log);
 
 }  // namespace rvr

@@ -47,6 +47,11 @@ class SweepReader {
     }
     return out;
   }
+  // One whole number of the repeats (processes, frames, warmup): check_repeats says the range.
+  int whole(const nlohmann::json& j, const std::string& where) const {
+    if (!j.is_number_integer()) fail(where, "expected a whole number, got " + j.dump());
+    return j.get<int>();
+  }
   std::vector<int> spps(const nlohmann::json& j, const std::string& where) const {
     std::vector<int> out;
     for (uint64_t s : counts(j, where)) {
@@ -66,11 +71,14 @@ class SweepReader {
   std::string path_;
 };
 
-// A group's field: its "quick" override when quick, else its own, else the defaults'.
+// A group's field: its "quick" override when quick, else its own, else (when quick) the
+// defaults' "quick", else the defaults'.
 const nlohmann::json* lookup(const nlohmann::json& group, const nlohmann::json& defaults,
                              bool quick, const char* key) {
   if (quick && group.contains("quick") && group["quick"].contains(key)) return &group["quick"][key];
   if (group.contains(key)) return &group[key];
+  if (quick && defaults.contains("quick") && defaults["quick"].contains(key))
+    return &defaults["quick"][key];
   if (defaults.contains(key)) return &defaults[key];
   return nullptr;
 }
@@ -127,10 +135,11 @@ Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
     const std::vector<uint64_t> ns = in.counts(need("n"), where + " n");
     const std::vector<std::string> sizes = in.strings(need("size"), where + " size");
     const std::vector<int> spps = in.spps(need("spp"), where + " spp");
-    const int repeat =
-        int(in.counts(nlohmann::json::array({need("repeat")}), where + " repeat")[0]);
+    const Repeats repeats{in.whole(need("processes"), where), in.whole(need("frames"), where),
+                          in.whole(need("warmup"), where)};
+    check_repeats(repeats, in.path() + ": " + where);
     const bool stream = need("stream").get<bool>();
-    const BenchGroup shared{gname, axis, family, repeat, stream};
+    const BenchGroup shared{gname, axis, family, repeats, stream};
     for (const std::string& label : in.strings(need("renderers"), where + " renderers")) {
       const std::string renderer = renderer_of_label(label);
       if (!registry.contains(renderer)) {
@@ -156,8 +165,13 @@ Sweep load_sweep(const std::string& path, bool quick, const std::string& only,
     sweep.notes.push_back(r + " is not registered in this build: its configurations are left out");
   if (!quick && root.contains("crossovers"))
     for (const nlohmann::json& x : root["crossovers"])
-      if (std::regex_search(in.field(x, "a crossover", "name").get<std::string>(), pattern))
-        sweep.crossovers.push_back(x);
+      if (std::regex_search(in.field(x, "a crossover", "name").get<std::string>(), pattern)) {
+        // A crossover's repeats are its own, else the defaults'.
+        nlohmann::json with = x;
+        for (const char* key : {"processes", "frames", "warmup"})
+          if (!with.contains(key) && defaults.contains(key)) with[key] = defaults[key];
+        sweep.crossovers.push_back(with);
+      }
   if (!quick && root.contains("peers") && std::regex_search(std::string(kPeersGroup), pattern)) {
     const nlohmann::json& p = root["peers"];
     for (const char* key : {"threads", "rounds"}) {

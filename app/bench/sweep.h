@@ -20,9 +20,11 @@ namespace rvr {
 inline constexpr std::string_view kPeersGroup = "peers_external";
 
 struct Sweep {
-  std::vector<BenchConfig> configs;                     // in the file's order: group by group
-  std::vector<std::string> notes;                       // what was left out, and why
-  nlohmann::json crossovers = nlohmann::json::array();  // the file's bisections, as written
+  std::vector<BenchConfig> configs;  // in the file's order: group by group
+  std::vector<std::string> notes;    // what was left out, and why
+  // The file's bisections, each with the defaults' processes, frames and warmup where it has
+  // none of its own.
+  nlohmann::json crossovers = nlohmann::json::array();
   // The peers outside the registry (bench/report/peers.sh): {"threads": T, "rounds": R}, or
   // null when the file has none, for --quick, and when --only does not match peers_external.
   nlohmann::json peers;

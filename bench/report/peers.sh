@@ -56,7 +56,8 @@ for (who, scene), ms in sorted(best.items()):
                     "real_time": ms, "cpu_time": ms, "time_unit": "ms", "label": who,
                     "rvr_config": {"group": "peers_external", "axis": "peers", "family": scenes[scene],
                                    "renderer": who, "deferred": False, "n": 1, "scene": scenes[scene],
-                                   "width": 1920, "height": 1080, "spp": 1, "repeat": 1,
+                                   "width": 1920, "height": 1080, "spp": 1,
+                                   "processes": 1, "frames": 1, "warmup": 0,
                                    "stream": False, "threads": int(threads)}})
 # The header of the results it joins (docs/schemas/bench-results.schema.json); strict JSON.
 header = {k: source[k] for k in ("rvr_version", "rvr_git_describe", "schema_version") if k in source}

@@ -8,13 +8,17 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "app/bench/bench_progress.h"
 #include "app/bench/bench_results.h"
 #include "app/bench/child_process.h"
+#include "app/bench/interleave.h"
+#include "app/bench/repetitions.h"
 #include "app/bench/sweep.h"
 #include "app/cli/renderers.h"
 #include "tests/common/expect_error.h"
@@ -41,9 +45,11 @@ std::pair<int, std::string> shell(const std::string& line, const TempFolder& dir
   return {r.exit_code, testing::read_file(log)};
 }
 
-// Four configurations of a few milliseconds each.
+// Four configurations of a few milliseconds each (two pairs), two processes of two frames
+// after one warm-up frame each.
 const char* kTinySweep = R"({
-  "defaults": {"size": ["64x48"], "spp": [1], "repeat": 1, "stream": false},
+  "defaults": {"size": ["32x32"], "spp": [1], "processes": 2, "frames": 2, "warmup": 1,
+               "stream": false},
   "groups": [
     {"name": "tiny", "axis": "triangles", "scene": "gen:sphere?tris={n}", "n": [100, 1000],
      "renderers": ["raycast:embree", "raster:tiled", "gl:not-a-renderer"]}
@@ -59,14 +65,15 @@ std::set<std::string> entry_names(const nlohmann::json& results) {
 TEST(Sweep, ExpandsEachGroupIntoItsProductAndNotesUnknownRenderers) {
   TempFolder dir;
   const std::string path = dir.write("sweep.json", R"({
-    "defaults": {"size": ["64x48", "128x96"], "spp": [1], "repeat": 2, "stream": false},
+    "defaults": {"size": ["64x48", "128x96"], "spp": [1], "processes": 4, "frames": 2,
+                 "warmup": 1, "stream": false, "quick": {"processes": 2, "frames": 1}},
     "limits": {"raycast:brute": {"max_work": 1e6}},
     "groups": [
       {"name": "g", "axis": "triangles", "scene": "gen:soup?tris={n}", "n": [10, 1000],
        "renderers": ["raycast:brute", "raster:tiled+deferred", "gl:not-yet"],
        "quick": {"n": [10], "size": ["64x48"]}},
       {"name": "s", "axis": "triangles", "scene": "gen:sphere?tris={n}", "n": [100],
-       "stream": true, "renderers": ["raycast:embree", "raster:tiled"]}
+       "stream": true, "processes": 2, "warmup": 0, "renderers": ["raycast:embree", "raster:tiled"]}
     ]})");
   const RendererRegistry registry = all_renderers();
   const Sweep full = load_sweep(path, false, "", registry);
@@ -85,12 +92,25 @@ TEST(Sweep, ExpandsEachGroupIntoItsProductAndNotesUnknownRenderers) {
                                       "s/raster:tiled/gen:sphere?tris=100/128x96/spp:1/stream"}));
   EXPECT_TRUE(full.configs[2].deferred);
   EXPECT_EQ(full.configs[2].renderer, "raster:tiled");
-  EXPECT_EQ(full.configs[0].repeat, 2);
+  // The repeats: the defaults', a group's own over them.
+  EXPECT_EQ(full.configs[0].processes, 4);
+  EXPECT_EQ(full.configs[0].frames, 2);
+  EXPECT_EQ(full.configs[0].warmup, 1);
+  EXPECT_EQ(full.configs[6].processes, 2);
+  EXPECT_EQ(full.configs[6].frames, 2);
+  EXPECT_EQ(full.configs[6].warmup, 0);
+  // One pair per group, scene, size and spp: the renderers of g at 10 triangles and 64x48.
+  EXPECT_EQ(full.configs[0].pair_key(), full.configs[2].pair_key());
+  EXPECT_NE(full.configs[0].pair_key(), full.configs[1].pair_key());
   ASSERT_EQ(full.notes.size(), 1u);
   EXPECT_NE(full.notes[0].find("gl:not-yet"), std::string::npos);
 
   const Sweep quick = load_sweep(path, true, "", registry);  // group s has no quick: left out
   EXPECT_EQ(quick.configs.size(), 2u);
+  // the defaults' quick repeats where the group has none of its own
+  EXPECT_EQ(quick.configs[0].processes, 2);
+  EXPECT_EQ(quick.configs[0].frames, 1);
+  EXPECT_EQ(quick.configs[0].warmup, 1);
   const Sweep only = load_sweep(path, false, "deferred.*128x96", registry);
   EXPECT_EQ(only.configs.size(), 2u);
   // A configuration survives its JSON.
@@ -104,7 +124,8 @@ TEST(Sweep, ExpandsEachGroupIntoItsProductAndNotesUnknownRenderers) {
 TEST(Sweep, ALimitWithASceneKeepsOnlyThatScenesConfigurations) {
   TempFolder dir;
   const std::string path = dir.write("sweep.json", R"({
-    "defaults": {"size": ["64x48"], "spp": [1], "repeat": 1, "stream": false},
+    "defaults": {"size": ["64x48"], "spp": [1], "processes": 1, "frames": 1, "warmup": 0,
+                 "stream": false},
     "limits": {"raycast:grid": [{"max_triangles": 5000},
                                 {"scene": "gen:soup", "max_triangles": 100}]},
     "groups": [
@@ -125,21 +146,33 @@ TEST(Sweep, AMalformedSweepNamesTheFileAndTheField) {
   TempFolder dir;
   const RendererRegistry registry = all_renderers();
   const std::string bad_spp = dir.write("spp.json", R"({"groups": [{"name": "g", "axis": "spp",
-      "scene": "gen:sphere?tris={n}", "n": [100], "size": ["8x8"], "spp": [3], "repeat": 1,
+      "scene": "gen:sphere?tris={n}", "n": [100], "size": ["8x8"], "spp": [3], "processes": 1, "frames": 1, "warmup": 0,
       "stream": false, "renderers": ["raster:tiled"]}]})");
   expect_input_error([&] { load_sweep(bad_spp, false, "", registry); }, {"spp.json", "spp", "3"});
   const std::string no_n = dir.write("n.json", R"({"groups": [{"name": "g", "axis": "spp",
-      "scene": "gen:sphere?tris={n}", "size": ["8x8"], "spp": [1], "repeat": 1,
+      "scene": "gen:sphere?tris={n}", "size": ["8x8"], "spp": [1], "processes": 1, "frames": 1, "warmup": 0,
       "stream": false, "renderers": ["raster:tiled"]}]})");
   expect_input_error([&] { load_sweep(no_n, false, "", registry); },
                      {"n.json", "group g", "\"n\""});
   const std::string twice = dir.write("twice.json", R"({"groups": [{"name": "g", "axis": "spp",
-      "scene": "gen:sphere?tris={n}", "n": [100, 100], "size": ["8x8"], "spp": [1], "repeat": 1,
+      "scene": "gen:sphere?tris={n}", "n": [100, 100], "size": ["8x8"], "spp": [1], "processes": 1, "frames": 1, "warmup": 0,
       "stream": false, "renderers": ["raster:tiled"]}]})");
   expect_input_error([&] { load_sweep(twice, false, "", registry); }, {"twice.json", "twice"});
   expect_input_error([&] { load_sweep(dir.write("x.json", "{"), false, "", registry); },
                      {"x.json", "JSON"});
   expect_input_error([&] { load_sweep(no_n, false, "(", registry); }, {"--only", "("});
+  const std::string no_processes = dir.write("k.json", R"({"groups": [{"name": "g",
+      "axis": "spp", "scene": "gen:sphere?tris={n}", "n": [100], "size": ["8x8"], "spp": [1],
+      "processes": 0, "frames": 1, "warmup": 0, "stream": false,
+      "renderers": ["raster:tiled"]}]})");
+  expect_input_error([&] { load_sweep(no_processes, false, "", registry); },
+                     {"k.json", "group g", "\"processes\" must be 1 to 1000, got 0"});
+  const std::string half_frames = dir.write("m.json", R"({"groups": [{"name": "g",
+      "axis": "spp", "scene": "gen:sphere?tris={n}", "n": [100], "size": ["8x8"], "spp": [1],
+      "processes": 1, "frames": 1.5, "warmup": 0, "stream": false,
+      "renderers": ["raster:tiled"]}]})");
+  expect_input_error([&] { load_sweep(half_frames, false, "", registry); },
+                     {"m.json", "group g", "whole number", "1.5"});
 }
 
 TEST(SweepFile, TheShippedSweepLoadsWithAQuickPartOfAtLeastEightEntries) {
@@ -201,10 +234,22 @@ TEST(SweepFile, TheLecturesSweepLoadsWithBothAxesAndItsCrossover) {
 }
 
 TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
+  // Two timed frames: build 10 and 12 ms, render 4 and 6 ms, shade 1 ms each.
   const nlohmann::json stats = {
       {"seconds",
-       {{"load", 0.5}, {"build", 0.010}, {"render", 0.004}, {"shade", 0.001}, {"write", 0.2}}},
+       {{"load", 0.5}, {"build", 0.011}, {"render", 0.005}, {"shade", 0.001}, {"write", 0.2}}},
+      {"frame_seconds",
+       {{"load", {0.0, 0.0}},
+        {"build", {0.010, 0.012}},
+        {"render", {0.004, 0.006}},
+        {"shade", {0.001, 0.001}},
+        {"write", {0.0, 0.0}}}},
+      {"warmup", 1},
+      {"timed_wall_seconds", 0.040},
+      {"timed_cpu_seconds", 0.060},
+      {"warmup_wall_seconds", 0.020},
       {"counters", {{"rays", 3072}}},
+      {"text", {{"gl_version", "4.5 Mesa 22.3.6"}}},
       {"memory",
        {{"framebuffers", {{"current_bytes", 0}, {"peak_bytes", 1000}}},
         {"total", {{"current_bytes", 0}, {"peak_bytes", 5000}}}}},
@@ -214,21 +259,40 @@ TEST(BenchEntry, FrameLeavesARayCastersBuildOutAndKeepsARasterizersIn) {
       {"process_startup_seconds", 0.07}};
   ChildResult child;
   child.wall_seconds = 1.0;
-  BenchConfig c({"g", "triangles", "gen:sphere?tris={n}", 2}, "raycast:embree", 100, 64, 48, 1);
+  BenchConfig c({"g", "triangles", "gen:sphere?tris={n}", {3, 2, 1}}, "raycast:embree", 100, 64, 48,
+                1);
   const nlohmann::json ray = bench_entry(c, stats, child);
-  EXPECT_NEAR(ray["real_time"].get<double>(), 5.0, 1e-9);
-  EXPECT_NEAR(ray["build_ms"].get<double>(), 10.0, 1e-9);
+  // a ray caster's frames: render + shade, 5 and 7 ms; real_time their mean
+  EXPECT_EQ(ray["frame_ms"].size(), 2u);
+  EXPECT_NEAR(ray["frame_ms"][0].get<double>(), 5.0, 1e-9);
+  EXPECT_NEAR(ray["frame_ms"][1].get<double>(), 7.0, 1e-9);
+  EXPECT_NEAR(ray["real_time"].get<double>(), 6.0, 1e-9);
+  EXPECT_NEAR(ray["cpu_time"].get<double>(), 30.0, 1e-9) << "60 ms of CPU over two frames";
+  EXPECT_NEAR(ray["cpu_utilisation"].get<double>(), 1.5, 1e-9);
+  EXPECT_NEAR(ray["build_ms"].get<double>(), 11.0, 1e-9);
   EXPECT_EQ(ray["build_per_scene"], 1);
   EXPECT_EQ(ray["time_unit"], "ms");
-  EXPECT_EQ(ray["iterations"], 2);
+  EXPECT_EQ(ray["run_type"], "iteration");
+  EXPECT_EQ(ray["iterations"], 2) << "the timed frames";
+  EXPECT_EQ(ray["repetitions"], 3);
+  EXPECT_EQ(ray["warmup_frames"], 1);
+  EXPECT_EQ(ray["pair"], "g/gen:sphere?tris=100/64x48/spp:1");
   EXPECT_EQ(ray["rss_above_baseline_bytes"], 6000);
   EXPECT_EQ(ray["ledger_total_peak_bytes"], 5000);
   EXPECT_EQ(ray["rays"], 3072);
-  // 1 s of wall: starting 0.07, load 0.5, write 0.2, 2 x 15 ms of frames, and 0.2 s besides.
+  EXPECT_EQ(ray["gl_version"], "4.5 Mesa 22.3.6");
+  // 1 s of wall: starting 0.07, load 0.5, write 0.2, frames 0.02 + 0.04, and 0.17 s besides.
   EXPECT_NEAR(ray["startup_ms"].get<double>(), 70.0, 1e-9);
-  EXPECT_NEAR(ray["unaccounted_ms"].get<double>(), 200.0, 1e-6);
+  EXPECT_NEAR(ray["unaccounted_ms"].get<double>(), 170.0, 1e-6);
+  // a rasterizer's frames hold its build: 15 and 19 ms
   c.renderer = "raster:tiled";
-  EXPECT_NEAR(bench_entry(c, stats, child)["real_time"].get<double>(), 15.0, 1e-9);
+  const nlohmann::json raster = bench_entry(c, stats, child);
+  EXPECT_NEAR(raster["frame_ms"][1].get<double>(), 19.0, 1e-9);
+  EXPECT_NEAR(raster["real_time"].get<double>(), 17.0, 1e-9);
+  // and the context names Mesa's version from such an entry
+  nlohmann::json context = {{"rvr_build", {{"libraries", nlohmann::json::object()}}}};
+  add_run_versions(context, nlohmann::json::array({raster}));
+  EXPECT_EQ(context["rvr_build"]["libraries"]["mesa"], "22.3.6");
 }
 
 TEST(BenchProgress, EstimatesTheTimeLeftFromHowTheFinishedOnesCompared) {
@@ -288,29 +352,271 @@ TEST(BenchMerge, RefusesDuplicatesAndOtherBuildsNamingTheFiles) {
                      {"n.json", "not a results file"});
 }
 
-TEST(BenchSharding, TwoShardsOfTheListMergeToTheEntriesOfOneRun) {
-  TempFolder dir;
-  const std::string sweep = dir.write("sweep.json", kTinySweep);
-  // One run of the whole sweep.
-  const auto [whole_exit, whole_log] =
-      rvr({"bench", "--sweep", sweep, "--out", dir.path("whole")}, dir);
-  ASSERT_EQ(whole_exit, 0) << whole_log;
-  EXPECT_NE(whole_log.find("gl:not-a-renderer is not registered"), std::string::npos) << whole_log;
-  const nlohmann::json whole = merge_result_files({dir.path("whole/results.json")});
-  ASSERT_EQ(whole["benchmarks"].size(), 4u);
-  EXPECT_EQ(merge_result_files({dir.path("whole/tiny.json")})["benchmarks"].size(), 4u);
+// A results file of one configuration's two repetitions, from this host and build, measured
+// as `processes` x 2 frames.
+std::string repetitions_file(const TempFolder& dir, const std::string& name,
+                             const std::string& host, const std::string& entry, int processes) {
+  const nlohmann::json config = {
+      {"group", "g"}, {"processes", processes}, {"frames", 2}, {"warmup", 1}};
+  nlohmann::json list = nlohmann::json::array();
+  for (int k = 0; k < 2; ++k)
+    list.push_back({{"name", entry},
+                    {"run_type", "iteration"},
+                    {"repetition_index", k},
+                    {"real_time", 1.0},
+                    {"rvr_config", config}});
+  const nlohmann::json context = {{"host_name", host},
+                                  {"rvr_machine", {{"cpu_model", "Some CPU"}, {"threads", 2}}},
+                                  {"rvr_build", {{"id", "1234"}}}};
+  return dir.write(name, nlohmann::json{{"context", context}, {"benchmarks", list}}.dump());
+}
 
+TEST(BenchMerge, RefusesOtherMachinesAndRepeatSettingsUnlessAllowedMixed) {
+  TempFolder dir;
+  const std::string a = repetitions_file(dir, "a.json", "here", "g/x", 2);
+  const std::string b = repetitions_file(dir, "b.json", "here", "g/y", 2);
+  const std::string elsewhere = repetitions_file(dir, "elsewhere.json", "there", "g/z", 2);
+  const std::string more = repetitions_file(dir, "more.json", "here", "g/w", 5);
+  // One file's repetitions share a name; two files of one machine and settings merge.
+  const nlohmann::json ab = merge_result_files({a, b});
+  EXPECT_EQ(ab["benchmarks"].size(), 4u);
+  EXPECT_EQ(ab["context"]["rvr_machines"], nlohmann::json::array({"here: Some CPU, 2 threads"}));
+  EXPECT_EQ(ab["benchmarks"][3]["rvr_machine"], "here: Some CPU, 2 threads");
+  expect_input_error(
+      [&] {
+        merge_result_files({a, elsewhere});
+      },
+      {"elsewhere.json", "a.json", "another machine", "there: Some CPU", "here: Some CPU",
+       "--allow-mixed"});
+  expect_input_error(
+      [&] {
+        merge_result_files({a, more});
+      },
+      {"more.json", "a.json", "group g", "5 processes x 2 frames after 1 warm-up",
+       "2 processes x 2 frames after 1 warm-up", "--allow-mixed"});
+  // Allowed mixed: every entry names its machine, the context every machine.
+  const nlohmann::json mixed = merge_result_files({a, elsewhere, more}, true);
+  EXPECT_EQ(mixed["benchmarks"].size(), 6u);
+  EXPECT_EQ(mixed["benchmarks"][2]["rvr_machine"], "there: Some CPU, 2 threads");
+  EXPECT_EQ(mixed["context"]["rvr_machines"].size(), 2u);
+  EXPECT_EQ(mixed["context"]["allow_mixed"], true);
+  // rvr report refuses before it writes anything, and merges with --allow-mixed.
+  const auto [refused, refused_log] = rvr({"report", a, elsewhere, "--out", dir.path("r")}, dir);
+  EXPECT_EQ(refused, 1);
+  EXPECT_NE(refused_log.find("another machine"), std::string::npos) << refused_log;
+  EXPECT_FALSE(std::filesystem::exists(dir.path("r")));
+  const std::string script = dir.write("ok.sh", "exit 0\n");  // in place of the report writer
+  const auto [allowed, allowed_log] =
+      rvr({"report", a, elsewhere, "--allow-mixed", "--out", dir.path("r"), "--script", script,
+           "--python", "/bin/sh"},
+          dir);
+  EXPECT_EQ(allowed, 0) << allowed_log;
+  const nlohmann::json written =
+      nlohmann::json::parse(testing::read_file(dir.path("r/results.json")));
+  EXPECT_EQ(written["benchmarks"][2]["rvr_machine"], "there: Some CPU, 2 threads");
+  EXPECT_EQ(written["context"]["allow_mixed"], true);
+  // a merged file merged again keeps each entry's machine
+  EXPECT_EQ(merge_result_files({dir.path("r/results.json")})["benchmarks"][2]["rvr_machine"],
+            "there: Some CPU, 2 threads");
+}
+
+// One `rvr bench` of the tiny sweep for the tests below (each child takes a second or so).
+class BenchRun : public ::testing::Test {
+ protected:
+  static constexpr uint64_t kSeed = 20261218;
+  static void SetUpTestSuite() {
+    dir_ = new TempFolder;
+    sweep_ = dir_->write("sweep.json", kTinySweep);
+    std::tie(exit_code_, log_) = rvr(
+        {"bench", "--sweep", sweep_, "--seed", std::to_string(kSeed), "--out", dir_->path("whole")},
+        *dir_);
+    if (exit_code_ == 0) results_ = merge_result_files({dir_->path("whole/results.json")});
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  void SetUp() override { ASSERT_EQ(exit_code_, 0) << log_; }
+
+  // The entries of one run_type ("iteration" or "aggregate").
+  static std::vector<nlohmann::json> of_type(const std::string& type) {
+    std::vector<nlohmann::json> out;
+    for (const nlohmann::json& e : results_["benchmarks"])
+      if (e["run_type"] == type) out.push_back(e);
+    return out;
+  }
+
+  static TempFolder* dir_;
+  static std::string sweep_, log_;
+  static int exit_code_;
+  static nlohmann::json results_;
+};
+TempFolder* BenchRun::dir_ = nullptr;
+std::string BenchRun::sweep_, BenchRun::log_;
+int BenchRun::exit_code_ = -1;
+nlohmann::json BenchRun::results_;
+
+TEST_F(BenchRun, KeepsEveryTimedFrameOfEveryProcess) {
+  EXPECT_NE(log_.find("gl:not-a-renderer is not registered"), std::string::npos) << log_;
+  EXPECT_NE(log_.find("seed " + std::to_string(kSeed)), std::string::npos) << log_;
+  const std::vector<nlohmann::json> reps = of_type("iteration");
+  // 4 configurations x 2 processes, each with its 2 timed frames (the warm-up left out)
+  ASSERT_EQ(reps.size(), 8u);
+  std::map<std::string, std::set<int>> indices;
+  for (const nlohmann::json& e : reps) {
+    SCOPED_TRACE(e["name"].get<std::string>());
+    EXPECT_FALSE(e.value("error_occurred", false)) << e.dump();
+    EXPECT_EQ(e["run_name"], e["name"]);
+    EXPECT_EQ(e["repetitions"], 2);
+    EXPECT_EQ(e["iterations"], 2);
+    EXPECT_EQ(e["time_unit"], "ms");
+    EXPECT_EQ(e["warmup_frames"], 1);
+    ASSERT_EQ(e["frame_ms"].size(), 2u);
+    std::vector<double> frames = e["frame_ms"];
+    EXPECT_NEAR(e["real_time"].get<double>(), (frames[0] + frames[1]) / 2, 1e-9);
+    EXPECT_GT(e["cpu_time"].get<double>(), 0.0);
+    EXPECT_GT(e["rss_above_baseline_bytes"].get<int64_t>(), 0);
+    EXPECT_GT(e["ledger_framebuffers_peak_bytes"].get<int64_t>(), 0);
+    EXPECT_EQ(e["pair"], BenchConfig::from_json(e["rvr_config"]).pair_key());
+    indices[e["name"]].insert(e["repetition_index"].get<int>());
+  }
+  EXPECT_EQ(indices.size(), 4u);
+  for (const auto& [name, ks] : indices) EXPECT_EQ(ks, (std::set<int>{0, 1})) << name;
+  // The same entries, split by group, in the group's file.
+  EXPECT_EQ(merge_result_files({dir_->path("whole/tiny.json")})["benchmarks"].size(),
+            results_["benchmarks"].size());
+}
+
+TEST_F(BenchRun, AggregatesAreTheStatisticsOfTheRepetitions) {
+  const std::vector<nlohmann::json> reps = of_type("iteration");
+  const std::vector<nlohmann::json> aggregates = of_type("aggregate");
+  ASSERT_EQ(aggregates.size(), 16u) << "mean, median, stddev and cv of each configuration";
+  for (const nlohmann::json& a : aggregates) {
+    SCOPED_TRACE(a["name"].get<std::string>());
+    std::vector<double> real, build;
+    for (const nlohmann::json& e : reps)
+      if (e["name"] == a["run_name"]) {
+        real.push_back(e["real_time"]);
+        build.push_back(e["build_ms"]);
+      }
+    ASSERT_EQ(real.size(), 2u);
+    const std::string stat = a["aggregate_name"];
+    EXPECT_EQ(a["name"], a["run_name"].get<std::string>() + "_" + stat);
+    double (*f)(const std::vector<double>&) = stat == "mean"     ? mean_of
+                                              : stat == "stddev" ? stddev_of
+                                              : stat == "cv"     ? cv_of
+                                                                 : nullptr;
+    const double want = f ? f(real) : median_of(real);
+    EXPECT_DOUBLE_EQ(a["real_time"].get<double>(), want);
+    EXPECT_DOUBLE_EQ(a["build_ms"].get<double>(), f ? f(build) : median_of(build));
+    EXPECT_EQ(a["aggregate_unit"], stat == "cv" ? "percentage" : "time");
+  }
+}
+
+TEST_F(BenchRun, PairsAlternateInTheOrderItsSeedGives) {
+  // The global order: each process once, 0 to 7.
+  std::map<int, nlohmann::json> by_order;
+  for (const nlohmann::json& e : of_type("iteration")) by_order[e["order_index"]] = e;
+  ASSERT_EQ(by_order.size(), 8u);
+  EXPECT_EQ(by_order.begin()->first, 0);
+  EXPECT_EQ(by_order.rbegin()->first, 7);
+  // Each pair (the two renderers at one n) runs its rounds in turn: in every round both
+  // renderers, in round_order's order for the recorded seed.
+  const uint64_t seed = results_["context"]["rvr_run"]["seed"];
+  EXPECT_EQ(seed, kSeed);
+  std::vector<nlohmann::json> in_order;
+  for (const auto& [index, e] : by_order) in_order.push_back(e);
+  const Sweep sweep = load_sweep(sweep_, false, "", all_renderers());
+  size_t at = 0;
+  for (const Pair& pair : pairs_of(sweep.configs)) {
+    for (int round = 0; round < 2; ++round)
+      for (size_t m : round_order(seed, pair.key, round, pair.members.size())) {
+        ASSERT_LT(at, in_order.size());
+        EXPECT_EQ(in_order[at]["name"], sweep.configs[pair.members[m]].name()) << at;
+        EXPECT_EQ(in_order[at]["repetition_index"], round) << at;
+        EXPECT_EQ(in_order[at]["pair"], pair.key);
+        ++at;
+      }
+  }
+  EXPECT_EQ(at, 8u);
+}
+
+TEST_F(BenchRun, RecordsTheNoiseAroundEachProcessAndTheMachine) {
+  for (const nlohmann::json& e : of_type("iteration")) {
+    SCOPED_TRACE(e["name"].get<std::string>());
+    const nlohmann::json& noise = e["noise"];
+    EXPECT_EQ(noise["load_avg_before"].size(), 3u);
+    EXPECT_EQ(noise["load_avg_after"].size(), 3u);
+    EXPECT_GE(noise["other_cpu_ms"].get<double>(), 0.0);
+    EXPECT_GE(noise["other_cpus"].get<double>(), 0.0);
+    EXPECT_GT(e["cpu_utilisation"].get<double>(), 0.0);
+    // noisy exactly where noise_reason says so
+    EXPECT_EQ(e.value("noisy", false), !noise_reason(e).empty());
+  }
+  const nlohmann::json& context = results_["context"];
+  EXPECT_FALSE(context["rvr_machine"].value("cpu_model", "").empty());
+  EXPECT_FALSE(context["rvr_build"].value("git_describe", "").empty());
+  EXPECT_FALSE(context["rvr_build"]["libraries"].value("embree", "").empty());
+  EXPECT_EQ(context["rvr_run"]["quick"], false);
+  EXPECT_TRUE(context["rvr_run"]["until_stable_cv"].is_null());
+}
+
+TEST_F(BenchRun, SamplesCsvHasOneRowPerTimedFrame) {
+  std::istringstream csv(testing::read_file(dir_->path("whole/samples.csv")));
+  std::string line;
+  std::getline(csv, line);
+  EXPECT_EQ(line, "name,group,renderer,n,pixels,spp,process,frame,order_index,ms");
+  std::map<std::pair<int, int>, double> ms;  // (order_index, frame) -> ms
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    ++rows;
+    std::vector<std::string> cells;
+    std::istringstream fields(line);
+    for (std::string cell; std::getline(fields, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 10u) << line;
+    EXPECT_EQ(cells[1], "tiny");
+    EXPECT_EQ(cells[4], "1024");
+    ms[std::make_pair(std::stoi(cells[8]), std::stoi(cells[7]))] = std::stod(cells[9]);
+  }
+  EXPECT_EQ(rows, 8 * 2);
+  for (const nlohmann::json& e : of_type("iteration"))
+    for (int f = 0; f < 2; ++f) {
+      const std::pair<int, int> key(e["order_index"].get<int>(), f);
+      EXPECT_EQ(ms[key], e["frame_ms"][f].get<double>());
+    }
+}
+
+// Google Benchmark's own tools/compare.py (Debian's libbenchmark-tools) reads the results as
+// its own: a row per configuration, the aggregates, and its U test over the repetitions.
+TEST_F(BenchRun, GoogleBenchmarksComparePyReadsTheResults) {
+  const char* compare = "/usr/share/benchmark/compare.py";
+  if (!std::filesystem::exists(compare))
+    GTEST_SKIP() << "no " << compare << ": scripts/setup.sh installs libbenchmark-tools";
+  const std::string results = dir_->path("whole/results.json");
+  const auto [code, out] = shell(std::string("/usr/bin/python3 ") + compare +
+                                     " --no-color benchmarks " + results + " " + results,
+                                 *dir_);
+  ASSERT_EQ(code, 0) << out;
+  EXPECT_NE(out.find("tiny/raster:tiled/gen:sphere?tris=100/32x32/spp:1_median"), std::string::npos)
+      << out;
+  EXPECT_NE(out.find("_pvalue"), std::string::npos) << "its U test ran:\n" << out;
+  EXPECT_NE(out.find("OVERALL_GEOMEAN"), std::string::npos) << out;
+}
+
+TEST_F(BenchRun, TwoShardsOfTheListMergeToTheEntriesOfOneRun) {
+  const TempFolder& dir = *dir_;
   // The same as the commands of --list, half of them into one folder, half into another.
   std::vector<std::string> commands;
   for (const char* shard : {"shard1", "shard2"}) {
     const auto [list_exit, list] =
-        rvr({"bench", "--sweep", sweep, "--list", "--out", dir.path(shard)}, dir);
+        rvr({"bench", "--sweep", sweep_, "--list", "--out", dir.path(shard)}, dir);
     ASSERT_EQ(list_exit, 0) << list;
     std::istringstream lines(list);
     std::vector<std::string> mine;
     for (std::string line; std::getline(lines, line);)
       if (!line.empty() && line[0] != '#') mine.push_back(line);
     ASSERT_EQ(mine.size(), 4u) << list;
+    EXPECT_NE(mine[0].find("--processes 2 --frames 2 --warmup 1"), std::string::npos) << mine[0];
     const size_t half = mine.size() / 2;
     if (commands.empty())
       commands.insert(commands.end(), mine.begin(), mine.begin() + long(half));
@@ -327,18 +633,85 @@ TEST(BenchSharding, TwoShardsOfTheListMergeToTheEntriesOfOneRun) {
       files.push_back(f.path().string());
   EXPECT_EQ(files.size(), 4u);
   const nlohmann::json sharded = merge_result_files(files);
-  EXPECT_EQ(entry_names(sharded), entry_names(whole));
+  EXPECT_EQ(entry_names(sharded), entry_names(results_));
+  EXPECT_EQ(sharded["benchmarks"].size(), results_["benchmarks"].size());
   for (const nlohmann::json& e : sharded["benchmarks"]) {
     EXPECT_FALSE(e.value("error_occurred", false)) << e.dump();
-    EXPECT_GT(e["real_time"].get<double>(), 0.0) << e["name"];
-    EXPECT_GT(e["rss_above_baseline_bytes"].get<int64_t>(), 0) << e["name"];
-    EXPECT_GT(e["ledger_framebuffers_peak_bytes"].get<int64_t>(), 0) << e["name"];
+    if (e["run_type"] == "iteration") {
+      EXPECT_GT(e["real_time"].get<double>(), 0.0) << e["name"];
+      EXPECT_EQ(e["frame_ms"].size(), 2u) << e["name"];
+    }
   }
   // The whole run's file and a shard's hold the same entries: merging them is refused.
   const auto [dup_exit, dup_log] =
       rvr({"report", dir.path("whole/results.json"), files[0], "--out", dir.path("r")}, dir);
   EXPECT_EQ(dup_exit, 1);
   EXPECT_NE(dup_log.find("again in"), std::string::npos) << dup_log;
+}
+
+TEST(BenchList, UntilStableTravelsToEachListedCommand) {
+  TempFolder dir;
+  const std::string sweep = dir.write("sweep.json", kTinySweep);
+  for (const auto& [given, expected] :
+       std::vector<std::pair<std::vector<std::string>, std::string>>{
+           {{"--until-stable"}, "--until-stable=5 --stable-budget 300"},
+           {{"--until-stable=2.5", "--stable-budget", "60"},
+            "--until-stable=2.5 --stable-budget 60"},
+           {{}, ""}}) {
+    std::vector<std::string> args = {"bench", "--sweep", sweep, "--list", "--out", dir.path("o")};
+    args.insert(args.end(), given.begin(), given.end());
+    const auto [code, out] = rvr(args, dir);
+    ASSERT_EQ(code, 0) << out;
+    if (expected.empty())
+      EXPECT_EQ(out.find("--until-stable"), std::string::npos) << out;
+    else
+      EXPECT_NE(out.find(expected), std::string::npos) << out;
+  }
+  const auto [bad, bad_out] = rvr({"bench", "--sweep", sweep, "--until-stable=150", "--list"}, dir);
+  EXPECT_EQ(bad, 2) << "a misused command line";
+  EXPECT_NE(bad_out.find("--until-stable must be a CV of 0 to 100"), std::string::npos) << bad_out;
+}
+
+// bench-one --until-stable with a budget spent before its configured processes end: those
+// processes and no more, and the threshold in the results' context.
+TEST(BenchOne, UntilStableStopsAtTheBudget) {
+  TempFolder dir;
+  const auto [code, out] = rvr({"bench-one",
+                                "--group",
+                                "g",
+                                "--axis",
+                                "triangles",
+                                "--family",
+                                "gen:sphere?tris={n}",
+                                "--renderer",
+                                "raster:tiled",
+                                "--n",
+                                "100",
+                                "--size",
+                                "32x32",
+                                "--processes",
+                                "2",
+                                "--frames",
+                                "2",
+                                "--warmup",
+                                "0",
+                                "--until-stable=0.0001",
+                                "--stable-budget",
+                                "0.001",
+                                "--out",
+                                dir.path("o")},
+                               dir);
+  ASSERT_EQ(code, 0) << out;
+  const nlohmann::json r =
+      merge_result_files({dir.path("o/g_raster_tiled_gen_sphere_tris_100_32x32_spp_1.json")});
+  EXPECT_DOUBLE_EQ(r["context"]["rvr_run"]["until_stable_cv"].get<double>(), 1e-6);
+  int reps = 0;
+  for (const nlohmann::json& e : r["benchmarks"])
+    if (e["run_type"] == "iteration") {
+      ++reps;
+      EXPECT_EQ(e["repetitions"], 2);
+    }
+  EXPECT_EQ(reps, 2);
 }
 
 }  // namespace

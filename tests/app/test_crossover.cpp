@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "app/bench/crossover.h"
+#include "common/util/error.h"
 
 namespace rvr {
 namespace {
@@ -23,7 +24,15 @@ namespace {
 struct MadeUpSweep {
   std::set<uint64_t> fail_at;  // n where a's measurement fails
   std::map<std::pair<std::string, uint64_t>, size_t> index;
-  std::deque<nlohmann::json> entries;  // stable references, as SweepRunner's vector is not
+  std::deque<nlohmann::json> entries;
+  std::vector<size_t> asked_together;  // how many configurations each call asked for
+
+  std::vector<nlohmann::json> entries_for(const std::vector<BenchConfig>& want) {
+    asked_together.push_back(want.size());
+    std::vector<nlohmann::json> out;
+    for (const BenchConfig& c : want) out.push_back(entry_for(c));
+    return out;
+  }
 
   const nlohmann::json& entry_for(const BenchConfig& c) {
     const std::string label = c.renderer_label();
@@ -58,8 +67,7 @@ Crossover spheres(int steps, std::vector<int> amortise_over = {1, 100}) {
                                {"steps", steps},
                                {"size", "1920x1080"},
                                {"spp", 1},
-                               {"amortise_over", amortise_over}},
-                              3);
+                               {"amortise_over", amortise_over}});
 }
 
 // The tightest measured bracket around `n`: the nearest measured points below and above.
@@ -75,10 +83,11 @@ std::pair<uint64_t, uint64_t> bracket(const std::set<uint64_t>& ns, double n) {
 TEST(Crossover, BisectionClosesInOnEachCrossingItMeasures) {
   MadeUpSweep sweep;
   const Crossover x = spheres(8);
-  bisect_crossover(
-      x, [&](const BenchConfig& c) -> const nlohmann::json& { return sweep.entry_for(c); });
+  bisect_crossover(x, [&](const std::vector<BenchConfig>& c) { return sweep.entries_for(c); });
   const std::set<uint64_t> ns = sweep.measured("raycast:embree");
   EXPECT_EQ(ns, sweep.measured("raster:tiled")) << "both renderers at every point";
+  // each point's two renderers asked together, so that they are measured as one pair
+  for (size_t count : sweep.asked_together) EXPECT_EQ(count, 2u);
   // 8 halvings of [100, 1e7] in log n leave a bracket of (1e5)^(1/256), about 1.046x.
   for (const double crossing : {5.0 / 9e-5, 62500.0}) {
     SCOPED_TRACE(crossing);
@@ -96,8 +105,7 @@ TEST(Crossover, ACriterionWithNoCrossingMeasuresOnlyTheEnds) {
   // With the build over one frame a never wins: that criterion adds no point to the others.
   auto measured = [](const Crossover& x) {
     MadeUpSweep sweep;
-    bisect_crossover(
-        x, [&](const BenchConfig& c) -> const nlohmann::json& { return sweep.entry_for(c); });
+    bisect_crossover(x, [&](const std::vector<BenchConfig>& c) { return sweep.entries_for(c); });
     return sweep.measured("raycast:embree");
   };
   EXPECT_EQ(measured(spheres(8, {1, 100})), measured(spheres(8, {100})));
@@ -107,10 +115,31 @@ TEST(Crossover, ACriterionWithNoCrossingMeasuresOnlyTheEnds) {
 TEST(Crossover, AFailedEndLeavesThatBisectionOut) {
   MadeUpSweep sweep;
   sweep.fail_at = {10000000};
-  bisect_crossover(spheres(8), [&](const BenchConfig& c) -> const nlohmann::json& {
-    return sweep.entry_for(c);
-  });
+  bisect_crossover(spheres(8),
+                   [&](const std::vector<BenchConfig>& c) { return sweep.entries_for(c); });
   EXPECT_EQ(sweep.measured("raycast:embree"), (std::set<uint64_t>{100, 10000000}));
+}
+
+TEST(Crossover, ItsRepeatsAreItsOwnAndChecked) {
+  nlohmann::json j = {{"name", "x"},
+                      {"scene", "gen:sphere?tris={n}"},
+                      {"a", "raycast:embree"},
+                      {"b", "raster:tiled"},
+                      {"n", {100, 1000}},
+                      {"steps", 2},
+                      {"size", "64x48"},
+                      {"spp", 1},
+                      {"processes", 4},
+                      {"frames", 3},
+                      {"warmup", 2}};
+  const Crossover x = Crossover::from_json(j);
+  const BenchConfig c = x.config("raster:tiled", 300);
+  EXPECT_EQ(c.processes, 4);
+  EXPECT_EQ(c.frames, 3);
+  EXPECT_EQ(c.warmup, 2);
+  EXPECT_EQ(c.pair_key(), x.config("raycast:embree", 300).pair_key());
+  j["processes"] = 0;
+  EXPECT_THROW(Crossover::from_json(j), InputError);
 }
 
 TEST(Crossover, TheGridForListSpansTheRangeEvenlyInLogN) {

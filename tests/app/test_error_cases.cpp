@@ -52,6 +52,17 @@ std::string truncated_png() {
          std::string("\0\0\0\x10IDATxxxx", 12);
 }
 
+// A results file of one repetition of configuration g/NAME from `host`, measured as
+// `processes` processes.
+std::string results_of(const std::string& host, const std::string& name, int processes) {
+  return R"({"context": {"host_name": ")" + host +
+         R"(", "rvr_machine": {"cpu_model": "CPU", "threads": 2}, "rvr_build": {"id": "1"}},
+  "benchmarks": [{"name": "g/)" +
+         name + R"(", "run_type": "iteration", "repetition_index": 0,
+    "real_time": 1.0, "rvr_config": {"group": "g", "processes": )" +
+         std::to_string(processes) + R"(, "frames": 2, "warmup": 1}}]})";
+}
+
 std::string json_scene(const std::string& rest) {
   return "{\"meshes\": [{\"source\": \"gen:sphere?tris=100\"}]" + rest + "}\n";
 }
@@ -493,6 +504,29 @@ const std::vector<ErrorCase>& cases() {
        "big.obj: the file is 2.0 GiB, more than the memory budget of 1.0 GiB (--max-memory)",
        "",
        {{"big.obj", uint64_t(2) << 30}}},
+      // the performance sweep
+      {"a sweep group of no processes",
+       {{"s.json", R"({"groups": [{"name": "g", "axis": "triangles", "scene": "gen:sphere",
+           "n": [1], "size": ["8x8"], "spp": [1], "processes": 0, "frames": 1, "warmup": 0,
+           "stream": false, "renderers": ["raster:tiled"]}]})"}},
+       "bench --sweep DIR/s.json --list --out DIR/b",
+       1,
+       "group g: \"processes\" must be 1 to 1000, got 0"},
+      {"--until-stable over 100%",
+       {},
+       "bench --until-stable=150 --list --out DIR/b",
+       2,
+       "--until-stable must be a CV of 0 to 100 (%), got 150"},
+      {"results of two machines merged",
+       {{"a.json", results_of("here", "x", 2)}, {"b.json", results_of("there", "y", 2)}},
+       "report DIR/a.json DIR/b.json --out DIR/r",
+       1,
+       "comes from another machine"},
+      {"results of other repeat settings merged",
+       {{"a.json", results_of("here", "x", 2)}, {"b.json", results_of("here", "y", 5)}},
+       "report DIR/a.json DIR/b.json --out DIR/r",
+       1,
+       "results of different repeat settings are not comparable"},
   };
   return all;
 }

@@ -20,7 +20,8 @@ using testing::TempFolder;
 
 // One configuration of a few milliseconds, named so that only the installed copy has it.
 const char* kInstalledSweep = R"({
-  "defaults": {"size": ["64x48"], "spp": [1], "repeat": 1, "stream": false},
+  "defaults": {"size": ["64x48"], "spp": [1], "processes": 1, "frames": 1, "warmup": 0,
+               "stream": false},
   "groups": [
     {"name": "installed_only", "axis": "triangles", "scene": "gen:sphere?tris={n}",
      "n": [100], "renderers": ["raster:tiled"], "quick": {"n": [100]}}

@@ -127,7 +127,8 @@ TEST(JsonSchemas, BenchResultsAreValidOneByOneAndMerged) {
   // Two configurations that run, and one that fails (its scene file is missing).
   const std::string sweep = dir.write(
       "sweep.json",
-      R"({"defaults": {"size": ["32x24"], "spp": [1], "repeat": 1, "stream": false},
+      R"({"defaults": {"size": ["32x24"], "spp": [1], "processes": 1, "frames": 2,
+                       "warmup": 1, "stream": false},
           "groups": [
             {"name": "tiny", "axis": "triangles", "scene": "gen:sphere?tris={n}",
              "n": [100, 200], "renderers": ["raster:tiled"]},
@@ -138,7 +139,8 @@ TEST(JsonSchemas, BenchResultsAreValidOneByOneAndMerged) {
   const std::vector<std::string> files = {
       dir.path("bench/results.json"), dir.path("bench/tiny.json"), dir.path("bench/missing.json")};
   const nlohmann::json results = read_json(files[0]);
-  ASSERT_EQ(results["benchmarks"].size(), 3u) << r.output;
+  // Each configuration's one repetition and its four aggregates; the failed one's repetition.
+  ASSERT_EQ(results["benchmarks"].size(), 2u * 5u + 1u) << r.output;
   EXPECT_EQ(std::count_if(results["benchmarks"].begin(), results["benchmarks"].end(),
                           [](const nlohmann::json& e) { return e.value("error_occurred", false); }),
             1)

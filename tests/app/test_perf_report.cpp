@@ -11,6 +11,7 @@
 
 #include "app/bench/bench_results.h"
 #include "app/bench/child_process.h"
+#include "app/bench/repetitions.h"
 #include "tests/common/temp_files.h"
 
 namespace rvr {
@@ -18,22 +19,31 @@ namespace {
 
 using testing::TempFolder;
 
-// An entry of a made-up sweep: frame and build in ms, memory in bytes.
-nlohmann::json entry(const std::string& group, const std::string& axis, const std::string& family,
-                     const std::string& renderer, uint64_t n, int width, int height, int spp,
-                     double frame_ms, double build_ms, bool stream = false) {
-  const BenchConfig c({group, axis, family, 1, stream}, renderer, n, width, height, spp);
+// The entries of one configuration of a made-up sweep (its one repetition, and the aggregates
+// over it): frame and build in ms, memory in bytes.
+std::vector<nlohmann::json> entry(const std::string& group, const std::string& axis,
+                                  const std::string& family, const std::string& renderer,
+                                  uint64_t n, int width, int height, int spp, double frame_ms,
+                                  double build_ms, bool stream = false) {
+  const BenchConfig c({group, axis, family, {1, 1, 0}, stream}, renderer, n, width, height, spp);
   const bool ray = renderer.starts_with("raycast:");
   const double mib = 1024.0 * 1024.0;
   const double framebuffers = double(width) * height * spp * 16.0;
   const double geometry = stream ? 0.0 : double(n) * 100.0;
+  const double render = (ray ? frame_ms : frame_ms / 2) * 1e-3;
   const nlohmann::json stats = {
       {"seconds",
        {{"load", 0.01},
         {"build", build_ms * 1e-3},
-        {"render", (ray ? frame_ms : frame_ms / 2) * 1e-3},
+        {"render", render},
         {"shade", 0.0},
         {"write", 0.01}}},
+      {"frame_seconds",
+       {{"load", {0.0}},
+        {"build", {build_ms * 1e-3}},
+        {"render", {render}},
+        {"shade", {0.0}},
+        {"write", {0.0}}}},
       {"counters", nlohmann::json::object()},
       {"memory",
        {{"framebuffers", {{"current_bytes", 0}, {"peak_bytes", int64_t(framebuffers)}}},
@@ -43,42 +53,47 @@ nlohmann::json entry(const std::string& group, const std::string& axis, const st
       {"render_peak_rss_bytes", int64_t(20 * mib + 1.05 * (framebuffers + geometry))}};
   ChildResult child;
   child.wall_seconds = 0.1;
-  nlohmann::json e = bench_entry(c, stats, child);
+  const nlohmann::json e = bench_entry(c, stats, child);
   // bench_entry makes a rasterizer's frame its build + render: here build is frame / 2.
   if (!ray) {
     EXPECT_NEAR(e["real_time"].get<double>(), frame_ms / 2 + build_ms, 1e-9);
   }
-  return e;
+  std::vector<nlohmann::json> out = {e};
+  for (const nlohmann::json& a : aggregate_entries({e})) out.push_back(a);
+  return out;
 }
 
 // raycast:embree's frame is 10 ms at any N, its build N / 1e4 ms; raster:tiled's frame is
 // N / 1e4 ms: the frames cross at N = 1e5, and with the build over one frame never.
 nlohmann::json made_up_results() {
   nlohmann::json list = nlohmann::json::array();
+  const auto push = [&](const std::vector<nlohmann::json>& entries) {
+    for (const nlohmann::json& e : entries) list.push_back(e);
+  };
   const std::string sphere = "gen:sphere?tris={n}";
   for (uint64_t n : {1000ull, 10000ull, 1000000ull, 10000000ull}) {
-    list.push_back(entry("triangles_sphere", "triangles", sphere, "raycast:embree", n, 1920, 1080,
-                         1, 10.0, double(n) / 1e4));
-    list.push_back(entry("triangles_sphere", "triangles", sphere, "raster:tiled", n, 1920, 1080, 1,
-                         double(n) / 1e4, double(n) / 2e4));
+    push(entry("triangles_sphere", "triangles", sphere, "raycast:embree", n, 1920, 1080, 1, 10.0,
+               double(n) / 1e4));
+    push(entry("triangles_sphere", "triangles", sphere, "raster:tiled", n, 1920, 1080, 1,
+               double(n) / 1e4, double(n) / 2e4));
   }
-  list.push_back(entry("streamed", "triangles", sphere, "raster:tiled", 100000000, 1920, 1080, 1,
-                       1e4, 5e3, true));
+  push(entry("streamed", "triangles", sphere, "raster:tiled", 100000000, 1920, 1080, 1, 1e4, 5e3,
+             true));
   const int sizes[][2] = {{256, 256}, {1280, 720}, {3840, 2160}};
   for (const auto& s : sizes) {
     const double pixels = double(s[0]) * s[1];
-    list.push_back(entry("resolution", "pixels", sphere, "raycast:embree", 100000, s[0], s[1], 1,
-                         pixels / 2e5, 10.0));
-    list.push_back(entry("resolution", "pixels", sphere, "raster:tiled", 100000, s[0], s[1], 1,
-                         2.0 + pixels / 1e6, 1.0));
+    push(entry("resolution", "pixels", sphere, "raycast:embree", 100000, s[0], s[1], 1,
+               pixels / 2e5, 10.0));
+    push(entry("resolution", "pixels", sphere, "raster:tiled", 100000, s[0], s[1], 1,
+               2.0 + pixels / 1e6, 1.0));
   }
   for (int spp : {1, 4, 16})
     for (const char* r : {"raycast:embree", "raster:tiled"})
-      list.push_back(entry("samples", "spp", sphere, r, 100000, 640, 480, spp, 3.0 * spp, 1.0));
+      push(entry("samples", "spp", sphere, r, 100000, 640, 480, spp, 3.0 * spp, 1.0));
   for (uint64_t layers : {1ull, 4ull, 16ull, 64ull})
     for (const char* r : {"raycast:embree", "raster:tiled+deferred"})
-      list.push_back(entry("depth", "layers", "gen:stack?layers={n}&tris=4096", r, layers, 640, 480,
-                           1, std::string(r).starts_with("raycast") ? 2.0 : 1.0 * layers, 0.0));
+      push(entry("depth", "layers", "gen:stack?layers={n}&tris=4096", r, layers, 640, 480, 1,
+                 std::string(r).starts_with("raycast") ? 2.0 : 1.0 * layers, 0.0));
   return results_document({{"rvr_build", {{"id", "made-up"}}}, {"host_name", "test"}}, list);
 }
 
