@@ -7,8 +7,8 @@
 
 #include "app/cli/arguments.h"
 #include "app/cli/settings_options.h"
-#include "app/viz/chart.h"
 #include "app/cli/value_checks.h"
+#include "app/viz/chart.h"
 #include "app/viz/views.h"
 #include "common/util/error.h"
 

@@ -69,19 +69,14 @@ double VerdictFigures::near_edge_percent() const {
 }
 
 nlohmann::json VerdictFigures::to_json() const {
-  nlohmann::json j = {{"covered_samples", covered_samples},
-                      {"near_edge_samples", near_edge_samples},
-                      {"near_edge_percent", near_edge_percent()},
-                      {"id_mismatches", id_mismatches},
-                      {"coplanar_ties", coplanar_ties},
-                      {"crossing_ties", crossing_ties},
-                      {"mismatch_percent", mismatch_percent()},
-                      {"unexplained", unexplained},
-                      {"pixels_judged", pixels_judged},
-                      {"pixels_failing", pixels_failing},
-                      {"pixels_warning", pixels_warning},
-                      {"max_difference", max_difference},
-                      {"depth_compared", depth_compared}};
+  nlohmann::json j = {
+      {"covered_samples", covered_samples},       {"near_edge_samples", near_edge_samples},
+      {"near_edge_percent", near_edge_percent()}, {"id_mismatches", id_mismatches},
+      {"coplanar_ties", coplanar_ties},           {"crossing_ties", crossing_ties},
+      {"mismatch_percent", mismatch_percent()},   {"unexplained", unexplained},
+      {"pixels_judged", pixels_judged},           {"pixels_failing", pixels_failing},
+      {"pixels_warning", pixels_warning},         {"max_difference", max_difference},
+      {"depth_compared", depth_compared}};
   put_number(j, "max_depth_difference", max_depth_difference);
   return j;
 }
