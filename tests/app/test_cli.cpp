@@ -299,7 +299,9 @@ TEST(Cli, CompareWritesImagesAReportAndAPassingVerdict) {
   EXPECT_EQ(report["verdict"]["comparison"], "raycast:embree vs raster:tiled");
   EXPECT_EQ(cmp["verdict"]["level"], "PASS");
   EXPECT_EQ(cmp["verdict"]["thresholds"]["fail"], 0.008);
-  EXPECT_EQ(cmp["verdict"]["thresholds"]["max_mismatch_percent"], "share within reach of an edge");
+  EXPECT_TRUE(cmp["verdict"]["thresholds"]["max_mismatch_percent"].is_null());
+  EXPECT_EQ(cmp["verdict"]["thresholds"]["max_mismatch_percent_is"],
+            "share within reach of an edge");
   EXPECT_GT(cmp["verdict"]["figures"]["pixels_judged"].get<int>(), 0);
   std::ifstream md_in(dir.path("out/report.md"));
   const std::string md((std::istreambuf_iterator<char>(md_in)), {});
