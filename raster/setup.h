@@ -153,6 +153,13 @@ inline void keep_setup(const SetupTriangle& t, const ClipBarycentrics pieces[kMa
   table.push_back(pieces[t.source - kSourceClipped]);
 }
 
+// Twice the signed area of the snapped triangle (x, y), exactly, in int64 (see fixed_point.h
+// for the bound): e_0 + e_1 + e_2 at any point, once oriented (make_edges).
+inline int64_t twice_signed_area(const int32_t x[3], const int32_t y[3]) {
+  return (int64_t(x[1]) - x[0]) * (int64_t(y[2]) - y[0]) -
+         (int64_t(y[1]) - y[0]) * (int64_t(x[2]) - x[0]);
+}
+
 // Snaps, orients and bounds one triangle given in raster space (pixels) with its per-vertex
 // data; false when its area is zero. `piece`: null for a source triangle itself (source then
 // says whether vertices 1 and 2 were exchanged), or a clipped piece's barycentrics, reordered
@@ -164,9 +171,8 @@ inline bool setup_triangle(const int32_t x_in[3], const int32_t y_in[3], const f
                            ClipBarycentrics* piece, int width, int height, uint32_t id,
                            uint32_t local, SetupTriangle& t, const int8_t* residual_x = nullptr,
                            const int8_t* residual_y = nullptr) {
-  // Step 1: twice the signed area, exactly, in int64 (see fixed_point.h for the bound).
-  const int64_t area = (int64_t(x_in[1]) - x_in[0]) * (int64_t(y_in[2]) - y_in[0]) -
-                       (int64_t(y_in[1]) - y_in[0]) * (int64_t(x_in[2]) - x_in[0]);
+  // Step 1: twice the signed area, exactly
+  const int64_t area = twice_signed_area(x_in, y_in);
   if (area == 0) return false;  // zero area after snapping: no sample can be inside
   // Step 2: orient so that area > 0 (swap vertices 1 and 2 with all their data); both
   // windings are drawn, culling is decided before, in world space.

@@ -6,16 +6,6 @@
 
 namespace rvr::raster {
 
-namespace {
-
-// The snapped area in fixed units squared, e_0 + e_1 + e_2 at any point (make_edges): exact.
-int64_t snapped_area(const SetupTriangle& t) {
-  return (int64_t(t.x[2]) - t.x[1]) * (int64_t(t.y[0]) - t.y[1]) -
-         (int64_t(t.y[2]) - t.y[1]) * (int64_t(t.x[0]) - t.x[1]);
-}
-
-}  // namespace
-
 UnsnappedWeights unsnapped_weights(const SetupTriangle& t) {
   // d_k = U_k - V_k, what the snap took off vertex k, in fixed units
   constexpr double kFixedPerResidual = 1.0 / double(kResidualScale);
@@ -47,7 +37,7 @@ UnsnappedWeights unsnapped_weights(const SetupTriangle& t) {
       largest = std::max(largest, std::abs(scaled_m[i][j]));
     }
   const bool recognisable = scale > 0.0 && largest <= kMaxUnsnappedWeight * scale;
-  const double area = double(snapped_area(t));
+  const double area = double(twice_signed_area(t.x, t.y));  // > 0: oriented
   UnsnappedWeights w;
   for (int i = 0; i < 3; ++i)
     for (int j = 0; j < 3; ++j)
