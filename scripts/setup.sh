@@ -26,7 +26,7 @@ packages=(
   libbenchmark-dev libbenchmark-tools libgtest-dev libtbb-dev nlohmann-json3-dev libcli11-dev
   libosmesa6-dev
   glmark2-data embree-tools
-  python3-matplotlib python3-jsonschema chromium libbenchmark-tools python3-scipy
+  python3-matplotlib python3-jsonschema chromium python3-scipy
   clang libclang-rt-14-dev
   valgrind
   libfreetype-dev fonts-dejavu-core libexpat1-dev

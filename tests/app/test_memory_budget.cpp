@@ -81,7 +81,7 @@ TEST(MemoryBudget, EveryRendererIsRefusedJustOverItsEstimate) {
 }
 
 // A stream holds no mesh: only what the stream keeps and the renderer allocates counts, and
-// it is charged no acceleration structure. Issue 29's case: 2M triangles streamed through
+// it is charged no acceleration structure: 2M triangles streamed through
 // raster:tiled fit 50 MiB (the ledger peaks near 12 MiB), held in memory they do not.
 TEST(MemoryBudget, StreamsCountNoMeshAndNoAcceleration) {
   const auto renderer = all_renderers().create("raster:tiled");
@@ -100,7 +100,7 @@ TEST(MemoryBudget, StreamsCountNoMeshAndNoAcceleration) {
             streamed.total() + 1000);
 }
 
-// Issue 29's other case: 20k triangles streamed at 320x240 do not fit 4 MiB, which the
+// And the other way: 20k triangles streamed at 320x240 do not fit 4 MiB, which the
 // stream's batch and bins beside the frame exceed.
 TEST(MemoryBudget, StreamsCountTheirBatchesAndBins) {
   const auto renderer = all_renderers().create("raster:tiled");
