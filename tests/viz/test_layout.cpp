@@ -58,13 +58,26 @@ std::string heading(const Pictures& pictures) {
   return pictures.texts.front().at(0).text + " " + pictures.texts.front().at(1).text;
 }
 
+// Draws one view in `theme` into `pictures` (which its style writes to, so it stays put) and
+// checks its labels and that its heading names `named`.
+template <class Command>
+void expect_view_legible(const std::string& view, Command c,
+                         int (*run)(const Command&, std::ostream&), const Theme& theme,
+                         const std::string& named, Pictures& pictures, int scale = 0) {
+  c.style = pictures.style(theme, scale);
+  std::ostringstream log;
+  run(c, log);
+  expect_legible(pictures, view);
+  if (pictures.texts.empty()) return;
+  EXPECT_NE(heading(pictures).find(named), std::string::npos) << view << ": " << heading(pictures);
+}
+
 class EveryView : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
   const Theme& theme = theme_named(GetParam());
   testing::TempFolder dir;
-  std::ostringstream log;
-  const std::string scene = "gen:sphere?tris=800";
+  const std::string scene = "gen:sphere?tris=800", at_64x48 = scene + " at 64x48";
   {
     Pictures pictures;
     CostCommand c;
@@ -72,10 +85,8 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.settings.width = 64;
     c.settings.height = 48;
     c.out = dir.path("cost.png");
-    c.style = pictures.style(theme);
-    run_cost(c, log);
-    expect_legible(pictures, "cost");
-    EXPECT_NE(heading(pictures).find(scene + " at 64x48"), std::string::npos) << heading(pictures);
+    expect_view_legible("cost", c, run_cost, theme, at_64x48, pictures);
+    ASSERT_FALSE(pictures.corner.empty());
     EXPECT_EQ(pictures.corner.front(), theme.background);
   }
   {
@@ -84,10 +95,7 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.radius = 6;
     c.zoom = 8;
     c.out = dir.path("lines.png");
-    c.style = pictures.style(theme);
-    run_lines(c, log);
-    expect_legible(pictures, "lines");
-    EXPECT_NE(heading(pictures).find("13x13"), std::string::npos) << heading(pictures);
+    expect_view_legible("lines", c, run_lines, theme, "13x13", pictures);
   }
   {
     Pictures pictures;
@@ -97,11 +105,9 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.width = 48;
     c.height = 32;
     c.out = dir.path("order.gif");
-    c.style = pictures.style(theme, 2);  // the GIF of slide-sized frames takes long to encode
-    run_order(c, log);
+    // the GIF of slide-sized frames takes long to encode
+    expect_view_legible("order", c, run_order, theme, scene + " at 48x32", pictures, 2);
     EXPECT_EQ(pictures.texts.size(), 3u) << "one picture a frame";
-    expect_legible(pictures, "order");
-    EXPECT_NE(heading(pictures).find(scene + " at 48x32"), std::string::npos) << heading(pictures);
   }
   {
     Pictures pictures;
@@ -110,10 +116,7 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.width = 64;
     c.height = 48;
     c.out = dir.path("clip.png");
-    c.style = pictures.style(theme);
-    run_clip(c, log);
-    expect_legible(pictures, "clip");
-    EXPECT_NE(heading(pictures).find(scene + " at 64x48"), std::string::npos) << heading(pictures);
+    expect_view_legible("clip", c, run_clip, theme, at_64x48, pictures);
   }
   {
     Pictures pictures;
@@ -122,10 +125,7 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.width = 64;
     c.height = 48;
     c.out = dir.path("grid.png");
-    c.style = pictures.style(theme);
-    run_grid(c, log);
-    expect_legible(pictures, "grid");
-    EXPECT_NE(heading(pictures).find(scene + " at 64x48"), std::string::npos) << heading(pictures);
+    expect_view_legible("grid", c, run_grid, theme, at_64x48, pictures);
   }
   {
     Pictures pictures;
@@ -135,10 +135,7 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     c.height = 48;
     c.rvr = RVR_BINARY;
     c.out = dir.path("memory.png");
-    c.style = pictures.style(theme);
-    run_memory(c, log);
-    expect_legible(pictures, "memory");
-    EXPECT_NE(heading(pictures).find(scene + " at 64x48"), std::string::npos) << heading(pictures);
+    expect_view_legible("memory", c, run_memory, theme, at_64x48, pictures);
   }
   {
     Pictures pictures;
@@ -148,10 +145,7 @@ TEST_P(EveryView, LabelsLieInsideThePictureAndNeverOverlap) {
     MismatchCommand c;
     c.folder = dir.path("cmp");
     c.out = dir.path("mismatch.png");
-    c.style = pictures.style(theme);
-    run_mismatch(c, log);
-    expect_legible(pictures, "mismatch");
-    EXPECT_NE(heading(pictures).find(scene + " at 64x48"), std::string::npos) << heading(pictures);
+    expect_view_legible("mismatch", c, run_mismatch, theme, at_64x48, pictures);
   }
 }
 
